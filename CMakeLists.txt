@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(skylut VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Precomputed-sky lookup-table generator and GLSL runtime")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SKYLUT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SKYLUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SKYLUT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+# Every dependency comes from a Debian 12 package (scripts/install_deps.sh lists them).
+# The ones the current code does not link yet are still required here, so that a machine
+# that builds today also builds the generator (OpenCL, OpenEXR/OIIO) and the GLSL runtime
+# (glslang, Vulkan) without a second round of installs.
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(glm REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+find_package(OpenEXR 3.1 REQUIRED CONFIG)
+find_package(OpenImageIO 2.4 REQUIRED CONFIG)
+find_package(OpenCL 1.2 REQUIRED)
+find_package(glslang REQUIRED CONFIG)
+find_package(Vulkan REQUIRED)
+
+# Numerical code must keep IEEE semantics: no fast-math anywhere (NaN checks, denormals and
+# reproducibility depend on it). -ffp-contract=off keeps the double reference bit-stable
+# across compilers that would otherwise fuse multiply-adds differently.
+add_library(skylut_compile_options INTERFACE)
+target_compile_options(skylut_compile_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -fno-fast-math -ffp-contract=off)
+if(SKYLUT_SANITIZE)
+  target_compile_options(skylut_compile_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(skylut_compile_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(shared_math)
+add_subdirectory(atmosphere)
+add_subdirectory(reference)
+add_subdirectory(cli)
+
+if(SKYLUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SKYLUT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,14 @@
+// The preset files, embedded at build time by embed_presets.cmake (generated
+// embedded_presets.cpp in the build tree).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace skylut::detail {
+
+// (name, JSON text) per atmosphere/presets/NAME.json, text byte for byte, sorted by name.
+const std::vector<std::pair<std::string, std::string>>& embedded_presets();
+
+}  // namespace skylut::detail

@@ -1,0 +1,18 @@
+configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/skylut/version.hpp @ONLY)
+
+# The command implementations, as a library (tests and tools call them directly).
+add_library(skylut_cli
+  src/atmosphere_source.cpp
+  src/geometry_csv.cpp
+  src/eval_command.cpp
+  src/geometry_set_command.cpp)
+target_include_directories(skylut_cli PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(skylut_cli
+  PUBLIC skylut_reference skylut_atmosphere
+  PRIVATE nlohmann_json::nlohmann_json skylut_compile_options)
+
+# The one executable: argument parsing only.
+add_executable(skylut src/main.cpp)
+# build/bin/skylut: the path the README and scripts use.
+set_target_properties(skylut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(skylut PRIVATE skylut_cli CLI11::CLI11 skylut_compile_options)

@@ -1,0 +1,65 @@
+// The library behind the `skylut` command line. main.cpp only parses arguments into these
+// option structs and calls one function per subcommand; everything a command does lives here
+// so tests and other tools can call it directly.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skylut/atmosphere.hpp"
+#include "skylut/reference.hpp"
+
+namespace skylut::cli {
+
+// Bad user input (file, field, value, allowed range in the message); exit code kExitInvalidInput.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;       // the work itself failed
+inline constexpr int kExitInvalidInput = 2;  // an argument, file or field was rejected
+
+// Where the atmosphere comes from: exactly one of the two.
+struct AtmosphereSource {
+  std::string preset;                  // --preset NAME
+  std::filesystem::path file;          // --atmosphere FILE
+};
+Atmosphere load_atmosphere(const AtmosphereSource& source);
+
+// Reads a geometry CSV with the header `altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg`
+// (extra whitespace and a trailing newline allowed; '#' comment lines skipped). Every row is
+// validated before anything is returned; errors name the file, line, column and value.
+std::vector<Geometry> read_geometry_csv(const std::filesystem::path& path);
+
+struct EvalOptions {
+  AtmosphereSource atmosphere;
+  std::optional<Geometry> geometry;    // single geometry from flags, or
+  std::filesystem::path input_csv;     // many from --input
+  double tolerance = 1e-6;
+  unsigned threads = 0;                // 0: all cores
+  bool quiet = false;                  // no progress on stderr
+};
+// Writes one JSON object per line per geometry to `out`, progress to `err`. Nothing is
+// written to `out` unless every input is valid and every geometry was evaluated.
+void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err);
+
+struct GeometrySetOptions {
+  AtmosphereSource atmosphere;         // supplies the radius (horizon) and the thickness
+  std::size_t count = 10000;
+  double max_sun_zenith_deg = 120.0;
+  std::uint64_t seed = 20261213;
+};
+// Writes the fixed accuracy geometry set (skylut::accuracy_geometry_set) as an eval CSV.
+void run_geometry_set(const GeometrySetOptions& options, std::ostream& out);
+
+void run_presets(std::ostream& out);                          // one name per line
+void run_preset(const std::string& name, std::ostream& out);  // the preset's JSON
+
+}  // namespace skylut::cli

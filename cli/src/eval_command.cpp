@@ -1,0 +1,90 @@
+// `skylut eval`: reference values as JSON lines (one object per geometry). The field names are
+// a public contract (docs/cli.md); add fields, never rename.
+#include <cstdio>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "skylut/cli_commands.hpp"
+
+namespace skylut::cli {
+namespace {
+
+nlohmann::ordered_json rgb(const Rgb& v) { return {v[0], v[1], v[2]}; }
+
+nlohmann::ordered_json to_json(const Geometry& g, const SkySample& s) {
+  nlohmann::ordered_json j;
+  j["altitude_m"] = g.altitude_m;
+  j["view_zenith_deg"] = g.view_zenith_deg;
+  j["sun_zenith_deg"] = g.sun_zenith_deg;
+  j["azimuth_deg"] = g.azimuth_deg;
+  j["hits_ground"] = s.hits_ground;
+  j["transmittance"] = rgb(s.transmittance);
+  j["rayleigh"] = rgb(s.rayleigh);
+  j["mie"] = rgb(s.mie);
+  j["radiance"] = rgb(s.radiance);
+  j["error_estimate"] = s.error_estimate;
+  j["misses_atmosphere"] = s.misses_atmosphere;
+  j["altitude_clamped"] = s.altitude_clamped;
+  j["converged"] = s.converged;
+  j["evaluations"] = s.evaluations;
+  return j;
+}
+
+}  // namespace
+
+void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
+  const Atmosphere atmosphere = load_atmosphere(options.atmosphere);
+  std::vector<Geometry> geometries;
+  if (!options.input_csv.empty()) {
+    if (options.geometry) throw InputError("give either --input or the geometry flags, not both");
+    geometries = read_geometry_csv(options.input_csv);
+  } else if (options.geometry) {
+    try {
+      validate_geometry(*options.geometry);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    geometries.push_back(*options.geometry);
+  } else {
+    throw InputError("no geometry given: use --altitude, --view-zenith, --sun-zenith, "
+                     "--azimuth, or --input FILE.csv");
+  }
+  ReferenceOptions ref_options;
+  ref_options.tolerance = options.tolerance;
+  std::unique_ptr<ReferenceIntegrator> integrator;
+  try {
+    integrator = std::make_unique<ReferenceIntegrator>(atmosphere, ref_options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+
+  std::function<void(std::size_t, std::size_t)> progress;
+  if (!options.quiet && geometries.size() > 1) {
+    progress = [&err](std::size_t done, std::size_t total) {
+      err << "eval: " << done << "/" << total << " geometries (" << (100 * done / total)
+          << " %)\n"
+          << std::flush;
+    };
+  }
+  const auto samples = evaluate_batch(*integrator, geometries, options.threads, progress);
+  // All work is done before the first byte goes out: a failure leaves no partial output.
+  std::string text;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    text += to_json(geometries[i], samples[i]).dump();
+    text += '\n';
+  }
+  out << text << std::flush;
+}
+
+void run_presets(std::ostream& out) {
+  for (const auto& name : preset_names()) out << name << '\n';
+}
+
+void run_preset(const std::string& name, std::ostream& out) {
+  const std::string& text = preset_json(name);
+  out << text;
+  if (!text.empty() && text.back() != '\n') out << '\n';
+}
+
+}  // namespace skylut::cli

@@ -1,0 +1,10 @@
+# The double-precision reference integral (docs/reference.md) and the fixed geometry sets that
+# accuracy figures and benchmarks are measured over.
+add_library(skylut_reference
+  src/reference_integrator.cpp
+  src/batch.cpp
+  src/geometry_set.cpp)
+target_include_directories(skylut_reference PUBLIC include)
+target_link_libraries(skylut_reference
+  PUBLIC skylut_atmosphere
+  PRIVATE skylut_shared_math glm::glm Threads::Threads skylut_compile_options)

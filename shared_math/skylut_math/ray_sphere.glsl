@@ -1,0 +1,97 @@
+// Ray-sphere geometry for a ray starting at altitude h above a sphere of radius R (the ground)
+// in a direction whose cosine with the local zenith is mu. Lengths in metres.
+// Float32 robustness (field notes section 3): the textbook discriminant r^2 (mu^2 - 1) + R^2
+// cancels catastrophically at r ~ 6.4e6 m, so every difference of squares is factored, the
+// altitude h is carried as its own variable (a float r resolves altitude to ~0.5 m only), and
+// each root is taken in the form that does not subtract nearly equal numbers.
+// Part of skylut_math.glsl: include that file, not this one.
+
+// Squared radius at distance t along the ray, minus R^2: r(t)^2 - R^2 = h (2R + h) + t (2 r mu + t).
+SKYLUT_FN skylut_real skylut_radius_sq_minus_ground_sq(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                             skylut_real mu, skylut_real t_m)
+{
+    SKYLUT_PRECISE skylut_real r = bottom_radius_m + altitude_m;
+    SKYLUT_PRECISE skylut_real v = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m)
+                                   + t_m * (SKYLUT_R(2.0) * r * mu + t_m);
+    return v;
+}
+
+// Distance from the ray origin to the outer sphere of radius R + thickness, for an origin
+// inside the shell (altitude <= thickness; above it the distance is clamped to the origin).
+// Top: t^2 + 2 b t - (R_t^2 - r^2) = 0 with b = r mu; R_t^2 - r^2 = (H - h)(2R + H + h).
+SKYLUT_FN skylut_real skylut_distance_to_top(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                   skylut_real altitude_m, skylut_real mu)
+{
+    SKYLUT_PRECISE skylut_real r = bottom_radius_m + altitude_m;
+    SKYLUT_PRECISE skylut_real b = r * mu;
+    SKYLUT_PRECISE skylut_real c = max(thickness_m - altitude_m, SKYLUT_R(0.0))
+                                   * (SKYLUT_R(2.0) * bottom_radius_m + thickness_m + altitude_m);
+    SKYLUT_PRECISE skylut_real root = sqrt(max(b * b + c, SKYLUT_R(0.0)));
+    // Roots -b + root (b <= 0) or c / (b + root) (b > 0): the same value, no cancellation.
+    return b <= SKYLUT_R(0.0) ? root - b : c / (root + b);
+}
+
+// Discriminant of the ground intersection: b^2 - (r^2 - R^2) with r^2 - R^2 = h (2R + h).
+// The ray's line meets the ground sphere iff it is >= 0.
+SKYLUT_FN skylut_real skylut_ground_discriminant(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                       skylut_real mu)
+{
+    SKYLUT_PRECISE skylut_real b = (bottom_radius_m + altitude_m) * mu;
+    SKYLUT_PRECISE skylut_real d = b * b - altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
+    return d;
+}
+
+// Whether the ray hits the ground. A ray exactly tangent to the ground (mu equal to the
+// horizon cosine, discriminant 0) counts as a sky ray; so does a horizontal ray from h = 0.
+SKYLUT_FN bool skylut_ray_hits_ground(skylut_real bottom_radius_m, skylut_real altitude_m, skylut_real mu)
+{
+    return mu < SKYLUT_R(0.0)
+           && skylut_ground_discriminant(bottom_radius_m, altitude_m, mu) > SKYLUT_R(0.0);
+}
+
+// Distance to the ground. Precondition: skylut_ray_hits_ground(...) is true (so -b > 0).
+// Near root of t^2 + 2 b t + c = 0, c = h (2R + h), written as c / (-b + sqrt(b^2 - c)).
+SKYLUT_FN skylut_real skylut_distance_to_ground(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                      skylut_real mu)
+{
+    SKYLUT_PRECISE skylut_real b = (bottom_radius_m + altitude_m) * mu;
+    SKYLUT_PRECISE skylut_real c = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
+    SKYLUT_PRECISE skylut_real root = sqrt(max(b * b - c, SKYLUT_R(0.0)));
+    return c / (root - b);
+}
+
+// Cosine of the view zenith angle of the geometric horizon (ray tangent to the ground), <= 0:
+// -sqrt(r^2 - R^2) / r.
+SKYLUT_FN skylut_real skylut_horizon_mu(skylut_real bottom_radius_m, skylut_real altitude_m)
+{
+    SKYLUT_PRECISE skylut_real c = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
+    return -sqrt(max(c, SKYLUT_R(0.0))) / (bottom_radius_m + altitude_m);
+}
+
+// Distance from the centre at distance t along the ray: r(t) = sqrt(r^2 + t (2 r mu + t)).
+SKYLUT_FN skylut_real skylut_radius_along_ray(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                    skylut_real mu, skylut_real t_m)
+{
+    SKYLUT_PRECISE skylut_real r = bottom_radius_m + altitude_m;
+    SKYLUT_PRECISE skylut_real r2 = r * r + t_m * (SKYLUT_R(2.0) * r * mu + t_m);
+    return sqrt(max(r2, SKYLUT_R(0.0)));
+}
+
+// Altitude at distance t along the ray, computed as (r(t)^2 - R^2) / (r(t) + R) so that it
+// keeps full relative precision near the ground instead of subtracting two radii.
+SKYLUT_FN skylut_real skylut_altitude_along_ray(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                      skylut_real mu, skylut_real t_m)
+{
+    skylut_real num = skylut_radius_sq_minus_ground_sq(bottom_radius_m, altitude_m, mu, t_m);
+    skylut_real r_t = skylut_radius_along_ray(bottom_radius_m, altitude_m, mu, t_m);
+    return num / (r_t + bottom_radius_m);
+}
+
+// Cosine of the zenith angle, at distance t along the ray, of a fixed direction whose cosine
+// with the ray is nu and with the zenith at the origin is mu_d (Bruneton 2017, eq. for mu_s):
+// (r mu_d + t nu) / r(t). With mu_d = mu and nu = 1 it is the ray's own zenith cosine.
+SKYLUT_FN skylut_real skylut_zenith_cosine_along_ray(skylut_real r_m, skylut_real mu_d, skylut_real nu,
+                                           skylut_real t_m, skylut_real r_t_m)
+{
+    return clamp((r_m * mu_d + t_m * nu) / r_t_m, SKYLUT_R(-1.0), SKYLUT_R(1.0));
+}

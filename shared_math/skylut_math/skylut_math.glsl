@@ -1,0 +1,19 @@
+// skylut shared math: the one source of the formulas used by the C++ reference and sampler,
+// the OpenCL generator and the GLSL runtime. Written in the common subset of C++, OpenCL C and
+// GLSL; a language prelude must be included first and define:
+//   skylut_real        the scalar type (float in GLSL and OpenCL, float or double in C++)
+//   SKYLUT_R(x)        a floating literal of that type (write SKYLUT_R(1.0), never 1.0)
+//   SKYLUT_PI          pi as skylut_real
+//   SKYLUT_PRECISE     `precise` where the language has it (GLSL 4.00+), else empty
+//   SKYLUT_FN          function qualifier (`inline` in C++, empty elsewhere)
+// and make sqrt, exp, max, min, clamp callable on skylut_real with GLSL semantics.
+// Rules for code in these files: scalar functions only (no structs, no out parameters, no
+// vectors), no overloading, no recursion, literals through SKYLUT_R, every name prefixed.
+#ifndef SKYLUT_MATH_GLSL
+#define SKYLUT_MATH_GLSL
+
+#include "ray_sphere.glsl"
+#include "phase.glsl"
+#include "density.glsl"
+
+#endif  // SKYLUT_MATH_GLSL

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED CONFIG)
+include(GoogleTest)
+
+# Labels: `unit` (fast, pure C++), `cli` (runs the skylut executable as a user would).
+# Later suites add `opencl`, `vulkan` and `stress`; select with `ctest -L unit` etc.
+add_executable(skylut_unit_tests
+  test_atmosphere_json.cpp
+  test_shared_math.cpp
+  test_quadrature.cpp
+  test_reference_closed_forms.cpp
+  test_reference_properties.cpp)
+target_link_libraries(skylut_unit_tests PRIVATE
+  skylut_reference skylut_atmosphere skylut_shared_math skylut_compile_options
+  GTest::gtest_main)
+gtest_discover_tests(skylut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(skylut_cli_tests test_cli.cpp)
+target_link_libraries(skylut_cli_tests PRIVATE skylut_atmosphere skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_tests PRIVATE
+  SKYLUT_EXE="$<TARGET_FILE:skylut>"
+  SKYLUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(skylut_cli_tests skylut)
+gtest_discover_tests(skylut_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,668 @@
+// The atmosphere JSON format (docs/atmosphere_format.md): presets, round trip, and every
+// rejection rule, each checked for a message naming source, field path and offending value.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "skylut/atmosphere.hpp"
+
+namespace {
+
+using nlohmann::json;
+using skylut::Atmosphere;
+using skylut::AtmosphereError;
+using skylut::DensityType;
+using skylut::PhaseType;
+
+// Passes if parsing `text` throws AtmosphereError whose message contains every part.
+testing::AssertionResult Rejected(std::string_view text,
+                                  std::initializer_list<std::string_view> parts,
+                                  std::string_view source = "atm.json") {
+  try {
+    skylut::parse_atmosphere_json(text, source);
+  } catch (const AtmosphereError& e) {
+    const std::string message = e.what();
+    for (std::string_view part : parts) {
+      if (message.find(part) == std::string::npos) {
+        return testing::AssertionFailure()
+               << "message lacks \"" << part << "\":\n  " << message << "\nfor input " << text;
+      }
+    }
+    return testing::AssertionSuccess() << message;
+  }
+  return testing::AssertionFailure() << "accepted: " << text;
+}
+
+testing::AssertionResult RejectedDoc(const json& document,
+                                  std::initializer_list<std::string_view> parts) {
+  return Rejected(document.dump(), parts);
+}
+
+// A valid document to break one field at a time: the earth preset as a DOM.
+json earth() { return json::parse(skylut::preset_json("earth")); }
+
+// Message of an AtmosphereError thrown by `f`, or "" (and a test failure) if none.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const AtmosphereError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no AtmosphereError thrown";
+  return {};
+}
+
+bool contains(const std::string& text, std::string_view part) {
+  return text.find(part) != std::string::npos;
+}
+
+// ---------------------------------------------------------------------------------------
+// Presets
+
+TEST(AtmospherePresets, NamesAreSorted) {
+  EXPECT_EQ(skylut::preset_names(), (std::vector<std::string>{"earth", "seed"}));
+}
+
+TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
+  const Atmosphere a = skylut::preset_atmosphere("earth");
+  EXPECT_EQ(a.name, "earth");
+  EXPECT_TRUE(contains(a.description, "Hillaire 2020"));
+  EXPECT_TRUE(contains(a.description, "Bruneton 2017"));
+  EXPECT_EQ(a.bottom_radius_m, 6360000.0);
+  EXPECT_EQ(a.top_radius_m, 6460000.0);
+  EXPECT_EQ(a.solar_irradiance, (skylut::Rgb{1, 1, 1}));
+  ASSERT_TRUE(a.rayleigh.present);
+  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::Rgb{5.802e-6, 13.558e-6, 33.1e-6}));
+  EXPECT_EQ(a.rayleigh.extinction_per_m, a.rayleigh.scattering_per_m);
+  EXPECT_EQ(a.rayleigh.density.type, DensityType::exponential);
+  EXPECT_EQ(a.rayleigh.density.scale_height_m, 8000.0);
+  ASSERT_TRUE(a.mie.present);
+  EXPECT_EQ(a.mie.scattering_per_m, (skylut::Rgb{3.996e-6, 3.996e-6, 3.996e-6}));
+  EXPECT_EQ(a.mie.extinction_per_m, (skylut::Rgb{4.440e-6, 4.440e-6, 4.440e-6}));
+  EXPECT_EQ(a.mie.density.type, DensityType::exponential);
+  EXPECT_EQ(a.mie.density.scale_height_m, 1200.0);
+  EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
+  EXPECT_EQ(a.mie_phase.g, 0.8);
+}
+
+TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
+  const Atmosphere a = skylut::preset_atmosphere("seed");
+  EXPECT_EQ(a.name, "seed");
+  // The description explains why blue Rayleigh is not the seed document's 5.8e-6.
+  EXPECT_TRUE(contains(a.description, "5.8e-6"));
+  EXPECT_TRUE(contains(a.description, "33.1e-6"));
+  EXPECT_EQ(a.bottom_radius_m, 6360000.0);
+  EXPECT_EQ(a.top_radius_m, 6420000.0);
+  EXPECT_EQ(a.solar_irradiance, (skylut::Rgb{20, 20, 20}));
+  ASSERT_TRUE(a.rayleigh.present);
+  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::Rgb{3.8e-6, 13.5e-6, 33.1e-6}));
+  EXPECT_EQ(a.rayleigh.extinction_per_m, a.rayleigh.scattering_per_m);
+  EXPECT_EQ(a.rayleigh.density.type, DensityType::exponential);
+  EXPECT_EQ(a.rayleigh.density.scale_height_m, 7994.0);
+  ASSERT_TRUE(a.mie.present);
+  EXPECT_EQ(a.mie.scattering_per_m, (skylut::Rgb{21e-6, 21e-6, 21e-6}));
+  EXPECT_EQ(a.mie.extinction_per_m, (skylut::Rgb{2.31e-5, 2.31e-5, 2.31e-5}));
+  EXPECT_EQ(a.mie.density.type, DensityType::exponential);
+  EXPECT_EQ(a.mie.density.scale_height_m, 1200.0);
+  EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
+  EXPECT_EQ(a.mie_phase.g, 0.888);
+}
+
+TEST(AtmospherePresets, TextIsTheFileVerbatim) {
+  // __FILE__ is absolute in CMake builds: tests/ -> the repository root.
+  const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path();
+  for (const std::string& name : skylut::preset_names()) {
+    const std::filesystem::path file = root / "atmosphere" / "presets" / (name + ".json");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) GTEST_SKIP() << "source tree not found at " << file;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(skylut::preset_json(name), text) << name;
+  }
+}
+
+TEST(AtmospherePresets, UnknownPresetListsTheKnownOnes) {
+  for (const std::string& message :
+       {error_of([] { skylut::preset_json("mars"); }),
+        error_of([] { skylut::preset_atmosphere("mars"); })}) {
+    EXPECT_TRUE(contains(message, "unknown preset 'mars'")) << message;
+    EXPECT_TRUE(contains(message, "earth, seed")) << message;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Round trip
+
+// parse(to_json(a)) == a, and serialising again gives the same bytes.
+void expect_round_trip(const Atmosphere& a) {
+  const std::string text = skylut::atmosphere_to_json(a);
+  const Atmosphere back = skylut::parse_atmosphere_json(text, "round trip");
+  EXPECT_TRUE(back == a) << text;
+  EXPECT_EQ(skylut::atmosphere_to_json(back), text);
+}
+
+Atmosphere minimal() {
+  Atmosphere a;
+  a.bottom_radius_m = 6360000;
+  a.top_radius_m = 6460000;
+  return a;
+}
+
+TEST(AtmosphereRoundTrip, Presets) {
+  for (const std::string& name : skylut::preset_names()) {
+    SCOPED_TRACE(name);
+    expect_round_trip(skylut::preset_atmosphere(name));
+  }
+}
+
+TEST(AtmosphereRoundTrip, ConstantDensityAndHenyeyGreenstein) {
+  Atmosphere a = skylut::preset_atmosphere("earth");
+  // A default-constructed profile: scale_height_m is not part of a constant density (the
+  // format has no place for it), so only its default value survives the trip.
+  a.rayleigh.density = {DensityType::constant};
+  a.mie.density = {DensityType::constant};
+  a.mie_phase = {PhaseType::henyey_greenstein, -0.3};
+  expect_round_trip(a);
+  const std::string text = skylut::atmosphere_to_json(a);
+  EXPECT_TRUE(contains(text, "\"henyey-greenstein\"")) << text;
+  EXPECT_FALSE(contains(text, "scale_height_m")) << text;  // not allowed for `constant`
+}
+
+TEST(AtmosphereRoundTrip, RayleighOnlyMieOnlyAndEmpty) {
+  Atmosphere rayleigh_only = skylut::preset_atmosphere("earth");
+  rayleigh_only.mie = {};
+  rayleigh_only.mie_phase = {};
+  expect_round_trip(rayleigh_only);
+  EXPECT_FALSE(contains(skylut::atmosphere_to_json(rayleigh_only), "mie"));
+
+  Atmosphere mie_only = skylut::preset_atmosphere("seed");
+  mie_only.rayleigh = {};
+  expect_round_trip(mie_only);
+  EXPECT_FALSE(contains(skylut::atmosphere_to_json(mie_only), "rayleigh"));
+
+  expect_round_trip(minimal());  // no scatterers at all, no name
+}
+
+TEST(AtmosphereRoundTrip, AwkwardDoublesKeepTheirBits) {
+  Atmosphere a = minimal();
+  a.name = "awkward \"quoted\" \u00e9";
+  a.bottom_radius_m = 0.1 + 0.2;
+  a.top_radius_m = 1.7976931348623157e308;
+  a.solar_irradiance = {1.0 / 3.0, 5e-324, 0.0};
+  a.rayleigh.present = true;
+  a.rayleigh.scattering_per_m = {5.802e-6, 2.0 / 3.0 * 1e-5, std::nextafter(33.1e-6, 1.0)};
+  a.rayleigh.extinction_per_m = a.rayleigh.scattering_per_m;
+  a.rayleigh.density.scale_height_m = 7994.000000000001;
+  expect_round_trip(a);
+}
+
+TEST(AtmosphereRoundTrip, CanonicalTextIsExplicit) {
+  const std::string text = skylut::atmosphere_to_json(skylut::parse_atmosphere_json(
+      R"({"bottom_radius_m": 1, "top_radius_m": 2,
+          "rayleigh": {"scattering_per_m": [5.802e-6, 0, 0], "density": {"type": "constant"}},
+          "mie": {"scattering_per_m": [1, 1, 1], "density": {"type": "constant"},
+                  "phase": {"g": 0}}})",
+      "t"));
+  EXPECT_EQ(text, R"({
+  "bottom_radius_m": 1.0,
+  "top_radius_m": 2.0,
+  "solar_irradiance": [
+    1.0,
+    1.0,
+    1.0
+  ],
+  "rayleigh": {
+    "scattering_per_m": [
+      5.802e-06,
+      0.0,
+      0.0
+    ],
+    "extinction_per_m": [
+      5.802e-06,
+      0.0,
+      0.0
+    ],
+    "density": {
+      "type": "constant"
+    }
+  },
+  "mie": {
+    "scattering_per_m": [
+      1.0,
+      1.0,
+      1.0
+    ],
+    "extinction_per_m": [
+      1.0,
+      1.0,
+      1.0
+    ],
+    "density": {
+      "type": "constant"
+    },
+    "phase": {
+      "type": "cornette-shanks",
+      "g": 0.0
+    }
+  }
+}
+)");
+}
+
+TEST(AtmosphereRoundTrip, ToJsonRefusesAnInvalidStruct) {
+  Atmosphere a = skylut::preset_atmosphere("earth");
+  a.mie_phase.g = std::numeric_limits<double>::quiet_NaN();  // would be written as null
+  const std::string message = error_of([&] { skylut::atmosphere_to_json(a); });
+  EXPECT_TRUE(contains(message, "mie.phase.g = nan")) << message;
+}
+
+// ---------------------------------------------------------------------------------------
+// Defaults and accepted forms
+
+TEST(AtmosphereParse, DefaultsApply) {
+  const Atmosphere a = skylut::parse_atmosphere_json(
+      R"({"bottom_radius_m": 6360000, "top_radius_m": 6.46e6,
+          "mie": {"scattering_per_m": [1e-6, 2e-6, 3e-6],
+                  "density": {"type": "exponential", "scale_height_m": 1200},
+                  "phase": {"g": 0.76}}})",
+      "t");
+  EXPECT_TRUE(a.name.empty());
+  EXPECT_TRUE(a.description.empty());
+  EXPECT_EQ(a.solar_irradiance, (skylut::Rgb{1, 1, 1}));
+  EXPECT_TRUE(a.rayleigh == skylut::ScatteringComponent{});  // absent: not present, zeros
+  EXPECT_FALSE(a.rayleigh.present);
+  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::Rgb{0, 0, 0}));
+  EXPECT_EQ(a.mie.extinction_per_m, a.mie.scattering_per_m);  // no absorption
+  EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
+  EXPECT_EQ(a.mie_phase.g, 0.76);
+}
+
+TEST(AtmosphereParse, BoundaryValuesAreAccepted) {
+  json doc = earth();
+  doc["solar_irradiance"] = {0, 0, 0};
+  doc["rayleigh"]["scattering_per_m"] = {0, 0, 0};
+  doc["mie"]["phase"]["g"] = -0.999999;
+  doc["mie"]["extinction_per_m"] = doc["mie"]["scattering_per_m"];  // equal is fine
+  doc["top_radius_m"] = std::nextafter(6360000.0, 1e7);
+  EXPECT_NO_THROW(skylut::parse_atmosphere_json(doc.dump(), "t"));
+  doc["mie"]["scattering_per_m"] = {0, 0, 0};
+  doc["mie"]["extinction_per_m"] = {1e-5, 0, 0};  // pure absorber
+  EXPECT_NO_THROW(skylut::parse_atmosphere_json(doc.dump(), "t"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Rejections: required fields and ranges
+
+TEST(AtmosphereReject, MissingRadius) {
+  for (const char* field : {"bottom_radius_m", "top_radius_m"}) {
+    json doc = earth();
+    doc.erase(field);
+    EXPECT_TRUE(RejectedDoc(doc, {"atm.json: ", field, "is missing", "required"}));
+  }
+}
+
+TEST(AtmosphereReject, NonPositiveRadius) {
+  json doc = earth();
+  doc["bottom_radius_m"] = 0;
+  EXPECT_TRUE(RejectedDoc(doc, {"atm.json: bottom_radius_m = 0 is out of range", "> 0"}));
+  doc["bottom_radius_m"] = -6360000;
+  EXPECT_TRUE(RejectedDoc(doc, {"bottom_radius_m = -6360000", "> 0"}));
+  doc = earth();
+  doc["top_radius_m"] = -1.5;
+  EXPECT_TRUE(RejectedDoc(doc, {"top_radius_m = -1.5", "> 0"}));
+}
+
+TEST(AtmosphereReject, TopNotAboveBottom) {
+  json doc = earth();
+  doc["top_radius_m"] = 6360000;
+  EXPECT_TRUE(RejectedDoc(doc, {"top_radius_m = 6360000 is out of range",
+                             "top_radius_m > bottom_radius_m = 6360000"}));
+  doc["top_radius_m"] = 6000000.5;
+  EXPECT_TRUE(RejectedDoc(doc, {"top_radius_m = 6000000.5", "bottom_radius_m = 6360000"}));
+}
+
+TEST(AtmosphereReject, NegativeCoefficients) {
+  json doc = earth();
+  doc["rayleigh"]["scattering_per_m"][2] = -3.31e-5;
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.scattering_per_m[2] = -3.31e-05", ">= 0"}));
+  doc = earth();
+  doc["mie"]["scattering_per_m"][0] = -1;
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.scattering_per_m[0] = -1", ">= 0"}));
+  doc = earth();
+  doc["solar_irradiance"][1] = -0.5;
+  EXPECT_TRUE(RejectedDoc(doc, {"solar_irradiance[1] = -0.5", ">= 0"}));
+}
+
+TEST(AtmosphereReject, ExtinctionBelowScattering) {
+  json doc = earth();
+  doc["mie"]["extinction_per_m"][1] = 3e-6;
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.extinction_per_m[1] = 3e-06 is out of range",
+                             ">= mie.scattering_per_m[1] = 3.996e-06"}));
+  doc = earth();
+  doc["rayleigh"]["extinction_per_m"] = {5.802e-6, 13.558e-6, 33e-6};
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.extinction_per_m[2] = 3.3e-05", "3.31e-05"}));
+}
+
+TEST(AtmosphereReject, AsymmetryOutOfRange) {
+  for (const auto& [g, text] : {std::pair{1.0, "= 1 "}, std::pair{-1.0, "= -1 "},
+                                std::pair{1.2, "= 1.2 "}, std::pair{-7.0, "= -7 "}}) {
+    json doc = earth();
+    doc["mie"]["phase"]["g"] = g;
+    EXPECT_TRUE(RejectedDoc(doc, {"atm.json: mie.phase.g ", text, "is out of range",
+                               "allowed: -1 < g < 1"}));
+  }
+  // The documented example, character for character.
+  json doc = earth();
+  doc["mie"]["phase"]["g"] = 1.2;
+  EXPECT_TRUE(RejectedDoc(doc, {"atm.json: mie.phase.g = 1.2 is out of range; allowed: -1 < g < 1"}));
+}
+
+TEST(AtmosphereReject, NonPositiveScaleHeight) {
+  json doc = earth();
+  doc["rayleigh"]["density"]["scale_height_m"] = 0;
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.density.scale_height_m = 0", "> 0"}));
+  doc = earth();
+  doc["mie"]["density"]["scale_height_m"] = -1200;
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.density.scale_height_m = -1200", "> 0"}));
+}
+
+TEST(AtmosphereReject, MissingNestedRequiredFields) {
+  struct Case {
+    const char* component;
+    const char* field;
+  };
+  for (const Case& c : {Case{"rayleigh", "scattering_per_m"}, Case{"rayleigh", "density"},
+                        Case{"mie", "scattering_per_m"}, Case{"mie", "density"},
+                        Case{"mie", "phase"}}) {
+    json doc = earth();
+    doc[c.component].erase(c.field);
+    EXPECT_TRUE(RejectedDoc(doc, {std::string(c.component) + "." + c.field, "is missing"}));
+  }
+  json doc = earth();
+  doc["mie"]["phase"].erase("g");
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.phase.g is missing", "-1 < g < 1"}));
+  doc = earth();
+  doc["rayleigh"]["density"].erase("type");
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.density.type is missing", "exponential"}));
+  doc = earth();
+  doc["mie"]["density"].erase("scale_height_m");
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.density.scale_height_m is missing"}));
+}
+
+// ---------------------------------------------------------------------------------------
+// Rejections: types and shapes
+
+TEST(AtmosphereReject, WrongTypes) {
+  struct Case {
+    json::json_pointer where;
+    json value;
+    std::string path;
+    std::string shown;
+    std::string expected;
+  };
+  const Case cases[] = {
+      {json::json_pointer("/bottom_radius_m"), "6360000", "bottom_radius_m", "\"6360000\"",
+       "expected a number"},
+      {json::json_pointer("/top_radius_m"), true, "top_radius_m", "true", "expected a number"},
+      {json::json_pointer("/top_radius_m"), nullptr, "top_radius_m", "null", "expected a number"},
+      {json::json_pointer("/name"), 5, "name", "5", "expected a string"},
+      {json::json_pointer("/description"), json::array(), "description", "[]",
+       "expected a string"},
+      {json::json_pointer("/rayleigh"), 5, "rayleigh", "5", "expected an object"},
+      {json::json_pointer("/mie/density"), "exponential", "mie.density", "\"exponential\"",
+       "expected an object"},
+      {json::json_pointer("/mie/phase"), 0.8, "mie.phase", "0.8", "expected an object"},
+      {json::json_pointer("/mie/phase/g"), "0.8", "mie.phase.g", "\"0.8\"", "expected a number"},
+      {json::json_pointer("/mie/phase/type"), 1, "mie.phase.type", "1", "expected a string"},
+      {json::json_pointer("/rayleigh/density/type"), json::object(), "rayleigh.density.type",
+       "{}", "expected a string"},
+      {json::json_pointer("/rayleigh/scattering_per_m"), 5.8e-6, "rayleigh.scattering_per_m",
+       "5.8e-06", "expected an array of 3 numbers"},
+      {json::json_pointer("/rayleigh/scattering_per_m/1"), "x", "rayleigh.scattering_per_m[1]",
+       "\"x\"", "expected a number"},
+      {json::json_pointer("/solar_irradiance/0"), false, "solar_irradiance[0]", "false",
+       "expected a number"},
+  };
+  for (const Case& c : cases) {
+    json doc = earth();
+    doc[c.where] = c.value;
+    EXPECT_TRUE(RejectedDoc(doc, {"atm.json: " + c.path + " = " + c.shown + " has the wrong type",
+                               c.expected}));
+  }
+}
+
+TEST(AtmosphereReject, WrongArrayLength) {
+  json doc = earth();
+  doc["solar_irradiance"] = {1, 1};
+  EXPECT_TRUE(RejectedDoc(doc, {"solar_irradiance = [1,1] has 2 elements", "3 numbers"}));
+  doc = earth();
+  doc["mie"]["extinction_per_m"] = {1, 2, 3, 4};
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.extinction_per_m = [1,2,3,4] has 4 elements", "3 numbers"}));
+  doc = earth();
+  doc["rayleigh"]["scattering_per_m"] = json::array();
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.scattering_per_m = [] has 0 elements"}));
+}
+
+TEST(AtmosphereReject, DocumentNotAnObject) {
+  EXPECT_TRUE(Rejected("[6360000, 6460000]", {"atm.json: ", "[6360000,6460000]", "an object"}));
+  EXPECT_TRUE(Rejected("42", {"atm.json: ", "42", "an object"}));
+}
+
+// ---------------------------------------------------------------------------------------
+// Rejections: unknown fields and names
+
+TEST(AtmosphereReject, UnknownTopLevelField) {
+  json doc = earth();
+  doc["bottom_radius"] = 6360000;
+  EXPECT_TRUE(RejectedDoc(doc, {"atm.json: bottom_radius is not a known field",
+                             "allowed fields at the top level: name, description, "
+                             "bottom_radius_m, top_radius_m, solar_irradiance, rayleigh, mie"}));
+}
+
+TEST(AtmosphereReject, UnknownNestedField) {
+  json doc = earth();
+  doc["rayleigh"]["density"]["scale_heigth_m"] = 8000;
+  doc["rayleigh"]["density"].erase("scale_height_m");
+  EXPECT_TRUE(RejectedDoc(doc, {"atm.json: rayleigh.density.scale_heigth_m is not a known field",
+                             "allowed fields in rayleigh.density: type, scale_height_m"}));
+  doc = earth();
+  doc["mie"]["phase"]["asymmetry"] = 0.8;
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.phase.asymmetry is not a known field", "type, g"}));
+  doc = earth();
+  doc["mie"]["absorption_per_m"] = {0, 0, 0};
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.absorption_per_m is not a known field",
+                             "scattering_per_m, extinction_per_m, density, phase"}));
+}
+
+TEST(AtmosphereReject, RayleighHasNoPhase) {
+  json doc = earth();
+  doc["rayleigh"]["phase"] = {{"type", "cornette-shanks"}, {"g", 0.0}};
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.phase is not a known field",
+                             "allowed fields in rayleigh: scattering_per_m, extinction_per_m, "
+                             "density"}));
+}
+
+TEST(AtmosphereReject, ConstantDensityTakesNoScaleHeight) {
+  json doc = earth();
+  doc["mie"]["density"]["type"] = "constant";
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.density.scale_height_m is not a known field for density type "
+                             "\"constant\"",
+                             "allowed fields in mie.density: type"}));
+}
+
+TEST(AtmosphereReject, UnknownDensityType) {
+  json doc = earth();
+  doc["rayleigh"]["density"]["type"] = "linear";
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.density.type = \"linear\" is not a known density type",
+                             "\"exponential\", \"constant\""}));
+}
+
+TEST(AtmosphereReject, UnknownPhaseType) {
+  json doc = earth();
+  doc["mie"]["phase"]["type"] = "rayleigh";
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.phase.type = \"rayleigh\" is not a known phase function",
+                             "\"cornette-shanks\", \"henyey-greenstein\""}));
+}
+
+TEST(AtmosphereReject, DuplicateField) {
+  EXPECT_TRUE(Rejected(R"({"bottom_radius_m": 1, "top_radius_m": 2, "top_radius_m": 3})",
+                       {"atm.json: top_radius_m appears twice"}));
+  EXPECT_TRUE(Rejected(R"({"bottom_radius_m": 1, "top_radius_m": 2,
+      "mie": {"scattering_per_m": [0,0,0], "density": {"type": "constant"},
+              "phase": {"g": 0.5, "g": 1.5}}})",
+                       {"mie.phase.g appears twice"}));
+}
+
+// ---------------------------------------------------------------------------------------
+// Rejections: malformed JSON and numbers beyond double
+
+TEST(AtmosphereReject, MalformedJsonGivesLineAndColumn) {
+  const std::string text =
+      "{\n"
+      "  \"bottom_radius_m\": 6360000,\n"
+      "  \"top_radius_m\": 6460000,\n"
+      "  \"rayleigh\": { \"scattering_per_m\": [1e-6, 2e-6 3e-6],\n"
+      "                \"density\": { \"type\": \"constant\" } }\n"
+      "}\n";
+  // Line 4, column 52: the `3` where `,` or `]` was expected.
+  EXPECT_TRUE(Rejected(text, {"atm.json:4:52: malformed JSON: ", "expected ']'"}));
+}
+
+TEST(AtmosphereReject, MalformedJsonVariants) {
+  EXPECT_TRUE(Rejected("", {"atm.json:1:1: malformed JSON: ", "end of input"}));
+  EXPECT_TRUE(Rejected("{\"bottom_radius_m\": 1,}", {"atm.json:1:23: malformed JSON: "}));
+  EXPECT_TRUE(Rejected("{\"bottom_radius_m\": 1", {"atm.json:1:22: malformed JSON: ",
+                                                      "end of input"}));
+  EXPECT_TRUE(Rejected("{}\n{}", {"atm.json:2:1: malformed JSON: ", "end of input"}));
+  EXPECT_TRUE(Rejected("{\n  // a comment\n}", {"atm.json:2:3: malformed JSON: "}));
+  // The column counts characters, not bytes: "é" is two bytes.
+  EXPECT_TRUE(Rejected("{\"name\": \"\u00e9\", x}", {"atm.json:1:15: malformed JSON: "}));
+  // Another source name appears as given.
+  EXPECT_TRUE(Rejected("{", {"preset 'x':1:2: malformed JSON: "}, "preset 'x'"));
+}
+
+TEST(AtmosphereReject, NumberBeyondDouble) {
+  EXPECT_TRUE(Rejected("{\"bottom_radius_m\": 1e999, \"top_radius_m\": 2}",
+                       {"atm.json:1:21: bottom_radius_m = 1e999 is out of range", "finite"}));
+  EXPECT_TRUE(Rejected("{\"bottom_radius_m\": 1, \"top_radius_m\": 2,\n"
+                       " \"solar_irradiance\": [1, -1e999, 1]}",
+                       {"atm.json:2:26: solar_irradiance[1] = -1e999 is out of range"}));
+  // Underflow is not an error: 1e-999 reads as 0, a valid (if odd) coefficient.
+  EXPECT_NO_THROW(skylut::parse_atmosphere_json(
+      "{\"bottom_radius_m\": 1, \"top_radius_m\": 2, \"solar_irradiance\": [1e-999, 1, 1]}",
+      "t"));
+}
+
+// ---------------------------------------------------------------------------------------
+// validate_atmosphere on structs built in code
+
+TEST(AtmosphereValidate, AcceptsPresetsAndSkipsAbsentComponents) {
+  EXPECT_NO_THROW(skylut::validate_atmosphere(skylut::preset_atmosphere("earth"), "code"));
+  Atmosphere a = minimal();
+  a.mie.scattering_per_m = {-1, -1, -1};  // ignored: not present
+  a.mie_phase.g = 5;
+  EXPECT_NO_THROW(skylut::validate_atmosphere(a, "code"));
+}
+
+TEST(AtmosphereValidate, SameRulesAsTheParser) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    void (*edit)(Atmosphere&, double, double);
+    std::string expected;
+  };
+  const Case cases[] = {
+      {[](Atmosphere& a, double, double i) { a.top_radius_m = i; }, "top_radius_m = inf"},
+      {[](Atmosphere& a, double n, double) { a.bottom_radius_m = n; }, "bottom_radius_m = nan"},
+      {[](Atmosphere& a, double, double) { a.top_radius_m = a.bottom_radius_m; },
+       "top_radius_m = 6360000 is out of range"},
+      {[](Atmosphere& a, double, double i) { a.solar_irradiance[2] = -i; },
+       "solar_irradiance[2] = -inf"},
+      {[](Atmosphere& a, double, double) { a.rayleigh.scattering_per_m[0] = -1e-6; },
+       "rayleigh.scattering_per_m[0] = -1e-06"},
+      {[](Atmosphere& a, double n, double) { a.mie.extinction_per_m[2] = n; },
+       "mie.extinction_per_m[2] = nan"},
+      {[](Atmosphere& a, double, double) { a.mie.density.scale_height_m = 0; },
+       "mie.density.scale_height_m = 0"},
+      {[](Atmosphere& a, double, double) { a.mie_phase.g = -1; }, "mie.phase.g = -1"},
+      {[](Atmosphere& a, double n, double) { a.mie_phase.g = n; }, "mie.phase.g = nan"},
+      {[](Atmosphere& a, double, double) { a.rayleigh.density.type = DensityType{7}; },
+       "rayleigh.density.type = 7"},
+      {[](Atmosphere& a, double, double) { a.mie_phase.type = PhaseType{9}; },
+       "mie.phase.type = 9"},
+  };
+  for (const Case& c : cases) {
+    Atmosphere a = skylut::preset_atmosphere("earth");
+    c.edit(a, nan, inf);
+    const std::string message = error_of([&] { skylut::validate_atmosphere(a, "my code"); });
+    EXPECT_TRUE(contains(message, "my code: " + c.expected)) << message;
+    EXPECT_TRUE(contains(message, "is out of range; allowed: ")) << message;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Files
+
+class AtmosphereFile : public testing::Test {
+ protected:
+  void SetUp() override {
+    // Random part: ctest may run several test processes, or several build trees, at once.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("skylut_atmosphere_test_" + std::to_string(std::random_device{}()) + "_" +
+            testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path write(const std::string& name, const std::string& text) {
+    const std::filesystem::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(AtmosphereFile, LoadsAPresetWrittenToDisk) {
+  const auto path = write("earth.json", skylut::preset_json("earth"));
+  EXPECT_TRUE(skylut::load_atmosphere_file(path) == skylut::preset_atmosphere("earth"));
+}
+
+TEST_F(AtmosphereFile, MissingFileNamesPathAndReason) {
+  const auto path = dir_ / "nope.json";
+  const std::string message = error_of([&] { skylut::load_atmosphere_file(path); });
+  EXPECT_TRUE(contains(message, path.string() + ": ")) << message;
+  EXPECT_TRUE(contains(message, "No such file or directory")) << message;
+}
+
+TEST_F(AtmosphereFile, DirectoryIsUnreadable) {
+  const std::string message = error_of([&] { skylut::load_atmosphere_file(dir_); });
+  EXPECT_TRUE(contains(message, dir_.string() + ": ")) << message;
+  EXPECT_TRUE(contains(message, "Is a directory")) << message;
+}
+
+TEST_F(AtmosphereFile, ErrorsNameTheFile) {
+  const auto bad = write("bad.json", "{\n  \"bottom_radius_m\": 6360000,\n  oops\n}\n");
+  std::string message = error_of([&] { skylut::load_atmosphere_file(bad); });
+  EXPECT_TRUE(contains(message, bad.string() + ":3:3: malformed JSON: ")) << message;
+
+  json doc = earth();
+  doc["mie"]["phase"]["g"] = 1.2;
+  const auto out_of_range = write("g.json", doc.dump(2));
+  message = error_of([&] { skylut::load_atmosphere_file(out_of_range); });
+  EXPECT_EQ(message, out_of_range.string() +
+                         ": mie.phase.g = 1.2 is out of range; allowed: -1 < g < 1");
+}
+
+}  // namespace

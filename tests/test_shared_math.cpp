@@ -1,0 +1,124 @@
+// The shared math (shared_math/skylut_math/*.glsl) as compiled for C++, in double and float.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "skylut/quadrature.hpp"
+#include "skylut_math/shared_math.hpp"
+
+namespace {
+namespace d = skylut::shared_f64;
+namespace f = skylut::shared_f32;
+
+constexpr double kR = 6360e3, kH = 100e3;  // Earth preset radii (m)
+
+TEST(RaySphere, DistanceToTopClosedForms) {
+  EXPECT_DOUBLE_EQ(d::skylut_distance_to_top(kR, kH, 0.0, 1.0), kH);            // straight up
+  EXPECT_DOUBLE_EQ(d::skylut_distance_to_top(kR, kH, 0.0, 0.0),
+                   std::sqrt((kR + kH) * (kR + kH) - kR * kR));                   // horizontal
+  EXPECT_DOUBLE_EQ(d::skylut_distance_to_top(kR, kH, 0.0, -1.0), kH + 2 * kR);    // through planet
+  EXPECT_DOUBLE_EQ(d::skylut_distance_to_top(kR, kH, kH, 1.0), 0.0);              // at the top
+}
+
+TEST(RaySphere, GroundDistanceAndHorizonAreConsistent) {
+  for (double h : {0.001, 1.0, 1000.0, 50e3}) {
+    const double mu_h = d::skylut_horizon_mu(kR, h);
+    EXPECT_TRUE(d::skylut_ray_hits_ground(kR, h, mu_h - 1e-9)) << h;
+    EXPECT_FALSE(d::skylut_ray_hits_ground(kR, h, mu_h + 1e-9)) << h;
+    // Straight down the distance is the altitude; the end point is on the ground.
+    EXPECT_NEAR(d::skylut_distance_to_ground(kR, h, -1.0), h, 1e-12 * (kR + h));
+    const double mu = mu_h - 1e-3;
+    const double t = d::skylut_distance_to_ground(kR, h, mu);
+    EXPECT_NEAR(d::skylut_altitude_along_ray(kR, h, mu, t), 0.0, 1e-6) << h;
+  }
+  EXPECT_FALSE(d::skylut_ray_hits_ground(kR, 0.0, 0.0));   // tangent ray is a sky ray
+  EXPECT_TRUE(d::skylut_ray_hits_ground(kR, 0.0, -1e-12));
+}
+
+TEST(RaySphere, AltitudeAlongRayReachesTheTop) {
+  for (double mu : {1.0, 0.3, 0.0, -0.01}) {
+    const double t = d::skylut_distance_to_top(kR, kH, 1000.0, mu);
+    EXPECT_NEAR(d::skylut_altitude_along_ray(kR, 1000.0, mu, t), kH, 1e-7 * kH) << mu;
+  }
+}
+
+// Field notes section 3: with the textbook discriminant, float32 got the ground distance from 1 m
+// altitude just below the horizon 23 % wrong and misclassified the ray. The factored form keeps
+// float within the rounding of its inputs: the float mu itself is off by up to 6e-8 relative,
+// which near grazing moves the distance by (d t / d mu) * 6e-8; we require 1e-3 relative, far
+// below the 23 % failure and above the conditioning floor measured here (~1e-4 at 1e-4 below).
+TEST(RaySphere, Float32GroundDistanceNearHorizonIsRobust) {
+  for (double h : {1.0, 10.0, 1000.0}) {
+    for (double below : {1e-2, 1e-3, 1e-4}) {
+      const double mu = d::skylut_horizon_mu(kR, h) - below;
+      const float mu_f = static_cast<float>(mu);
+      ASSERT_TRUE(f::skylut_ray_hits_ground(float(kR), float(h), mu_f)) << h << " " << below;
+      const double ref = d::skylut_distance_to_ground(kR, h, double(mu_f));
+      const double got = f::skylut_distance_to_ground(float(kR), float(h), mu_f);
+      EXPECT_NEAR(got, ref, 1e-3 * ref) << "h=" << h << " below=" << below;
+    }
+  }
+}
+
+TEST(RaySphere, Float32DistanceToTopMatchesDouble) {
+  for (double h : {0.0, 1.0, 500.0, 20e3, 99e3}) {
+    for (double mu : {-0.2, -0.01, 0.0, 0.01, 0.5, 1.0}) {
+      const float mf = static_cast<float>(mu);
+      const double ref = d::skylut_distance_to_top(kR, kH, h, double(mf));
+      const double got = f::skylut_distance_to_top(float(kR), float(kH), float(h), mf);
+      // float arithmetic on O(1e6 m) values: a few ulps relative (1 ulp = 6e-8).
+      EXPECT_NEAR(got, ref, 1e-6 * ref + 1e-3) << h << " " << mu;
+    }
+  }
+}
+
+double sphere_integral(double (*phase)(double, double), double g) {
+  auto f = [&](double nu) { return skylut::quadrature::Vec<1>{2.0 * M_PI * phase(g, nu)}; };
+  // The forward peak has width ~ (1 - g): split there so the adaptive rule finds it quickly.
+  const double w = std::max(1.0 - std::abs(g), 1e-6);
+  std::vector<std::pair<double, double>> iv{{-1.0, -1.0 + w}, {-1.0 + w, 1.0 - w}, {1.0 - w, 1.0}};
+  skylut::quadrature::Tolerance<1> tol;
+  tol.relative = 1e-12;
+  tol.max_intervals = 5000;
+  return skylut::quadrature::integrate<1>(f, iv, tol).value[0];
+}
+
+TEST(Phase, IntegratesToOneOverTheSphere) {
+  auto rayleigh = [](double, double nu) { return d::skylut_rayleigh_phase(nu); };
+  EXPECT_NEAR(sphere_integral(rayleigh, 0.0), 1.0, 1e-11);
+  for (double g : {0.0, 0.5, 0.8, 0.888, 0.99, 0.999, -0.9}) {
+    EXPECT_NEAR(sphere_integral(d::skylut_cornette_shanks_phase, g), 1.0, 1e-9) << g;
+    EXPECT_NEAR(sphere_integral(d::skylut_henyey_greenstein_phase, g), 1.0, 1e-9) << g;
+  }
+}
+
+// Field notes section 3: the textbook 1 + g^2 - 2 g nu is 7.4 % off at g = 0.999 in float.
+// The factored base keeps float within 1e-5 of a long-double evaluation of the textbook form
+// (measured: ~1e-7; 1e-5 leaves margin for libm differences and is 4 decades below the failure).
+TEST(Phase, StableForStrongForwardScattering) {
+  for (double g : {0.9, 0.99, 0.999, 0.9999}) {
+    for (double nu : {1.0, 0.99999, 0.999, 0.5, -1.0}) {
+      const long double G = g, N = nu;
+      const long double base = 1.0L + G * G - 2.0L * G * N;
+      const long double ref = 3.0L / (8.0L * 3.141592653589793238462643L) * (1.0L - G * G) *
+                              (1.0L + N * N) / ((2.0L + G * G) * powl(base, 1.5L));
+      const double got_d = d::skylut_cornette_shanks_phase(g, nu);
+      const double got_f = f::skylut_cornette_shanks_phase(float(g), float(nu));
+      // Compare float against the reference at the float inputs.
+      const long double Gf = float(g), Nf = float(nu);
+      const long double base_f = (1.0L - Gf) * (1.0L - Gf) + 2.0L * Gf * (1.0L - Nf);
+      const long double ref_f = 3.0L / (8.0L * 3.141592653589793238462643L) * (1.0L - Gf * Gf) *
+                                (1.0L + Nf * Nf) / ((2.0L + Gf * Gf) * powl(base_f, 1.5L));
+      EXPECT_NEAR(got_d / double(ref), 1.0, 1e-10) << g << " " << nu;
+      EXPECT_NEAR(got_f / double(ref_f), 1.0, 1e-5) << g << " " << nu;
+    }
+  }
+}
+
+TEST(Density, ExponentialAndConstant) {
+  EXPECT_DOUBLE_EQ(d::skylut_density(1.0 / 8000.0, 8000.0), std::exp(-1.0));
+  EXPECT_DOUBLE_EQ(d::skylut_density(0.0, 12345.0), 1.0);
+}
+
+}  // namespace
