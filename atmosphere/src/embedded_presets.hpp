@@ -1,4 +1,4 @@
-// The preset files, embedded at build time by embed_presets.cmake (generated
+// The preset files, embedded at build time by cmake/embed_files.cmake (generated
 // embedded_presets.cpp in the build tree).
 #pragma once
 
