@@ -1,14 +1,14 @@
-configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/skylut/version.hpp @ONLY)
-
 # The command implementations, as a library (tests and tools call them directly).
 add_library(skylut_cli
   src/atmosphere_source.cpp
   src/geometry_csv.cpp
   src/eval_command.cpp
-  src/geometry_set_command.cpp)
-target_include_directories(skylut_cli PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  src/geometry_set_command.cpp
+  src/bake_command.cpp
+  src/accuracy_command.cpp)
+target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
-  PUBLIC skylut_reference skylut_atmosphere
+  PUBLIC skylut_reference skylut_atmosphere skylut_lut_formats skylut_generator skylut_version
   PRIVATE nlohmann_json::nlohmann_json skylut_compile_options)
 
 # The one executable: argument parsing only.

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(skylut_unit_tests
   test_atmosphere_json.cpp
   test_shared_math.cpp
+  test_mapping.cpp
   test_quadrature.cpp
   test_reference_closed_forms.cpp
   test_reference_properties.cpp)
@@ -22,3 +23,14 @@ target_compile_definitions(skylut_cli_tests PRIVATE
   SKYLUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(skylut_cli_tests skylut)
 gtest_discover_tests(skylut_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
+# Table files and baked directories (lut_formats/): OpenEXR I/O, hashes, manifest, check.
+add_executable(skylut_lut_tests test_lut_file.cpp)
+target_link_libraries(skylut_lut_tests PRIVATE skylut_lut_formats skylut_atmosphere
+  OpenEXR::OpenEXR nlohmann_json::nlohmann_json skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_lut_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(skylut_opencl_tests test_generator.cpp)
+target_link_libraries(skylut_opencl_tests PRIVATE skylut_generator skylut_reference skylut_shared_math
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_opencl_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)

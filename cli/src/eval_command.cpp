@@ -1,11 +1,14 @@
 // `skylut eval`: reference values as JSON lines (one object per geometry). The field names are
 // a public contract (docs/cli.md); add fields, never rename.
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
 #include "skylut/cli_commands.hpp"
+#include "skylut/cpu_sampler.hpp"
 
 namespace skylut::cli {
 namespace {
@@ -31,10 +34,52 @@ nlohmann::ordered_json to_json(const Geometry& g, const SkySample& s) {
   return j;
 }
 
+// Largest relative difference over channels; a channel whose reference is 0 counts 0 if the
+// table agrees and 1 (100 %) if it does not.
+double max_rel_error(const Rgb& got, const Rgb& want) {
+  double e = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    if (want[c] != 0.0) e = std::max(e, std::abs(got[c] - want[c]) / std::abs(want[c]));
+    else if (got[c] != 0.0) e = std::max(e, 1.0);
+  }
+  return e;
+}
+
+void add_lut_fields(nlohmann::ordered_json& j, const SkySample& ref, const lut::SampledSky& s,
+                    const lut::CpuSampler& sampler) {
+  if (sampler.has_transmittance()) {
+    j["lut_transmittance"] = rgb(s.transmittance);
+    j["lut_transmittance_rel_error"] = max_rel_error(s.transmittance, ref.transmittance);
+  }
+  if (sampler.has_scattering()) {
+    j["lut_rayleigh"] = rgb(s.rayleigh);
+    j["lut_mie"] = rgb(s.mie);
+    j["lut_radiance"] = rgb(s.radiance);
+    j["lut_rel_error"] = max_rel_error(s.radiance, ref.radiance);
+    if (s.sun_below_table) j["lut_note"] = "sun below the table's sun zenith range: clamped";
+  }
+}
+
 }  // namespace
 
+Atmosphere eval_atmosphere(const EvalOptions& options) {
+  if (options.lut_dir.empty() || !options.atmosphere.preset.empty() ||
+      !options.atmosphere.file.empty())
+    return load_atmosphere(options.atmosphere);
+  const auto m = lut::read_manifest(options.lut_dir);
+  return parse_atmosphere_json(m.atmosphere_json, (options.lut_dir / lut::kManifestFile).string());
+}
+
 void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
-  const Atmosphere atmosphere = load_atmosphere(options.atmosphere);
+  // With --lut and no atmosphere flag, the tables' own atmosphere is the one evaluated.
+  const Atmosphere atmosphere = eval_atmosphere(options);
+  std::optional<lut::CpuSampler> sampler;
+  if (!options.lut_dir.empty()) {
+    sampler = lut::CpuSampler::load(options.lut_dir);
+    if (atmosphere_to_json(sampler->atmosphere()) != atmosphere_to_json(atmosphere))
+      throw InputError(options.lut_dir.string() + " was baked for another atmosphere than the "
+                       "one given; drop --preset/--atmosphere to use the tables' own");
+  }
   std::vector<Geometry> geometries;
   if (!options.input_csv.empty()) {
     if (options.geometry) throw InputError("give either --input or the geometry flags, not both");
@@ -71,7 +116,14 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
   // All work is done before the first byte goes out: a failure leaves no partial output.
   std::string text;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    text += to_json(geometries[i], samples[i]).dump();
+    auto j = to_json(geometries[i], samples[i]);
+    if (sampler) {
+      const Geometry& g = geometries[i];
+      add_lut_fields(j, samples[i],
+                     sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg),
+                     *sampler);
+    }
+    text += j.dump();
     text += '\n';
   }
   out << text << std::flush;

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "skylut/cli_commands.hpp"
+#include "skylut/generator.hpp"
+#include "skylut/lut_file.hpp"
 #include "skylut/version.hpp"
 
 namespace {
@@ -60,6 +62,9 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--threads", eval.threads, "Worker threads (0: all cores)")
       ->default_val(0);
   eval_cmd->add_flag("--quiet,-q", eval.quiet, "No progress on stderr");
+  eval_cmd->add_option("--lut", eval.lut_dir,
+                       "Baked directory: add the table-sampled lut_* fields (without --preset or "
+                       "--atmosphere, the tables' own atmosphere is used)");
 
   GeometrySetOptions set_options;
   auto* set_cmd = app.add_subcommand(
@@ -74,6 +79,57 @@ int main(int argc, char** argv) {
   set_cmd->add_option("--seed", set_options.seed, "Seed of the deterministic sequence")
       ->default_val(20261213);
 
+  BakeCommand bake;
+  auto* bake_cmd = app.add_subcommand(
+      "bake", "Bake transmittance and single-scattering tables (OpenEXR) with OpenCL");
+  add_atmosphere_options(*bake_cmd, bake.atmosphere);
+  bake_cmd->add_option("--out", bake.out_dir, "Output directory (created if needed)")->required();
+  bake_cmd->add_option("--tables", bake.tables,
+                       "Comma-separated tables to bake: transmittance, scattering")
+      ->default_val("transmittance,scattering");
+  bake_cmd->add_option("--size-transmittance", bake.size_transmittance,
+                       "Transmittance table size MUxR (default 256x64)");
+  bake_cmd->add_option("--size-scattering", bake.size_scattering,
+                       "Scattering table size RxMUxMU_SxNU (default 32x128x32x8; MU even)");
+  bake_cmd->add_option("--samples", bake.samples,
+                       "Quadrature nodes per view ray for scattering, multiple of 8 (default 48)");
+  bake_cmd->add_option("--transmittance-samples", bake.transmittance_samples,
+                       "Quadrature nodes per ray for transmittance, multiple of 8 (default 128)");
+  bake_cmd->add_option("--max-sun-zenith", bake.max_sun_zenith_deg,
+                       "Largest sun zenith angle stored, deg, (90, 180) (default 120)");
+  bake_cmd->add_flag("--half", bake.half, "Store the scattering table as half floats");
+  bake_cmd->add_flag("--no-compression", bake.no_compression, "Write uncompressed EXR (default ZIP)");
+  bake_cmd->add_option("--device", bake.device,
+                       "OpenCL device: index or name substring (see `skylut devices`)");
+  bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
+  bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");
+
+  auto* devices_cmd = app.add_subcommand("devices", "List the OpenCL devices `bake --device` accepts");
+
+  std::filesystem::path info_path;
+  bool info_json = false;
+  auto* info_cmd = app.add_subcommand("info", "Print a table's or a baked directory's metadata");
+  info_cmd->add_option("path", info_path, "A .exr table or a baked directory")->required();
+  info_cmd->add_flag("--json", info_json, "Machine-readable JSON");
+
+  std::filesystem::path check_dir;
+  auto* check_cmd = app.add_subcommand(
+      "check", "Validate a baked directory (exit 0 valid, 2 with the reason)");
+  check_cmd->add_option("dir", check_dir, "Baked directory")->required();
+
+  AccuracyCommand accuracy;
+  auto* accuracy_cmd = app.add_subcommand(
+      "accuracy", "Measure a baked directory's error against the reference over the fixed "
+                  "geometry set (docs/accuracy.md)");
+  accuracy_cmd->add_option("--lut", accuracy.lut_dir, "Baked directory")->required();
+  accuracy_cmd->add_option("--count", accuracy.count, "Geometries")->default_val(10000);
+  accuracy_cmd->add_option("--tolerance", accuracy.tolerance, "Reference tolerance")
+      ->default_val(1e-8);
+  accuracy_cmd->add_option("--threads", accuracy.threads, "Worker threads (0: all cores)")
+      ->default_val(0);
+  accuracy_cmd->add_flag("--json", accuracy.json, "Machine-readable JSON");
+  accuracy_cmd->add_flag("--quiet,-q", accuracy.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +140,11 @@ int main(int argc, char** argv) {
     if (*presets_cmd) run_presets(std::cout);
     if (*preset_cmd) run_preset(preset_name, std::cout);
     if (*set_cmd) run_geometry_set(set_options, std::cout);
+    if (*bake_cmd) run_bake(bake, std::cout, std::cerr);
+    if (*devices_cmd) run_list_devices(std::cout);
+    if (*info_cmd) run_info(info_path, info_json, std::cout);
+    if (*check_cmd) run_check(check_dir, std::cout);
+    if (*accuracy_cmd) run_accuracy(accuracy, std::cout, std::cerr);
     if (*eval_cmd) {
       if (alt->count() > 0) eval.geometry = geometry;
       run_eval(eval, std::cout, std::cerr);
@@ -94,6 +155,12 @@ int main(int argc, char** argv) {
   } catch (const skylut::AtmosphereError& e) {
     std::cerr << "skylut: error: " << e.what() << '\n';
     return kExitInvalidInput;
+  } catch (const skylut::lut::LutError& e) {
+    std::cerr << "skylut: error: " << e.what() << '\n';
+    return kExitInvalidInput;
+  } catch (const skylut::GeneratorError& e) {
+    std::cerr << "skylut: OpenCL: " << e.what() << '\n';
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "skylut: failed: " << e.what() << '\n';
     return kExitFailure;

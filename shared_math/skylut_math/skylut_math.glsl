@@ -15,5 +15,6 @@
 #include "ray_sphere.glsl"
 #include "phase.glsl"
 #include "density.glsl"
+#include "mapping.glsl"
 
 #endif  // SKYLUT_MATH_GLSL

@@ -45,10 +45,13 @@ struct EvalOptions {
   double tolerance = 1e-6;
   unsigned threads = 0;                // 0: all cores
   bool quiet = false;                  // no progress on stderr
+  std::filesystem::path lut_dir;       // --lut DIR: add the table-sampled values (lut_*)
 };
 // Writes one JSON object per line per geometry to `out`, progress to `err`. Nothing is
 // written to `out` unless every input is valid and every geometry was evaluated.
 void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err);
+// The atmosphere eval uses: the flags, or with --lut alone the tables' own.
+Atmosphere eval_atmosphere(const EvalOptions& options);
 
 struct GeometrySetOptions {
   AtmosphereSource atmosphere;         // supplies the radius (horizon) and the thickness
@@ -58,6 +61,38 @@ struct GeometrySetOptions {
 };
 // Writes the fixed accuracy geometry set (skylut::accuracy_geometry_set) as an eval CSV.
 void run_geometry_set(const GeometrySetOptions& options, std::ostream& out);
+
+struct BakeCommand {
+  AtmosphereSource atmosphere;
+  std::filesystem::path out_dir;
+  std::string tables = "transmittance,scattering";  // --tables
+  std::string size_transmittance;                   // --size-transmittance MUxR
+  std::string size_scattering;                      // --size-scattering RxMUxMU_SxNU
+  int samples = 0;                                  // --samples (0: default)
+  int transmittance_samples = 0;                    // --transmittance-samples (0: default)
+  double max_sun_zenith_deg = 0.0;                  // 0: default
+  bool half = false;                                // --half: half-float scattering
+  bool no_compression = false;
+  std::string device;
+  bool json = false;                                // timing summary as JSON on stdout
+  bool quiet = false;
+};
+void run_bake(const BakeCommand& command, std::ostream& out, std::ostream& err);
+void run_list_devices(std::ostream& out);
+
+void run_info(const std::filesystem::path& path, bool json, std::ostream& out);
+// Prints "DIR: valid ..." and returns normally, or throws lut::LutError with the reason.
+void run_check(const std::filesystem::path& dir, std::ostream& out);
+
+struct AccuracyCommand {
+  std::filesystem::path lut_dir;
+  std::size_t count = 10000;
+  double tolerance = 1e-8;   // of the reference: far below the tables' error
+  unsigned threads = 0;
+  bool json = false;
+  bool quiet = false;
+};
+void run_accuracy(const AccuracyCommand& command, std::ostream& out, std::ostream& err);
 
 void run_presets(std::ostream& out);                          // one name per line
 void run_preset(const std::string& name, std::ostream& out);  // the preset's JSON

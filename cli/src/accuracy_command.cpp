@@ -1,0 +1,127 @@
+// `skylut accuracy --lut DIR`: the tables' error against the reference over the fixed
+// geometry set, in the three statistics docs/accuracy.md reports.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "skylut/cli_commands.hpp"
+#include "skylut/cpu_sampler.hpp"
+#include "skylut/geometry_set.hpp"
+
+namespace skylut::cli {
+namespace {
+
+struct Stat {
+  std::vector<double> errors;
+  double max = -1.0;
+  Geometry where{};
+  void add(double e, const Geometry& g) {
+    errors.push_back(e);
+    if (e > max) {
+      max = e;
+      where = g;
+    }
+  }
+  double quantile(double q) {
+    if (errors.empty()) return 0.0;
+    const double n = static_cast<double>(errors.size());
+    const auto k = static_cast<std::size_t>(std::min(n - 1.0, q * n));
+    std::nth_element(errors.begin(), errors.begin() + k, errors.end());
+    return errors[k];
+  }
+  nlohmann::ordered_json json() {
+    nlohmann::ordered_json j;
+    j["count"] = errors.size();
+    j["median"] = quantile(0.5);
+    j["p99"] = quantile(0.99);
+    j["max"] = std::max(max, 0.0);
+    j["max_at"] = {{"altitude_m", where.altitude_m}, {"view_zenith_deg", where.view_zenith_deg},
+                   {"sun_zenith_deg", where.sun_zenith_deg}, {"azimuth_deg", where.azimuth_deg}};
+    return j;
+  }
+};
+
+double rel(double got, double want, double floor) {
+  const double scale = std::max(std::abs(want), floor);
+  if (scale == 0.0) return got == 0.0 ? 0.0 : 1.0;
+  return std::abs(got - want) / scale;
+}
+
+}  // namespace
+
+void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err) {
+  const lut::CpuSampler sampler = lut::CpuSampler::load(c.lut_dir);
+  const Atmosphere& atm = sampler.atmosphere();
+  const ReferenceIntegrator ref(atm, ReferenceOptions{c.tolerance});
+  const auto set = accuracy_geometry_set(atm.bottom_radius_m, atm.thickness_m(), c.count);
+  std::function<void(std::size_t, std::size_t)> progress;
+  if (!c.quiet)
+    progress = [&err](std::size_t done, std::size_t total) {
+      err << "accuracy: reference " << done << "/" << total << "\n" << std::flush;
+    };
+  const auto refs = evaluate_batch(ref, set, c.threads, progress);
+  const SkySample noon = ref.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});
+
+  Stat transmittance, day, all;
+  double ref_error = 0.0;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const Geometry& g = set[i];
+    const SkySample& r = refs[i];
+    ref_error = std::max(ref_error, r.error_estimate);
+    const auto s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    if (sampler.has_transmittance()) {
+      double e = 0.0;
+      for (int ch = 0; ch < 3; ++ch) e = std::max(e, rel(s.transmittance[ch], r.transmittance[ch], 0.0));
+      transmittance.add(e, g);
+    }
+    if (sampler.has_scattering()) {
+      double e_day = 0.0, e_all = 0.0;
+      bool lit = false;
+      for (int ch = 0; ch < 3; ++ch) {
+        if (r.radiance[ch] > 0.0) {
+          lit = true;
+          e_day = std::max(e_day, rel(s.radiance[ch], r.radiance[ch], 0.0));
+        }
+        e_all = std::max(e_all, rel(s.radiance[ch], r.radiance[ch], 1e-4 * noon.radiance[ch]));
+      }
+      if (g.sun_zenith_deg <= 90.0 && lit) day.add(e_day, g);
+      all.add(e_all, g);
+    }
+  }
+
+  nlohmann::ordered_json j;
+  j["lut"] = c.lut_dir.string();
+  j["geometries"] = set.size();
+  j["reference_tolerance"] = c.tolerance;
+  j["reference_max_error_estimate"] = ref_error;
+  if (sampler.has_transmittance()) j["transmittance"] = transmittance.json();
+  if (sampler.has_scattering()) {
+    j["radiance_sun_above_horizon"] = day.json();
+    j["radiance_all_suns_floor_1e-4_noon"] = all.json();
+  }
+  if (c.json) {
+    out << j.dump(2) << '\n';
+    return;
+  }
+  auto line = [&](const char* name, const nlohmann::ordered_json& s) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%-40s n=%-6zu median %.3e  p99 %.3e  max %.3e at (%.1f m, %.4f, %.2f, %.1f)\n",
+                  name, s["count"].get<std::size_t>(), s["median"].get<double>(), s["p99"].get<double>(),
+                  s["max"].get<double>(), s["max_at"]["altitude_m"].get<double>(),
+                  s["max_at"]["view_zenith_deg"].get<double>(), s["max_at"]["sun_zenith_deg"].get<double>(),
+                  s["max_at"]["azimuth_deg"].get<double>());
+    out << buf;
+  };
+  out << "relative error of " << c.lut_dir.string() << " against the reference (tolerance "
+      << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries:\n";
+  if (sampler.has_transmittance()) line("transmittance", j["transmittance"]);
+  if (sampler.has_scattering()) {
+    line("radiance, sun above the horizon", j["radiance_sun_above_horizon"]);
+    line("radiance, all suns, floor 1e-4 x noon", j["radiance_all_suns_floor_1e-4_noon"]);
+  }
+}
+
+}  // namespace skylut::cli

@@ -1,0 +1,36 @@
+# The OpenCL table generator (docs/lut_format.md): kernels built at run time from embedded
+# source (generator/kernels/*.cl + the shared math), host code in src/.
+set(SKYLUT_KERNEL_FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/prelude.cl
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/bake.cl
+  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/ray_sphere.glsl
+  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/phase.glsl
+  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/density.glsl
+  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/mapping.glsl)
+set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp)
+string(REPLACE ";" "|" _kernel_files_arg "${SKYLUT_KERNEL_FILES}")
+add_custom_command(
+  OUTPUT ${_gen}
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${_gen}" "-DFILES=${_kernel_files_arg}"
+          -DHEADER=kernel_source.hpp -DNAMESPACE=skylut::detail
+          -DFUNCTION=embedded_kernel_files -DKEY=name
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${SKYLUT_KERNEL_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding OpenCL kernel sources"
+  VERBATIM)
+
+add_library(skylut_generator
+  src/gauss_legendre.cpp
+  src/texel_geometry.cpp
+  src/kernel_source.cpp
+  src/opencl_generator.cpp
+  src/bake_directory.cpp
+  ${_gen})
+target_include_directories(skylut_generator PUBLIC include PRIVATE src)
+target_compile_definitions(skylut_generator PRIVATE
+  CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
+target_link_libraries(skylut_generator
+  PUBLIC skylut_atmosphere skylut_lut_formats
+  PRIVATE skylut_shared_math skylut_version OpenCL::OpenCL skylut_compile_options)
+# The C++ bindings header trips -Wconversion/-Wshadow; it is a system header here.
+target_compile_options(skylut_generator PRIVATE -Wno-ignored-attributes)

@@ -1,0 +1,95 @@
+// The table generator: bakes the transmittance and single-scattering tables of an atmosphere
+// (docs/lut_format.md) with OpenCL kernels built at run time for any OpenCL 1.2 device
+// (PoCL on the CPU here), and writes a baked directory.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skylut/atmosphere.hpp"
+#include "skylut/lut_file.hpp"
+
+namespace skylut {
+
+// No OpenCL platform/device, a kernel that fails to build (the message holds the build log),
+// or an OpenCL call that fails.
+class GeneratorError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct BakeOptions {
+  bool transmittance = true;                 // write transmittance.exr
+  bool scattering = true;                    // write scattering.exr
+  int transmittance_size_mu = 256;           // view zenith texels
+  int transmittance_size_r = 64;             // altitude texels
+  int scattering_size_r = 32;
+  int scattering_size_mu = 128;              // even: two halves split at the horizon
+  int scattering_size_mu_s = 32;
+  int scattering_size_nu = 8;
+  double max_sun_zenith_deg = 120.0;         // mu_s_min = cos of this
+  int transmittance_samples = 128;           // quadrature nodes per ray, multiple of 8
+  int scattering_samples = 48;               // quadrature nodes per view ray, multiple of 8
+  lut::Precision scattering_precision = lut::Precision::float32;
+  lut::Compression compression = lut::Compression::zip;
+  std::string device;                        // "" default; an index from list_devices() or a
+                                             // case-insensitive substring of the device name
+};
+
+// Throws std::invalid_argument naming the option (as the CLI spells it), value and range.
+void validate_bake_options(const BakeOptions& options);
+
+struct BakeTiming {
+  std::string device;                // "platform / device"
+  double build_s = 0.0;              // program build (PoCL caches compiled kernels)
+  double transmittance_kernel_s = 0; // device time from OpenCL profiling events
+  double scattering_kernel_s = 0;
+  double wall_s = 0.0;               // whole bake() call
+};
+
+struct BakedTables {
+  std::optional<lut::Table> transmittance;
+  std::optional<lut::Table> scattering;
+  BakeTiming timing;
+};
+
+// stage ("transmittance", "scattering"), fraction done in [0, 1].
+using BakeProgress = std::function<void(const std::string& stage, double fraction)>;
+
+// "index: platform / device (type)" for every OpenCL device found (empty if none).
+std::vector<std::string> list_opencl_devices();
+
+class OpenClGenerator {
+ public:
+  // Picks the device (see BakeOptions::device; default: the first GPU, else the first device)
+  // and builds the kernels. Throws GeneratorError.
+  explicit OpenClGenerator(const std::string& device_selector = "");
+  ~OpenClGenerator();
+  OpenClGenerator(const OpenClGenerator&) = delete;
+  OpenClGenerator& operator=(const OpenClGenerator&) = delete;
+
+  const std::string& device_name() const;
+  double build_seconds() const;
+
+  // Validates the atmosphere and options, then bakes the requested tables in memory.
+  BakedTables bake(const Atmosphere& atmosphere, const BakeOptions& options,
+                   const BakeProgress& progress = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Bakes and writes DIR/{transmittance,scattering}.exr and DIR/skylut.json. Everything is
+// computed before the first file is written; each file is written atomically, the manifest
+// last, so a failed or interrupted bake never leaves a partial file or replaces a good table
+// with a bad one. Creates DIR if needed.
+BakeTiming bake_to_directory(const Atmosphere& atmosphere, const BakeOptions& options,
+                             const std::filesystem::path& dir, const BakeProgress& progress = {});
+
+}  // namespace skylut

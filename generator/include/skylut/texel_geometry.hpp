@@ -1,0 +1,28 @@
+// The physical geometry at every texel centre of the tables, from the inverse mappings of the
+// shared math evaluated in double (docs/lut_format.md). The generator bakes exactly these
+// geometries; tests compare texels with the reference at them.
+#pragma once
+
+#include <vector>
+
+#include "skylut/atmosphere.hpp"
+
+namespace skylut {
+
+// One texel row of the (altitude, view) plane, shared by both tables: the view axis of
+// size_mu texels is split at the horizon into a sky half and a ground half.
+struct ViewTexel {
+  double altitude_m;
+  double mu;
+  bool hits_ground;  // from the half the texel is in, never recomputed from mu
+};
+// Index i_r * size_mu + i_mu (the transmittance table's pixel y * width + x).
+std::vector<ViewTexel> view_texels(const Atmosphere& atmosphere, int size_r, int size_mu);
+
+// mu_s per i_mu_s.
+std::vector<double> scattering_mu_s(const Atmosphere& atmosphere, int size_mu_s, double mu_s_min);
+
+// nu of slice i_nu, clamped to what mu and mu_s allow.
+double scattering_nu(int i_nu, int size_nu, double mu, double mu_s);
+
+}  // namespace skylut

@@ -1,0 +1,260 @@
+// Table generator kernels (docs/lut_format.md). The host computes every texel's geometry
+// (altitude, zenith cosines) in double from the shared mapping and passes it in, so kernels
+// need no fp64 and sample exactly the texel centres; the shared math (ray-sphere distances,
+// density, mapping) comes from shared_math/ through prelude.cl.
+//
+// Quadrature along a ray: Gauss-Legendre, 8 nodes per segment, segments whose lengths double
+// away from the ray's densest point (its lowest altitude), so the first segment resolves the
+// exponential density near the ground (a vertical Mie ray falls 80 e-folds over 100 km) while
+// the whole ray costs `segments` x 8 density evaluations. Rays are first cut at their perigee
+// and, for scattering, at the planet's shadow boundaries, where the integrand has a kink or a
+// step that would otherwise drop Gauss-Legendre to first order.
+
+#define SKYLUT_GL_NODES 8
+
+// gl: [0..7] Gauss-Legendre nodes on [-1, 1], [8..15] weights, [16..79] the integration matrix
+// M[i][m] = integral from -1 to x_i of the m-th Lagrange basis polynomial (cumulative
+// integrals at the nodes), all computed by the host in double.
+
+typedef struct {
+    float bottom_radius_m;
+    float thickness_m;
+    float inv_scale_height_rayleigh;  // 1/m, 0 for constant density
+    float inv_scale_height_mie;       // 1/m
+} skylut_shell;
+
+// Geometric segments: lengths grow by a ratio q away from the dense end, with q^segments = 64
+// whatever the count (the longest segment is ~64x the shortest: q = 2 for 6 segments, 1.3 for
+// 16), so more samples refine the whole ray instead of piling up at its dense end.
+#define SKYLUT_SEGMENT_RANGE_LOG2 6.0f
+
+// Length of the shortest segment of an interval of length `len`.
+float skylut_segment_unit(float len, int segments)
+{
+    float q = exp2(SKYLUT_SEGMENT_RANGE_LOG2 / (float)segments);
+    return len * (q - 1.0f) / (exp2(SKYLUT_SEGMENT_RANGE_LOG2) - 1.0f);
+}
+
+// Length of segment j (counted from the start of the interval).
+float skylut_segment_length(float unit, int j, int segments, int dense_at_start)
+{
+    float k = (float)(dense_at_start ? j : segments - 1 - j);
+    return unit * exp2(SKYLUT_SEGMENT_RANGE_LOG2 * k / (float)segments);
+}
+
+// Column densities (Rayleigh, Mie) in m along the ray (h, mu) over [a, b], `segments`
+// geometric segments dense at `a` (dense_at_start) or at `b`.
+float2 skylut_column_density(skylut_shell s, float h, float mu, float a, float b,
+                             int dense_at_start, int segments, __constant float* gl)
+{
+    float2 total = (float2)(0.0f, 0.0f);
+    float len = b - a;
+    if (len <= 0.0f) return total;
+    float unit = skylut_segment_unit(len, segments);
+    float sa = a;
+    for (int j = 0; j < segments; ++j) {
+        float sb = j == segments - 1 ? b : sa + skylut_segment_length(unit, j, segments, dense_at_start);
+        float c = 0.5f * (sa + sb), hw = 0.5f * (sb - sa);
+        for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+            float t = c + hw * gl[m];
+            float ht = skylut_altitude_along_ray(s.bottom_radius_m, h, mu, t);
+            float w = hw * gl[SKYLUT_GL_NODES + m];
+            total.x += w * skylut_density(s.inv_scale_height_rayleigh, ht);
+            total.y += w * skylut_density(s.inv_scale_height_mie, ht);
+        }
+        sa = sb;
+    }
+    return total;
+}
+
+// Column densities along the ray (h, mu) from the camera to t_end, cut at the perigee.
+float2 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end, int segments,
+                                 __constant float* gl)
+{
+    float t_p = clamp(-(s.bottom_radius_m + h) * mu, 0.0f, t_end);
+    if (t_p <= 0.0f) return skylut_column_density(s, h, mu, 0.0f, t_end, 1, segments, gl);
+    if (t_p >= t_end) return skylut_column_density(s, h, mu, 0.0f, t_end, 0, segments, gl);
+    int first = max(segments / 2, 1);
+    return skylut_column_density(s, h, mu, 0.0f, t_p, 0, first, gl)
+         + skylut_column_density(s, h, mu, t_p, t_end, 1, max(segments - first, 1), gl);
+}
+
+// Optical depth per texel of the transmittance table: to the top for the sky half, to the
+// ground for the ground half.
+__kernel void skylut_optical_depth(__global const float4* geometry,  // (h, mu, ground, 0)
+                                   skylut_shell s, float4 extinction_rayleigh,
+                                   float4 extinction_mie, __constant float* gl, int segments,
+                                   __global float4* tau_out)
+{
+    size_t i = get_global_id(0);
+    float4 g = geometry[i];
+    float R = s.bottom_radius_m;
+    float t_end = g.z > 0.5f ? skylut_distance_to_ground(R, g.x, g.y)
+                             : skylut_distance_to_top(R, s.thickness_m, g.x, g.y);
+    float2 d = skylut_column_density_ray(s, g.x, g.y, t_end, segments, gl);
+    float4 tau = extinction_rayleigh * d.x + extinction_mie * d.y;
+    tau.w = 0.0f;
+    tau_out[i] = tau;
+}
+
+// Bilinear lookup of the optical depth to the top (sky half of the transmittance table) with
+// clamp-to-edge, at the texture coordinates the shared mapping gives (the GLSL runtime samples
+// its transmittance texture the same way).
+float4 skylut_tau_lookup(skylut_shell s, __global const float4* tau, int width, int height,
+                         float h, float mu)
+{
+    float x_mu = skylut_x_mu_sky(s.bottom_radius_m, s.thickness_m, h, mu);
+    float x_r = skylut_x_r(s.bottom_radius_m, s.thickness_m, h);
+    float fx = skylut_v_mu(x_mu, (float)width, false) * (float)width - 0.5f;  // sky half
+    float fy = skylut_tc_from_unit(x_r, (float)height) * (float)height - 0.5f;
+    fx = clamp(fx, 0.0f, (float)(width - 1));
+    fy = clamp(fy, 0.0f, (float)(height - 1));
+    int x0 = min((int)fx, width - 2), y0 = min((int)fy, height - 2);  // sizes >= 2
+    int x1 = x0 + 1, y1 = y0 + 1;
+    float ax = fx - (float)x0, ay = fy - (float)y0;
+    float4 a = mix(tau[y0 * width + x0], tau[y0 * width + x1], ax);
+    float4 b = mix(tau[y1 * width + x0], tau[y1 * width + x1], ax);
+    return mix(a, b, ay);
+}
+
+// Single scattering per texel of one or more altitude slices of the scattering table, without
+// the scattering coefficient (the host multiplies by beta_s per channel).
+// Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = (i_r - r_first) * size_mu + i_mu;
+// outputs are indexed over the whole table.
+__kernel void skylut_single_scattering(
+    __global const float4* rows,      // per (i_r, i_mu): (h, mu, hits_ground ? 1 : 0, 0)
+    __global const float* mu_s_values, int size_mu, int size_mu_s, int size_nu, int r_first,
+    skylut_shell s, float4 extinction_rayleigh, float4 extinction_mie,
+    __global const float4* tau, int tau_width, int tau_height,
+    __constant float* gl, int segments,
+    __global float4* rayleigh_out, __global float4* mie_out)
+{
+    int x = (int)get_global_id(0);
+    int y = (int)get_global_id(1) + r_first * size_mu;
+    int width = size_nu * size_mu_s;
+    int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
+
+    float4 row = rows[y];
+    float h = row.x, mu = row.y;
+    int ground = row.z > 0.5f;
+    float mu_s = mu_s_values[i_mu_s];
+    float nu = skylut_clamp_nu(skylut_nu_from_index((float)i_nu, (float)size_nu), mu, mu_s);
+    float R = s.bottom_radius_m;
+    float r = R + h;
+
+    float t_end = ground ? skylut_distance_to_ground(R, h, mu)
+                         : skylut_distance_to_top(R, s.thickness_m, h, mu);
+    float t_p = clamp(-r * mu, 0.0f, t_end);
+
+    // Planet shadow: X.s < 0 and |X - (X.s) s|^2 < R^2 along X = X0 + t v gives
+    // a t^2 + 2 b t + q0 < 0 with a = 1 - nu^2, b = r mu - (r mu_s) nu, q0 = h(2R+h) - (r mu_s)^2
+    // (docs/reference.md); the shadowed part of the ray is one interval [lo, hi].
+    float r_mu_s = r * mu_s;
+    float qa = (1.0f - nu) * (1.0f + nu);
+    float qb = r * mu - r_mu_s * nu;
+    float q0 = h * (2.0f * R + h) - r_mu_s * r_mu_s;
+    float lo = 1.0f, hi = 0.0f;  // empty
+    if (qa > 1e-7f) {
+        float disc = qb * qb - qa * q0;
+        if (disc > 0.0f) {
+            float q = -(qb + copysign(sqrt(disc), qb));
+            float t1 = q / qa, t2 = q0 / q;
+            lo = min(t1, t2);
+            hi = max(t1, t2);
+        }
+    } else if (q0 < 0.0f) {
+        lo = -INFINITY;
+        hi = INFINITY;
+    }
+    // Only the half-space X.s < 0 (t nu < -r mu_s) is behind the planet.
+    if (nu > 0.0f) hi = min(hi, -r_mu_s / nu);
+    else if (nu < 0.0f) lo = max(lo, -r_mu_s / nu);
+    else if (r_mu_s >= 0.0f) hi = lo - 1.0f;
+    lo = max(lo, 0.0f);
+    hi = min(hi, t_end);
+
+    // Cut points, sorted: 0, perigee, shadow ends, t_end.
+    float cuts[5];
+    int n = 0;
+    cuts[n++] = 0.0f;
+    if (t_p > 0.0f && t_p < t_end) cuts[n++] = t_p;
+    if (hi > lo) {
+        if (lo > 0.0f) cuts[n++] = lo;
+        if (hi < t_end) cuts[n++] = hi;
+    }
+    cuts[n++] = t_end;
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) {
+            float tmp = cuts[j]; cuts[j] = cuts[j - 1]; cuts[j - 1] = tmp;
+        }
+
+    float2 column = (float2)(0.0f, 0.0f);  // camera -> current position, m
+    float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f);
+    for (int k = 0; k + 1 < n; ++k) {
+        float a = cuts[k], b = cuts[k + 1];
+        if (b <= a) continue;
+        float mid = 0.5f * (a + b);
+        int lit = !(hi > lo && mid > lo && mid < hi);
+        int dense_at_start = a >= t_p;
+        int segs = max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
+        float unit = skylut_segment_unit(b - a, segs);
+        float sa = a;
+        // Segments in increasing t: `column` must always hold camera -> segment start.
+        for (int j = 0; j < segs; ++j) {
+            float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, dense_at_start);
+            float c = 0.5f * (sa + sb), hw = 0.5f * (sb - sa);
+            float rho_r[SKYLUT_GL_NODES], rho_m[SKYLUT_GL_NODES], ht[SKYLUT_GL_NODES],
+                  rt[SKYLUT_GL_NODES];
+            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+                float t = c + hw * gl[m];
+                rt[m] = skylut_radius_along_ray(R, h, mu, t);
+                ht[m] = clamp(skylut_altitude_along_ray(R, h, mu, t), 0.0f, s.thickness_m);
+                rho_r[m] = skylut_density(s.inv_scale_height_rayleigh, ht[m]);
+                rho_m[m] = skylut_density(s.inv_scale_height_mie, ht[m]);
+            }
+            if (lit) {
+                for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
+                    float2 col = column;
+                    for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+                        float wm = hw * gl[2 * SKYLUT_GL_NODES + i * SKYLUT_GL_NODES + m];
+                        col.x += wm * rho_r[m];
+                        col.y += wm * rho_m[m];
+                    }
+                    float t = c + hw * gl[i];
+                    float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, t, rt[i]);
+                    float4 tau_sun = skylut_tau_lookup(s, tau, tau_width, tau_height, ht[i], mu_s_t);
+                    float4 transmit = exp(-(extinction_rayleigh * col.x + extinction_mie * col.y
+                                            + tau_sun));
+                    float w = hw * gl[SKYLUT_GL_NODES + i];
+                    acc_r += (w * rho_r[i]) * transmit;
+                    acc_m += (w * rho_m[i]) * transmit;
+                }
+            }
+            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+                float w = hw * gl[SKYLUT_GL_NODES + m];
+                column.x += w * rho_r[m];
+                column.y += w * rho_m[m];
+            }
+            sa = sb;
+        }
+    }
+    // Stored per metre of view ray (docs/lut_format.md): S / d stays finite and smooth where
+    // the ray length d goes to 0 (ground rays from h -> 0, zenith rays at the top), which the
+    // integral itself does not (it goes to 0 linearly in d, and linear in d is quadratic in
+    // the altitude axis). At d = 0 the mean is the integrand at the camera.
+    if (t_end > 0.0f) {
+        acc_r /= t_end;
+        acc_m /= t_end;
+    } else {
+        int lit0 = !(hi > lo && lo <= 0.0f && hi > 0.0f);
+        float4 transmit = lit0 ? exp(-skylut_tau_lookup(s, tau, tau_width, tau_height, h, mu_s))
+                               : (float4)(0.0f);
+        acc_r = skylut_density(s.inv_scale_height_rayleigh, h) * transmit;
+        acc_m = skylut_density(s.inv_scale_height_mie, h) * transmit;
+    }
+    int out = y * width + x;
+    acc_r.w = 0.0f;
+    acc_m.w = 0.0f;
+    rayleigh_out[out] = acc_r;
+    mie_out[out] = acc_m;
+}

@@ -1,0 +1,335 @@
+// OpenCL host side of the generator: device choice, program build, texel geometry upload,
+// kernel launches (one altitude slice of the scattering table per launch, so progress can be
+// reported), and conversion of the results into lut::Table objects.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <CL/opencl.hpp>
+
+#include "gauss_legendre.hpp"
+#include "kernel_source.hpp"
+#include "skylut/generator.hpp"
+#include "skylut/texel_geometry.hpp"
+#include "skylut/version.hpp"
+
+namespace skylut {
+namespace {
+
+constexpr const char* kQuadrature = "gauss-legendre-8-geometric";
+constexpr int kNodesPerSegment = 8;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+struct DeviceEntry {
+  cl::Platform platform;
+  cl::Device device;
+  std::string label;  // "platform / device (type)"
+};
+
+std::vector<DeviceEntry> all_devices() {
+  std::vector<DeviceEntry> out;
+  std::vector<cl::Platform> platforms;
+  try {
+    cl::Platform::get(&platforms);
+  } catch (const cl::Error&) {
+    return out;  // CL_PLATFORM_NOT_FOUND_KHR from the ICD loader: no platform
+  }
+  for (auto& p : platforms) {
+    std::vector<cl::Device> devices;
+    try {
+      p.getDevices(CL_DEVICE_TYPE_ALL, &devices);
+    } catch (const cl::Error&) {
+      continue;
+    }
+    for (auto& d : devices) {
+      const auto type = d.getInfo<CL_DEVICE_TYPE>();
+      const char* kind = (type & CL_DEVICE_TYPE_GPU) ? "GPU" : (type & CL_DEVICE_TYPE_CPU) ? "CPU" : "other";
+      out.push_back({p, d,
+                     p.getInfo<CL_PLATFORM_NAME>() + " / " + d.getInfo<CL_DEVICE_NAME>() + " (" +
+                         kind + ")"});
+    }
+  }
+  return out;
+}
+
+std::string cl_error(const cl::Error& e) {
+  return std::string(e.what()) + " failed with OpenCL error " + std::to_string(e.err());
+}
+
+double event_seconds(const cl::Event& e) {
+  const auto start = e.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+  const auto end = e.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+  return static_cast<double>(end - start) * 1e-9;
+}
+
+cl_float4 float4(const Rgb& v) {
+  return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.0f}};
+}
+
+void require(bool ok, const std::string& option, const std::string& value,
+             const std::string& allowed) {
+  if (!ok) throw std::invalid_argument(option + " = " + value + " is out of range; allowed: " + allowed);
+}
+
+// Kernel-side description of the shell; layout matches `skylut_shell` in bake.cl.
+struct Shell {
+  cl_float bottom_radius_m, thickness_m, inv_scale_height_rayleigh, inv_scale_height_mie;
+};
+
+}  // namespace
+
+void validate_bake_options(const BakeOptions& o) {
+  auto size = [](const char* name, int v, int lo) {
+    require(v >= lo && v <= 16384, name, std::to_string(v), std::to_string(lo) + " <= n <= 16384");
+  };
+  size("--size-transmittance (mu)", o.transmittance_size_mu, 4);
+  require(o.transmittance_size_mu % 2 == 0, "--size-transmittance (mu)",
+          std::to_string(o.transmittance_size_mu), "an even number (two halves split at the horizon)");
+  size("--size-transmittance (r)", o.transmittance_size_r, 2);
+  size("--size-scattering (r)", o.scattering_size_r, 2);
+  size("--size-scattering (mu)", o.scattering_size_mu, 4);
+  require(o.scattering_size_mu % 2 == 0, "--size-scattering (mu)",
+          std::to_string(o.scattering_size_mu), "an even number (two halves split at the horizon)");
+  size("--size-scattering (mu_s)", o.scattering_size_mu_s, 2);
+  size("--size-scattering (nu)", o.scattering_size_nu, 2);
+  require(o.max_sun_zenith_deg > 90.0 && o.max_sun_zenith_deg < 180.0, "--max-sun-zenith",
+          std::to_string(o.max_sun_zenith_deg), "90 < degrees < 180");
+  for (auto [name, v] : {std::pair{"--transmittance-samples", o.transmittance_samples},
+                         std::pair{"--samples", o.scattering_samples}})
+    require(v >= kNodesPerSegment && v <= 8 * kNodesPerSegment * 3 && v % kNodesPerSegment == 0,
+            name, std::to_string(v), "a multiple of 8 from 8 to 192");
+  require(o.transmittance || o.scattering, "--tables", "(none)",
+          "transmittance, scattering or both");
+  if (o.scattering) {
+    const long long texels = 1LL * o.scattering_size_r * o.scattering_size_mu *
+                             o.scattering_size_mu_s * o.scattering_size_nu;
+    require(texels <= (1LL << 26), "scattering table size", std::to_string(texels) + " texels",
+            "<= 67108864 texels (1 GiB of float RGBA per component)");
+  }
+}
+
+std::vector<std::string> list_opencl_devices() {
+  std::vector<std::string> out;
+  const auto devices = all_devices();
+  for (std::size_t i = 0; i < devices.size(); ++i) out.push_back(std::to_string(i) + ": " + devices[i].label);
+  return out;
+}
+
+struct OpenClGenerator::Impl {
+  DeviceEntry entry;
+  cl::Context context;
+  cl::CommandQueue queue;
+  cl::Program program;
+  double build_s = 0.0;
+};
+
+OpenClGenerator::OpenClGenerator(const std::string& selector) : impl_(std::make_unique<Impl>()) {
+  const auto devices = all_devices();
+  if (devices.empty()) {
+    throw GeneratorError(
+        "no OpenCL platform or device found; install an OpenCL driver (on Debian: "
+        "apt-get install pocl-opencl-icd for the CPU) and check with `clinfo -l`");
+  }
+  const DeviceEntry* chosen = nullptr;
+  if (selector.empty()) {
+    for (const auto& d : devices)
+      if (d.device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU) { chosen = &d; break; }
+    if (!chosen) chosen = &devices.front();
+  } else if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
+    const std::size_t i = std::stoul(selector);
+    if (i < devices.size()) chosen = &devices[i];
+  } else {
+    for (const auto& d : devices)
+      if (lower(d.label).find(lower(selector)) != std::string::npos) { chosen = &d; break; }
+  }
+  if (!chosen) {
+    std::string list;
+    for (const auto& s : list_opencl_devices()) list += "\n  " + s;
+    throw GeneratorError("--device '" + selector + "' matches no OpenCL device; found:" + list);
+  }
+  impl_->entry = *chosen;
+  try {
+    impl_->context = cl::Context(impl_->entry.device);
+    impl_->queue = cl::CommandQueue(impl_->context, impl_->entry.device, CL_QUEUE_PROFILING_ENABLE);
+    const auto t0 = std::chrono::steady_clock::now();
+    impl_->program = cl::Program(impl_->context, detail::generator_program_source());
+    try {
+      // OpenCL C 1.2 and nothing else: no -cl-fast-relaxed-math, no -cl-mad-enable.
+      impl_->program.build({impl_->entry.device}, "-cl-std=CL1.2");
+    } catch (const cl::BuildError& e) {
+      std::string log;
+      for (const auto& [dev, text] : e.getBuildLog()) log += text;
+      throw GeneratorError("OpenCL kernels failed to build on " + impl_->entry.label +
+                           ":\n" + log);
+    }
+    impl_->build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } catch (const cl::Error& e) {
+    throw GeneratorError("OpenCL setup on " + impl_->entry.label + ": " + cl_error(e));
+  }
+}
+
+OpenClGenerator::~OpenClGenerator() = default;
+
+const std::string& OpenClGenerator::device_name() const { return impl_->entry.label; }
+double OpenClGenerator::build_seconds() const { return impl_->build_s; }
+
+BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOptions& o,
+                                  const BakeProgress& progress) const {
+  validate_atmosphere(atmosphere, atmosphere.name.empty() ? "atmosphere" : atmosphere.name);
+  validate_bake_options(o);
+  const auto wall0 = std::chrono::steady_clock::now();
+  BakedTables out;
+  out.timing.device = impl_->entry.label;
+  out.timing.build_s = impl_->build_s;
+
+  const std::string atmosphere_json = atmosphere_to_json(atmosphere);
+  const double mu_s_min = std::cos(o.max_sun_zenith_deg * std::numbers::pi / 180.0);
+  const auto gl = detail::gauss_legendre(kNodesPerSegment);
+  std::vector<cl_float> gl_data;
+  for (double v : gl.nodes) gl_data.push_back(static_cast<cl_float>(v));
+  for (double v : gl.weights) gl_data.push_back(static_cast<cl_float>(v));
+  for (double v : gl.cumulative) gl_data.push_back(static_cast<cl_float>(v));
+
+  const Shell shell{static_cast<cl_float>(atmosphere.bottom_radius_m),
+                    static_cast<cl_float>(atmosphere.thickness_m()),
+                    static_cast<cl_float>(atmosphere.rayleigh.density.inverse_scale_height_per_m()),
+                    static_cast<cl_float>(atmosphere.mie.density.inverse_scale_height_per_m())};
+  const Rgb zero{0, 0, 0};
+  const Rgb& ext_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.extinction_per_m : zero;
+  const Rgb& ext_m = atmosphere.mie.present ? atmosphere.mie.extinction_per_m : zero;
+  const Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
+  const Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
+
+  auto metadata = [&](lut::TableKind kind) {
+    lut::TableMetadata m;
+    m.kind = kind;
+    m.bottom_radius_m = atmosphere.bottom_radius_m;
+    m.top_radius_m = atmosphere.top_radius_m;
+    m.atmosphere_json = atmosphere_json;
+    m.generator_version = kVersion;
+    m.quadrature = kQuadrature;
+    return m;
+  };
+
+  try {
+    cl::Context& ctx = impl_->context;
+    cl::CommandQueue& q = impl_->queue;
+    cl::Buffer gl_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, gl_data.size() * sizeof(cl_float),
+                      gl_data.data());
+
+    // 1. Optical depth to the top on the transmittance grid (also what the scattering kernel
+    //    looks the sun's transmittance up in).
+    const int tw = o.transmittance_size_mu, th = o.transmittance_size_r;
+    const std::size_t t_count = static_cast<std::size_t>(tw) * th;
+    std::vector<cl_float4> t_geometry;
+    for (const auto& t : view_texels(atmosphere, th, tw))
+      t_geometry.push_back({{static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
+                             t.hits_ground ? 1.0f : 0.0f, 0.0f}});
+    cl::Buffer t_geom_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t_count * sizeof(cl_float4),
+                          t_geometry.data());
+    cl::Buffer tau_buf(ctx, CL_MEM_READ_WRITE, t_count * sizeof(cl_float4));
+    cl::Kernel tk(impl_->program, "skylut_optical_depth");
+    tk.setArg(0, t_geom_buf);
+    tk.setArg(1, shell);
+    tk.setArg(2, float4(ext_r));
+    tk.setArg(3, float4(ext_m));
+    tk.setArg(4, gl_buf);
+    tk.setArg(5, static_cast<cl_int>(o.transmittance_samples / kNodesPerSegment));
+    tk.setArg(6, tau_buf);
+    cl::Event t_event;
+    q.enqueueNDRangeKernel(tk, cl::NullRange, cl::NDRange(t_count), cl::NullRange, nullptr, &t_event);
+    std::vector<cl_float4> tau(t_count);
+    q.enqueueReadBuffer(tau_buf, CL_TRUE, 0, t_count * sizeof(cl_float4), tau.data());
+    out.timing.transmittance_kernel_s = event_seconds(t_event);
+    if (progress) progress("transmittance", 1.0);
+
+    if (o.transmittance) {
+      lut::Table table;
+      table.meta = metadata(lut::TableKind::transmittance);
+      table.meta.size_mu = tw;
+      table.meta.size_r = th;
+      table.meta.samples = o.transmittance_samples;
+      table.pixels.reserve(t_count * 3);
+      for (const auto& v : tau)
+        for (int c = 0; c < 3; ++c) table.pixels.push_back(v.s[c]);  // optical depth
+      out.transmittance = std::move(table);
+    }
+
+    // 2. Single scattering, one altitude slice per launch.
+    if (o.scattering) {
+      const int nr = o.scattering_size_r, nmu = o.scattering_size_mu;
+      const int nmus = o.scattering_size_mu_s, nnu = o.scattering_size_nu;
+      const int width = nnu * nmus, height = nr * nmu;
+      const std::size_t count = static_cast<std::size_t>(width) * height;
+      std::vector<cl_float4> rows;
+      for (const auto& r : view_texels(atmosphere, nr, nmu))
+        rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
+                         r.hits_ground ? 1.0f : 0.0f, 0.0f}});
+      std::vector<cl_float> mu_s;
+      for (double v : scattering_mu_s(atmosphere, nmus, mu_s_min)) mu_s.push_back(static_cast<cl_float>(v));
+      cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());
+      cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
+      cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
+      cl::Buffer mie_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
+      cl::Kernel sk(impl_->program, "skylut_single_scattering");
+      int arg = 0;
+      sk.setArg(arg++, rows_buf);
+      sk.setArg(arg++, mus_buf);
+      sk.setArg(arg++, static_cast<cl_int>(nmu));
+      sk.setArg(arg++, static_cast<cl_int>(nmus));
+      sk.setArg(arg++, static_cast<cl_int>(nnu));
+      const int r_first_arg = arg++;
+      sk.setArg(arg++, shell);
+      sk.setArg(arg++, float4(ext_r));
+      sk.setArg(arg++, float4(ext_m));
+      sk.setArg(arg++, tau_buf);
+      sk.setArg(arg++, static_cast<cl_int>(tw));
+      sk.setArg(arg++, static_cast<cl_int>(th));
+      sk.setArg(arg++, gl_buf);
+      sk.setArg(arg++, static_cast<cl_int>(o.scattering_samples / kNodesPerSegment));
+      sk.setArg(arg++, ray_buf);
+      sk.setArg(arg++, mie_buf);
+      for (int i_r = 0; i_r < nr; ++i_r) {
+        sk.setArg(r_first_arg, static_cast<cl_int>(i_r));
+        cl::Event e;
+        q.enqueueNDRangeKernel(sk, cl::NullRange, cl::NDRange(width, nmu), cl::NullRange, nullptr, &e);
+        e.wait();
+        out.timing.scattering_kernel_s += event_seconds(e);
+        if (progress) progress("scattering", double(i_r + 1) / nr);
+      }
+      std::vector<cl_float4> ray(count), mie(count);
+      q.enqueueReadBuffer(ray_buf, CL_TRUE, 0, count * sizeof(cl_float4), ray.data());
+      q.enqueueReadBuffer(mie_buf, CL_TRUE, 0, count * sizeof(cl_float4), mie.data());
+
+      lut::Table table;
+      table.meta = metadata(lut::TableKind::scattering);
+      table.meta.size_r = nr;
+      table.meta.size_mu = nmu;
+      table.meta.size_mu_s = nmus;
+      table.meta.size_nu = nnu;
+      table.meta.mu_s_min = mu_s_min;
+      table.meta.samples = o.scattering_samples;
+      table.meta.precision = o.scattering_precision;
+      table.pixels.reserve(count * 6);
+      for (std::size_t i = 0; i < count; ++i) {
+        for (int c = 0; c < 3; ++c) table.pixels.push_back(static_cast<float>(sca_r[c] * ray[i].s[c]));
+        for (int c = 0; c < 3; ++c) table.pixels.push_back(static_cast<float>(sca_m[c] * mie[i].s[c]));
+      }
+      out.scattering = std::move(table);
+    }
+  } catch (const cl::Error& e) {
+    throw GeneratorError("OpenCL bake on " + impl_->entry.label + ": " + cl_error(e));
+  }
+  out.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+}  // namespace skylut

@@ -1,0 +1,42 @@
+#include "skylut/texel_geometry.hpp"
+
+#include "skylut_math/shared_math.hpp"
+
+namespace skylut {
+namespace sm = shared_f64;
+
+namespace {
+// Unit coordinate of texel i's centre on an axis of n texels: i / (n - 1).
+double unit_of_texel(int i, int n) { return n > 1 ? double(i) / double(n - 1) : 0.0; }
+}  // namespace
+
+std::vector<ViewTexel> view_texels(const Atmosphere& a, int size_r, int size_mu) {
+  const double R = a.bottom_radius_m, H = a.thickness_m();
+  const int half = size_mu / 2;
+  std::vector<ViewTexel> out;
+  out.reserve(static_cast<std::size_t>(size_r) * size_mu);
+  for (int i_r = 0; i_r < size_r; ++i_r) {
+    const double h = sm::skylut_altitude_from_x_r(R, H, unit_of_texel(i_r, size_r));
+    for (int i = 0; i < size_mu; ++i) {
+      const bool ground = i >= half;
+      const double x = unit_of_texel(ground ? i - half : i, half);
+      out.push_back({h, ground ? sm::skylut_mu_ground_from_x(R, h, x) : sm::skylut_mu_sky_from_x(R, H, h, x),
+                     ground});
+    }
+  }
+  return out;
+}
+
+std::vector<double> scattering_mu_s(const Atmosphere& a, int size_mu_s, double mu_s_min) {
+  std::vector<double> out;
+  for (int i = 0; i < size_mu_s; ++i)
+    out.push_back(sm::skylut_mu_s_from_x(a.bottom_radius_m, a.thickness_m(),
+                                         unit_of_texel(i, size_mu_s), mu_s_min));
+  return out;
+}
+
+double scattering_nu(int i_nu, int size_nu, double mu, double mu_s) {
+  return sm::skylut_clamp_nu(sm::skylut_nu_from_index(i_nu, size_nu), mu, mu_s);
+}
+
+}  // namespace skylut

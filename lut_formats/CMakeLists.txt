@@ -1,0 +1,20 @@
+# Reading, writing and validating skylut table files (docs/lut_format.md) and the manifest of a
+# baked directory. OpenEXR + OpenSSL (SHA-256) only: no OpenCL, OIIO or GPU code.
+add_library(skylut_lut_formats
+  src/table_metadata.cpp
+  src/exr_table_io.cpp
+  src/content_hash.cpp
+  src/atomic_write.cpp
+  src/manifest.cpp
+  src/check_directory.cpp
+  src/describe.cpp)
+# The CPU sampler (lut_formats/src/cpu_sampler.cpp) is written separately; it joins this
+# library as soon as it exists.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cpu_sampler.cpp)
+  target_sources(skylut_lut_formats PRIVATE src/cpu_sampler.cpp)
+  target_link_libraries(skylut_lut_formats PRIVATE skylut_shared_math)
+endif()
+target_include_directories(skylut_lut_formats PUBLIC include PRIVATE src)
+target_link_libraries(skylut_lut_formats
+  PUBLIC skylut_atmosphere OpenEXR::OpenEXR nlohmann_json::nlohmann_json
+  PRIVATE OpenSSL::Crypto skylut_compile_options)

@@ -1,0 +1,59 @@
+// CPU sampler of baked tables, written from docs/lut_format.md alone and computing what the
+// GLSL runtime computes: float32 arithmetic, the shared mapping (skylut::shared_f32), bilinear
+// and trilinear filtering with clamp-to-edge, and the manual interpolation across the
+// view-sun axis. `skylut eval --lut` reports its values next to the reference.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+
+#include "skylut/atmosphere.hpp"
+#include "skylut/lut_file.hpp"
+
+namespace skylut::lut {
+
+enum class Filtering {
+  exact,             // float weights (what lavapipe and this sampler's default do)
+  gpu_8bit_weights,  // weights rounded to 1/256, as real GPUs filter (field notes section 4)
+};
+
+struct SampledSky {
+  bool hits_ground = false;
+  bool misses_atmosphere = false;
+  bool altitude_clamped = false;
+  bool sun_below_table = false;       // sun zenith beyond the table's range: clamped to it
+  Rgb transmittance{1, 1, 1};         // camera to the ray's end (needs the transmittance table)
+  Rgb rayleigh{}, mie{}, radiance{};  // phase and solar irradiance applied (needs scattering)
+};
+
+class CpuSampler {
+ public:
+  // Either table may be absent; sample() fills only what the present tables give.
+  CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transmittance,
+             std::optional<Table> scattering, Filtering filtering = Filtering::exact);
+
+  // Validates the directory (check_directory) and loads what it holds.
+  static CpuSampler load(const std::filesystem::path& dir, Filtering filtering = Filtering::exact);
+
+  SampledSky sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
+                    double azimuth_deg) const;
+
+  // Optical depth from altitude h along mu to the ray's end: the top for a sky ray, the
+  // ground for a ground ray (`hits_ground`, decided once per ray), bilinear in the table.
+  std::array<float, 3> optical_depth(float altitude_m, float mu, bool hits_ground) const;
+  // Scattering without phase (S_rayleigh, S_mie) per docs/lut_format.md.
+  void scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+                  std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
+
+  bool has_transmittance() const { return transmittance_.has_value(); }
+  bool has_scattering() const { return scattering_.has_value(); }
+  const Atmosphere& atmosphere() const { return atmosphere_; }
+
+ private:
+  Atmosphere atmosphere_;
+  std::optional<Table> transmittance_, scattering_;
+  Filtering filtering_;
+};
+
+}  // namespace skylut::lut

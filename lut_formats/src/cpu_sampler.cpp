@@ -1,0 +1,170 @@
+// Written from docs/lut_format.md; every step names the section it implements.
+#include "skylut/cpu_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "skylut_math/shared_math.hpp"
+
+namespace skylut::lut {
+namespace sm = shared_f32;
+
+namespace {
+float radians(double deg) { return static_cast<float>(deg * std::numbers::pi / 180.0); }
+
+// Filtering weight as the hardware would apply it.
+float weight(float f, Filtering filtering) {
+  return filtering == Filtering::gpu_8bit_weights ? std::round(f * 256.0f) / 256.0f : f;
+}
+
+// Texel-space position of texture coordinate u on an axis of n texels, clamp-to-edge:
+// index i0 in [0, n-2] and fraction in [0, 1] (GL_LINEAR with GL_CLAMP_TO_EDGE).
+void locate(float u, int n, int& i0, float& f) {
+  float x = std::clamp(u * static_cast<float>(n) - 0.5f, 0.0f, static_cast<float>(n - 1));
+  i0 = std::min(static_cast<int>(x), n - 2);
+  f = x - static_cast<float>(i0);
+}
+}  // namespace
+
+CpuSampler::CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transmittance,
+                       std::optional<Table> scattering, Filtering filtering)
+    : atmosphere_(atmosphere),
+      transmittance_(std::move(transmittance)),
+      scattering_(std::move(scattering)),
+      filtering_(filtering) {}
+
+CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering) {
+  check_directory(dir);
+  const Manifest m = read_manifest(dir);
+  std::optional<Table> t, s;
+  for (const auto& e : m.tables) {
+    if (e.kind == TableKind::transmittance) t = read_table(dir / e.file);
+    if (e.kind == TableKind::scattering) s = read_table(dir / e.file);
+  }
+  return CpuSampler(parse_atmosphere_json(m.atmosphere_json, (dir / kManifestFile).string()),
+                    std::move(t), std::move(s), filtering);
+}
+
+// "Transmittance table": optical depth, bilinear at u = v_mu(x_mu, size_mu, ground),
+// v = tc(x_r, size_r); sky half to the top, ground half to the ground.
+std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) const {
+  const Table& t = *transmittance_;
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const int w = t.meta.size_mu, hgt = t.meta.size_r;
+  const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
+  const float u = sm::skylut_v_mu(x_mu, float(w), ground);
+  const float v = sm::skylut_tc_from_unit(sm::skylut_x_r(R, H, h), float(hgt));
+  int x0, y0;
+  float fx, fy;
+  locate(u, w, x0, fx);
+  locate(v, hgt, y0, fy);
+  fx = weight(fx, filtering_);
+  fy = weight(fy, filtering_);
+  std::array<float, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    const float a = (1 - fx) * t.at(x0, y0, c) + fx * t.at(x0 + 1, y0, c);
+    const float b = (1 - fx) * t.at(x0, y0 + 1, c) + fx * t.at(x0 + 1, y0 + 1, c);
+    out[c] = (1 - fy) * a + fy * b;
+  }
+  return out;
+}
+
+// "Scattering table" / "Axes": 3D texture (size_nu * size_mu_s, size_mu, size_r), trilinear
+// inside one nu slice, nu interpolated by hand between slices k and k + 1.
+void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground,
+                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  const Table& s = *scattering_;
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const int nr = s.meta.size_r, nmu = s.meta.size_mu, nmus = s.meta.size_mu_s, nnu = s.meta.size_nu;
+  const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r(R, H, h), float(nr));
+  const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
+  const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
+  const float u_mus = sm::skylut_tc_from_unit(
+      sm::skylut_x_mu_s(R, H, mu_s, static_cast<float>(s.meta.mu_s_min)), float(nmus));
+  const float c_nu = (nu + 1.0f) * 0.5f * float(nnu - 1);
+  const int k = std::clamp(static_cast<int>(std::floor(c_nu)), 0, nnu - 2);
+  const float f_nu = std::clamp(c_nu - float(k), 0.0f, 1.0f);
+
+  int y0, z0;
+  float fy, fz;
+  locate(v_mu, nmu, y0, fy);
+  locate(w_r, nr, z0, fz);
+  fy = weight(fy, filtering_);
+  fz = weight(fz, filtering_);
+  const int width = nnu * nmus;
+  auto fetch3 = [&](float u, int channel) {
+    int x0;
+    float fx;
+    locate(u, width, x0, fx);
+    fx = weight(fx, filtering_);
+    auto texel = [&](int x, int y, int z) { return s.at(x, z * nmu + y, channel); };
+    float sum = 0.0f;
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy) {
+        const float wyz = (dz ? fz : 1 - fz) * (dy ? fy : 1 - fy);
+        sum += wyz * ((1 - fx) * texel(x0, y0 + dy, z0 + dz) + fx * texel(x0 + 1, y0 + dy, z0 + dz));
+      }
+    return sum;
+  };
+  const float u0 = (float(k) + u_mus) / float(nnu), u1 = (float(k + 1) + u_mus) / float(nnu);
+  // Texels hold S / d, per metre of view ray: multiply by this ray's length.
+  const float d = ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu);
+  for (int c = 0; c < 3; ++c) {
+    rayleigh[c] = d * ((1 - f_nu) * fetch3(u0, c) + f_nu * fetch3(u1, c));
+    mie[c] = d * ((1 - f_nu) * fetch3(u0, 3 + c) + f_nu * fetch3(u1, 3 + c));
+  }
+}
+
+SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
+                              double azimuth_deg) const {
+  SampledSky out;
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const float vz = radians(view_zenith_deg), sz = radians(sun_zenith_deg), az = radians(azimuth_deg);
+  float mu = std::cos(vz), mu_s = std::cos(sz);
+  const float nu = std::clamp(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0f, 1.0f);
+  float h = static_cast<float>(altitude_m);
+  if (h < 0.0f) {  // "Cameras outside the table's domain": below the ground, use h = 0
+    h = 0.0f;
+    out.altitude_clamped = true;
+  }
+  if (h > H) {  // above the top: enter at the top sphere, or see nothing
+    const float r = R + h, b = r * mu, c = (h - H) * (2.0f * R + h + H), disc = b * b - c;
+    if (b >= 0.0f || disc <= 0.0f) {
+      out.misses_atmosphere = true;
+      return out;
+    }
+    const float t_in = c / (std::sqrt(disc) - b);
+    const float r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
+    mu = std::clamp((r * mu + t_in) / r_in, -1.0f, 1.0f);
+    mu_s = std::clamp((r * mu_s + t_in * nu) / r_in, -1.0f, 1.0f);
+    h = H;
+  }
+  out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);
+  if (transmittance_) {
+    const auto tau = optical_depth(h, mu, out.hits_ground);
+    for (int c = 0; c < 3; ++c) out.transmittance[c] = std::exp(-tau[c]);
+  }
+  if (scattering_) {
+    out.sun_below_table = mu_s < static_cast<float>(scattering_->meta.mu_s_min);
+    std::array<float, 3> ray{}, mie{};
+    scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
+    const float p_r = sm::skylut_rayleigh_phase(nu);
+    const float g = static_cast<float>(atmosphere_.mie_phase.g);
+    const float p_m = atmosphere_.mie_phase.type == PhaseType::cornette_shanks
+                          ? sm::skylut_cornette_shanks_phase(g, nu)
+                          : sm::skylut_henyey_greenstein_phase(g, nu);
+    for (int c = 0; c < 3; ++c) {
+      const float e = static_cast<float>(atmosphere_.solar_irradiance[c]);
+      out.rayleigh[c] = e * p_r * ray[c];
+      out.mie[c] = e * p_m * mie[c];
+      out.radiance[c] = out.rayleigh[c] + out.mie[c];
+    }
+  }
+  return out;
+}
+
+}  // namespace skylut::lut

@@ -1,0 +1,141 @@
+// describe_json / describe_text: what `skylut info PATH` prints for a table file or a baked
+// directory.
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+#include "lut_internal.hpp"
+
+namespace skylut::lut {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+// Every metadata field, named as in the spec without the `skylut:` prefix, plus the derived
+// image size, channel names and file size.
+Json table_json(const fs::path& path, const TableMetadata& m) {
+  Json j = Json::object();
+  j["path"] = path.string();
+  j["kind"] = "table";
+  j["schema_version"] = m.schema_version;
+  j["table"] = to_string(m.kind);
+  j["size_r"] = m.size_r;
+  j["size_mu"] = m.size_mu;
+  if (m.kind == TableKind::scattering) {
+    j["size_mu_s"] = m.size_mu_s;
+    j["size_nu"] = m.size_nu;
+    j["mu_s_min"] = m.mu_s_min;
+  }
+  j["width"] = m.width();
+  j["height"] = m.height();
+  j["channels"] = m.channel_names();
+  j["bottom_radius_m"] = m.bottom_radius_m;
+  j["top_radius_m"] = m.top_radius_m;
+  j["atmosphere"] = Json::parse(m.atmosphere_json);  // validated by read_table_metadata
+  j["mapping"] = m.mapping;
+  j["mapping_version"] = m.mapping_version;
+  j["generator_version"] = m.generator_version;
+  j["quadrature"] = m.quadrature;
+  j["samples"] = m.samples;
+  j["precision"] = to_string(m.precision);
+  j["row_order"] = kRowOrder;
+  j["content_hash"] = m.content_hash;
+  std::error_code ec;
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (!ec) j["bytes"] = bytes;
+  return j;
+}
+
+bool path_is_directory(const fs::path& path) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (!fs::exists(status)) detail::fail(path, "no such file or directory");
+  return fs::is_directory(status);
+}
+
+Json directory_json(const fs::path& dir) {
+  const Manifest manifest = read_manifest(dir);  // validates
+  Json j = Json::object();
+  j["path"] = dir.string();
+  j["kind"] = "directory";
+  j["manifest"] = detail::load_manifest_json(dir);
+  Json tables = Json::object();
+  for (const ManifestEntry& e : manifest.tables)
+    tables[to_string(e.kind)] = table_json(dir / e.file, read_table_metadata(dir / e.file));
+  j["tables"] = tables;
+  return j;
+}
+
+std::string scalar_text(const Json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_array()) {
+    std::string out;
+    for (const Json& x : v) out += (out.empty() ? "" : ", ") + scalar_text(x);
+    return out;
+  }
+  return v.dump();
+}
+
+void indent_lines(std::ostringstream& out, const std::string& text, const std::string& pad) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out << pad << line << "\n";
+}
+
+void table_text(std::ostringstream& out, const Json& t, const std::string& pad) {
+  out << pad << t["path"].get<std::string>() << ": skylut " << t["table"].get<std::string>()
+      << " table, schema " << t["schema_version"].dump() << "\n";
+  for (auto it = t.begin(); it != t.end(); ++it) {
+    if (it.key() == "path" || it.key() == "kind") continue;
+    if (it.key() == "atmosphere") {
+      out << pad << "  atmosphere:\n";
+      indent_lines(out, it.value().dump(2), pad + "    ");
+      continue;
+    }
+    std::string key = it.key();
+    key.resize(std::max<std::size_t>(key.size(), 18), ' ');
+    out << pad << "  " << key << " " << scalar_text(it.value()) << "\n";
+  }
+}
+
+}  // namespace
+
+std::string describe_json(const fs::path& path) {
+  const Json j = path_is_directory(path) ? directory_json(path)
+                                    : table_json(path, read_table_metadata(path));
+  return j.dump(2) + "\n";
+}
+
+std::string describe_text(const fs::path& path) {
+  std::ostringstream out;
+  if (!path_is_directory(path)) {
+    table_text(out, table_json(path, read_table_metadata(path)), "");
+    return out.str();
+  }
+  const Json d = directory_json(path);
+  const Json& m = d["manifest"];
+  out << d["path"].get<std::string>() << ": baked skylut directory (manifest version "
+      << m["skylut_manifest_version"].dump() << ")\n";
+  out << "  generator_version  " << m["generator_version"].get<std::string>() << "\n";
+  const Json& q = m["quadrature"];
+  out << "  quadrature         " << q["rule"].get<std::string>() << " (transmittance "
+      << q["transmittance_samples"].dump() << " samples, scattering "
+      << q["scattering_samples"].dump() << " samples)\n";
+  for (auto it = m["tables"].begin(); it != m["tables"].end(); ++it) {
+    const Json& e = it.value();
+    out << "  " << it.key() << ": " << e["file"].get<std::string>() << ", "
+        << e["width"].dump() << " x " << e["height"].dump() << ", "
+        << e["precision"].get<std::string>() << ", " << e["bytes"].dump()
+        << " bytes, sha256 " << e["sha256"].get<std::string>() << "\n";
+  }
+  out << "  atmosphere:\n";
+  indent_lines(out, m["atmosphere"].dump(2), "    ");
+  for (auto it = d["tables"].begin(); it != d["tables"].end(); ++it) {
+    out << "\n";
+    table_text(out, it.value(), "");
+  }
+  return out.str();
+}
+
+}  // namespace skylut::lut

@@ -1,0 +1,321 @@
+// write_table / read_table / read_table_metadata: the OpenEXR side of docs/lut_format.md.
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfStringAttribute.h>
+
+#include "lut_internal.hpp"
+
+namespace skylut::lut {
+namespace {
+
+using detail::fail;
+using detail::quote;
+
+std::string box_text(const Imath::Box2i& box) {
+  return std::string("(") + std::to_string(box.min.x) + ", " + std::to_string(box.min.y) + ") - (" +
+         std::to_string(box.max.x) + ", " + std::to_string(box.max.y) + ")";
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+const char* pixel_type_name(Imf::PixelType type) {
+  switch (type) {
+    case Imf::UINT: return "UINT";
+    case Imf::HALF: return "HALF";
+    case Imf::FLOAT: return "FLOAT";
+    default: return "unknown";
+  }
+}
+
+// Typed access to the skylut: attributes of a header; every message names the attribute.
+class AttributeReader {
+ public:
+  AttributeReader(const Imf::Header& header, const std::string& where)
+      : header_(header), where_(where) {}
+
+  template <class Attr>
+  const Attr* find(const char* name, const char* type) const {
+    const auto it = header_.find(name);
+    if (it == header_.end())
+      fail(where_, std::string(name) + ": missing; expected " + article(type) + " attribute");
+    const auto* typed = dynamic_cast<const Attr*>(&it.attribute());
+    if (!typed)
+      fail(where_, std::string(name) + ": attribute of type " + it.attribute().typeName() +
+                       "; expected " + type);
+    return typed;
+  }
+  int get_int(const char* name) const { return find<Imf::IntAttribute>(name, "int")->value(); }
+  double get_double(const char* name) const {
+    return find<Imf::DoubleAttribute>(name, "double")->value();
+  }
+  std::string get_string(const char* name) const {
+    return find<Imf::StringAttribute>(name, "string")->value();
+  }
+
+ private:
+  static std::string article(const char* type) {
+    return std::string(type[0] == 'i' ? "an " : "a ") + type;
+  }
+  const Imf::Header& header_;
+  const std::string& where_;
+};
+
+// Parses and validates the header of a table file (everything except the pixels).
+TableMetadata metadata_from_header(const Imf::Header& header, const std::string& where) {
+  const AttributeReader attrs(header, where);
+  TableMetadata meta;
+  // Versioning rule first: a file of another schema may lack or redefine anything below.
+  meta.schema_version = attrs.get_int("skylut:schema_version");
+  if (meta.schema_version != kSchemaVersion)
+    fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) +
+                    "; expected " + std::to_string(kSchemaVersion) +
+                    " (the schema this reader implements)");
+  const std::string table = attrs.get_string("skylut:table");
+  const auto kind = detail::parse_table_kind(table);
+  if (!kind)
+    fail(where, "skylut:table: " + quote(table) + "; expected \"transmittance\" or \"scattering\"");
+  meta.kind = *kind;
+  meta.mapping = attrs.get_string("skylut:mapping");
+  if (meta.mapping != kMappingId)
+    fail(where, "skylut:mapping: " + quote(meta.mapping) + "; expected " + quote(kMappingId));
+  meta.mapping_version = attrs.get_int("skylut:mapping_version");
+  if (meta.mapping_version != kMappingVersion)
+    fail(where, "skylut:mapping_version: " + std::to_string(meta.mapping_version) +
+                    "; expected " + std::to_string(kMappingVersion));
+
+  meta.size_r = attrs.get_int("skylut:size_r");
+  meta.size_mu = attrs.get_int("skylut:size_mu");
+  if (meta.kind == TableKind::scattering) {
+    meta.size_mu_s = attrs.get_int("skylut:size_mu_s");
+    meta.size_nu = attrs.get_int("skylut:size_nu");
+    meta.mu_s_min = attrs.get_double("skylut:mu_s_min");
+  }
+  meta.bottom_radius_m = attrs.get_double("skylut:bottom_radius_m");
+  meta.top_radius_m = attrs.get_double("skylut:top_radius_m");
+  meta.atmosphere_json = attrs.get_string("skylut:atmosphere");
+  meta.generator_version = attrs.get_string("skylut:generator_version");
+  meta.quadrature = attrs.get_string("skylut:quadrature");
+  meta.samples = attrs.get_int("skylut:samples");
+  const std::string precision = attrs.get_string("skylut:precision");
+  const auto p = detail::parse_precision(precision);
+  if (!p) fail(where, "skylut:precision: " + quote(precision) + "; expected \"float\" or \"half\"");
+  meta.precision = *p;
+  const std::string row_order = attrs.get_string("skylut:row_order");
+  if (row_order != kRowOrder)
+    fail(where, "skylut:row_order: " + quote(row_order) + "; expected " + quote(kRowOrder));
+  meta.content_hash = attrs.get_string("skylut:content_hash");
+  if (!detail::is_content_hash(meta.content_hash))
+    fail(where, "skylut:content_hash: " + quote(meta.content_hash) +
+                    "; expected \"sha256:\" followed by 64 lowercase hex digits");
+
+  detail::validate_metadata(meta, where);
+
+  // The image itself: one scanline image whose size and channels agree with the sizes.
+  if (header.hasTileDescription() || (header.hasType() && header.type() != Imf::SCANLINEIMAGE))
+    fail(where, "image type: " + (header.hasType() ? header.type() : std::string("tiled")) +
+                    "; expected a scanline image");
+  const Imath::Box2i expected_window(Imath::V2i(0, 0),
+                                     Imath::V2i(meta.width() - 1, meta.height() - 1));
+  const Imath::Box2i& data = header.dataWindow();
+  const long long data_w = static_cast<long long>(data.max.x) - data.min.x + 1;
+  const long long data_h = static_cast<long long>(data.max.y) - data.min.y + 1;
+  const std::string size_source =
+      meta.kind == TableKind::transmittance
+          ? "skylut:size_mu x skylut:size_r = " + std::to_string(meta.size_mu) + " x " +
+                std::to_string(meta.size_r)
+          : "(skylut:size_nu * skylut:size_mu_s) x (skylut:size_r * skylut:size_mu) = (" +
+                std::to_string(meta.size_nu) + " * " + std::to_string(meta.size_mu_s) +
+                ") x (" + std::to_string(meta.size_r) + " * " + std::to_string(meta.size_mu) +
+                ")";
+  if (data_w != meta.width() || data_h != meta.height())
+    fail(where, "image size: " + std::to_string(data_w) + " x " + std::to_string(data_h) +
+                    "; expected " + std::to_string(meta.width()) + " x " +
+                    std::to_string(meta.height()) + " (" + size_source + ")");
+  if (data != expected_window)
+    fail(where, "data window: " + box_text(data) + "; expected " + box_text(expected_window));
+  if (header.displayWindow() != expected_window)
+    fail(where, "display window: " + box_text(header.displayWindow()) + "; expected " +
+                    box_text(expected_window));
+  if (header.lineOrder() != Imf::INCREASING_Y)
+    fail(where, "line order: " +
+                    std::string(header.lineOrder() == Imf::DECREASING_Y ? "DECREASING_Y"
+                                                                        : "RANDOM_Y") +
+                    "; expected INCREASING_Y (row 0 is the first scanline)");
+
+  const std::vector<std::string> names = meta.channel_names();
+  const Imf::PixelType expected_type =
+      meta.precision == Precision::float16 ? Imf::HALF : Imf::FLOAT;
+  const Imf::ChannelList& channels = header.channels();
+  for (const std::string& name : names) {
+    const Imf::Channel* channel = channels.findChannel(name);
+    if (!channel)
+      fail(where, "channel " + name + ": missing; expected channels " + join(names));
+    if (channel->type != expected_type)
+      fail(where, "channel " + name + ": " + pixel_type_name(channel->type) + "; expected " +
+                      pixel_type_name(expected_type) + " (skylut:table " + to_string(meta.kind) +
+                      ", skylut:precision " + to_string(meta.precision) + ")");
+    if (channel->xSampling != 1 || channel->ySampling != 1)
+      fail(where, "channel " + name + ": sampling " + std::to_string(channel->xSampling) + "x" +
+                      std::to_string(channel->ySampling) + "; expected 1x1");
+  }
+  for (auto it = channels.begin(); it != channels.end(); ++it) {
+    const std::string name = it.name();
+    bool known = false;
+    for (const std::string& n : names) known = known || n == name;
+    if (!known) fail(where, "channel " + name + ": unexpected; expected only " + join(names));
+  }
+  return meta;
+}
+
+void check_exists(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    fail(path, "no such file; expected a skylut table (OpenEXR)");
+  if (std::filesystem::is_directory(status))
+    fail(path, "is a directory; expected a skylut table (OpenEXR)");
+}
+
+[[noreturn]] void fail_openexr(const std::filesystem::path& path, const std::exception& e) {
+  fail(path, std::string("not a readable OpenEXR file (") + e.what() +
+                 "); expected a complete scanline OpenEXR image");
+}
+
+}  // namespace
+
+std::string write_table(const std::filesystem::path& path, const Table& table,
+                        const WriteOptions& options) {
+  const std::string where = path.string();
+  const TableMetadata& meta = table.meta;
+  if (meta.kind == TableKind::transmittance && meta.precision == Precision::float16)
+    fail(where, "skylut:precision: half; expected float (a transmittance table is always FLOAT)");
+  detail::validate_metadata(meta, where);
+  const std::size_t count = detail::pixel_count(meta, where);
+  if (table.pixels.size() != count)
+    fail(where, "pixel count: " + std::to_string(table.pixels.size()) + "; expected " +
+                    std::to_string(count) + " (" + std::to_string(meta.width()) + " x " +
+                    std::to_string(meta.height()) + " x " + std::to_string(table.channels()) +
+                    " channels)");
+  detail::check_finite(meta, table.pixels.data(), where);
+  const std::string hash = content_hash(table);
+
+  const int width = meta.width();
+  const int height = meta.height();
+  const std::vector<std::string> names = meta.channel_names();
+  const std::size_t nc = names.size();
+  const bool half = meta.precision == Precision::float16;
+
+  // Half values are converted here, with the same Imath::half rounding the content hash uses.
+  std::vector<Imath::half> half_pixels;
+  if (half) {
+    half_pixels.reserve(count);
+    for (const float v : table.pixels) half_pixels.emplace_back(v);
+  }
+
+  detail::atomic_write(path, [&](const std::filesystem::path& temporary) {
+    Imf::Header header(width, height);
+    header.lineOrder() = Imf::INCREASING_Y;
+    header.compression() =
+        options.compression == Compression::zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION;
+    const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
+    for (const std::string& name : names) header.channels().insert(name, Imf::Channel(type));
+
+    header.insert("skylut:schema_version", Imf::IntAttribute(meta.schema_version));
+    header.insert("skylut:table", Imf::StringAttribute(to_string(meta.kind)));
+    header.insert("skylut:size_r", Imf::IntAttribute(meta.size_r));
+    header.insert("skylut:size_mu", Imf::IntAttribute(meta.size_mu));
+    if (meta.kind == TableKind::scattering) {
+      header.insert("skylut:size_mu_s", Imf::IntAttribute(meta.size_mu_s));
+      header.insert("skylut:size_nu", Imf::IntAttribute(meta.size_nu));
+      header.insert("skylut:mu_s_min", Imf::DoubleAttribute(meta.mu_s_min));
+    }
+    header.insert("skylut:bottom_radius_m", Imf::DoubleAttribute(meta.bottom_radius_m));
+    header.insert("skylut:top_radius_m", Imf::DoubleAttribute(meta.top_radius_m));
+    header.insert("skylut:atmosphere", Imf::StringAttribute(meta.atmosphere_json));
+    header.insert("skylut:mapping", Imf::StringAttribute(meta.mapping));
+    header.insert("skylut:mapping_version", Imf::IntAttribute(meta.mapping_version));
+    header.insert("skylut:generator_version", Imf::StringAttribute(meta.generator_version));
+    header.insert("skylut:quadrature", Imf::StringAttribute(meta.quadrature));
+    header.insert("skylut:samples", Imf::IntAttribute(meta.samples));
+    header.insert("skylut:precision", Imf::StringAttribute(to_string(meta.precision)));
+    header.insert("skylut:row_order", Imf::StringAttribute(kRowOrder));
+    header.insert("skylut:content_hash", Imf::StringAttribute(hash));
+
+    Imf::FrameBuffer frame;
+    const std::size_t value_size = half ? sizeof(Imath::half) : sizeof(float);
+    // OutputFile only reads through the slice pointers.
+    char* base = half ? reinterpret_cast<char*>(half_pixels.data())
+                      : reinterpret_cast<char*>(const_cast<float*>(table.pixels.data()));
+    for (std::size_t c = 0; c < nc; ++c)
+      frame.insert(names[c], Imf::Slice(type, base + c * value_size, nc * value_size,
+                                        nc * value_size * static_cast<std::size_t>(width)));
+    Imf::OutputFile out(temporary.c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writePixels(height);
+  });
+  return hash;
+}
+
+TableMetadata read_table_metadata(const std::filesystem::path& path) {
+  check_exists(path);
+  try {
+    Imf::InputFile file(path.c_str());
+    return metadata_from_header(file.header(), path.string());
+  } catch (const LutError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail_openexr(path, e);
+  }
+}
+
+Table read_table(const std::filesystem::path& path) {
+  check_exists(path);
+  const std::string where = path.string();
+  try {
+    Imf::InputFile file(path.c_str());
+    Table table;
+    table.meta = metadata_from_header(file.header(), where);
+    const TableMetadata& meta = table.meta;
+    const std::vector<std::string> names = meta.channel_names();
+    const std::size_t nc = names.size();
+    const std::size_t width = static_cast<std::size_t>(meta.width());
+    table.pixels.assign(detail::pixel_count(meta, where), 0.0f);
+    // HALF channels are converted to float exactly; the hash below rounds back to the same bits.
+    Imf::FrameBuffer frame;
+    char* base = reinterpret_cast<char*>(table.pixels.data());
+    for (std::size_t c = 0; c < nc; ++c)
+      frame.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float),
+                                        nc * sizeof(float), nc * sizeof(float) * width));
+    file.setFrameBuffer(frame);
+    file.readPixels(0, meta.height() - 1);
+
+    detail::check_finite(meta, table.pixels.data(), where);
+    const std::string actual = content_hash(table);
+    if (actual != meta.content_hash)
+      fail(where, "skylut:content_hash: " + meta.content_hash + "; expected " + actual +
+                      " (the hash of the pixel data: the pixels were modified or damaged)");
+    return table;
+  } catch (const LutError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail_openexr(path, e);
+  }
+}
+
+}  // namespace skylut::lut

@@ -1,0 +1,332 @@
+// The manifest of a baked directory, DIR/skylut.json (docs/lut_format.md "Manifest").
+#include <cerrno>
+#include <climits>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "lut_internal.hpp"
+
+namespace skylut::lut {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::fail;
+using detail::quote;
+using Json = nlohmann::ordered_json;
+
+constexpr TableKind kKinds[] = {TableKind::transmittance, TableKind::scattering};
+
+Json entry_to_json(const ManifestEntry& e) {
+  const TableMetadata& m = e.meta;
+  Json sizes = Json::object();
+  sizes["r"] = m.size_r;
+  sizes["mu"] = m.size_mu;
+  if (e.kind == TableKind::scattering) {
+    sizes["mu_s"] = m.size_mu_s;
+    sizes["nu"] = m.size_nu;
+  }
+  Json j = Json::object();
+  j["file"] = e.file;
+  j["width"] = m.width();
+  j["height"] = m.height();
+  j["sizes"] = sizes;
+  if (e.kind == TableKind::scattering) j["mu_s_min"] = m.mu_s_min;
+  j["precision"] = to_string(m.precision);
+  j["bytes"] = e.bytes;
+  j["sha256"] = e.sha256;
+  j["content_hash"] = m.content_hash;
+  return j;
+}
+
+std::string manifest_text(const Manifest& m, const std::string& where) {
+  Json atmosphere;
+  try {
+    atmosphere = Json::parse(m.atmosphere_json);
+  } catch (const Json::exception& e) {
+    fail(where, std::string("atmosphere: not valid JSON (") + e.what() +
+                    "); expected an atmosphere JSON");
+  }
+  Json tables = Json::object();
+  for (const ManifestEntry& e : m.tables) tables[to_string(e.kind)] = entry_to_json(e);
+  Json j = Json::object();
+  j["skylut_manifest_version"] = m.manifest_version;
+  j["generator_version"] = m.generator_version;
+  j["atmosphere"] = atmosphere;
+  j["tables"] = tables;
+  j["quadrature"] = Json{{"rule", m.quadrature},
+                         {"transmittance_samples", m.transmittance_samples},
+                         {"scattering_samples", m.scattering_samples}};
+  return j.dump(2) + "\n";
+}
+
+// Typed field access with JSON-path messages ("tables.scattering.sizes.mu: missing; ...").
+class Fields {
+ public:
+  Fields(const Json& object, std::string path, const std::string& where)
+      : object_(object), path_(std::move(path)), where_(where) {}
+
+  const Json& get(const char* key, const char* expected) const {
+    const auto it = object_.find(key);
+    if (it == object_.end()) fail(where_, name(key) + ": missing; expected " + expected);
+    return *it;
+  }
+  Fields object(const char* key) const {
+    const Json& v = get(key, "an object");
+    if (!v.is_object()) wrong(key, v, "an object");
+    return Fields(v, name(key), where_);
+  }
+  std::string string(const char* key) const {
+    const Json& v = get(key, "a string");
+    if (!v.is_string()) wrong(key, v, "a string");
+    return v.get<std::string>();
+  }
+  int integer(const char* key, long long min = INT_MIN) const {
+    const Json& v = get(key, "an integer");
+    if (!v.is_number_integer()) wrong(key, v, "an integer");
+    const std::string expected = min == INT_MIN ? "an int" : "an int >= " + std::to_string(min);
+    long long value = 0;
+    if (v.is_number_unsigned()) {
+      const auto u = v.get<unsigned long long>();
+      if (u > static_cast<unsigned long long>(INT_MAX)) wrong(key, v, expected);
+      value = static_cast<long long>(u);
+    } else {
+      value = v.get<long long>();
+    }
+    if (value > INT_MAX || value < min) wrong(key, v, expected);
+    return static_cast<int>(value);
+  }
+  std::uintmax_t unsigned_integer(const char* key) const {
+    const Json& v = get(key, "a non-negative integer");
+    if (!v.is_number_unsigned()) wrong(key, v, "a non-negative integer");
+    return static_cast<std::uintmax_t>(v.get<unsigned long long>());
+  }
+  double number(const char* key) const {
+    const Json& v = get(key, "a number");
+    if (!v.is_number()) wrong(key, v, "a number");
+    return v.get<double>();
+  }
+  const Json& json() const { return object_; }
+  std::string name(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  [[noreturn]] void wrong(const std::string& key, const Json& v,
+                          const std::string& expected) const {
+    std::string text = v.dump();
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
+    fail(where_, name(key) + ": " + text + "; expected " + expected);
+  }
+
+ private:
+  const Json& object_;
+  std::string path_;
+  const std::string& where_;
+};
+
+bool plain_file_name(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos &&
+         name.find('\0') == std::string::npos;
+}
+
+ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m,
+                              const std::string& where) {
+  ManifestEntry e;
+  e.kind = kind;
+  e.file = f.string("file");
+  if (!plain_file_name(e.file))
+    f.wrong("file", Json(e.file), "a file name inside the directory");
+  TableMetadata& meta = e.meta;
+  meta.kind = kind;
+  const Fields sizes = f.object("sizes");
+  meta.size_r = sizes.integer("r", 1);
+  meta.size_mu = sizes.integer("mu", 1);
+  if (kind == TableKind::scattering) {
+    meta.size_mu_s = sizes.integer("mu_s", 1);
+    meta.size_nu = sizes.integer("nu", 2);
+    if (meta.size_mu % 2 != 0)
+      sizes.wrong("mu", Json(meta.size_mu), "an even number (sky and ground halves)");
+    meta.mu_s_min = f.number("mu_s_min");
+    if (!(meta.mu_s_min >= -1.0 && meta.mu_s_min < 1.0))
+      f.wrong("mu_s_min", Json(meta.mu_s_min), "a value in [-1, 1)");
+  }
+  (void)detail::pixel_count(meta, where);
+  const int width = f.integer("width");
+  if (width != meta.width())
+    f.wrong("width", Json(width), std::to_string(meta.width()) + " (from sizes)");
+  const int height = f.integer("height");
+  if (height != meta.height())
+    f.wrong("height", Json(height), std::to_string(meta.height()) + " (from sizes)");
+  const std::string precision = f.string("precision");
+  const auto p = detail::parse_precision(precision);
+  if (!p || (kind == TableKind::transmittance && *p == Precision::float16))
+    f.wrong("precision", Json(precision),
+            kind == TableKind::transmittance ? "\"float\"" : "\"float\" or \"half\"");
+  meta.precision = *p;
+  e.bytes = f.unsigned_integer("bytes");
+  e.sha256 = f.string("sha256");
+  if (!detail::is_sha256_hex(e.sha256))
+    f.wrong("sha256", Json(e.sha256), "64 lowercase hex digits");
+  meta.content_hash = f.string("content_hash");
+  if (!detail::is_content_hash(meta.content_hash))
+    f.wrong("content_hash", Json(meta.content_hash), "\"sha256:\" + 64 lowercase hex digits");
+
+  // The fields the manifest holds once for all tables.
+  meta.atmosphere_json = m.atmosphere_json;
+  const Atmosphere atmosphere = parse_atmosphere_json(m.atmosphere_json, where);
+  meta.bottom_radius_m = atmosphere.bottom_radius_m;
+  meta.top_radius_m = atmosphere.top_radius_m;
+  meta.generator_version = m.generator_version;
+  meta.quadrature = m.quadrature;
+  meta.samples =
+      kind == TableKind::transmittance ? m.transmittance_samples : m.scattering_samples;
+  return e;
+}
+
+}  // namespace
+
+namespace detail {
+
+const char* table_file_name(TableKind kind) {
+  return kind == TableKind::transmittance ? kTransmittanceFile : kScatteringFile;
+}
+
+nlohmann::ordered_json load_manifest_json(const fs::path& dir) {
+  std::error_code ec;
+  const auto status = fs::status(dir, ec);
+  if (!fs::exists(status)) fail(dir, "no such directory; expected a baked directory");
+  if (!fs::is_directory(status)) fail(dir, "not a directory; expected a baked directory");
+  const fs::path file = dir / kManifestFile;
+  if (!fs::exists(file, ec))
+    fail(dir, std::string("no ") + kManifestFile + "; is this a baked directory?");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(file, std::string("cannot open for reading: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) fail(file, "read error");
+  try {
+    return Json::parse(text.str());
+  } catch (const Json::exception& e) {
+    fail(file, std::string("not valid JSON (") + e.what() +
+                   "); expected the manifest (docs/lut_format.md)");
+  }
+}
+
+void check_agrees_with_manifest(const Manifest& manifest, const TableMetadata& meta,
+                                const std::string& where) {
+  if (meta.generator_version != manifest.generator_version)
+    fail(where, "skylut:generator_version: " + quote(meta.generator_version) + "; expected " +
+                    quote(manifest.generator_version) + " (the manifest's generator_version)");
+  if (!same_atmosphere(meta.atmosphere_json, manifest.atmosphere_json))
+    fail(where, "skylut:atmosphere: differs from the manifest's atmosphere; expected the same "
+                "atmosphere for every table of the directory");
+  if (meta.quadrature != manifest.quadrature)
+    fail(where, "skylut:quadrature: " + quote(meta.quadrature) + "; expected " +
+                    quote(manifest.quadrature) + " (the manifest's quadrature.rule)");
+  const bool t = meta.kind == TableKind::transmittance;
+  const int samples = t ? manifest.transmittance_samples : manifest.scattering_samples;
+  if (meta.samples != samples)
+    fail(where, "skylut:samples: " + std::to_string(meta.samples) + "; expected " +
+                    std::to_string(samples) + " (the manifest's quadrature." +
+                    (t ? "transmittance_samples" : "scattering_samples") + ")");
+}
+
+}  // namespace detail
+
+Manifest write_manifest(const fs::path& dir, const Manifest& base) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) fail(dir, "not a directory; expected a baked directory");
+  Manifest m = base;
+  m.manifest_version = 1;
+  m.tables.clear();
+  for (const TableKind kind : kKinds) {
+    const fs::path file = dir / detail::table_file_name(kind);
+    if (!fs::exists(file, ec)) continue;
+    ManifestEntry e;
+    e.kind = kind;
+    e.file = detail::table_file_name(kind);
+    e.meta = read_table_metadata(file);
+    if (e.meta.kind != kind)
+      fail(file, std::string("skylut:table: ") + to_string(e.meta.kind) + "; expected " +
+                     to_string(kind) + " (from the file name)");
+    e.bytes = fs::file_size(file, ec);
+    if (ec) fail(file, "cannot read the file size: " + ec.message());
+    e.sha256 = file_sha256(file);
+    m.tables.push_back(std::move(e));
+  }
+  if (m.tables.empty())
+    fail(dir, std::string("no table files; expected ") + kTransmittanceFile + " and/or " +
+                  kScatteringFile);
+
+  // Fields left empty in `base` come from the tables; the rest must agree with them.
+  const TableMetadata& first = m.tables.front().meta;
+  if (m.generator_version.empty()) m.generator_version = first.generator_version;
+  if (m.atmosphere_json.empty()) m.atmosphere_json = first.atmosphere_json;
+  if (m.quadrature.empty()) m.quadrature = first.quadrature;
+  for (const ManifestEntry& e : m.tables) {
+    int& samples = e.kind == TableKind::transmittance ? m.transmittance_samples
+                                                      : m.scattering_samples;
+    if (samples == 0) samples = e.meta.samples;
+  }
+  try {
+    (void)parse_atmosphere_json(m.atmosphere_json, "manifest atmosphere");
+  } catch (const AtmosphereError& e) {
+    fail(dir / kManifestFile, std::string("atmosphere: does not parse (") + e.what() +
+                                  "); expected an atmosphere JSON");
+  }
+  for (const ManifestEntry& e : m.tables)
+    detail::check_agrees_with_manifest(m, e.meta, (dir / e.file).string());
+
+  const fs::path destination = dir / kManifestFile;
+  const std::string text = manifest_text(m, destination.string());
+  detail::atomic_write(destination, [&](const fs::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(std::string("cannot create: ") + std::strerror(errno));
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) throw std::runtime_error("write failed");
+  });
+  return m;
+}
+
+Manifest read_manifest(const fs::path& dir) {
+  const fs::path file = dir / kManifestFile;
+  const std::string where = file.string();
+  const Json json = detail::load_manifest_json(dir);
+  if (!json.is_object())
+    fail(where, "top level: " + std::string(json.type_name()) + "; expected an object");
+  const Fields top(json, "", where);
+  Manifest m;
+  m.manifest_version = top.integer("skylut_manifest_version");
+  if (m.manifest_version != 1)
+    fail(where, "skylut_manifest_version: " + std::to_string(m.manifest_version) +
+                    "; expected 1");
+  m.generator_version = top.string("generator_version");
+  const Fields atmosphere = top.object("atmosphere");
+  try {
+    m.atmosphere_json =
+        atmosphere_to_json(parse_atmosphere_json(atmosphere.json().dump(), "atmosphere"));
+  } catch (const AtmosphereError& e) {
+    fail(where, std::string("atmosphere: does not parse (") + e.what() +
+                    "); expected an atmosphere (docs/atmosphere_format.md)");
+  }
+  const Fields quadrature = top.object("quadrature");
+  m.quadrature = quadrature.string("rule");
+  m.transmittance_samples = quadrature.integer("transmittance_samples", 0);
+  m.scattering_samples = quadrature.integer("scattering_samples", 0);
+
+  const Fields tables = top.object("tables");
+  if (tables.json().empty())
+    fail(where, "tables: {}; expected at least one of \"transmittance\", \"scattering\"");
+  for (auto it = tables.json().begin(); it != tables.json().end(); ++it) {
+    const auto kind = detail::parse_table_kind(it.key());
+    if (!kind)
+      fail(where, "tables." + it.key() + ": unknown table; expected \"transmittance\" or "
+                  "\"scattering\"");
+    m.tables.push_back(entry_from_json(*kind, tables.object(it.key().c_str()), m, where));
+  }
+  return m;
+}
+
+}  // namespace skylut::lut

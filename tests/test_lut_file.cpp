@@ -1,0 +1,978 @@
+// Table files and baked directories (docs/lut_format.md): round trips, byte reproducibility,
+// rejection of damaged or foreign files, atomic writes, the manifest and `check`.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <nlohmann/json.hpp>
+
+#include "skylut/atmosphere.hpp"
+#include "skylut/lut_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace skylut::lut;
+using Json = nlohmann::ordered_json;
+
+// --- helpers ---------------------------------------------------------------------------------
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::vector<std::string> directory_entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A distinct, finite value for every (x, y, channel): a swapped axis, flipped row order or
+// permuted channel changes what comes back.
+float pattern(int x, int y, int c) {
+  return static_cast<float>((y * 1000 + x * 10 + c + 1) * 1e-5);
+}
+
+const std::string& earth_json() {
+  static const std::string json = skylut::atmosphere_to_json(skylut::preset_atmosphere("earth"));
+  return json;
+}
+
+TableMetadata base_meta(TableKind kind) {
+  const skylut::Atmosphere a = skylut::preset_atmosphere("earth");
+  TableMetadata m;
+  m.kind = kind;
+  m.bottom_radius_m = a.bottom_radius_m;
+  m.top_radius_m = a.top_radius_m;
+  m.atmosphere_json = earth_json();
+  m.generator_version = "0.1.0";
+  m.quadrature = "gauss-legendre-8-geometric";
+  if (kind == TableKind::transmittance) {
+    m.size_r = 5;   // height
+    m.size_mu = 8;  // width (even: sky and ground halves)
+    m.samples = 96;
+  } else {
+    m.size_r = 3;
+    m.size_mu = 4;    // height = 12
+    m.size_mu_s = 5;
+    m.size_nu = 2;    // width = 10
+    m.mu_s_min = -0.25;
+    m.samples = 48;
+  }
+  return m;
+}
+
+Table make_table(TableKind kind, Precision precision = Precision::float32,
+                 const std::function<float(int, int, int)>& f = pattern) {
+  Table t;
+  t.meta = base_meta(kind);
+  t.meta.precision = precision;
+  const int w = t.meta.width(), h = t.meta.height(), nc = t.channels();
+  t.pixels.resize(static_cast<std::size_t>(w) * h * nc);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < nc; ++c)
+        t.pixels[(static_cast<std::size_t>(y) * w + x) * nc + c] = f(x, y, c);
+  return t;
+}
+
+// An EXR file as OpenEXR sees it, for rewriting files behind write_table's back.
+struct RawExr {
+  Imf::Header header;
+  std::map<std::string, std::vector<float>> channels;  // row-major, one vector per channel
+  int width = 0;
+  int height = 0;
+};
+
+RawExr read_raw(const fs::path& path) {
+  Imf::InputFile in(path.c_str());
+  RawExr raw;
+  raw.header = in.header();
+  const Imath::Box2i dw = in.header().dataWindow();
+  raw.width = dw.max.x - dw.min.x + 1;
+  raw.height = dw.max.y - dw.min.y + 1;
+  Imf::FrameBuffer fb;
+  for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {
+    auto& v = raw.channels[it.name()];
+    v.assign(static_cast<std::size_t>(raw.width) * raw.height, 0.0f);
+    fb.insert(it.name(), Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(v.data()), sizeof(float),
+                                    sizeof(float) * static_cast<std::size_t>(raw.width)));
+  }
+  in.setFrameBuffer(fb);
+  in.readPixels(dw.min.y, dw.max.y);
+  return raw;
+}
+
+// Writes `raw` with the channel list of its header, each channel as the type the header gives
+// it; channels without data in `raw.channels` are zero.
+void write_raw(const fs::path& path, RawExr raw) {
+  Imf::FrameBuffer fb;
+  std::map<std::string, std::vector<Imath::half>> halves;
+  const std::size_t n = static_cast<std::size_t>(raw.width) * raw.height;
+  for (auto it = raw.header.channels().begin(); it != raw.header.channels().end(); ++it) {
+    auto& v = raw.channels[it.name()];
+    v.resize(n, 0.0f);
+    if (it.channel().type == Imf::HALF) {
+      auto& h = halves[it.name()];
+      for (const float x : v) h.emplace_back(x);
+      fb.insert(it.name(), Imf::Slice(Imf::HALF, reinterpret_cast<char*>(h.data()),
+                                      sizeof(Imath::half),
+                                      sizeof(Imath::half) * static_cast<std::size_t>(raw.width)));
+    } else {
+      fb.insert(it.name(), Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(v.data()),
+                                      sizeof(float),
+                                      sizeof(float) * static_cast<std::size_t>(raw.width)));
+    }
+  }
+  Imf::OutputFile out(path.c_str(), raw.header);
+  out.setFrameBuffer(fb);
+  out.writePixels(raw.height);
+}
+
+// Header::erase of OpenEXR 3.1.5 leaks the attribute (found by ASan): rebuild the header
+// without it instead.
+void erase_attr(Imf::Header& h, const char* name) {
+  Imf::Header copy(h.displayWindow(), h.dataWindow());
+  for (auto it = h.begin(); it != h.end(); ++it)
+    if (std::strcmp(it.name(), name) != 0) copy.insert(it.name(), it.attribute());
+  h = copy;
+}
+
+template <class Attr, class V>
+void set_attr(Imf::Header& h, const char* name, const V& value) {
+  erase_attr(h, name);  // insert() refuses to change an attribute's type
+  h.insert(name, Attr(value));
+}
+
+void set_channels(RawExr& raw, const std::vector<std::string>& names, Imf::PixelType type) {
+  Imf::ChannelList list;
+  for (const std::string& n : names) list.insert(n, Imf::Channel(type));
+  raw.header.channels() = list;
+}
+
+// EXPECT that `fn` throws LutError whose message contains every one of `parts`.
+void expect_lut_error(const std::function<void()>& fn, const std::vector<std::string>& parts) {
+  try {
+    fn();
+    ADD_FAILURE() << "expected LutError containing \"" << parts.front() << "\"";
+  } catch (const LutError& e) {
+    const std::string msg = e.what();
+    for (const std::string& p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos) << "message: " << msg << "\nmissing: " << p;
+  }
+}
+
+class LutFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static int counter = 0;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("skylut_lut_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
+            "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  // Writes a good table to NAME, rewrites it through OpenEXR after `mutate` as NAME-bad.exr.
+  fs::path rewritten(TableKind kind, const std::function<void(RawExr&)>& mutate,
+                     Precision precision = Precision::float32) {
+    const fs::path good = path("good.exr");
+    write_table(good, make_table(kind, precision));
+    RawExr raw = read_raw(good);
+    mutate(raw);
+    const fs::path bad = path("bad.exr");
+    write_raw(bad, raw);
+    return bad;
+  }
+
+  Manifest base_manifest() const {
+    Manifest m;
+    m.generator_version = "0.1.0";
+    m.atmosphere_json = earth_json();
+    m.quadrature = "gauss-legendre-8-geometric";
+    m.transmittance_samples = 96;
+    m.scattering_samples = 48;
+    return m;
+  }
+
+  fs::path baked_dir(Compression compression = Compression::zip) {
+    const fs::path d = path("baked");
+    fs::create_directories(d);
+    write_table(d / kTransmittanceFile, make_table(TableKind::transmittance), {compression});
+    write_table(d / kScatteringFile, make_table(TableKind::scattering), {compression});
+    write_manifest(d, base_manifest());
+    return d;
+  }
+
+  fs::path dir_;
+};
+
+// --- metadata helpers ------------------------------------------------------------------------
+
+TEST(LutMetadata, SizesAndChannelsFollowTheSpec) {
+  TableMetadata t = base_meta(TableKind::transmittance);
+  EXPECT_EQ(t.width(), 8);   // size_mu
+  EXPECT_EQ(t.height(), 5);  // size_r
+  EXPECT_EQ(t.channel_names(), (std::vector<std::string>{"optical_depth.R", "optical_depth.G",
+                                                         "optical_depth.B"}));
+  TableMetadata s = base_meta(TableKind::scattering);
+  EXPECT_EQ(s.width(), 10);   // size_nu * size_mu_s
+  EXPECT_EQ(s.height(), 12);  // size_r * size_mu
+  EXPECT_EQ(s.channel_names(), (std::vector<std::string>{"rayleigh.R", "rayleigh.G", "rayleigh.B",
+                                                         "mie.R", "mie.G", "mie.B"}));
+  EXPECT_STREQ(to_string(TableKind::scattering), "scattering");
+  EXPECT_STREQ(to_string(Precision::float16), "half");
+  EXPECT_STREQ(to_string(Precision::float32), "float");
+}
+
+// --- content hash ----------------------------------------------------------------------------
+
+TEST(LutHash, MatchesIndependentlyComputedSha256) {
+  // 4 x 1 transmittance texels, 3 channels: v_i = i / 4;
+  // python3: hashlib.sha256(struct.pack('<12f', *[i * 0.25 for i in range(12)])).hexdigest()
+  Table t;
+  t.meta = base_meta(TableKind::transmittance);
+  t.meta.size_r = 1;
+  t.meta.size_mu = 4;
+  for (int i = 0; i < 12; ++i) t.pixels.push_back(static_cast<float>(i) * 0.25f);
+  EXPECT_EQ(content_hash(t),
+            "sha256:7a3c06cfb2fbaf0c864167c11e30fda1f77447e3998d704800da475236c7d7d3");
+
+  // 2 x 4 scattering texels, 6 channels: v_i = (i - 24) / 2; struct '<48f' and '<48e'.
+  Table s;
+  s.meta = base_meta(TableKind::scattering);
+  s.meta.size_r = 1;
+  s.meta.size_mu = 4;
+  s.meta.size_mu_s = 1;
+  s.meta.size_nu = 2;
+  for (int i = 0; i < 48; ++i) s.pixels.push_back(static_cast<float>(i - 24) * 0.5f);
+  EXPECT_EQ(content_hash(s),
+            "sha256:47e142906a91554c99dea8794079ef774f627b5102b1f21bd37c367238c2c074");
+  s.meta.precision = Precision::float16;
+  EXPECT_EQ(content_hash(s),
+            "sha256:26ea28cc611bc55bd96268a5880862e27271853acb37538fce9987c09a43d502");
+
+  s.pixels.pop_back();
+  EXPECT_THROW(content_hash(s), LutError);
+}
+
+TEST_F(LutFile, FileSha256MatchesSha256sum) {
+  write_bytes(path("abc"), "abc");
+  EXPECT_EQ(file_sha256(path("abc")),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  expect_lut_error([&] { file_sha256(path("nope")); }, {"nope"});
+}
+
+// --- round trips -----------------------------------------------------------------------------
+
+TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
+  const Table t = make_table(TableKind::transmittance);
+  const fs::path p = path("transmittance.exr");
+  const std::string hash = write_table(p, t, {Compression::none});
+  EXPECT_EQ(hash, content_hash(t));
+  EXPECT_EQ(hash.rfind("sha256:", 0), 0u);
+  EXPECT_EQ(hash.size(), 71u);
+
+  const Table back = read_table(p);
+  const TableMetadata& m = back.meta;
+  EXPECT_EQ(m.schema_version, 1);
+  EXPECT_EQ(m.kind, TableKind::transmittance);
+  EXPECT_EQ(m.size_r, 5);
+  EXPECT_EQ(m.size_mu, 8);
+  EXPECT_EQ(m.bottom_radius_m, 6360000.0);
+  EXPECT_EQ(m.top_radius_m, 6460000.0);
+  EXPECT_EQ(m.atmosphere_json, earth_json());
+  EXPECT_EQ(m.mapping, "skylut-bruneton-split-horizon");
+  EXPECT_EQ(m.mapping_version, 1);
+  EXPECT_EQ(m.generator_version, "0.1.0");
+  EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
+  EXPECT_EQ(m.samples, 96);
+  EXPECT_EQ(m.precision, Precision::float32);
+  EXPECT_EQ(m.content_hash, hash);
+  EXPECT_EQ(back.pixels, t.pixels);  // bit-exact floats
+  EXPECT_EQ(back.at(7, 4, 2), pattern(7, 4, 2));
+
+  const TableMetadata header_only = read_table_metadata(p);
+  EXPECT_EQ(header_only.content_hash, hash);
+  EXPECT_EQ(header_only.size_mu, 8);
+
+  // Independently of read_table: OpenEXR by channel name, and the raw bytes of the file.
+  const RawExr raw = read_raw(p);
+  EXPECT_EQ(raw.width, 8);
+  EXPECT_EQ(raw.height, 5);
+  EXPECT_EQ(raw.header.lineOrder(), Imf::INCREASING_Y);
+  EXPECT_EQ(raw.header.compression(), Imf::NO_COMPRESSION);
+  EXPECT_EQ(raw.header.displayWindow(), raw.header.dataWindow());
+  EXPECT_EQ(raw.header.dataWindow().min, Imath::V2i(0, 0));
+  const char* names[] = {"optical_depth.R", "optical_depth.G", "optical_depth.B"};
+  EXPECT_EQ(raw.channels.size(), 3u);  // exactly these, no plain R, G, B
+  for (int c = 0; c < 3; ++c) {
+    ASSERT_NE(raw.header.channels().findChannel(names[c]), nullptr);
+    EXPECT_EQ(raw.header.channels().findChannel(names[c])->type, Imf::FLOAT);
+    for (int y = 0; y < 5; ++y)
+      for (int x = 0; x < 8; ++x)
+        EXPECT_EQ(raw.channels.at(names[c])[static_cast<std::size_t>(y) * 8 + x],
+                  pattern(x, y, c)) << names[c] << " " << x << "," << y;
+  }
+  // Uncompressed scanline chunks are [int32 y][int32 bytes][optical_depth.B row]
+  // [optical_depth.G row][optical_depth.R row] (channels sorted by name) and come last in the
+  // file: the first chunk must be row 0.
+  const std::string bytes = read_bytes(p);
+  const std::size_t chunk = 8 + 3 * 4 * 8;
+  ASSERT_GT(bytes.size(), 5 * chunk);
+  const std::size_t first = bytes.size() - 5 * chunk;
+  std::int32_t y0 = -1;
+  std::memcpy(&y0, bytes.data() + first, 4);
+  EXPECT_EQ(y0, 0);
+  float b00 = 0.0f;
+  std::memcpy(&b00, bytes.data() + first + 8, 4);
+  EXPECT_EQ(b00, pattern(0, 0, 2));  // channel optical_depth.B of texel (0, 0)
+  float r_last = 0.0f;
+  std::memcpy(&r_last, bytes.data() + bytes.size() - 4, 4);
+  EXPECT_EQ(r_last, pattern(7, 4, 0));  // channel optical_depth.R of texel (7, 4)
+}
+
+TEST_F(LutFile, ScatteringRoundTripKeepsMetadataAndChannelMeaning) {
+  const Table t = make_table(TableKind::scattering);
+  const fs::path p = path("scattering.exr");
+  const std::string hash = write_table(p, t);
+  const Table back = read_table(p);
+  const TableMetadata& m = back.meta;
+  EXPECT_EQ(m.kind, TableKind::scattering);
+  EXPECT_EQ(m.size_r, 3);
+  EXPECT_EQ(m.size_mu, 4);
+  EXPECT_EQ(m.size_mu_s, 5);
+  EXPECT_EQ(m.size_nu, 2);
+  EXPECT_EQ(m.mu_s_min, -0.25);
+  EXPECT_EQ(m.samples, 48);
+  EXPECT_EQ(m.atmosphere_json, earth_json());
+  EXPECT_EQ(m.precision, Precision::float32);
+  EXPECT_EQ(m.content_hash, hash);
+  EXPECT_EQ(back.pixels, t.pixels);
+
+  const RawExr raw = read_raw(p);
+  EXPECT_EQ(raw.width, 10);
+  EXPECT_EQ(raw.height, 12);
+  EXPECT_EQ(raw.header.compression(), Imf::ZIP_COMPRESSION);
+  const auto names = t.meta.channel_names();
+  EXPECT_EQ(raw.channels.size(), 6u);
+  for (int c = 0; c < 6; ++c)
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 10; ++x)
+        ASSERT_EQ(raw.channels.at(names[c])[static_cast<std::size_t>(y) * 10 + x],
+                  pattern(x, y, c)) << names[c];
+  // Attribute types as the spec's table says.
+  EXPECT_NE(raw.header.findTypedAttribute<Imf::IntAttribute>("skylut:size_nu"), nullptr);
+  EXPECT_NE(raw.header.findTypedAttribute<Imf::DoubleAttribute>("skylut:mu_s_min"), nullptr);
+  EXPECT_NE(raw.header.findTypedAttribute<Imf::StringAttribute>("skylut:atmosphere"), nullptr);
+  EXPECT_EQ(raw.header.findTypedAttribute<Imf::StringAttribute>("skylut:row_order")->value(),
+            "first-scanline-is-row-0");
+  // Only the spec's attributes and OpenEXR's required ones.
+  for (auto it = raw.header.begin(); it != raw.header.end(); ++it) {
+    const std::string name = it.name();
+    EXPECT_TRUE(name.rfind("skylut:", 0) == 0 || name == "channels" || name == "compression" ||
+                name == "dataWindow" || name == "displayWindow" || name == "lineOrder" ||
+                name == "pixelAspectRatio" || name == "screenWindowCenter" ||
+                name == "screenWindowWidth")
+        << name;
+  }
+}
+
+TEST_F(LutFile, IdenticalTablesGiveByteIdenticalFiles) {
+  for (const Compression c : {Compression::zip, Compression::none}) {
+    for (const TableKind k : {TableKind::transmittance, TableKind::scattering}) {
+      const Table t = make_table(k);
+      write_table(path("a.exr"), t, {c});
+      const std::string first = read_bytes(path("a.exr"));
+      write_table(path("b.exr"), t, {c});
+      write_table(path("a.exr"), t, {c});  // overwrite in place
+      EXPECT_FALSE(first.empty());
+      EXPECT_EQ(first, read_bytes(path("b.exr")));
+      EXPECT_EQ(first, read_bytes(path("a.exr")));
+    }
+  }
+  // ...and a different texel gives a different file and hash.
+  Table t = make_table(TableKind::transmittance);
+  const std::string h1 = write_table(path("a.exr"), t);
+  t.pixels[5] += 1e-3f;
+  const std::string h2 = write_table(path("b.exr"), t);
+  EXPECT_NE(h1, h2);
+  EXPECT_NE(read_bytes(path("a.exr")), read_bytes(path("b.exr")));
+}
+
+TEST_F(LutFile, HalfScatteringRoundTripRoundsToHalf) {
+  const auto f = [](int x, int y, int c) { return 0.1f + pattern(x, y, c) * 3.7f; };
+  const Table t = make_table(TableKind::scattering, Precision::float16, f);
+  const fs::path p = path("half.exr");
+  const std::string hash = write_table(p, t);
+  const Table back = read_table(p);
+  EXPECT_EQ(back.meta.precision, Precision::float16);
+  EXPECT_EQ(back.meta.content_hash, hash);
+  ASSERT_EQ(back.pixels.size(), t.pixels.size());
+  int rounded = 0;
+  for (std::size_t i = 0; i < t.pixels.size(); ++i) {
+    const float expected = static_cast<float>(Imath::half(t.pixels[i]));
+    EXPECT_EQ(back.pixels[i], expected) << i;
+    rounded += expected != t.pixels[i];
+  }
+  EXPECT_GT(rounded, 0);  // the pattern really exercises rounding
+  // The file holds HALF channels, and the half-rounded table hashes to the same value.
+  const RawExr raw = read_raw(p);
+  EXPECT_EQ(raw.header.channels().findChannel("mie.B")->type, Imf::HALF);
+  EXPECT_EQ(content_hash(back), hash);
+  // A value that overflows half is refused.
+  Table big = t;
+  big.pixels[7] = 70000.0f;
+  expect_lut_error([&] { write_table(path("big.exr"), big); },
+                   {"big.exr", "x=1", "y=0", "rayleigh.G", "70000", "half"});
+}
+
+TEST_F(LutFile, HalfTransmittanceIsRefusedAndRejected) {
+  expect_lut_error([&] {
+    write_table(path("t.exr"), make_table(TableKind::transmittance, Precision::float16));
+  }, {"t.exr", "skylut:precision", "half"});
+  EXPECT_FALSE(fs::exists(path("t.exr")));
+  // HALF channels declared as float, and declared as half: both rejected.
+  const fs::path bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_channels(raw, {"optical_depth.R", "optical_depth.G", "optical_depth.B"}, Imf::HALF);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "channel", "HALF", "expected FLOAT"});
+  const fs::path bad2 = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_channels(raw, {"optical_depth.R", "optical_depth.G", "optical_depth.B"}, Imf::HALF);
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:precision", std::string("half"));
+  });
+  expect_lut_error([&] { read_table_metadata(bad2); }, {"bad.exr", "skylut:precision", "half"});
+}
+
+// --- rejection of damaged and foreign files --------------------------------------------------
+
+TEST_F(LutFile, RejectsFilesThatAreNotExr) {
+  write_bytes(path("text.exr"), "this is not an OpenEXR file\n");
+  expect_lut_error([&] { read_table(path("text.exr")); }, {"text.exr", "OpenEXR"});
+  expect_lut_error([&] { read_table_metadata(path("text.exr")); }, {"text.exr"});
+  expect_lut_error([&] { read_table(path("missing.exr")); }, {"missing.exr", "no such file"});
+  expect_lut_error([&] { read_table(dir_); }, {"directory"});
+}
+
+TEST_F(LutFile, RejectsATruncatedFile) {
+  const fs::path p = path("t.exr");
+  write_table(p, make_table(TableKind::scattering));
+  fs::resize_file(p, fs::file_size(p) / 2);
+  expect_lut_error([&] { read_table(p); }, {"t.exr"});
+  // Truncated inside the header too.
+  fs::resize_file(p, 40);
+  expect_lut_error([&] { read_table_metadata(p); }, {"t.exr"});
+}
+
+TEST_F(LutFile, RejectsAFlippedPixelByteByContentHash) {
+  const fs::path p = path("t.exr");
+  write_table(p, make_table(TableKind::transmittance), {Compression::none});
+  std::string bytes = read_bytes(p);
+  bytes[bytes.size() - 4] ^= 0x01;  // lowest mantissa bit of optical_depth.R at texel (7, 4)
+  write_bytes(p, bytes);
+  EXPECT_NO_THROW(read_table_metadata(p));  // the header is intact
+  expect_lut_error([&] { read_table(p); }, {"t.exr", "skylut:content_hash", "modified"});
+}
+
+TEST_F(LutFile, RejectsAChangedTexelUnderTheOldHash) {
+  const fs::path bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    raw.channels["mie.G"][3] *= 2.0f;
+  });
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:content_hash"});
+}
+
+TEST_F(LutFile, RejectsOtherSchemaVersions) {
+  const fs::path bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 2);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:schema_version: 2; expected 1"});
+  const fs::path bad2 = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    erase_attr(raw.header, "skylut:schema_version");
+  });
+  expect_lut_error([&] { read_table_metadata(bad2); },
+                   {"skylut:schema_version: missing; expected an int"});
+}
+
+TEST_F(LutFile, RejectsUnknownTableAndMapping) {
+  auto bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:table", std::string("irradiance"));
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:table: \"irradiance\"; expected"});
+  bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:mapping", std::string("linear"));
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping: \"linear\"; expected"});
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 3);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 3; expected 1"});
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:row_order", std::string("flipped"));
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:row_order"});
+}
+
+TEST_F(LutFile, RejectsMissingAttributes) {
+  // Common ones in both tables, scattering-only ones in scattering tables.
+  for (const char* name : {"skylut:quadrature", "skylut:content_hash", "skylut:atmosphere",
+                           "skylut:samples", "skylut:bottom_radius_m", "skylut:precision"}) {
+    const fs::path bad = rewritten(TableKind::transmittance, [&](RawExr& raw) {
+      erase_attr(raw.header, name);
+    });
+    expect_lut_error([&] { read_table_metadata(bad); },
+                     {"bad.exr", std::string(name) + ": missing"});
+  }
+  for (const char* name : {"skylut:size_mu_s", "skylut:size_nu", "skylut:mu_s_min"}) {
+    const fs::path bad = rewritten(TableKind::scattering, [&](RawExr& raw) {
+      erase_attr(raw.header, name);
+    });
+    expect_lut_error([&] { read_table(bad); }, {std::string(name) + ": missing"});
+  }
+  // A transmittance table needs none of the scattering-only ones; unknown skylut: attributes
+  // are ignored.
+  const fs::path ok = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:future_field", std::string("x"));
+  });
+  EXPECT_NO_THROW(read_table(ok));
+}
+
+TEST_F(LutFile, RejectsAttributesOfTheWrongType) {
+  auto bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::DoubleAttribute>(raw.header, "skylut:size_r", 5.0);
+  });
+  expect_lut_error([&] { read_table(bad); },
+                   {"skylut:size_r: attribute of type double; expected int"});
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::FloatAttribute>(raw.header, "skylut:mu_s_min", -0.25f);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mu_s_min", "float; expected double"});
+}
+
+TEST_F(LutFile, RejectsSizesThatDisagreeWithTheImage) {
+  auto bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:size_r", 4);
+  });
+  expect_lut_error([&] { read_table_metadata(bad); },
+                   {"bad.exr", "image size: 8 x 5; expected 8 x 4"});
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:size_nu", 1);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:size_nu: 1; expected >= 2"});
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:size_mu_s", 10);
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:size_nu", 1);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:size_nu"});
+}
+
+TEST_F(LutFile, RejectsMissingOrExtraChannels) {
+  auto bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_channels(raw, {"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.B"}, Imf::FLOAT);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "channel mie.G: missing"});
+  bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_channels(raw, {"optical_depth.R", "optical_depth.G", "optical_depth.B", "A"}, Imf::FLOAT);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"channel A: unexpected"});
+}
+
+TEST_F(LutFile, RejectsNanAndInfTexels) {
+  auto bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    raw.channels["mie.G"][2 * 10 + 3] = std::numeric_limits<float>::quiet_NaN();  // (3, 2)
+  });
+  expect_lut_error([&] { read_table(bad); },
+                   {"bad.exr", "x=3", "y=2", "channel mie.G", "nan", "expected a finite value"});
+  bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    // Texel (7, 4), the last one.
+    raw.channels["optical_depth.R"][4 * 8 + 7] = -std::numeric_limits<float>::infinity();
+  });
+  expect_lut_error([&] { read_table(bad); }, {"x=7", "y=4", "channel optical_depth.R", "-inf"});
+}
+
+TEST_F(LutFile, RejectsAnAtmosphereThatDoesNotParseOrDisagreesWithTheRadii) {
+  auto bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:atmosphere", std::string("{\"x\": "));
+  });
+  expect_lut_error([&] { read_table_metadata(bad); }, {"bad.exr", "skylut:atmosphere"});
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::DoubleAttribute>(raw.header, "skylut:top_radius_m", 6470000.0);
+  });
+  expect_lut_error([&] { read_table_metadata(bad); },
+                   {"skylut:top_radius_m: 6470000; expected 6460000"});
+}
+
+// --- writing: validation and atomicity -------------------------------------------------------
+
+TEST_F(LutFile, WriteValidatesTheTable) {
+  Table t = make_table(TableKind::scattering);
+  t.pixels.pop_back();
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"s.exr", "pixel count"});
+  t = make_table(TableKind::scattering);
+  t.meta.size_mu = 3;
+  t.pixels.resize(static_cast<std::size_t>(t.meta.width()) * t.meta.height() * 6, 0.5f);
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:size_mu: 3; expected an even"});
+  t = make_table(TableKind::transmittance);
+  t.meta.size_r = 0;
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:size_r: 0; expected > 0"});
+  t = make_table(TableKind::transmittance);
+  t.meta.bottom_radius_m = 6371000.0;
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:bottom_radius_m"});
+  t = make_table(TableKind::transmittance);
+  t.meta.atmosphere_json = "not json";
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:atmosphere"});
+  t = make_table(TableKind::transmittance);
+  t.meta.samples = 0;
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:samples"});
+  t = make_table(TableKind::transmittance);
+  t.meta.schema_version = 2;
+  expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:schema_version"});
+  EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{});
+}
+
+TEST_F(LutFile, WriteRejectsAnOddOrTooSmallTransmittanceSizeMu) {
+  // The transmittance table is split at the horizon like the scattering table: size_mu is even
+  // and >= 4. The pixel count matches the size each time, so only size_mu is wrong.
+  for (const int size_mu : {7, 5, 3, 1, 2}) {
+    Table t = make_table(TableKind::transmittance);
+    t.meta.size_mu = size_mu;
+    t.pixels.assign(static_cast<std::size_t>(t.meta.width()) * t.meta.height() * 3, 0.5f);
+    expect_lut_error([&] { write_table(path("t.exr"), t); },
+                     {"t.exr", "skylut:size_mu: " + std::to_string(size_mu) +
+                                   "; expected an even number >= 4"});
+  }
+  EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{});
+  // The smallest valid one is written and reads back.
+  Table t = make_table(TableKind::transmittance);
+  t.meta.size_mu = 4;
+  t.pixels.assign(static_cast<std::size_t>(4) * t.meta.height() * 3, 0.5f);
+  EXPECT_NO_THROW(write_table(path("t.exr"), t));
+  EXPECT_EQ(read_table(path("t.exr")).meta.size_mu, 4);
+  // A file with an odd size_mu whose image agrees with it (as a writer of the old format would
+  // produce) is rejected by the reader too.
+  const fs::path bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    raw.width = 7;
+    raw.header.dataWindow() = Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(6, 4));
+    raw.header.displayWindow() = raw.header.dataWindow();
+    for (auto& [name, v] : raw.channels) {
+      std::vector<float> cut;
+      for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 7; ++x) cut.push_back(v[static_cast<std::size_t>(y) * 8 + x]);
+      v = cut;
+    }
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:size_mu", 7);
+  });
+  ASSERT_EQ(read_raw(bad).width, 7);
+  expect_lut_error([&] { read_table_metadata(bad); },
+                   {"bad.exr", "skylut:size_mu: 7; expected an even"});
+}
+
+TEST_F(LutFile, FailedWriteLeavesTheExistingFileAndNoTemporary) {
+  const fs::path p = path("t.exr");
+  write_table(p, make_table(TableKind::transmittance));
+  const std::string good = read_bytes(p);
+
+  Table nan = make_table(TableKind::transmittance);
+  nan.pixels[(2 * 8 + 3) * 3 + 1] = std::numeric_limits<float>::quiet_NaN();  // (3, 2), channel 1
+  expect_lut_error([&] { write_table(p, nan); },
+                   {"t.exr", "x=3", "y=2", "channel optical_depth.G", "nan"});
+  EXPECT_EQ(read_bytes(p), good);
+  EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{"t.exr"});
+  EXPECT_NO_THROW(read_table(p));
+
+  // A failure after the temporary exists: the destination is a directory, rename() fails.
+  fs::create_directories(path("occupied.exr"));
+  expect_lut_error([&] { write_table(path("occupied.exr"), make_table(TableKind::transmittance)); },
+                   {"occupied.exr", "cannot write"});
+  EXPECT_EQ(directory_entries(dir_), (std::vector<std::string>{"occupied.exr", "t.exr"}));
+  EXPECT_TRUE(fs::is_empty(path("occupied.exr")));
+}
+
+TEST_F(LutFile, UnwritableDirectoryIsAnErrorNamingThePath) {
+  // Tests may run as root, so "unwritable" is a parent that is a regular file.
+  write_bytes(path("plain"), "x");
+  const fs::path p = path("plain") / "t.exr";
+  expect_lut_error([&] { write_table(p, make_table(TableKind::transmittance)); },
+                   {(path("plain") / "t.exr").string(), "cannot write"});
+  expect_lut_error([&] { write_table(path("nodir") / "t.exr", make_table(TableKind::scattering)); },
+                   {"nodir"});
+  EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{"plain"});
+  EXPECT_EQ(read_bytes(path("plain")), "x");
+}
+
+// --- manifest and check ----------------------------------------------------------------------
+
+TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
+  const fs::path d = baked_dir();
+  const std::string text = read_bytes(d / kManifestFile);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_EQ(text.rfind("{\n  \"skylut_manifest_version\": 1,\n", 0), 0u);  // 2-space indent
+  const Json j = Json::parse(text);
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"skylut_manifest_version", "generator_version",
+                                            "atmosphere", "tables", "quadrature"}));
+  const Json& s = j["tables"]["scattering"];
+  keys.clear();
+  for (auto it = s.begin(); it != s.end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"file", "width", "height", "sizes", "mu_s_min",
+                                            "precision", "bytes", "sha256", "content_hash"}));
+  EXPECT_EQ(s["file"], "scattering.exr");
+  EXPECT_EQ(s["width"], 10);
+  EXPECT_EQ(s["height"], 12);
+  EXPECT_EQ(s["sizes"], (Json{{"r", 3}, {"mu", 4}, {"mu_s", 5}, {"nu", 2}}));
+  EXPECT_EQ(s["mu_s_min"], -0.25);
+  EXPECT_EQ(s["precision"], "float");
+  EXPECT_EQ(s["bytes"], fs::file_size(d / kScatteringFile));
+  EXPECT_EQ(s["sha256"], file_sha256(d / kScatteringFile));
+  EXPECT_EQ(s["content_hash"], read_table_metadata(d / kScatteringFile).content_hash);
+  const Json& t = j["tables"]["transmittance"];
+  EXPECT_EQ(t["sizes"], (Json{{"r", 5}, {"mu", 8}}));
+  EXPECT_EQ(t["width"], 8);
+  EXPECT_EQ(t["height"], 5);
+  EXPECT_FALSE(t.contains("mu_s_min"));
+  EXPECT_EQ(j["atmosphere"]["bottom_radius_m"], 6360000);
+  EXPECT_EQ(j["quadrature"], (Json{{"rule", "gauss-legendre-8-geometric"},
+                                   {"transmittance_samples", 96},
+                                   {"scattering_samples", 48}}));
+
+  const Manifest m = read_manifest(d);
+  EXPECT_EQ(m.manifest_version, 1);
+  EXPECT_EQ(m.generator_version, "0.1.0");
+  EXPECT_EQ(m.atmosphere_json, earth_json());
+  EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
+  EXPECT_EQ(m.transmittance_samples, 96);
+  EXPECT_EQ(m.scattering_samples, 48);
+  ASSERT_EQ(m.tables.size(), 2u);
+  EXPECT_EQ(m.tables[0].kind, TableKind::transmittance);
+  EXPECT_EQ(m.tables[0].file, "transmittance.exr");
+  EXPECT_EQ(m.tables[0].bytes, fs::file_size(d / kTransmittanceFile));
+  EXPECT_EQ(m.tables[1].meta.size_mu_s, 5);
+  EXPECT_EQ(m.tables[1].meta.mu_s_min, -0.25);
+  EXPECT_EQ(m.tables[1].sha256, file_sha256(d / kScatteringFile));
+
+  EXPECT_NO_THROW(check_directory(d));
+  // Rewriting the manifest from the same files is byte-identical, leaves no temporary.
+  write_manifest(d, base_manifest());
+  EXPECT_EQ(read_bytes(d / kManifestFile), text);
+  EXPECT_EQ(directory_entries(d), (std::vector<std::string>{"scattering.exr", "skylut.json",
+                                                            "transmittance.exr"}));
+}
+
+TEST_F(LutFile, ManifestOfAPartialBake) {
+  const fs::path d = path("partial");
+  fs::create_directories(d);
+  write_table(d / kTransmittanceFile, make_table(TableKind::transmittance));
+  Manifest base = base_manifest();
+  base.generator_version.clear();  // taken from the table
+  const Manifest m = write_manifest(d, base);
+  ASSERT_EQ(m.tables.size(), 1u);
+  EXPECT_EQ(m.generator_version, "0.1.0");
+  EXPECT_NO_THROW(check_directory(d));
+  // A table file the manifest does not list is stale.
+  write_table(d / kScatteringFile, make_table(TableKind::scattering));
+  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "not listed"});
+  // No tables at all, or tables that disagree with the base: no manifest written.
+  const fs::path empty = path("empty");
+  fs::create_directories(empty);
+  expect_lut_error([&] { write_manifest(empty, base_manifest()); }, {"no table files"});
+  EXPECT_FALSE(fs::exists(empty / kManifestFile));
+  Manifest wrong = base_manifest();
+  wrong.transmittance_samples = 64;
+  expect_lut_error([&] { write_manifest(d, wrong); }, {"skylut:samples: 96; expected 64"});
+}
+
+TEST_F(LutFile, CheckCatchesAModifiedFile) {
+  const fs::path d = baked_dir(Compression::none);
+  // Same size (uncompressed), different pixels: a valid table, but not the one listed.
+  Table t = make_table(TableKind::transmittance);
+  t.pixels[0] = 0.5f;
+  write_table(d / kTransmittanceFile, t, {Compression::none});
+  expect_lut_error([&] { check_directory(d); },
+                   {"transmittance.exr", "sha256", "expected " , "changed after baking"});
+}
+
+TEST_F(LutFile, CheckCatchesAResizedFile) {
+  const fs::path d = baked_dir();
+  std::ofstream(d / kScatteringFile, std::ios::binary | std::ios::app) << "junk";
+  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "size", "bytes"});
+}
+
+TEST_F(LutFile, CheckCatchesAMissingFileAndAMissingManifest) {
+  const fs::path d = baked_dir();
+  fs::remove(d / kScatteringFile);
+  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "missing"});
+  fs::remove(d / kManifestFile);
+  try {
+    check_directory(d);
+    ADD_FAILURE() << "no throw";
+  } catch (const LutError& e) {
+    EXPECT_EQ(std::string(e.what()), d.string() + ": no skylut.json; is this a baked directory?");
+  }
+  expect_lut_error([&] { check_directory(path("nowhere")); }, {"nowhere", "no such directory"});
+}
+
+TEST_F(LutFile, CheckCatchesAManifestThatDisagreesWithTheFiles) {
+  const fs::path d = baked_dir();
+  Json j = Json::parse(read_bytes(d / kManifestFile));
+  j["generator_version"] = "9.9.9";
+  write_bytes(d / kManifestFile, j.dump(2) + "\n");
+  expect_lut_error([&] { check_directory(d); },
+                   {"transmittance.exr",
+                    "skylut:generator_version: \"0.1.0\"; expected \"9.9.9\""});
+}
+
+TEST_F(LutFile, ReadManifestValidatesFieldsAndTypes) {
+  const fs::path d = baked_dir();
+  const Json good = Json::parse(read_bytes(d / kManifestFile));
+  const auto with = [&](const std::function<void(Json&)>& edit) {
+    Json j = good;
+    edit(j);
+    write_bytes(d / kManifestFile, j.dump(2) + "\n");
+  };
+  with([](Json& j) { j["skylut_manifest_version"] = 2; });
+  expect_lut_error([&] { read_manifest(d); },
+                   {"skylut.json", "skylut_manifest_version: 2; expected 1"});
+  with([](Json& j) { j.erase("quadrature"); });
+  expect_lut_error([&] { read_manifest(d); }, {"quadrature: missing; expected an object"});
+  with([](Json& j) { j["tables"]["scattering"]["sizes"]["mu"] = "128"; });
+  expect_lut_error([&] { read_manifest(d); },
+                   {"tables.scattering.sizes.mu: \"128\"; expected an int"});
+  with([](Json& j) { j["tables"]["transmittance"]["width"] = 7; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.transmittance.width: 7; expected 8"});
+  with([](Json& j) { j["tables"]["transmittance"]["sha256"] = "abc"; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.transmittance.sha256"});
+  with([](Json& j) { j["tables"]["irradiance"] = Json::object(); });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.irradiance: unknown table"});
+  with([](Json& j) { j["atmosphere"]["top_radius_m"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"atmosphere: does not parse"});
+  with([](Json& j) { j["tables"]["scattering"]["file"] = "../scattering.exr"; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.file"});
+  write_bytes(d / kManifestFile, "{ not json");
+  expect_lut_error([&] { read_manifest(d); }, {"skylut.json", "not valid JSON"});
+}
+
+// --- describe ---------------------------------------------------------------------------------
+
+TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
+  const fs::path d = baked_dir();
+  const Json t = Json::parse(describe_json(d / kScatteringFile));
+  EXPECT_EQ(t["path"], (d / kScatteringFile).string());
+  EXPECT_EQ(t["kind"], "table");
+  EXPECT_EQ(t["schema_version"], 1);
+  EXPECT_EQ(t["table"], "scattering");
+  EXPECT_EQ(t["size_r"], 3);
+  EXPECT_EQ(t["size_mu"], 4);
+  EXPECT_EQ(t["size_mu_s"], 5);
+  EXPECT_EQ(t["size_nu"], 2);
+  EXPECT_EQ(t["mu_s_min"], -0.25);
+  EXPECT_EQ(t["bottom_radius_m"], 6360000.0);
+  EXPECT_EQ(t["top_radius_m"], 6460000.0);
+  EXPECT_EQ(t["atmosphere"]["name"], "earth");
+  EXPECT_EQ(t["mapping"], "skylut-bruneton-split-horizon");
+  EXPECT_EQ(t["mapping_version"], 1);
+  EXPECT_EQ(t["generator_version"], "0.1.0");
+  EXPECT_EQ(t["quadrature"], "gauss-legendre-8-geometric");
+  EXPECT_EQ(t["samples"], 48);
+  EXPECT_EQ(t["precision"], "float");
+  EXPECT_EQ(t["row_order"], "first-scanline-is-row-0");
+  EXPECT_EQ(t["content_hash"], read_table_metadata(d / kScatteringFile).content_hash);
+
+  const Json dj = Json::parse(describe_json(d));
+  EXPECT_EQ(dj["kind"], "directory");
+  EXPECT_EQ(dj["path"], d.string());
+  EXPECT_EQ(dj["manifest"]["skylut_manifest_version"], 1);
+  EXPECT_EQ(dj["manifest"]["tables"]["transmittance"]["sizes"]["mu"], 8);
+  EXPECT_EQ(dj["tables"]["transmittance"]["table"], "transmittance");
+  EXPECT_EQ(dj["tables"]["transmittance"]["size_mu"], 8);
+  EXPECT_EQ(dj["tables"]["transmittance"]["width"], 8);
+  EXPECT_EQ(dj["tables"]["transmittance"]["channels"],
+            (Json{"optical_depth.R", "optical_depth.G", "optical_depth.B"}));
+  EXPECT_EQ(t["channels"], (Json{"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.G",
+                                 "mie.B"}));
+  EXPECT_FALSE(dj["tables"]["transmittance"].contains("size_nu"));
+  EXPECT_EQ(dj["tables"]["scattering"]["content_hash"], t["content_hash"]);
+
+  const std::string text = describe_text(d);
+  EXPECT_NE(text.find("generator_version"), std::string::npos);
+  EXPECT_NE(text.find("size_mu_s"), std::string::npos);
+  EXPECT_NE(text.find(t["content_hash"].get<std::string>()), std::string::npos);
+  const std::string ttext = describe_text(d / kTransmittanceFile);
+  EXPECT_NE(ttext.find("transmittance table"), std::string::npos);
+  EXPECT_NE(ttext.find("samples"), std::string::npos);
+  EXPECT_NE(ttext.find("optical_depth.R, optical_depth.G, optical_depth.B"), std::string::npos)
+      << ttext;
+  expect_lut_error([&] { describe_json(path("nothing")); }, {"nothing"});
+}
+
+// --- other tools -----------------------------------------------------------------------------
+
+TEST_F(LutFile, OiiotoolListsTheSkylutAttributes) {
+  if (std::system("command -v oiiotool >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "oiiotool is not on PATH (Debian package openimageio-tools)";
+  const auto info = [](const fs::path& p) {
+    const std::string command = "oiiotool --info -v '" + p.string() + "' 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    EXPECT_NE(pipe, nullptr);
+    std::string out;
+    if (pipe == nullptr) return out;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+    EXPECT_EQ(::pclose(pipe), 0) << out;
+    return out;
+  };
+  const fs::path s = path("scattering.exr");
+  write_table(s, make_table(TableKind::scattering));
+  const std::string out = info(s);
+  for (const char* attr : {"skylut:schema_version", "skylut:table", "skylut:size_mu_s",
+                           "skylut:mu_s_min", "skylut:atmosphere", "skylut:content_hash",
+                           "skylut:row_order", "rayleigh.R", "mie.B"})
+    EXPECT_NE(out.find(attr), std::string::npos) << attr << " not in:\n" << out;
+  const fs::path t = path("transmittance.exr");
+  write_table(t, make_table(TableKind::transmittance));
+  const std::string tout = info(t);
+  for (const char* attr : {"skylut:table", "skylut:size_mu", "optical_depth.R",
+                           "optical_depth.G", "optical_depth.B"})
+    EXPECT_NE(tout.find(attr), std::string::npos) << attr << " not in:\n" << tout;
+}
+
+}  // namespace
