@@ -34,3 +34,12 @@ add_executable(skylut_opencl_tests test_generator.cpp)
 target_link_libraries(skylut_opencl_tests PRIVATE skylut_generator skylut_reference skylut_shared_math
   skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_opencl_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)
+
+# The skylut executable's bake/devices/info/check/accuracy and eval --lut (test_cli_bake.cpp):
+# tiny tables, so the suite stays fast; the tests that bake skip without an OpenCL device.
+add_executable(skylut_cli_bake_tests test_cli_bake.cpp)
+target_link_libraries(skylut_cli_bake_tests PRIVATE skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_bake_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_bake_tests skylut)
+gtest_discover_tests(skylut_cli_bake_tests PROPERTIES LABELS "cli\\;opencl" DISCOVERY_TIMEOUT 60)

@@ -62,7 +62,7 @@ TEST(Generator, TexelsMatchReference) {
             const double length = row.hits_ground ? d::skylut_distance_to_ground(atm.bottom_radius_m, row.altitude_m, row.mu)
                                                   : d::skylut_distance_to_top(atm.bottom_radius_m, atm.thickness_m(), row.altitude_m, row.mu);
             if (length <= 0.0) continue;
-            const double want = r.rayleigh[c] / pr / length;
+            const double want = r.rayleigh[c] / pr * atm.thickness_m() / length;
             const double got = s.at(x, y, c);
             const double e = std::abs(got - want) / std::max(want, 1e-12);
             if (e > worst) {

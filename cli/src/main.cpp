@@ -88,13 +88,13 @@ int main(int argc, char** argv) {
                        "Comma-separated tables to bake: transmittance, scattering")
       ->default_val("transmittance,scattering");
   bake_cmd->add_option("--size-transmittance", bake.size_transmittance,
-                       "Transmittance table size MUxR (default 256x64)");
+                       "Transmittance table size MUxR (default 512x128; MU even)");
   bake_cmd->add_option("--size-scattering", bake.size_scattering,
                        "Scattering table size RxMUxMU_SxNU (default 32x128x32x8; MU even)");
   bake_cmd->add_option("--samples", bake.samples,
-                       "Quadrature nodes per view ray for scattering, multiple of 8 (default 48)");
+                       "Quadrature nodes per view ray for scattering, multiple of 8 (default 32)");
   bake_cmd->add_option("--transmittance-samples", bake.transmittance_samples,
-                       "Quadrature nodes per ray for transmittance, multiple of 8 (default 128)");
+                       "Quadrature nodes per ray for transmittance, multiple of 8 (default 64)");
   bake_cmd->add_option("--max-sun-zenith", bake.max_sun_zenith_deg,
                        "Largest sun zenith angle stored, deg, (90, 180) (default 120)");
   bake_cmd->add_flag("--half", bake.half, "Store the scattering table as half floats");

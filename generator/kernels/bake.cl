@@ -117,6 +117,103 @@ float4 skylut_tau_lookup(skylut_shell s, __global const float4* tau, int width, 
     return mix(a, b, ay);
 }
 
+// The 8 Gauss-Legendre nodes of segment [sa, sb] of the view ray (h, mu): position t, radius,
+// altitude, weight, densities, and the column densities from the camera to each node
+// (`column` holds camera -> sa; the integration matrix gives the partial sums inside).
+typedef struct {
+    float t[SKYLUT_GL_NODES], r[SKYLUT_GL_NODES], h[SKYLUT_GL_NODES], w[SKYLUT_GL_NODES];
+    float rho_r[SKYLUT_GL_NODES], rho_m[SKYLUT_GL_NODES];
+    float col_r[SKYLUT_GL_NODES], col_m[SKYLUT_GL_NODES];
+} skylut_segment;
+
+float2 skylut_segment_nodes(skylut_shell s, float h, float mu, float sa, float sb, float2 column,
+                            __constant float* gl, skylut_segment* seg)
+{
+    float c = 0.5f * (sa + sb), hw = 0.5f * (sb - sa);
+    float2 total = column;
+    for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+        float t = c + hw * gl[m];
+        seg->t[m] = t;
+        seg->r[m] = skylut_radius_along_ray(s.bottom_radius_m, h, mu, t);
+        seg->h[m] = clamp(skylut_altitude_along_ray(s.bottom_radius_m, h, mu, t), 0.0f, s.thickness_m);
+        seg->w[m] = hw * gl[SKYLUT_GL_NODES + m];
+        seg->rho_r[m] = skylut_density(s.inv_scale_height_rayleigh, seg->h[m]);
+        seg->rho_m[m] = skylut_density(s.inv_scale_height_mie, seg->h[m]);
+        total.x += seg->w[m] * seg->rho_r[m];
+        total.y += seg->w[m] * seg->rho_m[m];
+    }
+    for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
+        float2 col = column;
+        for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+            float wm = hw * gl[2 * SKYLUT_GL_NODES + i * SKYLUT_GL_NODES + m];
+            col.x += wm * seg->rho_r[m];
+            col.y += wm * seg->rho_m[m];
+        }
+        seg->col_r[i] = col.x;
+        seg->col_m[i] = col.y;
+    }
+    return total;  // camera -> sb
+}
+
+// Segments of sub-interval [a, b] of a view ray of length t_end cut at its perigee t_p:
+// at least half the budget each, more for longer pieces.
+int skylut_segments_for(int segments, float a, float b, float t_end)
+{
+    return max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
+}
+
+// Adds one lit node's in-scattering (both components) to the accumulators.
+void skylut_add_node(skylut_shell s, float4 ext_r, float4 ext_m, __global const float4* tau,
+                     int tau_width, int tau_height, float r_mu_s, float nu, float t, float r_t,
+                     float h_t, float w, float rho_r, float rho_m, float col_r, float col_m,
+                     float4* acc_r, float4* acc_m)
+{
+    float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, t, r_t);
+    float4 tau_sun = skylut_tau_lookup(s, tau, tau_width, tau_height, h_t, mu_s_t);
+    float3 transmit = exp(-(ext_r.xyz * col_r + ext_m.xyz * col_m + tau_sun.xyz));  // 3 exp, not 4
+    (*acc_r).xyz += (w * rho_r) * transmit;
+    (*acc_m).xyz += (w * rho_m) * transmit;
+}
+
+// Per view-ray row of the scattering table (i_r, i_mu): the quadrature nodes of the whole ray
+// cut at its perigee, shared by all size_mu_s x size_nu texels of the row whose ray the
+// planet's shadow does not cross (most of them). Node k of row y is nodes[y * max_nodes + k]:
+// a = (t, r, h, w), b = (rho_r, rho_m, col_r, col_m).
+__kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
+                                    __constant float* gl, int segments, int max_nodes,
+                                    __global float4* nodes_a, __global float4* nodes_b,
+                                    __global int* node_count)
+{
+    int y = (int)get_global_id(0);
+    float4 row = rows[y];
+    float h = row.x, mu = row.y;
+    float R = s.bottom_radius_m;
+    float t_end = row.z > 0.5f ? skylut_distance_to_ground(R, h, mu)
+                               : skylut_distance_to_top(R, s.thickness_m, h, mu);
+    float t_p = clamp(-(R + h) * mu, 0.0f, t_end);
+    float cuts[3] = {0.0f, t_p, t_end};
+    float2 column = (float2)(0.0f, 0.0f);
+    int n = 0;
+    skylut_segment seg;
+    for (int k = 0; k < 2; ++k) {
+        float a = cuts[k], b = cuts[k + 1];
+        if (b <= a) continue;
+        int segs = skylut_segments_for(segments, a, b, t_end);
+        float unit = skylut_segment_unit(b - a, segs);
+        float sa = a;
+        for (int j = 0; j < segs && n + SKYLUT_GL_NODES <= max_nodes; ++j) {
+            float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
+            column = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
+            for (int i = 0; i < SKYLUT_GL_NODES; ++i, ++n) {
+                nodes_a[y * max_nodes + n] = (float4)(seg.t[i], seg.r[i], seg.h[i], seg.w[i]);
+                nodes_b[y * max_nodes + n] = (float4)(seg.rho_r[i], seg.rho_m[i], seg.col_r[i], seg.col_m[i]);
+            }
+            sa = sb;
+        }
+    }
+    node_count[y] = n;
+}
+
 // Single scattering per texel of one or more altitude slices of the scattering table, without
 // the scattering coefficient (the host multiplies by beta_s per channel).
 // Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = (i_r - r_first) * size_mu + i_mu;
@@ -127,6 +224,8 @@ __kernel void skylut_single_scattering(
     skylut_shell s, float4 extinction_rayleigh, float4 extinction_mie,
     __global const float4* tau, int tau_width, int tau_height,
     __constant float* gl, int segments,
+    __global const float4* nodes_a, __global const float4* nodes_b,
+    __global const int* node_count, int max_nodes,
     __global float4* rayleigh_out, __global float4* mie_out)
 {
     int x = (int)get_global_id(0);
@@ -173,84 +272,68 @@ __kernel void skylut_single_scattering(
     lo = max(lo, 0.0f);
     hi = min(hi, t_end);
 
-    // Cut points, sorted: 0, perigee, shadow ends, t_end.
-    float cuts[5];
-    int n = 0;
-    cuts[n++] = 0.0f;
-    if (t_p > 0.0f && t_p < t_end) cuts[n++] = t_p;
-    if (hi > lo) {
+    float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f);
+    if (!(hi > lo)) {
+        // No shadow on this ray: the row's shared nodes.
+        int n = node_count[y];
+        for (int k = 0; k < n; ++k) {
+            float4 a = nodes_a[y * max_nodes + k], b = nodes_b[y * max_nodes + k];
+            skylut_add_node(s, extinction_rayleigh, extinction_mie, tau, tau_width, tau_height,
+                            r_mu_s, nu, a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, &acc_r, &acc_m);
+        }
+    } else {
+        // The shadow cuts the ray: own nodes, with the shadow ends as extra cut points.
+        float cuts[5];
+        int n = 0;
+        cuts[n++] = 0.0f;
+        if (t_p > 0.0f && t_p < t_end) cuts[n++] = t_p;
         if (lo > 0.0f) cuts[n++] = lo;
         if (hi < t_end) cuts[n++] = hi;
-    }
-    cuts[n++] = t_end;
-    for (int i = 1; i < n; ++i)
-        for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) {
-            float tmp = cuts[j]; cuts[j] = cuts[j - 1]; cuts[j - 1] = tmp;
-        }
-
-    float2 column = (float2)(0.0f, 0.0f);  // camera -> current position, m
-    float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f);
-    for (int k = 0; k + 1 < n; ++k) {
-        float a = cuts[k], b = cuts[k + 1];
-        if (b <= a) continue;
-        float mid = 0.5f * (a + b);
-        int lit = !(hi > lo && mid > lo && mid < hi);
-        int dense_at_start = a >= t_p;
-        int segs = max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
-        float unit = skylut_segment_unit(b - a, segs);
-        float sa = a;
-        // Segments in increasing t: `column` must always hold camera -> segment start.
-        for (int j = 0; j < segs; ++j) {
-            float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, dense_at_start);
-            float c = 0.5f * (sa + sb), hw = 0.5f * (sb - sa);
-            float rho_r[SKYLUT_GL_NODES], rho_m[SKYLUT_GL_NODES], ht[SKYLUT_GL_NODES],
-                  rt[SKYLUT_GL_NODES];
-            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
-                float t = c + hw * gl[m];
-                rt[m] = skylut_radius_along_ray(R, h, mu, t);
-                ht[m] = clamp(skylut_altitude_along_ray(R, h, mu, t), 0.0f, s.thickness_m);
-                rho_r[m] = skylut_density(s.inv_scale_height_rayleigh, ht[m]);
-                rho_m[m] = skylut_density(s.inv_scale_height_mie, ht[m]);
+        cuts[n++] = t_end;
+        for (int i = 1; i < n; ++i)
+            for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) {
+                float tmp = cuts[j]; cuts[j] = cuts[j - 1]; cuts[j - 1] = tmp;
             }
-            if (lit) {
-                for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
-                    float2 col = column;
-                    for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
-                        float wm = hw * gl[2 * SKYLUT_GL_NODES + i * SKYLUT_GL_NODES + m];
-                        col.x += wm * rho_r[m];
-                        col.y += wm * rho_m[m];
-                    }
-                    float t = c + hw * gl[i];
-                    float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, t, rt[i]);
-                    float4 tau_sun = skylut_tau_lookup(s, tau, tau_width, tau_height, ht[i], mu_s_t);
-                    float4 transmit = exp(-(extinction_rayleigh * col.x + extinction_mie * col.y
-                                            + tau_sun));
-                    float w = hw * gl[SKYLUT_GL_NODES + i];
-                    acc_r += (w * rho_r[i]) * transmit;
-                    acc_m += (w * rho_m[i]) * transmit;
-                }
+        float2 column = (float2)(0.0f, 0.0f);  // camera -> current position, m
+        skylut_segment seg;
+        for (int k = 0; k + 1 < n; ++k) {
+            float a = cuts[k], b = cuts[k + 1];
+            if (b <= a) continue;
+            float mid = 0.5f * (a + b);
+            int lit = !(mid > lo && mid < hi);
+            int segs = skylut_segments_for(segments, a, b, t_end);
+            float unit = skylut_segment_unit(b - a, segs);
+            float sa = a;
+            // Segments in increasing t: `column` must always hold camera -> segment start.
+            for (int j = 0; j < segs; ++j) {
+                float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
+                float2 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
+                if (lit)
+                    for (int i = 0; i < SKYLUT_GL_NODES; ++i)
+                        skylut_add_node(s, extinction_rayleigh, extinction_mie, tau, tau_width,
+                                        tau_height, r_mu_s, nu, seg.t[i], seg.r[i], seg.h[i],
+                                        seg.w[i], seg.rho_r[i], seg.rho_m[i], seg.col_r[i],
+                                        seg.col_m[i], &acc_r, &acc_m);
+                column = next;
+                sa = sb;
             }
-            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
-                float w = hw * gl[SKYLUT_GL_NODES + m];
-                column.x += w * rho_r[m];
-                column.y += w * rho_m[m];
-            }
-            sa = sb;
         }
     }
-    // Stored per metre of view ray (docs/lut_format.md): S / d stays finite and smooth where
+    // Stored as S H / d (docs/lut_format.md): S / d stays finite and smooth where
     // the ray length d goes to 0 (ground rays from h -> 0, zenith rays at the top), which the
     // integral itself does not (it goes to 0 linearly in d, and linear in d is quadratic in
     // the altitude axis). At d = 0 the mean is the integrand at the camera.
+    // Scaled to a ray as long as the atmosphere is thick (H / d): the same values in float,
+    // and in the range of half floats for --half (per metre they would underflow).
     if (t_end > 0.0f) {
-        acc_r /= t_end;
-        acc_m /= t_end;
+        acc_r *= s.thickness_m / t_end;
+        acc_m *= s.thickness_m / t_end;
     } else {
         int lit0 = !(hi > lo && lo <= 0.0f && hi > 0.0f);
         float4 transmit = lit0 ? exp(-skylut_tau_lookup(s, tau, tau_width, tau_height, h, mu_s))
                                : (float4)(0.0f);
-        acc_r = skylut_density(s.inv_scale_height_rayleigh, h) * transmit;
-        acc_m = skylut_density(s.inv_scale_height_mie, h) * transmit;
+        acc_r = (s.thickness_m * skylut_density(s.inv_scale_height_rayleigh, h)) * transmit;
+        acc_m = (s.thickness_m * skylut_density(s.inv_scale_height_mie, h)) * transmit;
     }
     int out = y * width + x;
     acc_r.w = 0.0f;

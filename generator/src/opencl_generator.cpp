@@ -279,6 +279,27 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
       cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
       cl::Buffer mie_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
+      // Shared quadrature nodes per view ray (row), at most (segments + 2) x 8 per ray.
+      const int segments = o.scattering_samples / kNodesPerSegment;
+      const int max_nodes = (segments + 2) * kNodesPerSegment;
+      const std::size_t row_count = rows.size();
+      cl::Buffer nodes_a(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(cl_float4));
+      cl::Buffer nodes_b(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(cl_float4));
+      cl::Buffer node_count(ctx, CL_MEM_READ_WRITE, row_count * sizeof(cl_int));
+      cl::Kernel rk(impl_->program, "skylut_view_ray_nodes");
+      rk.setArg(0, rows_buf);
+      rk.setArg(1, shell);
+      rk.setArg(2, gl_buf);
+      rk.setArg(3, static_cast<cl_int>(segments));
+      rk.setArg(4, static_cast<cl_int>(max_nodes));
+      rk.setArg(5, nodes_a);
+      rk.setArg(6, nodes_b);
+      rk.setArg(7, node_count);
+      cl::Event r_event;
+      q.enqueueNDRangeKernel(rk, cl::NullRange, cl::NDRange(row_count), cl::NullRange, nullptr, &r_event);
+      r_event.wait();
+      out.timing.scattering_kernel_s += event_seconds(r_event);
+
       cl::Kernel sk(impl_->program, "skylut_single_scattering");
       int arg = 0;
       sk.setArg(arg++, rows_buf);
@@ -294,7 +315,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       sk.setArg(arg++, static_cast<cl_int>(tw));
       sk.setArg(arg++, static_cast<cl_int>(th));
       sk.setArg(arg++, gl_buf);
-      sk.setArg(arg++, static_cast<cl_int>(o.scattering_samples / kNodesPerSegment));
+      sk.setArg(arg++, static_cast<cl_int>(segments));
+      sk.setArg(arg++, nodes_a);
+      sk.setArg(arg++, nodes_b);
+      sk.setArg(arg++, node_count);
+      sk.setArg(arg++, static_cast<cl_int>(max_nodes));
       sk.setArg(arg++, ray_buf);
       sk.setArg(arg++, mie_buf);
       for (int i_r = 0; i_r < nr; ++i_r) {

@@ -26,15 +26,15 @@ class GeneratorError : public std::runtime_error {
 struct BakeOptions {
   bool transmittance = true;                 // write transmittance.exr
   bool scattering = true;                    // write scattering.exr
-  int transmittance_size_mu = 256;           // view zenith texels
-  int transmittance_size_r = 64;             // altitude texels
+  int transmittance_size_mu = 512;           // view zenith texels (two halves)
+  int transmittance_size_r = 128;            // altitude texels
   int scattering_size_r = 32;
   int scattering_size_mu = 128;              // even: two halves split at the horizon
   int scattering_size_mu_s = 32;
   int scattering_size_nu = 8;
   double max_sun_zenith_deg = 120.0;         // mu_s_min = cos of this
-  int transmittance_samples = 128;           // quadrature nodes per ray, multiple of 8
-  int scattering_samples = 48;               // quadrature nodes per view ray, multiple of 8
+  int transmittance_samples = 64;            // quadrature nodes per ray, multiple of 8
+  int scattering_samples = 32;               // quadrature nodes per view ray, multiple of 8
   lut::Precision scattering_precision = lut::Precision::float32;
   lut::Compression compression = lut::Compression::zip;
   std::string device;                        // "" default; an index from list_devices() or a
