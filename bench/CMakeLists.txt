@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED CONFIG)
 add_executable(skylut_bench_reference bench_reference.cpp)
 target_link_libraries(skylut_bench_reference PRIVATE
   skylut_reference skylut_atmosphere benchmark::benchmark skylut_compile_options)
+
+add_executable(skylut_bench_bake bench_bake.cpp)
+target_link_libraries(skylut_bench_bake PRIVATE
+  skylut_generator skylut_reference skylut_atmosphere benchmark::benchmark skylut_compile_options)

@@ -42,4 +42,13 @@ target_link_libraries(skylut_cli_bake_tests PRIVATE skylut_compile_options
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(skylut_cli_bake_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
 add_dependencies(skylut_cli_bake_tests skylut)
-gtest_discover_tests(skylut_cli_bake_tests PROPERTIES LABELS "cli\\;opencl" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(skylut_cli_bake_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+# Labels "cli;opencl": gtest_discover_tests splits a list-valued property (CMake 3.25), so the
+# labels are set by a CTest include file that runs after the discovered tests are added
+# (GoogleTest's discovery leaves their names in skylut_cli_bake_tests_TESTS).
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake"
+  "if(skylut_cli_bake_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_bake_tests_TESTS} PROPERTIES LABELS \"cli;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake")

@@ -308,8 +308,8 @@ TEST_F(CliBake, FailedBakeLeavesExistingTablesUntouched) {
 
 // BUG (generator/src/bake_directory.cpp, bake_to_directory): a `--tables transmittance` bake
 // into a directory whose scattering table was baked with another --samples writes the new
-// transmittance.exr, then fails in write_manifest (the manifest gets
-// scattering_samples = the option's default 48, the existing scattering.exr says 16): exit 2,
+// transmittance.exr, then fails in write_manifest (base.scattering_samples is the option's
+// default, 32, while the existing scattering.exr says 16): exit 2,
 // and the directory no longer passes `check` (transmittance.exr no longer matches the old
 // manifest). Expected: the manifest keeps the existing table's sample count and the bake
 // succeeds; at the very least a failure must leave the directory as it was.
@@ -343,6 +343,7 @@ TEST_F(CliBake, RejectsBadOptionsWithExitCode2) {
       {"--size-transmittance 64", {"--size-transmittance", "'64'", "MUxR"}},
       {"--size-transmittance 64xab", {"--size-transmittance", "ab", "MUxR"}},
       {"--size-transmittance 2x16", {"--size-transmittance", "2"}},
+      {"--size-transmittance 63x16", {"--size-transmittance", "63", "even"}},
       {"--size-scattering 8x16x8", {"--size-scattering", "RxMUxMU_SxNU"}},
       {"--size-scattering 8x15x8x4", {"--size-scattering", "15", "even"}},
       {"--tables foo", {"--tables", "foo", "transmittance, scattering"}},

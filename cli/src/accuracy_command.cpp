@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -55,7 +56,14 @@ double rel(double got, double want, double floor) {
 void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err) {
   const lut::CpuSampler sampler = lut::CpuSampler::load(c.lut_dir);
   const Atmosphere& atm = sampler.atmosphere();
-  const ReferenceIntegrator ref(atm, ReferenceOptions{c.tolerance});
+  std::optional<ReferenceIntegrator> maybe_ref;
+  try {
+    maybe_ref.emplace(atm, ReferenceOptions{c.tolerance});
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+  const ReferenceIntegrator& ref = *maybe_ref;
+  if (c.count == 0) throw InputError("--count = 0; allowed: >= 1");
   const auto set = accuracy_geometry_set(atm.bottom_radius_m, atm.thickness_m(), c.count);
   std::function<void(std::size_t, std::size_t)> progress;
   if (!c.quiet)

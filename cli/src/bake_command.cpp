@@ -16,6 +16,8 @@ namespace {
 std::vector<int> parse_size(const std::string& flag, const std::string& text, std::size_t n,
                             const char* shape) {
   std::vector<int> out;
+  if (text.empty() || text.back() == 'x' || text.front() == 'x')
+    throw InputError(flag + " = '" + text + "'; expected " + shape);
   std::stringstream in(text);
   std::string part;
   while (std::getline(in, part, 'x')) {
@@ -57,9 +59,9 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     o.scattering_size_mu_s = v[2];
     o.scattering_size_nu = v[3];
   }
-  if (c.samples) o.scattering_samples = c.samples;
-  if (c.transmittance_samples) o.transmittance_samples = c.transmittance_samples;
-  if (c.max_sun_zenith_deg != 0.0) o.max_sun_zenith_deg = c.max_sun_zenith_deg;
+  if (c.samples) o.scattering_samples = *c.samples;
+  if (c.transmittance_samples) o.transmittance_samples = *c.transmittance_samples;
+  if (c.max_sun_zenith_deg) o.max_sun_zenith_deg = *c.max_sun_zenith_deg;
   if (c.half) o.scattering_precision = lut::Precision::float16;
   if (c.no_compression) o.compression = lut::Compression::none;
   o.device = c.device;

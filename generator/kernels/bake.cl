@@ -81,16 +81,16 @@ float2 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end,
 
 // Optical depth per texel of the transmittance table: to the top for the sky half, to the
 // ground for the ground half.
-__kernel void skylut_optical_depth(__global const float4* geometry,  // (h, mu, ground, 0)
+// geometry[i] = (h, mu, hits ground ? 1 : 0, ray length): the host computes the length in
+// double, since float cannot resolve where a grazing ray meets the ground.
+__kernel void skylut_optical_depth(__global const float4* geometry,
                                    skylut_shell s, float4 extinction_rayleigh,
                                    float4 extinction_mie, __constant float* gl, int segments,
                                    __global float4* tau_out)
 {
     size_t i = get_global_id(0);
     float4 g = geometry[i];
-    float R = s.bottom_radius_m;
-    float t_end = g.z > 0.5f ? skylut_distance_to_ground(R, g.x, g.y)
-                             : skylut_distance_to_top(R, s.thickness_m, g.x, g.y);
+    float t_end = g.w;
     float2 d = skylut_column_density_ray(s, g.x, g.y, t_end, segments, gl);
     float4 tau = extinction_rayleigh * d.x + extinction_mie * d.y;
     tau.w = 0.0f;
@@ -188,8 +188,7 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
     float4 row = rows[y];
     float h = row.x, mu = row.y;
     float R = s.bottom_radius_m;
-    float t_end = row.z > 0.5f ? skylut_distance_to_ground(R, h, mu)
-                               : skylut_distance_to_top(R, s.thickness_m, h, mu);
+    float t_end = row.w;
     float t_p = clamp(-(R + h) * mu, 0.0f, t_end);
     float cuts[3] = {0.0f, t_p, t_end};
     float2 column = (float2)(0.0f, 0.0f);
@@ -219,7 +218,7 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
 // Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = (i_r - r_first) * size_mu + i_mu;
 // outputs are indexed over the whole table.
 __kernel void skylut_single_scattering(
-    __global const float4* rows,      // per (i_r, i_mu): (h, mu, hits_ground ? 1 : 0, 0)
+    __global const float4* rows,      // per (i_r, i_mu): (h, mu, hits_ground ? 1 : 0, length)
     __global const float* mu_s_values, int size_mu, int size_mu_s, int size_nu, int r_first,
     skylut_shell s, float4 extinction_rayleigh, float4 extinction_mie,
     __global const float4* tau, int tau_width, int tau_height,
@@ -235,14 +234,12 @@ __kernel void skylut_single_scattering(
 
     float4 row = rows[y];
     float h = row.x, mu = row.y;
-    int ground = row.z > 0.5f;
     float mu_s = mu_s_values[i_mu_s];
     float nu = skylut_clamp_nu(skylut_nu_from_index((float)i_nu, (float)size_nu), mu, mu_s);
     float R = s.bottom_radius_m;
     float r = R + h;
 
-    float t_end = ground ? skylut_distance_to_ground(R, h, mu)
-                         : skylut_distance_to_top(R, s.thickness_m, h, mu);
+    float t_end = row.w;
     float t_p = clamp(-r * mu, 0.0f, t_end);
 
     // Planet shadow: X.s < 0 and |X - (X.s) s|^2 < R^2 along X = X0 + t v gives

@@ -3,17 +3,21 @@
 #include <system_error>
 
 #include "skylut/generator.hpp"
+#include "skylut/version.hpp"
 
 namespace skylut {
 namespace fs = std::filesystem;
 
 namespace {
-// A table left in the directory from a bake of another atmosphere would make the directory
-// inconsistent once the manifest lists it next to the new one: refuse before any work.
-void refuse_stale_table(const fs::path& dir, const char* file, const std::string& atmosphere_json) {
+// A table left in the directory by another bake would make it inconsistent once the manifest
+// lists it next to the new one: it must be of the same atmosphere, generator version and
+// quadrature rule, or the bake is refused before any work. Returns its sample count (0 if
+// there is no such table).
+int kept_table_samples(const fs::path& dir, const char* file, const std::string& atmosphere_json,
+                       const char* quadrature) {
   const fs::path p = dir / file;
   std::error_code ec;
-  if (!fs::exists(p, ec)) return;
+  if (!fs::exists(p, ec)) return 0;
   lut::TableMetadata meta;
   try {
     meta = lut::read_table_metadata(p);
@@ -21,9 +25,14 @@ void refuse_stale_table(const fs::path& dir, const char* file, const std::string
     throw lut::LutError(p.string() + " is not a valid skylut table (" + e.what() +
                         "); remove it or bake it too (--tables)");
   }
-  if (meta.atmosphere_json != atmosphere_json)
-    throw lut::LutError(p.string() + " was baked for another atmosphere; remove it or bake it "
-                        "too (--tables) so the directory stays consistent");
+  const char* what = meta.atmosphere_json != atmosphere_json   ? "another atmosphere"
+                     : meta.generator_version != kVersion       ? "another skylut version"
+                     : meta.quadrature != quadrature            ? "another quadrature rule"
+                                                                : nullptr;
+  if (what)
+    throw lut::LutError(p.string() + " was baked for " + std::string(what) +
+                        "; remove it or bake it too (--tables) so the directory stays consistent");
+  return meta.samples;
 }
 }  // namespace
 
@@ -31,8 +40,10 @@ BakeTiming bake_to_directory(const Atmosphere& atmosphere, const BakeOptions& op
                              const fs::path& dir, const BakeProgress& progress) {
   validate_bake_options(options);
   const std::string atmosphere_json = atmosphere_to_json(atmosphere);
-  if (!options.transmittance) refuse_stale_table(dir, lut::kTransmittanceFile, atmosphere_json);
-  if (!options.scattering) refuse_stale_table(dir, lut::kScatteringFile, atmosphere_json);
+  const int kept_transmittance_samples =
+      options.transmittance ? 0 : kept_table_samples(dir, lut::kTransmittanceFile, atmosphere_json, kQuadratureRule);
+  const int kept_scattering_samples =
+      options.scattering ? 0 : kept_table_samples(dir, lut::kScatteringFile, atmosphere_json, kQuadratureRule);
 
   const OpenClGenerator generator(options.device);
   BakedTables baked = generator.bake(atmosphere, options, progress);
@@ -45,13 +56,12 @@ BakeTiming bake_to_directory(const Atmosphere& atmosphere, const BakeOptions& op
   if (baked.scattering) lut::write_table(dir / lut::kScatteringFile, *baked.scattering, write);
 
   lut::Manifest base;
-  base.generator_version = baked.transmittance ? baked.transmittance->meta.generator_version
-                                               : baked.scattering->meta.generator_version;
+  base.generator_version = kVersion;
   base.atmosphere_json = atmosphere_json;
-  base.quadrature = baked.transmittance ? baked.transmittance->meta.quadrature
-                                        : baked.scattering->meta.quadrature;
-  base.transmittance_samples = options.transmittance_samples;
-  base.scattering_samples = options.scattering_samples;
+  base.quadrature = kQuadratureRule;
+  // A table kept from an earlier bake keeps its own sample count in the manifest.
+  base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
+  base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
   lut::write_manifest(dir, base);
   return baked.timing;
 }

@@ -20,7 +20,6 @@
 namespace skylut {
 namespace {
 
-constexpr const char* kQuadrature = "gauss-legendre-8-geometric";
 constexpr int kNodesPerSegment = 8;
 
 std::string lower(std::string s) {
@@ -215,7 +214,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     m.top_radius_m = atmosphere.top_radius_m;
     m.atmosphere_json = atmosphere_json;
     m.generator_version = kVersion;
-    m.quadrature = kQuadrature;
+    m.quadrature = kQuadratureRule;
     return m;
   };
 
@@ -232,7 +231,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     std::vector<cl_float4> t_geometry;
     for (const auto& t : view_texels(atmosphere, th, tw))
       t_geometry.push_back({{static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
-                             t.hits_ground ? 1.0f : 0.0f, 0.0f}});
+                             t.hits_ground ? 1.0f : 0.0f, static_cast<cl_float>(t.length_m)}});
     cl::Buffer t_geom_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t_count * sizeof(cl_float4),
                           t_geometry.data());
     cl::Buffer tau_buf(ctx, CL_MEM_READ_WRITE, t_count * sizeof(cl_float4));
@@ -272,7 +271,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       std::vector<cl_float4> rows;
       for (const auto& r : view_texels(atmosphere, nr, nmu))
         rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
-                         r.hits_ground ? 1.0f : 0.0f, 0.0f}});
+                         r.hits_ground ? 1.0f : 0.0f, static_cast<cl_float>(r.length_m)}});
       std::vector<cl_float> mu_s;
       for (double v : scattering_mu_s(atmosphere, nmus, mu_s_min)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());

@@ -20,8 +20,12 @@ std::vector<ViewTexel> view_texels(const Atmosphere& a, int size_r, int size_mu)
     for (int i = 0; i < size_mu; ++i) {
       const bool ground = i >= half;
       const double x = unit_of_texel(ground ? i - half : i, half);
-      out.push_back({h, ground ? sm::skylut_mu_ground_from_x(R, h, x) : sm::skylut_mu_sky_from_x(R, H, h, x),
-                     ground});
+      const double mu = ground ? sm::skylut_mu_ground_from_x(R, h, x) : sm::skylut_mu_sky_from_x(R, H, h, x);
+      // The ground half's ray length straight from its definition, d = d_min + (1 - x)(d_max - d_min),
+      // so the horizon texel ends exactly at the tangent point.
+      const double length = ground ? h + (1.0 - x) * (sm::skylut_rho(R, h) - h)
+                                   : sm::skylut_distance_to_top(R, H, h, mu);
+      out.push_back({h, mu, ground, length});
     }
   }
   return out;

@@ -68,9 +68,9 @@ struct BakeCommand {
   std::string tables = "transmittance,scattering";  // --tables
   std::string size_transmittance;                   // --size-transmittance MUxR
   std::string size_scattering;                      // --size-scattering RxMUxMU_SxNU
-  int samples = 0;                                  // --samples (0: default)
-  int transmittance_samples = 0;                    // --transmittance-samples (0: default)
-  double max_sun_zenith_deg = 0.0;                  // 0: default
+  std::optional<int> samples;                       // --samples (absent: default)
+  std::optional<int> transmittance_samples;         // --transmittance-samples
+  std::optional<double> max_sun_zenith_deg;         // --max-sun-zenith
   bool half = false;                                // --half: half-float scattering
   bool no_compression = false;
   std::string device;

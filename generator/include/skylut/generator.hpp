@@ -16,6 +16,9 @@
 
 namespace skylut {
 
+// Name of the quadrature rule the kernels use (skylut:quadrature, docs/lut_format.md).
+inline constexpr const char* kQuadratureRule = "gauss-legendre-8-geometric";
+
 // No OpenCL platform/device, a kernel that fails to build (the message holds the build log),
 // or an OpenCL call that fails.
 class GeneratorError : public std::runtime_error {

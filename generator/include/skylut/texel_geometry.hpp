@@ -15,6 +15,8 @@ struct ViewTexel {
   double altitude_m;
   double mu;
   bool hits_ground;  // from the half the texel is in, never recomputed from mu
+  double length_m;   // of the view ray, to the ground or the top, computed in double: float
+                     // cannot get it at grazing rays (the tangent texel would lose ~500 m)
 };
 // Index i_r * size_mu + i_mu (the transmittance table's pixel y * width + x).
 std::vector<ViewTexel> view_texels(const Atmosphere& atmosphere, int size_r, int size_mu);

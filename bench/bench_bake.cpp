@@ -1,0 +1,81 @@
+// Cost of baking the default `earth` tables on the OpenCL device (PoCL here), and of the
+// double reference computing the same texels, for the speed-up docs/benchmarks.md quotes.
+// Counters: kernel_s (device time from OpenCL profiling events), wall_s (whole bake() call,
+// kernels cached), texels; the reference benchmark extrapolates from a sample of texels.
+#include <cmath>
+#include <numbers>
+
+#include <benchmark/benchmark.h>
+
+#include "skylut/generator.hpp"
+#include "skylut/reference.hpp"
+#include "skylut/texel_geometry.hpp"
+
+namespace {
+using namespace skylut;
+
+const Atmosphere& earth() {
+  static const auto a = preset_atmosphere("earth");
+  return a;
+}
+
+void BM_BakeEarthDefault(benchmark::State& state) {
+  if (list_opencl_devices().empty()) {
+    state.SkipWithError("no OpenCL device");
+    return;
+  }
+  const OpenClGenerator gen;
+  BakeOptions o;
+  gen.bake(earth(), o);  // warm-up: first launch, caches
+  double kernel = 0, wall = 0;
+  for (auto _ : state) {
+    const auto baked = gen.bake(earth(), o);
+    kernel += baked.timing.transmittance_kernel_s + baked.timing.scattering_kernel_s;
+    wall += baked.timing.wall_s;
+    state.SetIterationTime(baked.timing.wall_s);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["kernel_s"] = kernel / n;
+  state.counters["wall_s"] = wall / n;
+  state.counters["texels"] = double(o.scattering_size_r) * o.scattering_size_mu *
+                             o.scattering_size_mu_s * o.scattering_size_nu +
+                             double(o.transmittance_size_mu) * o.transmittance_size_r;
+  state.SetLabel(gen.device_name());
+}
+BENCHMARK(BM_BakeEarthDefault)->UseManualTime()->Unit(benchmark::kSecond)->Iterations(3);
+
+// The reference at the default tolerance on every 499th texel of the default scattering table
+// (2,102 texels, all rows and suns), one thread; `s_for_whole_table` extrapolates to all
+// 1,048,576 texels.
+void BM_ReferenceSameTexels(benchmark::State& state) {
+  const BakeOptions o;
+  const ReferenceIntegrator ref(earth());
+  const auto rows = view_texels(earth(), o.scattering_size_r, o.scattering_size_mu);
+  const double mu_s_min = std::cos(o.max_sun_zenith_deg * std::numbers::pi / 180.0);
+  const auto mus = scattering_mu_s(earth(), o.scattering_size_mu_s, mu_s_min);
+  const long total = long(o.scattering_size_r) * o.scattering_size_mu * o.scattering_size_mu_s *
+                     o.scattering_size_nu;
+  std::vector<Geometry> sample;
+  const double deg = 180.0 / std::numbers::pi;
+  for (long i = 0; i < total; i += 499) {
+    const int i_nu = int(i % o.scattering_size_nu);
+    const int i_mus = int(i / o.scattering_size_nu % o.scattering_size_mu_s);
+    const auto& row = rows[std::size_t(i / (o.scattering_size_nu * o.scattering_size_mu_s))];
+    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[std::size_t(i_mus)]);
+    const double s = std::sqrt(std::max(0.0, (1 - row.mu * row.mu) * (1 - mus[std::size_t(i_mus)] * mus[std::size_t(i_mus)])));
+    const double cos_az = s > 0 ? std::clamp((nu - row.mu * mus[std::size_t(i_mus)]) / s, -1.0, 1.0) : 1.0;
+    sample.push_back({row.altitude_m, std::acos(row.mu) * deg, std::acos(mus[std::size_t(i_mus)]) * deg,
+                      std::acos(cos_az) * deg});
+  }
+  for (auto _ : state)
+    for (const auto& g : sample) benchmark::DoNotOptimize(ref.evaluate(g));
+  state.counters["texels_sampled"] = double(sample.size());
+  state.counters["s_for_whole_table"] = benchmark::Counter(
+      double(sample.size()) / double(total), benchmark::Counter::kIsIterationInvariantRate |
+                                                 benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ReferenceSameTexels)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
