@@ -69,7 +69,7 @@ TEST(Generator, TexelsMatchReference) {
             // texel = S H / d with S the Rayleigh integral without phase.
             const double want = r.rayleigh[c] / pr * atm.thickness_m() / length;
             if (want < 1e-12) continue;  // fully shadowed: exact zeros on both sides
-            errors.push_back(std::abs(s.at(x, y, c) - want) / want);
+            errors.push_back(std::abs(std::exp(double(s.at(x, y, c))) - want) / want);  // ln-encoded
           }
         }
   ASSERT_GT(errors.size(), 200u);

@@ -343,9 +343,12 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       table.meta.samples = o.scattering_samples;
       table.meta.precision = o.scattering_precision;
       table.pixels.reserve(count * 6);
+      // Log-encoded: filtering ln S interpolates geometrically, exact for the exponential
+      // fall-off with altitude and far better at the shadow's edge (docs/accuracy.md).
+      auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, kScatteringFloor))); };
       for (std::size_t i = 0; i < count; ++i) {
-        for (int c = 0; c < 3; ++c) table.pixels.push_back(static_cast<float>(sca_r[c] * ray[i].s[c]));
-        for (int c = 0; c < 3; ++c) table.pixels.push_back(static_cast<float>(sca_m[c] * mie[i].s[c]));
+        for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
+        for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_m[c] * mie[i].s[c]));
       }
       out.scattering = std::move(table);
     }

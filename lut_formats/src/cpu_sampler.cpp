@@ -110,12 +110,17 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
     return sum;
   };
   const float u0 = (float(k) + u_mus) / float(nnu), u1 = (float(k + 1) + u_mus) / float(nnu);
+  // Texels are ln(S H / d), filtered in the log domain; below 1e-25 is an exact zero.
+  auto decode = [](float log_value) {
+    const float v = std::exp(log_value);
+    return v < 1e-25f ? 0.0f : v;
+  };
   // Texels hold S H / d (scattering scaled to a ray as long as the atmosphere is thick):
   // multiply by this ray's length d over H.
   const float d = (ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu)) / H;
   for (int c = 0; c < 3; ++c) {
-    rayleigh[c] = d * ((1 - f_nu) * fetch3(u0, c) + f_nu * fetch3(u1, c));
-    mie[c] = d * ((1 - f_nu) * fetch3(u0, 3 + c) + f_nu * fetch3(u1, 3 + c));
+    rayleigh[c] = d * decode((1 - f_nu) * fetch3(u0, c) + f_nu * fetch3(u1, c));
+    mie[c] = d * decode((1 - f_nu) * fetch3(u0, 3 + c) + f_nu * fetch3(u1, 3 + c));
   }
 }
 
