@@ -141,12 +141,12 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
   meta.kind = kind;
   const Fields sizes = f.object("sizes");
   meta.size_r = sizes.integer("r", 1);
-  meta.size_mu = sizes.integer("mu", 1);
+  meta.size_mu = sizes.integer("mu", 4);
+  if (meta.size_mu % 2 != 0)  // both tables split the view axis at the horizon
+    sizes.wrong("mu", Json(meta.size_mu), "an even number >= 4 (sky and ground halves)");
   if (kind == TableKind::scattering) {
     meta.size_mu_s = sizes.integer("mu_s", 1);
     meta.size_nu = sizes.integer("nu", 2);
-    if (meta.size_mu % 2 != 0)
-      sizes.wrong("mu", Json(meta.size_mu), "an even number (sky and ground halves)");
     meta.mu_s_min = f.number("mu_s_min");
     if (!(meta.mu_s_min >= -1.0 && meta.mu_s_min < 1.0))
       f.wrong("mu_s_min", Json(meta.mu_s_min), "a value in [-1, 1)");
