@@ -42,6 +42,8 @@ if(SKYLUT_SANITIZE)
   target_link_options(skylut_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(cmake/SkylutEmbed.cmake)
+
 # skylut/version.hpp (kVersion), for every library that stamps its version into outputs.
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/skylut/version.hpp @ONLY)
 add_library(skylut_version INTERFACE)

@@ -6,18 +6,8 @@ set(SKYLUT_PRESET_FILES
 
 # Embed the preset files verbatim (one source of truth: the .json files in presets/).
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp)
-# A ';' inside a custom-command argument does not survive every generator (Makefiles turn it
-# into a space), so the list travels '|'-separated; embed_files.cmake accepts both.
-string(REPLACE ";" "|" _preset_files_arg "${SKYLUT_PRESET_FILES}")
-add_custom_command(
-  OUTPUT ${_gen}
-  COMMAND ${CMAKE_COMMAND} "-DOUT=${_gen}" "-DFILES=${_preset_files_arg}"
-          -DHEADER=embedded_presets.hpp -DNAMESPACE=skylut::detail
-          -DFUNCTION=embedded_presets -DKEY=stem
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${SKYLUT_PRESET_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding atmosphere presets"
-  VERBATIM)
+skylut_embed_files(OUT ${_gen} HEADER embedded_presets.hpp NAMESPACE skylut::detail
+                   FUNCTION embedded_presets KEY stem FILES ${SKYLUT_PRESET_FILES})
 
 add_library(skylut_atmosphere
   src/atmosphere_json.cpp

@@ -8,16 +8,8 @@ set(SKYLUT_KERNEL_FILES
   ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/density.glsl
   ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/mapping.glsl)
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp)
-string(REPLACE ";" "|" _kernel_files_arg "${SKYLUT_KERNEL_FILES}")
-add_custom_command(
-  OUTPUT ${_gen}
-  COMMAND ${CMAKE_COMMAND} "-DOUT=${_gen}" "-DFILES=${_kernel_files_arg}"
-          -DHEADER=kernel_source.hpp -DNAMESPACE=skylut::detail
-          -DFUNCTION=embedded_kernel_files -DKEY=name
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${SKYLUT_KERNEL_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding OpenCL kernel sources"
-  VERBATIM)
+skylut_embed_files(OUT ${_gen} HEADER kernel_source.hpp NAMESPACE skylut::detail
+                   FUNCTION embedded_kernel_files KEY name FILES ${SKYLUT_KERNEL_FILES})
 
 add_library(skylut_generator
   src/gauss_legendre.cpp

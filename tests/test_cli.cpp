@@ -10,43 +10,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_harness.hpp"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct CmdResult {
-  int exit_code;
-  std::string out, err;
-};
+using skylut::test::CmdResult;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
+class Cli : public skylut::test::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("skylut_cli_" + std::string(info->name()) + "_" +
-                                        std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CmdResult run(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string("'") + SKYLUT_EXE + "' " + args + " >'" + out.string() +
-                            "' 2>'" + err.string() + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    return {WEXITSTATUS(status), slurp(out), slurp(err)};
-  }
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
-  }
   // Runs with an atmosphere file and expects rejection naming every string in `needles`.
   void expect_rejected(const std::string& json, std::initializer_list<std::string> needles) {
     const fs::path p = write("atm.json", json);
@@ -57,7 +29,6 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.err.find("atm.json"), std::string::npos) << r.err;
     for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << n << " in " << r.err;
   }
-  fs::path dir_;
 };
 
 std::vector<nlohmann::json> lines(const std::string& text) {

@@ -18,20 +18,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_harness.hpp"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct CmdResult {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using skylut::test::CmdResult;
+using skylut::test::shell;
+using skylut::test::slurp;
 
 // Small tables: every option of the bake is exercised, the suite stays fast.
 const std::string kSmall =
@@ -41,13 +35,6 @@ const std::set<std::string> kFullDirectory = {"scattering.exr", "skylut.json", "
 
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
-}
-
-// Runs `command` in a shell; stdout and stderr go to the given files.
-int shell(const std::string& command, const fs::path& out, const fs::path& err) {
-  const std::string cmd = command + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 bool opencl_available() {
@@ -79,32 +66,8 @@ std::vector<std::pair<std::string, std::string>> snapshot(const fs::path& dir) {
   return files;
 }
 
-class CliBake : public ::testing::Test {
+class CliBake : public skylut::test::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("skylut_cli_bake_" + std::string(info->name()) + "_" +
-                                        std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CmdResult run(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const int rc = shell(std::string("'") + SKYLUT_EXE + "' " + args, out, err);
-    return {rc, slurp(out), slurp(err)};
-  }
-  CmdResult run_shell(const std::string& command) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const int rc = shell(command, out, err);
-    return {rc, slurp(out), slurp(err)};
-  }
-  fs::path write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   // A small earth bake into dir_/name; asserts success.
   fs::path bake(const std::string& name, const std::string& extra = "") {
     const fs::path out = dir_ / name;
@@ -113,7 +76,6 @@ class CliBake : public ::testing::Test {
     return out;
   }
   CmdResult check(const fs::path& dir) { return run("check '" + dir.string() + "'"); }
-  fs::path dir_;
 };
 
 nlohmann::json parse_single_line(const std::string& text) {

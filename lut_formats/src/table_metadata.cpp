@@ -10,6 +10,7 @@
 #include <Imath/half.h>
 
 #include "lut_internal.hpp"
+#include "skylut/number_text.hpp"
 
 namespace skylut::lut {
 
@@ -55,16 +56,7 @@ void fail(const std::string& where, const std::string& what) {
   throw LutError(where.empty() ? what : where + ": " + what);
 }
 
-std::string format_number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value < 0 ? "-inf" : "inf";
-  if (value == std::trunc(value) && std::abs(value) < 1e15)
-    return std::to_string(static_cast<long long>(value));
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (ec != std::errc()) return "?";
-  return std::string(buffer, end);
-}
+std::string format_number(double value) { return number_text(value); }
 
 std::string quote(std::string_view text) {
   std::string out = "\"";
