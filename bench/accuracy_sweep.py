@@ -23,6 +23,7 @@ CONFIGS = [
     ("T 512x128, S 32x128x64x8", ["--size-scattering", "32x128x64x8"]),
     ("T 512x128, S 32x128x32x16", ["--size-scattering", "32x128x32x16"]),
     ("default, 16 samples", ["--samples", "16"]),
+    ("default, 32 samples", ["--samples", "32"]),
     ("default, 64 samples", ["--samples", "64"]),
 ]
 

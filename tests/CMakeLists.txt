@@ -52,3 +52,9 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake")
+
+# The shared math compiles as GLSL 330, ES 300 and Vulkan 450 (label `glsl`; skipped where
+# glslangValidator is missing).
+add_test(NAME glsl.shared_math_compiles
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/compile_shared_math.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(glsl.shared_math_compiles PROPERTIES LABELS glsl SKIP_RETURN_CODE 77)

@@ -593,3 +593,21 @@ TEST_F(CliBake, HelpMentionsEveryFlag) {
 }
 
 }  // namespace
+
+namespace {
+// Without any OpenCL platform (the ICD loader pointed at an empty vendor directory, which works
+// whether or not PoCL is installed) bake fails with a message saying what to install, exit 1,
+// and leaves no output directory.
+TEST_F(CliBake, NoOpenClPlatformIsAClearError) {
+  const fs::path vendors = dir_ / "no_vendors";
+  fs::create_directories(vendors);
+  const fs::path out = dir_ / "sky";
+  const CmdResult r = run_shell("OCL_ICD_VENDORS='" + vendors.string() + "' '" + SKYLUT_EXE +
+                                "' bake --preset earth --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "no OpenCL platform")) << r.err;
+  EXPECT_TRUE(contains(r.err, "pocl-opencl-icd")) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(r.out.empty());
+}
+}  // namespace

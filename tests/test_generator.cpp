@@ -34,10 +34,11 @@ Geometry texel_geometry(double h, double mu, double mu_s, double nu) {
 }
 
 // Texels at their centres against the reference (tolerance 1e-9) at the same geometry. What
-// remains is the generator's own error: its quadrature (32 nodes), float32 arithmetic, and the
+// remains is the generator's own error: its quadrature (24 nodes), float32 arithmetic, and the
 // bilinear sun-transmittance lookup, which dominates near the horizon at sunset. Measured on
-// this sample: median 1.4e-5, max 1.7e-3 (sunset texel at the horizon); max 1.4e-3 at 96 nodes,
-// so it is the lookup, not the quadrature (16 nodes: 6.3e-3). Bounds: median 5e-5, max 5e-3.
+// this sample: median 1.4e-5, max 1.7e-3 (sunset texel at the horizon) at 24 and at 32 nodes,
+// 1.4e-3 at 96, so it is the lookup, not the quadrature (16 nodes: 6.3e-3). Bounds: median
+// 5e-5, max 5e-3.
 TEST(Generator, TexelsMatchReference) {
   REQUIRE_OPENCL(gen);
   const Atmosphere atm = preset_atmosphere("earth");

@@ -1,0 +1,17 @@
+// GLSL prelude for the shared math (shared_math/skylut_math/*.glsl): float32 with `highp`
+// precision, `precise` where the dialect has it (GLSL 4.00+ and GL_EXT_gpu_shader5), so the
+// factored ray-sphere formulas are not re-associated by the compiler (field notes section 3).
+#ifndef SKYLUT_PRELUDE_GLSL
+#define SKYLUT_PRELUDE_GLSL
+
+#define skylut_real float
+#define SKYLUT_R(x) x
+#define SKYLUT_PI 3.14159265358979
+#define SKYLUT_FN
+#if defined(GL_ES) || __VERSION__ < 400
+#define SKYLUT_PRECISE
+#else
+#define SKYLUT_PRECISE precise
+#endif
+
+#endif  // SKYLUT_PRELUDE_GLSL
