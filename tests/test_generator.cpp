@@ -39,14 +39,20 @@ Geometry texel_geometry(double h, double mu, double mu_s, double nu) {
 // this sample: median 1.4e-5, max 1.7e-3 (sunset texel at the horizon) at 24 and at 32 nodes,
 // 1.4e-3 at 96, so it is the lookup, not the quadrature (16 nodes: 6.3e-3). Bounds: median
 // 5e-5, max 5e-3.
-TEST(Generator, TexelsMatchReference) {
+// Also at 64 nodes: more segments per ray than the default, which once overflowed the
+// per-row node buffer and silently dropped the far end of rays cut near their start.
+class GeneratorSamples : public ::testing::TestWithParam<int> {};
+INSTANTIATE_TEST_SUITE_P(Nodes, GeneratorSamples, ::testing::Values(24, 64));
+
+TEST_P(GeneratorSamples, TexelsMatchReference) {
   REQUIRE_OPENCL(gen);
   const Atmosphere atm = preset_atmosphere("earth");
-  BakeOptions o;  // default quadrature and transmittance table; a small scattering grid
+  BakeOptions o;  // default transmittance table; a small scattering grid
   o.scattering_size_r = 8;
   o.scattering_size_mu = 32;
   o.scattering_size_mu_s = 8;
   o.scattering_size_nu = 4;
+  o.scattering_samples = GetParam();
   const auto baked = gen->bake(atm, o);
   const ReferenceIntegrator ref(atm, ReferenceOptions{1e-9});
   const auto& s = *baked.scattering;
@@ -77,6 +83,46 @@ TEST(Generator, TexelsMatchReference) {
   std::sort(errors.begin(), errors.end());
   EXPECT_LE(errors[errors.size() / 2], 5e-5);
   EXPECT_LE(errors.back(), 5e-3);
+}
+
+// Rays whose perigee lies just after the camera (sky rays looking slightly down) get the most
+// segments per ray; at 64 nodes they once overflowed the per-row node buffer and lost their
+// far end (texels 30-70 % low). Every such texel of a small table, against the reference;
+// bound as in TexelsMatchReference.
+TEST_P(GeneratorSamples, RaysCutNearTheirStartKeepTheirFarEnd) {
+  REQUIRE_OPENCL(gen);
+  const Atmosphere atm = preset_atmosphere("earth");
+  BakeOptions o;
+  o.scattering_size_r = 6;
+  o.scattering_size_mu = 64;
+  o.scattering_size_mu_s = 4;
+  o.scattering_size_nu = 2;
+  o.scattering_samples = GetParam();
+  const auto baked = gen->bake(atm, o);
+  const ReferenceIntegrator ref(atm, ReferenceOptions{1e-9});
+  const auto& s = *baked.scattering;
+  const auto rows = view_texels(atm, o.scattering_size_r, o.scattering_size_mu);
+  const auto mus = scattering_mu_s(atm, o.scattering_size_mu_s, s.meta.mu_s_min);
+  int checked = 0;
+  for (int y = 0; y < o.scattering_size_r * o.scattering_size_mu; ++y) {
+    const auto& row = rows[y];
+    const double t_p = -(atm.bottom_radius_m + row.altitude_m) * row.mu;
+    if (row.hits_ground || !(t_p > 0.0 && t_p < 0.25 * row.length_m)) continue;
+    // The horizon texel itself is tangent to the ground: the reference may classify it
+    // either way by rounding (why tables pass the ground flag), so it is not compared here.
+    if (y % o.scattering_size_mu == o.scattering_size_mu / 2 - 1) continue;
+    const int i_mus = 3, i_nu = 1;  // sun at the zenith: no shadow, the shared-node path
+    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[i_mus]);
+    const auto r = ref.evaluate(texel_geometry(row.altitude_m, row.mu, mus[i_mus], nu));
+    const double pr = 3.0 / (16 * std::numbers::pi) * (1 + nu * nu);
+    const int x = i_nu * o.scattering_size_mu_s + i_mus;
+    for (int c = 0; c < 3; ++c) {
+      const double want = r.rayleigh[c] / pr * atm.thickness_m() / row.length_m;
+      EXPECT_NEAR(std::exp(double(s.at(x, y, c))) / want, 1.0, 5e-3) << "row " << y << " channel " << c;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 5);
 }
 
 TEST(Generator, TransmittanceTexelsMatchReference) {

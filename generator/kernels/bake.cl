@@ -200,6 +200,7 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
         int segs = skylut_segments_for(segments, a, b, t_end);
         float unit = skylut_segment_unit(b - a, segs);
         float sa = a;
+        // max_nodes holds every segment by construction (host); the bound only guards memory.
         for (int j = 0; j < segs && n + SKYLUT_GL_NODES <= max_nodes; ++j) {
             float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
             column = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);

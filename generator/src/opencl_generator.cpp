@@ -278,9 +278,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
       cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
       cl::Buffer mie_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
-      // Shared quadrature nodes per view ray (row), at most (segments + 2) x 8 per ray.
+      // Shared quadrature nodes per view ray (row). A ray cut at its perigee gets
+      // max(m, round(S f)) segments per piece (m = (S + 1) / 2, f the piece's share of the
+      // ray; skylut_segments_for in bake.cl), so at most m + S in all.
       const int segments = o.scattering_samples / kNodesPerSegment;
-      const int max_nodes = (segments + 2) * kNodesPerSegment;
+      const int max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
       const std::size_t row_count = rows.size();
       cl::Buffer nodes_a(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(cl_float4));
       cl::Buffer nodes_b(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(cl_float4));
