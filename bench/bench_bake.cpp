@@ -56,16 +56,13 @@ void BM_ReferenceSameTexels(benchmark::State& state) {
   const long total = long(o.scattering_size_r) * o.scattering_size_mu * o.scattering_size_mu_s *
                      o.scattering_size_nu;
   std::vector<Geometry> sample;
-  const double deg = 180.0 / std::numbers::pi;
   for (long i = 0; i < total; i += 499) {
     const int i_nu = int(i % o.scattering_size_nu);
-    const int i_mus = int(i / o.scattering_size_nu % o.scattering_size_mu_s);
+    const auto i_mus = std::size_t(i / o.scattering_size_nu % o.scattering_size_mu_s);
     const auto& row = rows[std::size_t(i / (o.scattering_size_nu * o.scattering_size_mu_s))];
-    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[std::size_t(i_mus)]);
-    const double s = std::sqrt(std::max(0.0, (1 - row.mu * row.mu) * (1 - mus[std::size_t(i_mus)] * mus[std::size_t(i_mus)])));
-    const double cos_az = s > 0 ? std::clamp((nu - row.mu * mus[std::size_t(i_mus)]) / s, -1.0, 1.0) : 1.0;
-    sample.push_back({row.altitude_m, std::acos(row.mu) * deg, std::acos(mus[std::size_t(i_mus)]) * deg,
-                      std::acos(cos_az) * deg});
+    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[i_mus]);
+    const TexelAngles t = texel_angles(row.altitude_m, row.mu, mus[i_mus], nu);
+    sample.push_back({t.altitude_m, t.view_zenith_deg, t.sun_zenith_deg, t.azimuth_deg});
   }
   for (auto _ : state)
     for (const auto& g : sample) benchmark::DoNotOptimize(ref.evaluate(g));

@@ -25,13 +25,36 @@ std::unique_ptr<OpenClGenerator> make_generator() {
   auto gen = make_generator();                                                           \
   if (!gen) GTEST_SKIP() << "no OpenCL device (install pocl-opencl-icd); generator not tested"
 
-// Geometry of a scattering texel as an eval geometry: azimuth from nu, mu, mu_s.
 Geometry texel_geometry(double h, double mu, double mu_s, double nu) {
-  const double s = std::sqrt(std::max(0.0, (1 - mu * mu) * (1 - mu_s * mu_s)));
-  const double cos_az = s > 0 ? std::clamp((nu - mu * mu_s) / s, -1.0, 1.0) : 1.0;
-  const double deg = 180.0 / std::numbers::pi;
-  return {h, std::acos(mu) * deg, std::acos(mu_s) * deg, std::acos(cos_az) * deg};
+  const TexelAngles t = texel_angles(h, mu, mu_s, nu);
+  return {t.altitude_m, t.view_zenith_deg, t.sun_zenith_deg, t.azimuth_deg};
 }
+
+// A small earth bake at the test's node count and what comparing it needs.
+struct SmallBake {
+  Atmosphere atm = preset_atmosphere("earth");
+  BakeOptions options;
+  BakedTables baked;
+  std::vector<ViewTexel> rows;
+  std::vector<double> mu_s;
+  SmallBake(const OpenClGenerator& gen, int size_r, int size_mu, int size_mu_s, int size_nu,
+            int samples) {
+    options.scattering_size_r = size_r;  // default transmittance table
+    options.scattering_size_mu = size_mu;
+    options.scattering_size_mu_s = size_mu_s;
+    options.scattering_size_nu = size_nu;
+    options.scattering_samples = samples;
+    baked = gen.bake(atm, options);
+    rows = view_texels(atm, size_r, size_mu);
+    mu_s = scattering_mu_s(atm, size_mu_s, baked.scattering->meta.mu_s_min);
+  }
+  // The texel as S H / d from the reference's Rayleigh radiance (phase removed).
+  double want_rayleigh(const SkySample& r, double nu, double length, int c) const {
+    const double phase = 3.0 / (16 * std::numbers::pi) * (1 + nu * nu);
+    return r.rayleigh[c] / phase * atm.thickness_m() / length;
+  }
+  double texel(int x, int y, int c) const { return std::exp(double(baked.scattering->at(x, y, c))); }
+};
 
 // Texels at their centres against the reference (tolerance 1e-9) at the same geometry. What
 // remains is the generator's own error: its quadrature (24 nodes), float32 arithmetic, and the
@@ -46,18 +69,12 @@ INSTANTIATE_TEST_SUITE_P(Nodes, GeneratorSamples, ::testing::Values(24, 64));
 
 TEST_P(GeneratorSamples, TexelsMatchReference) {
   REQUIRE_OPENCL(gen);
-  const Atmosphere atm = preset_atmosphere("earth");
-  BakeOptions o;  // default transmittance table; a small scattering grid
-  o.scattering_size_r = 8;
-  o.scattering_size_mu = 32;
-  o.scattering_size_mu_s = 8;
-  o.scattering_size_nu = 4;
-  o.scattering_samples = GetParam();
-  const auto baked = gen->bake(atm, o);
+  const SmallBake b(*gen, 8, 32, 8, 4, GetParam());
+  const Atmosphere& atm = b.atm;
+  const BakeOptions& o = b.options;
   const ReferenceIntegrator ref(atm, ReferenceOptions{1e-9});
-  const auto& s = *baked.scattering;
-  const auto rows = view_texels(atm, o.scattering_size_r, o.scattering_size_mu);
-  const auto mus = scattering_mu_s(atm, o.scattering_size_mu_s, s.meta.mu_s_min);
+  const auto& rows = b.rows;
+  const auto& mus = b.mu_s;
   std::vector<double> errors;
   for (int i_r = 0; i_r < o.scattering_size_r; i_r += 3)
     for (int i_mu = 0; i_mu < o.scattering_size_mu; i_mu += 5)
@@ -71,12 +88,10 @@ TEST_P(GeneratorSamples, TexelsMatchReference) {
           const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[i_mus]);
           const auto r = ref.evaluate(texel_geometry(row.altitude_m, row.mu, mus[i_mus], nu));
           const int x = i_nu * o.scattering_size_mu_s + i_mus, y = i_r * o.scattering_size_mu + i_mu;
-          const double pr = 3.0 / (16 * std::numbers::pi) * (1 + nu * nu);
           for (int c = 0; c < 3; ++c) {
-            // texel = S H / d with S the Rayleigh integral without phase.
-            const double want = r.rayleigh[c] / pr * atm.thickness_m() / length;
+            const double want = b.want_rayleigh(r, nu, length, c);
             if (want < 1e-12) continue;  // fully shadowed: exact zeros on both sides
-            errors.push_back(std::abs(std::exp(double(s.at(x, y, c))) - want) / want);  // ln-encoded
+            errors.push_back(std::abs(b.texel(x, y, c) - want) / want);
           }
         }
   ASSERT_GT(errors.size(), 200u);
@@ -91,18 +106,12 @@ TEST_P(GeneratorSamples, TexelsMatchReference) {
 // bound as in TexelsMatchReference.
 TEST_P(GeneratorSamples, RaysCutNearTheirStartKeepTheirFarEnd) {
   REQUIRE_OPENCL(gen);
-  const Atmosphere atm = preset_atmosphere("earth");
-  BakeOptions o;
-  o.scattering_size_r = 6;
-  o.scattering_size_mu = 64;
-  o.scattering_size_mu_s = 4;
-  o.scattering_size_nu = 2;
-  o.scattering_samples = GetParam();
-  const auto baked = gen->bake(atm, o);
+  const SmallBake b(*gen, 6, 64, 4, 2, GetParam());
+  const Atmosphere& atm = b.atm;
+  const BakeOptions& o = b.options;
   const ReferenceIntegrator ref(atm, ReferenceOptions{1e-9});
-  const auto& s = *baked.scattering;
-  const auto rows = view_texels(atm, o.scattering_size_r, o.scattering_size_mu);
-  const auto mus = scattering_mu_s(atm, o.scattering_size_mu_s, s.meta.mu_s_min);
+  const auto& rows = b.rows;
+  const auto& mus = b.mu_s;
   int checked = 0;
   for (int y = 0; y < o.scattering_size_r * o.scattering_size_mu; ++y) {
     const auto& row = rows[y];
@@ -114,12 +123,10 @@ TEST_P(GeneratorSamples, RaysCutNearTheirStartKeepTheirFarEnd) {
     const int i_mus = 3, i_nu = 1;  // sun at the zenith: no shadow, the shared-node path
     const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[i_mus]);
     const auto r = ref.evaluate(texel_geometry(row.altitude_m, row.mu, mus[i_mus], nu));
-    const double pr = 3.0 / (16 * std::numbers::pi) * (1 + nu * nu);
     const int x = i_nu * o.scattering_size_mu_s + i_mus;
-    for (int c = 0; c < 3; ++c) {
-      const double want = r.rayleigh[c] / pr * atm.thickness_m() / row.length_m;
-      EXPECT_NEAR(std::exp(double(s.at(x, y, c))) / want, 1.0, 5e-3) << "row " << y << " channel " << c;
-    }
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(b.texel(x, y, c) / b.want_rayleigh(r, nu, row.length_m, c), 1.0, 5e-3)
+          << "row " << y << " channel " << c;
     ++checked;
   }
   EXPECT_GT(checked, 5);

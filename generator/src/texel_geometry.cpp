@@ -1,5 +1,9 @@
 #include "skylut/texel_geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "skylut_math/shared_math.hpp"
 
 namespace skylut {
@@ -37,6 +41,13 @@ std::vector<double> scattering_mu_s(const Atmosphere& a, int size_mu_s, double m
     out.push_back(sm::skylut_mu_s_from_x(a.bottom_radius_m, a.thickness_m(),
                                          unit_of_texel(i, size_mu_s), mu_s_min));
   return out;
+}
+
+TexelAngles texel_angles(double altitude_m, double mu, double mu_s, double nu) {
+  const double s = std::sqrt(std::max(0.0, (1 - mu * mu) * (1 - mu_s * mu_s)));
+  const double cos_az = s > 0 ? std::clamp((nu - mu * mu_s) / s, -1.0, 1.0) : 1.0;
+  const double deg = 180.0 / std::numbers::pi;
+  return {altitude_m, std::acos(mu) * deg, std::acos(mu_s) * deg, std::acos(cos_az) * deg};
 }
 
 double scattering_nu(int i_nu, int size_nu, double mu, double mu_s) {

@@ -27,4 +27,12 @@ std::vector<double> scattering_mu_s(const Atmosphere& atmosphere, int size_mu_s,
 // nu of slice i_nu, clamped to what mu and mu_s allow.
 double scattering_nu(int i_nu, int size_nu, double mu, double mu_s);
 
+// The eval geometry (altitude, view zenith, sun zenith, azimuth in degrees) of a scattering
+// texel's (h, mu, mu_s, nu): azimuth from the spherical law of cosines,
+// cos(azimuth) = (nu - mu mu_s) / sqrt((1 - mu^2)(1 - mu_s^2)).
+struct TexelAngles {
+  double altitude_m, view_zenith_deg, sun_zenith_deg, azimuth_deg;
+};
+TexelAngles texel_angles(double altitude_m, double mu, double mu_s, double nu);
+
 }  // namespace skylut
