@@ -3,8 +3,8 @@
 // need no fp64 and sample exactly the texel centres; the shared math (ray-sphere distances,
 // density, mapping) comes from shared_math/ through prelude.cl.
 //
-// Quadrature along a ray: Gauss-Legendre, 8 nodes per segment, segments whose lengths double
-// away from the ray's densest point (its lowest altitude), so the first segment resolves the
+// Quadrature along a ray: Gauss-Legendre, 8 nodes per segment, segments whose lengths grow
+// geometrically away from the ray's densest point (its lowest altitude), so the first resolves the
 // exponential density near the ground (a vertical Mie ray falls 80 e-folds over 100 km) while
 // the whole ray costs `segments` x 8 density evaluations. Rays are first cut at their perigee
 // and, for scattering, at the planet's shadow boundaries, where the integrand has a kink or a
