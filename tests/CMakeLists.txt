@@ -30,6 +30,11 @@ target_link_libraries(skylut_lut_tests PRIVATE skylut_lut_formats skylut_atmosph
   OpenEXR::OpenEXR nlohmann_json::nlohmann_json skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_lut_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_executable(skylut_sampler_tests test_cpu_sampler.cpp)
+target_link_libraries(skylut_sampler_tests PRIVATE skylut_lut_formats skylut_generator
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_sampler_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(skylut_opencl_tests test_generator.cpp)
 target_link_libraries(skylut_opencl_tests PRIVATE skylut_generator skylut_reference skylut_shared_math
   skylut_compile_options GTest::gtest_main)

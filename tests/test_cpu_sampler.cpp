@@ -1,0 +1,148 @@
+// The CPU sampler on synthetic tables (no OpenCL): each texel holds a value that encodes its
+// own indices, so sampling at a texel centre (geometry from the inverse mappings) must return
+// exactly that texel — forward mapping, packing, half selection and filtering agree with the
+// spec — and between centres the filter must interpolate linearly (exact weights) or with
+// 8-bit weights (error <= half a 1/256 step per axis).
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "skylut/cpu_sampler.hpp"
+#include "skylut/texel_geometry.hpp"
+
+namespace {
+using namespace skylut;
+using lut::Table;
+using lut::TableKind;
+
+Atmosphere earth() { return preset_atmosphere("earth"); }
+
+lut::TableMetadata meta(const Atmosphere& a, TableKind kind) {
+  lut::TableMetadata m;
+  m.kind = kind;
+  m.bottom_radius_m = a.bottom_radius_m;
+  m.top_radius_m = a.top_radius_m;
+  return m;
+}
+
+// Transmittance: tau = x + 1000 y + 0.25 c (x view texel, y altitude texel).
+Table transmittance(const Atmosphere& a, int size_mu, int size_r) {
+  Table t;
+  t.meta = meta(a, TableKind::transmittance);
+  t.meta.size_mu = size_mu;
+  t.meta.size_r = size_r;
+  for (int y = 0; y < size_r; ++y)
+    for (int x = 0; x < size_mu; ++x)
+      for (int c = 0; c < 3; ++c) t.pixels.push_back(float(x + 1000 * y) * 1e-3f + 0.25f * float(c));
+  return t;
+}
+
+TEST(CpuSampler, TransmittanceTexelCentresReturnTheirTexel) {
+  const Atmosphere a = earth();
+  const int W = 16, Hh = 8;
+  const lut::CpuSampler s(a, transmittance(a, W, Hh), std::nullopt);
+  const auto texels = view_texels(a, Hh, W);
+  for (int y = 0; y < Hh; ++y)
+    for (int x = 0; x < W; ++x) {
+      const auto& t = texels[y * W + x];
+      // At h = 0 every ground ray has length 0: the spec maps the whole ground half there to
+      // its first texel (x = 0), so those texels are equivalent and not compared.
+      if (t.altitude_m == 0.0 && t.hits_ground) continue;
+      const auto tau = s.optical_depth(float(t.altitude_m), float(t.mu), t.hits_ground);
+      // float32 coordinates land near the centre: value slope 1e-3 per texel in x and 1 per
+      // texel in y; measured max deviation 2.8e-6; bound 1e-4.
+      EXPECT_NEAR(tau[0], (x + 1000 * y) * 1e-3, 1e-4) << x << "," << y;
+      EXPECT_NEAR(tau[2] - tau[0], 0.5, 1e-6);
+    }
+}
+
+TEST(CpuSampler, TransmittanceHalvesNeverMix) {
+  // tau = the view texel index x in every row: the sampled value is the filtered x. Just above
+  // and below the horizon the lookup stays in its own half: sky x <= W/2 - 1, ground x >= W/2.
+  const Atmosphere a = earth();
+  const int W = 16, Hh = 8;
+  Table t = transmittance(a, W, Hh);
+  for (int y = 0; y < Hh; ++y)
+    for (int x = 0; x < W; ++x)
+      for (int c = 0; c < 3; ++c) t.pixels[(std::size_t(y) * W + x) * 3 + c] = float(x);
+  const lut::CpuSampler s(a, t, std::nullopt);
+  for (float h : {500.0f, 5000.0f, 40000.0f}) {
+    const double R = a.bottom_radius_m;
+    const float mu_h = float(-std::sqrt(h * (2 * R + h)) / (R + h));
+    for (float eps : {1e-3f, 1e-5f}) {
+      EXPECT_LE(s.optical_depth(h, mu_h + eps, false)[0], float(W / 2 - 1)) << h << " " << eps;
+      EXPECT_GE(s.optical_depth(h, mu_h - eps, true)[0], float(W / 2)) << h << " " << eps;
+    }
+  }
+}
+
+// Scattering: ln texel = 1e-3 (x + 100 y) - 5 for both components, channels apart by 0.1.
+Table scattering(const Atmosphere& a, int nr, int nmu, int nmus, int nnu) {
+  Table t;
+  t.meta = meta(a, TableKind::scattering);
+  t.meta.size_r = nr;
+  t.meta.size_mu = nmu;
+  t.meta.size_mu_s = nmus;
+  t.meta.size_nu = nnu;
+  t.meta.mu_s_min = -0.5;
+  for (int y = 0; y < nr * nmu; ++y)
+    for (int x = 0; x < nnu * nmus; ++x)
+      for (int k = 0; k < 6; ++k) t.pixels.push_back(1e-3f * float(x + 100 * y) - 5.0f + 0.1f * float(k % 3));
+  return t;
+}
+
+TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
+  const Atmosphere a = earth();
+  const int nr = 4, nmu = 16, nmus = 8, nnu = 4;
+  const lut::CpuSampler s(a, std::nullopt, scattering(a, nr, nmu, nmus, nnu));
+  const auto rows = view_texels(a, nr, nmu);
+  const auto mus = scattering_mu_s(a, nmus, -0.5);
+  for (int i_r = 0; i_r < nr; ++i_r)
+    for (int i_mu = 0; i_mu < nmu; ++i_mu)
+      for (int i_mus = 0; i_mus < nmus; ++i_mus)
+        for (int i_nu = 0; i_nu < nnu; ++i_nu) {
+          const auto& row = rows[i_r * nmu + i_mu];
+          if (row.length_m <= 0.0) continue;  // decoded value times d = 0
+          const double nu = -1.0 + 2.0 * i_nu / (nnu - 1);  // unclamped slice value
+          std::array<float, 3> ray{}, mie{};
+          s.scattering(float(row.altitude_m), float(row.mu), float(mus[i_mus]), float(nu),
+                       row.hits_ground, ray, mie);
+          const double d_over_h = row.length_m / a.thickness_m();
+          const double got = std::log(ray[0] / d_over_h);
+          const int x = i_nu * nmus + i_mus, y = i_r * nmu + i_mu;
+          // float32 coordinates land near the centre (value slope 1e-3 per texel in x, 0.1 in
+          // y): measured max deviation 8.7e-5; bound 1e-3.
+          EXPECT_NEAR(got, 1e-3 * (x + 100 * y) - 5.0, 1e-3) << i_r << " " << i_mu << " " << i_mus << " " << i_nu;
+          EXPECT_NEAR(std::log(ray[2] / ray[0]), 0.2, 1e-5);
+          EXPECT_NEAR(std::log(mie[1] / ray[1]), 0.0, 1e-6);
+        }
+}
+
+TEST(CpuSampler, EightBitWeightsStayWithinHalfAStep) {
+  // Hardware filtering rounds each weight to 1/256, moving the result along each filtered axis
+  // by at most half a step (1/512) of the difference between neighbours. In log units of this
+  // table that difference is 1e-3 along u (sun zenith), 0.1 along v (one view row) and 1.6
+  // along w (one altitude slice = 16 rows); the view-sun lerp is computed in the shader and
+  // not quantized. Bound: (1e-3 + 0.1 + 1.6) / 512.
+  const Atmosphere a = earth();
+  const int nr = 4, nmu = 16, nmus = 8, nnu = 4;
+  const auto table = scattering(a, nr, nmu, nmus, nnu);
+  const lut::CpuSampler exact(a, std::nullopt, table, lut::Filtering::exact);
+  const lut::CpuSampler gpu(a, std::nullopt, table, lut::Filtering::gpu_8bit_weights);
+  double worst = 0.0;
+  for (float h : {300.0f, 7000.0f, 60000.0f})
+    for (float mu : {-0.7f, -0.1f, 0.05f, 0.6f})
+      for (float mu_s : {-0.3f, 0.1f, 0.8f}) {
+        const double R = a.bottom_radius_m;
+        const bool ground = mu < 0 && (R + h) * (R + h) * mu * mu - h * (2 * R + h) > 0;
+        std::array<float, 3> r1{}, m1{}, r2{}, m2{};
+        exact.scattering(h, mu, mu_s, 0.123f, ground, r1, m1);
+        gpu.scattering(h, mu, mu_s, 0.123f, ground, r2, m2);
+        worst = std::max(worst, double(std::abs(std::log(r2[0] / r1[0]))));
+      }
+  EXPECT_LE(worst, (1e-3 + 0.1 + 1.6) / 512.0 + 1e-6);
+  EXPECT_GT(worst, 0.0);  // the modes do differ
+}
+
+}  // namespace
