@@ -611,3 +611,28 @@ TEST_F(CliBake, NoOpenClPlatformIsAClearError) {
   EXPECT_TRUE(r.out.empty());
 }
 }  // namespace
+
+namespace {
+// An atmosphere the quadrature cannot resolve (coefficients x1000: extinction length ~30 m)
+// still bakes, but says so on stderr, even with -q, and in --json; Earth does not.
+TEST_F(CliBake, OpticallyThickAtmosphereWarns) {
+  REQUIRE_OPENCL();
+  std::string thick = run("preset earth").out;
+  for (const char* v : {"5.802e-6", "13.558e-6", "33.1e-6", "3.996e-6", "4.440e-6"}) {
+    const std::string from(v);
+    const std::string to = std::to_string(std::stod(from) * 1000.0);
+    for (auto at = thick.find(from); at != std::string::npos; at = thick.find(from, at + to.size()))
+      thick.replace(at, from.size(), to);
+  }
+  const fs::path atm = write("thick.json", thick);
+  const CmdResult r = run("bake -q --json --atmosphere '" + atm.string() + "' --out '" +
+                          (dir_ / "thick").string() + "'" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "skylut: warning: optically thick atmosphere")) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["warnings"].empty());
+  const CmdResult earth = run("bake -q --json --preset earth --out '" + (dir_ / "earth").string() + "'" + kSmall);
+  ASSERT_EQ(earth.exit_code, 0) << earth.err;
+  EXPECT_TRUE(nlohmann::json::parse(earth.out)["warnings"].empty());
+  EXPECT_FALSE(contains(earth.err, "warning"));
+}
+}  // namespace

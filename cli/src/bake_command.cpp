@@ -80,6 +80,7 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     };
   }
   const BakeTiming t = bake_to_directory(atmosphere, o, c.out_dir, progress);
+  for (const auto& w : t.warnings) err << "skylut: warning: " << w << '\n';  // even with -q
   if (!c.quiet) {
     char line[256];
     std::snprintf(line, sizeof line,
@@ -97,6 +98,7 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     j["scattering_kernel_s"] = t.scattering_kernel_s;
     j["bake_kernel_s"] = t.transmittance_kernel_s + t.scattering_kernel_s;
     j["wall_s"] = t.wall_s;
+    j["warnings"] = t.warnings;
     out << j.dump() << '\n';
   }
 }

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -115,6 +116,34 @@ void validate_bake_options(const BakeOptions& o) {
   }
 }
 
+std::vector<std::string> quadrature_warnings(const Atmosphere& a, const BakeOptions& o) {
+  std::vector<std::string> out;
+  auto check = [&](int samples, const char* option) {
+    // Shortest segment of a vertical ray from the ground (bake.cl: q^S = 64).
+    const int segments = samples / kNodesPerSegment;
+    const double q = std::exp2(6.0 / segments);
+    const double first_m = a.thickness_m() * (q - 1.0) / 63.0;
+    double beta = 0.0;
+    for (int c = 0; c < 3; ++c)
+      beta = std::max(beta, (a.rayleigh.present ? a.rayleigh.extinction_per_m[c] : 0.0) +
+                                (a.mie.present ? a.mie.extinction_per_m[c] : 0.0));
+    const double tau = beta * first_m;
+    if (tau > 0.5) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "optically thick atmosphere: the first quadrature segment of a vertical ray "
+                    "(%.0f m at %s %d) has optical depth %.3g > 0.5, so the tables will be "
+                    "inaccurate; check them with `skylut accuracy` (a larger %s shortens the "
+                    "segment, up to 192)",
+                    first_m, option, samples, tau, option);
+      out.push_back(msg);
+    }
+  };
+  if (o.scattering) check(o.scattering_samples, "--samples");
+  if (o.transmittance || o.scattering) check(o.transmittance_samples, "--transmittance-samples");
+  return out;
+}
+
 std::vector<std::string> list_opencl_devices() {
   std::vector<std::string> out;
   const auto devices = all_devices();
@@ -188,6 +217,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   BakedTables out;
   out.timing.device = impl_->entry.label;
   out.timing.build_s = impl_->build_s;
+  out.timing.warnings = quadrature_warnings(atmosphere, o);
 
   const std::string atmosphere_json = atmosphere_to_json(atmosphere);
   const double mu_s_min = std::cos(o.max_sun_zenith_deg * std::numbers::pi / 180.0);

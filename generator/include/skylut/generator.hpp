@@ -58,7 +58,14 @@ struct BakeTiming {
   double transmittance_kernel_s = 0; // device time from OpenCL profiling events
   double scattering_kernel_s = 0;
   double wall_s = 0.0;               // whole bake() call
+  std::vector<std::string> warnings; // conditions under which the tables are known to be poor
 };
+
+// Warnings for an atmosphere the quadrature cannot resolve with these options: the shortest
+// segment of a vertical ray must stay optically thin (optical depth <= 0.5 in every channel),
+// or the scattering integral loses its accuracy (measured: coefficients x1000 give median
+// errors of 69 % at the default 24 nodes). Empty when the bake is within the rule's range.
+std::vector<std::string> quadrature_warnings(const Atmosphere& atmosphere, const BakeOptions& options);
 
 struct BakedTables {
   std::optional<lut::Table> transmittance;
