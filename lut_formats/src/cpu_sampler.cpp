@@ -11,7 +11,7 @@ namespace skylut::lut {
 namespace sm = shared_f32;
 
 namespace {
-float radians(double deg) { return static_cast<float>(deg * std::numbers::pi / 180.0); }
+double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // Filtering weight as the hardware would apply it.
 float weight(float f, Filtering filtering) {
@@ -129,9 +129,13 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
   SampledSky out;
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
-  const float vz = radians(view_zenith_deg), sz = radians(sun_zenith_deg), az = radians(azimuth_deg);
-  float mu = std::cos(vz), mu_s = std::cos(sz);
-  const float nu = std::clamp(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0f, 1.0f);
+  // The cosines an engine gets from float32 direction vectors: correctly rounded to float.
+  // (Rounding the angles to float first would add their error, ~1e-7 rad, which a float
+  // view vector does not have.)
+  const double vz = radians(view_zenith_deg), sz = radians(sun_zenith_deg), az = radians(azimuth_deg);
+  float mu = static_cast<float>(std::cos(vz)), mu_s = static_cast<float>(std::cos(sz));
+  const float nu = static_cast<float>(std::clamp(
+      std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0, 1.0));
   float h = static_cast<float>(altitude_m);
   if (h < 0.0f) {  // "Cameras outside the table's domain": below the ground, use h = 0
     h = 0.0f;
