@@ -120,22 +120,43 @@ SKYLUT_FN skylut_real skylut_mu_s_a(skylut_real bottom_radius_m, skylut_real thi
     return (d - thickness_m) / (d_max - thickness_m);
 }
 
+// Warp of Bruneton's sun coordinate x_b towards the horizon (x_b of mu_s = 0 is
+// x_h = (1 - 1/A) / 2): x = x_h + (1 - x_h) ((x_b - x_h) / (1 - x_h))^p above it and
+// x = x_h - x_h ((x_h - x_b) / x_h)^p below, p = 0.8 < 1, so texels crowd where the planet's
+// shadow sweeps over the sky. Measured (docs/accuracy.md): p99 of the sky with the sun up
+// 1.22 % -> 1.07 % on the default table; p = 0.65 and 0.5 gain nothing more.
+#define SKYLUT_MU_S_WARP SKYLUT_R(0.8)
+
+SKYLUT_FN skylut_real skylut_mu_s_horizon_x(skylut_real big_a)
+{
+    return max(SKYLUT_R(1.0) - SKYLUT_R(1.0) / big_a, SKYLUT_R(0.0)) * SKYLUT_R(0.5);
+}
+
+SKYLUT_FN skylut_real skylut_mu_s_warp(skylut_real x, skylut_real x_h, skylut_real p)
+{
+    skylut_real t = x - x_h;
+    return t >= SKYLUT_R(0.0) ? x_h + (SKYLUT_R(1.0) - x_h) * pow(t / (SKYLUT_R(1.0) - x_h), p)
+                              : x_h - x_h * pow(-t / x_h, p);
+}
+
 SKYLUT_FN skylut_real skylut_x_mu_s(skylut_real bottom_radius_m, skylut_real thickness_m,
                                     skylut_real mu_s, skylut_real mu_s_min)
 {
     skylut_real a = skylut_mu_s_a(bottom_radius_m, thickness_m, mu_s);
     skylut_real big_a = skylut_mu_s_a(bottom_radius_m, thickness_m, mu_s_min);
-    return clamp(max(SKYLUT_R(1.0) - a / big_a, SKYLUT_R(0.0)) / (SKYLUT_R(1.0) + a),
-                 SKYLUT_R(0.0), SKYLUT_R(1.0));
+    skylut_real x_b = clamp(max(SKYLUT_R(1.0) - a / big_a, SKYLUT_R(0.0)) / (SKYLUT_R(1.0) + a),
+                            SKYLUT_R(0.0), SKYLUT_R(1.0));
+    return skylut_mu_s_warp(x_b, skylut_mu_s_horizon_x(big_a), SKYLUT_MU_S_WARP);
 }
 
-// Inverse: a = (A - x A) / (1 + x A), d = d_min + min(a, A)(d_max - d_min), and from
-// d^2 + 2 R mu_s d - rho(top)^2 = 0: mu_s = (rho(top)^2 - d^2) / (2 R d), 1 when d = 0.
+// Inverse: unwarp, then a = (A - x A) / (1 + x A), d = d_min + min(a, A)(d_max - d_min), and
+// from d^2 + 2 R mu_s d - rho(top)^2 = 0: mu_s = (rho(top)^2 - d^2) / (2 R d), 1 when d = 0.
 SKYLUT_FN skylut_real skylut_mu_s_from_x(skylut_real bottom_radius_m, skylut_real thickness_m,
                                          skylut_real x, skylut_real mu_s_min)
 {
     skylut_real big_a = skylut_mu_s_a(bottom_radius_m, thickness_m, mu_s_min);
-    skylut_real a = (big_a - x * big_a) / (SKYLUT_R(1.0) + x * big_a);
+    skylut_real x_b = skylut_mu_s_warp(x, skylut_mu_s_horizon_x(big_a), SKYLUT_R(1.0) / SKYLUT_MU_S_WARP);
+    skylut_real a = (big_a - x_b * big_a) / (SKYLUT_R(1.0) + x_b * big_a);
     skylut_real rho_top = skylut_rho(bottom_radius_m, thickness_m);
     skylut_real d = thickness_m + min(a, big_a) * (rho_top - thickness_m);
     return d <= SKYLUT_R(0.0)

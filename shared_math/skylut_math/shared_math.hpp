@@ -19,6 +19,7 @@ using std::clamp;
 using std::exp;
 using std::max;
 using std::min;
+using std::pow;
 using std::sqrt;
 #include "skylut_math.glsl"
 }  // namespace skylut::shared_f64
@@ -31,6 +32,7 @@ using std::clamp;
 using std::exp;
 using std::max;
 using std::min;
+using std::pow;
 using std::sqrt;
 #include "skylut_math.glsl"
 }  // namespace skylut::shared_f32
