@@ -45,8 +45,7 @@ void BM_BakeEarthDefault(benchmark::State& state) {
 BENCHMARK(BM_BakeEarthDefault)->UseManualTime()->Unit(benchmark::kSecond)->Iterations(3);
 
 // The reference at the default tolerance on every 499th texel of the default scattering table
-// (2,102 texels, all rows and suns), one thread; `s_for_whole_table` extrapolates to all
-// 1,048,576 texels.
+// (all rows and suns), one thread; `s_for_whole_table` extrapolates to all its texels.
 void BM_ReferenceSameTexels(benchmark::State& state) {
   const BakeOptions o;
   const ReferenceIntegrator ref(earth());

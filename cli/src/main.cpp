@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--size-transmittance", bake.size_transmittance,
                        "Transmittance table size MUxR (default 512x128; MU even)");
   bake_cmd->add_option("--size-scattering", bake.size_scattering,
-                       "Scattering table size RxMUxMU_SxNU (default 32x64x64x8; MU even)");
+                       "Scattering table size RxMUxMU_SxNU (default 32x80x64x8; MU even)");
   bake_cmd->add_option("--samples", bake.samples,
                        "Quadrature nodes per view ray for scattering, multiple of 8 (default 24)");
   bake_cmd->add_option("--transmittance-samples", bake.transmittance_samples,

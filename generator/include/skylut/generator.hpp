@@ -37,7 +37,7 @@ struct BakeOptions {
   int transmittance_size_mu = 512;           // view zenith texels (two halves)
   int transmittance_size_r = 128;            // altitude texels
   int scattering_size_r = 32;
-  int scattering_size_mu = 64;               // even: two halves split at the horizon
+  int scattering_size_mu = 80;               // even: two halves split at the horizon
   int scattering_size_mu_s = 64;             // the axis that limits the sky: docs/accuracy.md
   int scattering_size_nu = 8;
   double max_sun_zenith_deg = 120.0;         // mu_s_min = cos of this
