@@ -57,15 +57,14 @@ struct SmallBake {
 };
 
 // Texels at their centres against the reference (tolerance 1e-9) at the same geometry. What
-// remains is the generator's own error: its quadrature (24 nodes), float32 arithmetic, and the
-// bilinear sun-transmittance lookup, which dominates near the horizon at sunset. Measured on
-// this sample: median 1.4e-5, max 1.7e-3 (sunset texel at the horizon) at 24 and at 32 nodes,
-// 1.4e-3 at 96, so it is the lookup, not the quadrature (16 nodes: 6.3e-3). Bounds: median
-// 5e-5, max 5e-3.
-// Also at 64 nodes: more segments per ray than the default, which once overflowed the
-// per-row node buffer and silently dropped the far end of rays cut near their start.
+// remains is the generator's own error: its quadrature, float32 arithmetic, and the bilinear
+// sun-transmittance lookup, which dominates near the horizon at sunset. Measured on this
+// sample (432 values): 16 nodes (the default) median 1.6e-5, p99 3.0e-3, max 5.5e-3;
+// 24 nodes median 1.5e-5, p99 6.9e-4, max 1.9e-3; 64 nodes max 5.7e-4. Bounds: median 5e-5;
+// max 1e-2 at 16 nodes, 5e-3 above. (The tables' interpolation error is larger still:
+// docs/accuracy.md.)
 class GeneratorSamples : public ::testing::TestWithParam<int> {};
-INSTANTIATE_TEST_SUITE_P(Nodes, GeneratorSamples, ::testing::Values(24, 64));
+INSTANTIATE_TEST_SUITE_P(Nodes, GeneratorSamples, ::testing::Values(16, 24, 64));
 
 TEST_P(GeneratorSamples, TexelsMatchReference) {
   REQUIRE_OPENCL(gen);
@@ -97,7 +96,7 @@ TEST_P(GeneratorSamples, TexelsMatchReference) {
   ASSERT_GT(errors.size(), 200u);
   std::sort(errors.begin(), errors.end());
   EXPECT_LE(errors[errors.size() / 2], 5e-5);
-  EXPECT_LE(errors.back(), 5e-3);
+  EXPECT_LE(errors.back(), GetParam() <= 16 ? 1e-2 : 5e-3);
 }
 
 // Rays whose perigee lies just after the camera (sky rays looking slightly down) get the most

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--size-scattering", bake.size_scattering,
                        "Scattering table size RxMUxMU_SxNU (default 32x80x64x8; MU even)");
   bake_cmd->add_option("--samples", bake.samples,
-                       "Quadrature nodes per view ray for scattering, multiple of 8 (default 24)");
+                       "Quadrature nodes per view ray for scattering, multiple of 8 (default 16)");
   bake_cmd->add_option("--transmittance-samples", bake.transmittance_samples,
                        "Quadrature nodes per ray for transmittance, multiple of 8 (default 64)");
   bake_cmd->add_option("--max-sun-zenith", bake.max_sun_zenith_deg,

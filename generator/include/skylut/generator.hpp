@@ -42,7 +42,7 @@ struct BakeOptions {
   int scattering_size_nu = 8;
   double max_sun_zenith_deg = 120.0;         // mu_s_min = cos of this
   int transmittance_samples = 64;            // quadrature nodes per ray, multiple of 8
-  int scattering_samples = 24;               // quadrature nodes per view ray, multiple of 8
+  int scattering_samples = 16;               // quadrature nodes per view ray, multiple of 8
   lut::Precision scattering_precision = lut::Precision::float32;
   lut::Compression compression = lut::Compression::zip;
   std::string device;                        // "" default; an index from list_devices() or a
