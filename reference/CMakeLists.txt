@@ -7,4 +7,4 @@ add_library(skylut_reference
 target_include_directories(skylut_reference PUBLIC include)
 target_link_libraries(skylut_reference
   PUBLIC skylut_atmosphere
-  PRIVATE skylut_shared_math glm::glm Threads::Threads skylut_compile_options)
+  PRIVATE skylut_shared_math Threads::Threads skylut_compile_options)

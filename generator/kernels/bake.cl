@@ -81,8 +81,9 @@ float2 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end,
 
 // Optical depth per texel of the transmittance table: to the top for the sky half, to the
 // ground for the ground half.
-// geometry[i] = (h, mu, hits ground ? 1 : 0, ray length): the host computes the length in
-// double, since float cannot resolve where a grazing ray meets the ground.
+// geometry[i] = (h, mu, ray length, 0): the host computes the length (to the top or to the
+// ground, by the texel's half) in double, since float cannot resolve where a grazing ray
+// meets the ground.
 __kernel void skylut_optical_depth(__global const float4* geometry,
                                    skylut_shell s, float4 extinction_rayleigh,
                                    float4 extinction_mie, __constant float* gl, int segments,
@@ -90,7 +91,7 @@ __kernel void skylut_optical_depth(__global const float4* geometry,
 {
     size_t i = get_global_id(0);
     float4 g = geometry[i];
-    float t_end = g.w;
+    float t_end = g.z;
     float2 d = skylut_column_density_ray(s, g.x, g.y, t_end, segments, gl);
     float4 tau = extinction_rayleigh * d.x + extinction_mie * d.y;
     tau.w = 0.0f;
@@ -188,7 +189,7 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
     float4 row = rows[y];
     float h = row.x, mu = row.y;
     float R = s.bottom_radius_m;
-    float t_end = row.w;
+    float t_end = row.z;
     float t_p = clamp(-(R + h) * mu, 0.0f, t_end);
     float cuts[3] = {0.0f, t_p, t_end};
     float2 column = (float2)(0.0f, 0.0f);
@@ -219,7 +220,7 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
 // Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = (i_r - r_first) * size_mu + i_mu;
 // outputs are indexed over the whole table.
 __kernel void skylut_single_scattering(
-    __global const float4* rows,      // per (i_r, i_mu): (h, mu, hits_ground ? 1 : 0, length)
+    __global const float4* rows,      // per (i_r, i_mu): (h, mu, ray length, 0)
     __global const float* mu_s_values, int size_mu, int size_mu_s, int size_nu, int r_first,
     skylut_shell s, float4 extinction_rayleigh, float4 extinction_mie,
     __global const float4* tau, int tau_width, int tau_height,
@@ -240,35 +241,13 @@ __kernel void skylut_single_scattering(
     float R = s.bottom_radius_m;
     float r = R + h;
 
-    float t_end = row.w;
+    float t_end = row.z;
     float t_p = clamp(-r * mu, 0.0f, t_end);
 
-    // Planet shadow: X.s < 0 and |X - (X.s) s|^2 < R^2 along X = X0 + t v gives
-    // a t^2 + 2 b t + q0 < 0 with a = 1 - nu^2, b = r mu - (r mu_s) nu, q0 = h(2R+h) - (r mu_s)^2
-    // (docs/reference.md); the shadowed part of the ray is one interval [lo, hi].
+    // The planet's shadow on this ray (shared math), clipped to the ray.
     float r_mu_s = r * mu_s;
-    float qa = (1.0f - nu) * (1.0f + nu);
-    float qb = r * mu - r_mu_s * nu;
-    float q0 = h * (2.0f * R + h) - r_mu_s * r_mu_s;
-    float lo = 1.0f, hi = 0.0f;  // empty
-    if (qa > 1e-7f) {
-        float disc = qb * qb - qa * q0;
-        if (disc > 0.0f) {
-            float q = -(qb + copysign(sqrt(disc), qb));
-            float t1 = q / qa, t2 = q0 / q;
-            lo = min(t1, t2);
-            hi = max(t1, t2);
-        }
-    } else if (q0 < 0.0f) {
-        lo = -INFINITY;
-        hi = INFINITY;
-    }
-    // Only the half-space X.s < 0 (t nu < -r mu_s) is behind the planet.
-    if (nu > 0.0f) hi = min(hi, -r_mu_s / nu);
-    else if (nu < 0.0f) lo = max(lo, -r_mu_s / nu);
-    else if (r_mu_s >= 0.0f) hi = lo - 1.0f;
-    lo = max(lo, 0.0f);
-    hi = min(hi, t_end);
+    float lo = max(skylut_shadow_bound(R, h, mu, mu_s, nu, false), 0.0f);
+    float hi = min(skylut_shadow_bound(R, h, mu, mu_s, nu, true), t_end);
 
     float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f);
     if (!(hi > lo)) {

@@ -272,7 +272,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     std::vector<cl_float4> t_geometry;
     for (const auto& t : view_texels(atmosphere, th, tw))
       t_geometry.push_back({{static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
-                             t.hits_ground ? 1.0f : 0.0f, static_cast<cl_float>(t.length_m)}});
+                             static_cast<cl_float>(t.length_m), 0.0f}});
     cl::Buffer t_geom_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t_count * sizeof(cl_float4),
                           t_geometry.data());
     cl::Buffer tau_buf(ctx, CL_MEM_READ_WRITE, t_count * sizeof(cl_float4));
@@ -313,7 +313,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       std::vector<cl_float4> rows;
       for (const auto& r : view_texels(atmosphere, nr, nmu))
         rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
-                         r.hits_ground ? 1.0f : 0.0f, static_cast<cl_float>(r.length_m)}});
+                         static_cast<cl_float>(r.length_m), 0.0f}});
       std::vector<cl_float> mu_s;
       for (double v : scattering_mu_s(atmosphere, nmus, mu_s_min)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());

@@ -142,15 +142,14 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
     out.altitude_clamped = true;
   }
   if (h > H) {  // above the top: enter at the top sphere, or see nothing
-    const float r = R + h, b = r * mu, c = (h - H) * (2.0f * R + h + H), disc = b * b - c;
-    if (b >= 0.0f || disc <= 0.0f) {
+    const float t_in = sm::skylut_distance_to_top_from_outside(R, H, h, mu);
+    if (t_in < 0.0f) {
       out.misses_atmosphere = true;
       return out;
     }
-    const float t_in = c / (std::sqrt(disc) - b);
-    const float r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
-    mu = std::clamp((r * mu + t_in) / r_in, -1.0f, 1.0f);
-    mu_s = std::clamp((r * mu_s + t_in * nu) / r_in, -1.0f, 1.0f);
+    const float r = R + h, r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
+    mu_s = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
+    mu = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0f, t_in, r_in);
     h = H;
   }
   out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);

@@ -13,8 +13,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <glm/glm.hpp>
-
 #include "skylut/quadrature.hpp"
 #include "skylut/reference.hpp"
 #include "skylut_math/shared_math.hpp"
@@ -164,32 +162,23 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
     h = 0.0;
     out.altitude_clamped = true;
   }
-  const double vz = radians(g.view_zenith_deg), sz = radians(g.sun_zenith_deg);
-  const double az = radians(g.azimuth_deg);
   const double nu = view_sun_cosine(g);
-  // Camera frame: zenith +z, view direction in the x-z plane.
-  const glm::dvec3 view{std::sin(vz), 0.0, std::cos(vz)};
-  const glm::dvec3 sun{std::sin(sz) * std::cos(az), std::sin(sz) * std::sin(az), std::cos(sz)};
-  double mu = view.z;
-  glm::dvec3 origin{0.0, 0.0, R + h};
+  double mu = std::cos(radians(g.view_zenith_deg));
+  double mu_s = std::cos(radians(g.sun_zenith_deg));
 
   // Camera above the atmosphere: start at the entry point, or see nothing (T = 1, L = 0).
   if (h > H) {
-    const double r = R + h;
-    const double b = r * mu;
-    const double c = (h - H) * (2.0 * R + h + H);  // r^2 - R_top^2 > 0
-    const double disc = b * b - c;
-    if (b >= 0.0 || disc <= 0.0) {
+    const double t_in = sm::skylut_distance_to_top_from_outside(R, H, h, mu);
+    if (t_in < 0.0) {
       out.misses_atmosphere = true;
       return out;
     }
-    const double t_in = c / (std::sqrt(disc) - b);  // near root, no cancellation
-    origin += t_in * view;
-    mu = std::clamp((r * mu + t_in) / glm::length(origin), -1.0, 1.0);
+    const double r = R + h, r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
+    mu_s = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
+    mu = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0, t_in, r_in);
     h = H;
   }
   const double r0 = R + h;
-  const double origin_dot_sun = glm::dot(origin, sun);  // r0 * mu_s at the ray origin
 
   out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);
   const double t_end = out.hits_ground ? sm::skylut_distance_to_ground(R, h, mu)
@@ -202,30 +191,22 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   double error = od_view.abs_error;  // relative error of exp(-tau) = absolute error of tau
   const long od_view_evaluations = view_column.evaluations;
 
-  // Kinks of the integrand: the planet's shadow is the half-cylinder of radius R behind the
-  // planet, {X : X.s < 0, |X - (X.s) s|^2 < R^2}; the view ray crosses its surface where
-  //   a t^2 + 2 b t + q0 = 0,  a = 1 - nu^2, b = r0 mu - (X0.s) nu, q0 = h (2R + h) - (X0.s)^2.
+  // Kinks of the integrand: the ends of the planet's shadow (shared math, the same interval
+  // the generator cuts at), and the perigee, which is no kink but where the density peaks.
   std::vector<double> cuts{0.0, t_end};
-  const double t_perigee = -r0 * mu;  // no kink, but the density peaks there
+  const double t_perigee = -r0 * mu;
   if (t_perigee > 0.0 && t_perigee < t_end) cuts.push_back(t_perigee);
-  const double qa = (1.0 - nu) * (1.0 + nu);
-  const double qb = r0 * mu - origin_dot_sun * nu;
-  const double q0 = h * (2.0 * R + h) - origin_dot_sun * origin_dot_sun;
-  auto in_shadow = [&](double t) {
-    return origin_dot_sun + t * nu < 0.0 && (qa * t + 2.0 * qb) * t + q0 < 0.0;
-  };
-  const double qdisc = qb * qb - qa * q0;
-  if (qdisc > 0.0) {
-    // Stable roots: q = -(b + sign(b) sqrt(disc)); t1 = q / a, t2 = q0 / q.
-    const double q = -(qb + std::copysign(std::sqrt(qdisc), qb));
-    for (double t : {q != 0.0 && qa > 0.0 ? q / qa : -1.0, q != 0.0 ? q0 / q : -1.0})
-      if (t > 0.0 && t < t_end && origin_dot_sun + t * nu < 0.0) cuts.push_back(t);
-  }
+  const double shadow_lo = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, false);
+  const double shadow_hi = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, true);
+  for (double t : {shadow_lo, shadow_hi})
+    if (shadow_hi > shadow_lo && t > 0.0 && t < t_end) cuts.push_back(t);
   std::sort(cuts.begin(), cuts.end());
   std::vector<std::pair<double, double>> lit;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const double a = cuts[i], b = cuts[i + 1];
-    if (b > a && !in_shadow(0.5 * (a + b))) lit.emplace_back(a, b);  // shadow contributes 0
+    const double a = cuts[i], b = cuts[i + 1], mid = 0.5 * (a + b);
+    // Each piece is lit or shadowed as a whole, decided at its middle (no node near the
+    // boundary can be misclassified by rounding); shadow contributes nothing.
+    if (b > a && !(mid > shadow_lo && mid < shadow_hi)) lit.emplace_back(a, b);
   }
 
   double inner_error = 0.0;  // largest absolute tau error of any integrand evaluation
@@ -233,7 +214,7 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   auto integrand = [&](double t) -> Vec<6> {
     const double r_t = sm::skylut_radius_along_ray(R, h, mu, t);
     const double h_t = std::clamp(sm::skylut_altitude_along_ray(R, h, mu, t), 0.0, H);
-    const double mu_sun = sm::skylut_zenith_cosine_along_ray(1.0, origin_dot_sun, nu, t, r_t);
+    const double mu_sun = sm::skylut_zenith_cosine_along_ray(r0, mu_s, nu, t, r_t);
     const ColumnDensity to_camera = column_density(h, mu, t);
     const ColumnDensity to_sun =
         column_density(h_t, mu_sun, sm::skylut_distance_to_top(R, H, h_t, mu_sun));

@@ -95,3 +95,58 @@ SKYLUT_FN skylut_real skylut_zenith_cosine_along_ray(skylut_real r_m, skylut_rea
 {
     return clamp((r_m * mu_d + t_m * nu) / r_t_m, SKYLUT_R(-1.0), SKYLUT_R(1.0));
 }
+
+// Distance from a camera above the top (altitude > thickness) to where its ray enters the
+// atmosphere, or -1 if the ray misses (or grazes) the top sphere. Near root of
+// t^2 + 2 b t + c = 0 with b = r mu, c = r^2 - R_t^2 = (h - H)(2R + h + H) > 0.
+SKYLUT_FN skylut_real skylut_distance_to_top_from_outside(skylut_real bottom_radius_m,
+                                                          skylut_real thickness_m,
+                                                          skylut_real altitude_m, skylut_real mu)
+{
+    SKYLUT_PRECISE skylut_real b = (bottom_radius_m + altitude_m) * mu;
+    SKYLUT_PRECISE skylut_real c = (altitude_m - thickness_m)
+                                   * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m + thickness_m);
+    SKYLUT_PRECISE skylut_real disc = b * b - c;
+    return (b >= SKYLUT_R(0.0) || disc <= SKYLUT_R(0.0)) ? SKYLUT_R(-1.0) : c / (sqrt(disc) - b);
+}
+
+// The planet's shadow along a ray (point sun): the points X = X0 + t v with X.s < 0 and
+// |X - (X.s) s|^2 < R^2, a half-cylinder behind the planet. With X0.s = r mu_s and v.s = nu,
+// the cylinder condition is a t^2 + 2 b t + q0 < 0, a = 1 - nu^2, b = r mu - r mu_s nu,
+// q0 = h (2R + h) - (r mu_s)^2 (roots by the stable quadratic formula), and the half-space
+// t nu < -r mu_s. The shadowed part of the ray is one interval; this returns its start
+// (`upper` false) or end (`upper` true), unclipped to the ray (+-1e30: unbounded); the
+// interval is empty when end <= start.
+SKYLUT_FN skylut_real skylut_shadow_bound(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                          skylut_real mu, skylut_real mu_s, skylut_real nu,
+                                          bool upper)
+{
+    SKYLUT_PRECISE skylut_real r = bottom_radius_m + altitude_m;
+    SKYLUT_PRECISE skylut_real r_mu_s = r * mu_s;
+    SKYLUT_PRECISE skylut_real qa = (SKYLUT_R(1.0) - nu) * (SKYLUT_R(1.0) + nu);
+    SKYLUT_PRECISE skylut_real qb = r * mu - r_mu_s * nu;
+    SKYLUT_PRECISE skylut_real q0 = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m)
+                                    - r_mu_s * r_mu_s;
+    skylut_real lo = SKYLUT_R(1.0);
+    skylut_real hi = SKYLUT_R(0.0);  // empty
+    if (qa > SKYLUT_R(0.0)) {
+        SKYLUT_PRECISE skylut_real disc = qb * qb - qa * q0;
+        if (disc > SKYLUT_R(0.0)) {
+            skylut_real root = sqrt(disc);
+            skylut_real q = -(qb + (qb >= SKYLUT_R(0.0) ? root : -root));
+            lo = min(q / qa, q0 / q);
+            hi = max(q / qa, q0 / q);
+        }
+    } else if (q0 < SKYLUT_R(0.0)) {  // ray parallel to the axis, inside the cylinder
+        lo = SKYLUT_R(-1e30);
+        hi = SKYLUT_R(1e30);
+    }
+    if (nu > SKYLUT_R(0.0)) {
+        hi = min(hi, -r_mu_s / nu);
+    } else if (nu < SKYLUT_R(0.0)) {
+        lo = max(lo, -r_mu_s / nu);
+    } else if (r_mu_s >= SKYLUT_R(0.0)) {
+        hi = lo - SKYLUT_R(1.0);  // the ray never goes behind the planet
+    }
+    return upper ? hi : lo;
+}

@@ -24,7 +24,10 @@ void main() {
             + skylut_mu_s_from_x(R, H, 0.5, -0.5) + skylut_clamp_nu(0.2, mu, 0.5)
             + skylut_nu_from_index(3.0, 8.0) + skylut_unit_from_tc(0.5, 8.0)
             + skylut_zenith_cosine_along_ray(R + h, mu, 0.5, 10.0, R + h)
-            + skylut_ground_discriminant(R, h, -mu);
+            + skylut_ground_discriminant(R, h, -mu)
+            + skylut_distance_to_top_from_outside(R, H, 2.0 * H, -0.9)
+            + skylut_shadow_bound(R, h, mu, -0.1, 0.2, false)
+            + skylut_shadow_bound(R, h, mu, -0.1, 0.2, true);
     if (skylut_ray_hits_ground(R, h, -mu)) v += skylut_distance_to_ground(R, h, -mu) + skylut_x_mu_ground(R, h, -mu);
     skylut_out = vec4(v);
 }
