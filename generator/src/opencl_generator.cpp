@@ -391,7 +391,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       table.pixels.reserve(count * 6);
       // Log-encoded: filtering ln S interpolates geometrically, exact for the exponential
       // fall-off with altitude and far better at the shadow's edge (docs/accuracy.md).
-      auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, kScatteringFloor))); };
+      auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, lut::kScatteringFloor))); };
       for (std::size_t i = 0; i < count; ++i) {
         for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
         for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_m[c] * mie[i].s[c]));

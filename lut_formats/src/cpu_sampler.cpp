@@ -113,7 +113,7 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   // Texels are ln(S H / d), filtered in the log domain; below 1e-25 is an exact zero.
   auto decode = [](float log_value) {
     const float v = std::exp(log_value);
-    return v < 1e-25f ? 0.0f : v;
+    return v < static_cast<float>(kScatteringZero) ? 0.0f : v;
   };
   // Texels hold S H / d (scattering scaled to a ray as long as the atmosphere is thick):
   // multiply by this ray's length d over H.

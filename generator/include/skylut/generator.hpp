@@ -19,11 +19,6 @@ namespace skylut {
 // Name of the quadrature rule the kernels use (skylut:quadrature, docs/lut_format.md).
 inline constexpr const char* kQuadratureRule = "gauss-legendre-8-geometric";
 
-// Scattering texels are stored as ln(max(S H / d, kScatteringFloor)) (docs/lut_format.md);
-// decoded values below kScatteringZero are exact zeros (fully shadowed rays).
-inline constexpr double kScatteringFloor = 1e-30;
-inline constexpr double kScatteringZero = 1e-25;
-
 // No OpenCL platform/device, a kernel that fails to build (the message holds the build log),
 // or an OpenCL call that fails.
 class GeneratorError : public std::runtime_error {

@@ -20,6 +20,11 @@ inline constexpr const char* kTransmittanceFile = "transmittance.exr";
 inline constexpr const char* kScatteringFile = "scattering.exr";
 inline constexpr const char* kManifestFile = "skylut.json";
 
+// Scattering texels are ln(max(S H / d, kScatteringFloor)) (docs/lut_format.md); decoded
+// values below kScatteringZero are exact zeros (fully shadowed rays).
+inline constexpr double kScatteringFloor = 1e-30;
+inline constexpr double kScatteringZero = 1e-25;
+
 // Every problem with a table file or directory: the message names the file and the attribute,
 // channel, size or texel at fault.
 class LutError : public std::runtime_error {
