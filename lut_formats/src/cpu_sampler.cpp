@@ -13,17 +13,14 @@ namespace sm = shared_f32;
 namespace {
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
-// Filtering weight as the hardware would apply it.
-float weight(float f, Filtering filtering) {
-  return filtering == Filtering::gpu_8bit_weights ? std::round(f * 256.0f) / 256.0f : f;
-}
-
-// Texel-space position of texture coordinate u on an axis of n texels, clamp-to-edge:
-// index i0 in [0, n-2] and fraction in [0, 1] (GL_LINEAR with GL_CLAMP_TO_EDGE).
-void locate(float u, int n, int& i0, float& f) {
+// Texel-space position of texture coordinate u on an axis of n texels, as GL_LINEAR with
+// GL_CLAMP_TO_EDGE finds it: index i0 in [0, n-2] and the weight of texel i0 + 1, rounded to
+// 1/256 when emulating real GPUs' 8-bit filtering weights.
+void locate(float u, int n, Filtering filtering, int& i0, float& f) {
   float x = std::clamp(u * static_cast<float>(n) - 0.5f, 0.0f, static_cast<float>(n - 1));
   i0 = std::min(static_cast<int>(x), n - 2);
   f = x - static_cast<float>(i0);
+  if (filtering == Filtering::gpu_8bit_weights) f = std::round(f * 256.0f) / 256.0f;
 }
 }  // namespace
 
@@ -58,10 +55,8 @@ std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) c
   const float v = sm::skylut_tc_from_unit(sm::skylut_x_r(R, H, h), float(hgt));
   int x0, y0;
   float fx, fy;
-  locate(u, w, x0, fx);
-  locate(v, hgt, y0, fy);
-  fx = weight(fx, filtering_);
-  fy = weight(fy, filtering_);
+  locate(u, w, filtering_, x0, fx);
+  locate(v, hgt, filtering_, y0, fy);
   std::array<float, 3> out{};
   for (int c = 0; c < 3; ++c) {
     const float a = (1 - fx) * t.at(x0, y0, c) + fx * t.at(x0 + 1, y0, c);
@@ -90,16 +85,13 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
 
   int y0, z0;
   float fy, fz;
-  locate(v_mu, nmu, y0, fy);
-  locate(w_r, nr, z0, fz);
-  fy = weight(fy, filtering_);
-  fz = weight(fz, filtering_);
+  locate(v_mu, nmu, filtering_, y0, fy);
+  locate(w_r, nr, filtering_, z0, fz);
   const int width = nnu * nmus;
   auto fetch3 = [&](float u, int channel) {
     int x0;
     float fx;
-    locate(u, width, x0, fx);
-    fx = weight(fx, filtering_);
+    locate(u, width, filtering_, x0, fx);
     auto texel = [&](int x, int y, int z) { return s.at(x, z * nmu + y, channel); };
     float sum = 0.0f;
     for (int dz = 0; dz < 2; ++dz)
