@@ -125,7 +125,7 @@ TEST(Mapping, ViewSunAxisAndClamp) {
 
 // Float32 (what the kernels and shaders compute) agrees with double on the forward maps. The
 // sky axis is warped, x' = 1 - sqrt(1 - x), to put texels at the horizon; before the warp the
-// float error is a few ulps (measured worst ~3e-6, bound 2e-5); the warp's sqrt turns an error
+// float error is a few ulps (measured worst 1.8e-7, bound 2e-6); the warp's sqrt turns an error
 // e at the horizon into sqrt(e) (<= 1e-3 of the unit range, a fraction of one texel).
 TEST(Mapping, Float32ForwardMatchesDouble) {
   auto unwarp = [](double x) { return 1.0 - (1.0 - x) * (1.0 - x); };
@@ -134,7 +134,7 @@ TEST(Mapping, Float32ForwardMatchesDouble) {
       const double mu = d::skylut_mu_sky_from_x(kR, kH, h, x);
       const double got = f::skylut_x_mu_sky(float(kR), float(kH), float(h), float(mu));
       const double want = d::skylut_x_mu_sky(kR, kH, h, double(float(mu)));
-      EXPECT_NEAR(unwarp(got), unwarp(want), 2e-5) << h << " " << x;
+      EXPECT_NEAR(unwarp(got), unwarp(want), 2e-6) << h << " " << x;
       EXPECT_NEAR(got, want, 1e-3) << h << " " << x;
     }
   }

@@ -44,10 +44,9 @@ TEST(RaySphere, AltitudeAlongRayReachesTheTop) {
 }
 
 // Field notes section 3: with the textbook discriminant, float32 got the ground distance from 1 m
-// altitude just below the horizon 23 % wrong and misclassified the ray. The factored form keeps
-// float within the rounding of its inputs: the float mu itself is off by up to 6e-8 relative,
-// which near grazing moves the distance by (d t / d mu) * 6e-8; we require 1e-3 relative, far
-// below the 23 % failure and above the conditioning floor measured here (~1e-4 at 1e-4 below).
+// altitude just below the horizon 23 % wrong and misclassified the ray. With the factored form,
+// float against double at the same (float) mu: measured max 4.2e-7 relative over these cases
+// (h 1 m to 1 km, 1e-2 to 1e-4 below the horizon); bound 1e-5.
 TEST(RaySphere, Float32GroundDistanceNearHorizonIsRobust) {
   for (double h : {1.0, 10.0, 1000.0}) {
     for (double below : {1e-2, 1e-3, 1e-4}) {
@@ -56,7 +55,7 @@ TEST(RaySphere, Float32GroundDistanceNearHorizonIsRobust) {
       ASSERT_TRUE(f::skylut_ray_hits_ground(float(kR), float(h), mu_f)) << h << " " << below;
       const double ref = d::skylut_distance_to_ground(kR, h, double(mu_f));
       const double got = f::skylut_distance_to_ground(float(kR), float(h), mu_f);
-      EXPECT_NEAR(got, ref, 1e-3 * ref) << "h=" << h << " below=" << below;
+      EXPECT_NEAR(got, ref, 1e-5 * ref) << "h=" << h << " below=" << below;
     }
   }
 }
@@ -95,7 +94,7 @@ TEST(Phase, IntegratesToOneOverTheSphere) {
 
 // Field notes section 3: the textbook 1 + g^2 - 2 g nu is 7.4 % off at g = 0.999 in float.
 // The factored base keeps float within 1e-5 of a long-double evaluation of the textbook form
-// (measured: ~1e-7; 1e-5 leaves margin for libm differences and is 4 decades below the failure).
+// (measured: 2.4e-7; 1e-5 leaves margin for libm differences and is 4 decades below the failure).
 TEST(Phase, StableForStrongForwardScattering) {
   for (double g : {0.9, 0.99, 0.999, 0.9999}) {
     for (double nu : {1.0, 0.99999, 0.999, 0.5, -1.0}) {
