@@ -19,8 +19,12 @@ void check_same_int(const std::string& where, const char* attribute, int file_va
 
 }  // namespace
 
-void check_directory(const fs::path& dir) {
-  const Manifest manifest = read_manifest(dir);
+void check_directory(const fs::path& dir) { (void)load_directory(dir); }
+
+BakedDirectory load_directory(const fs::path& dir) {
+  BakedDirectory out;
+  out.manifest = read_manifest(dir);
+  const Manifest& manifest = out.manifest;
   for (const ManifestEntry& entry : manifest.tables) {
     const fs::path file = dir / entry.file;
     const std::string where = file.string();
@@ -40,7 +44,7 @@ void check_directory(const fs::path& dir) {
       fail(where, "sha256: " + sha + "; expected " + entry.sha256 + " (skylut.json " + listed +
                       ".sha256): the file changed after baking");
 
-    const Table table = read_table(file);
+    Table table = read_table(file);
     const TableMetadata& meta = table.meta;
     if (meta.kind != entry.kind)
       fail(where, std::string("skylut:table: ") + to_string(meta.kind) + "; expected " +
@@ -66,6 +70,7 @@ void check_directory(const fs::path& dir) {
       fail(where, "skylut:content_hash: " + meta.content_hash + "; expected " +
                       entry.meta.content_hash + " (skylut.json " + listed + ".content_hash)");
     detail::check_agrees_with_manifest(manifest, meta, where);
+    (entry.kind == TableKind::transmittance ? out.transmittance : out.scattering) = std::move(table);
   }
   // "The manifest lists what is there": a table file it does not list is stale.
   for (const TableKind kind : {TableKind::transmittance, TableKind::scattering}) {
@@ -77,6 +82,7 @@ void check_directory(const fs::path& dir) {
       fail(dir / name, std::string("present but not listed in skylut.json; expected tables.") +
                            to_string(kind) + " to list it (or no such file)");
   }
+  return out;
 }
 
 }  // namespace skylut::lut

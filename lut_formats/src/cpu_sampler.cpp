@@ -32,15 +32,9 @@ CpuSampler::CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transm
       filtering_(filtering) {}
 
 CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering) {
-  check_directory(dir);
-  const Manifest m = read_manifest(dir);
-  std::optional<Table> t, s;
-  for (const auto& e : m.tables) {
-    if (e.kind == TableKind::transmittance) t = read_table(dir / e.file);
-    if (e.kind == TableKind::scattering) s = read_table(dir / e.file);
-  }
-  return CpuSampler(parse_atmosphere_json(m.atmosphere_json, (dir / kManifestFile).string()),
-                    std::move(t), std::move(s), filtering);
+  BakedDirectory baked = load_directory(dir);  // validates, reading each table once
+  return CpuSampler(parse_atmosphere_json(baked.manifest.atmosphere_json, (dir / kManifestFile).string()),
+                    std::move(baked.transmittance), std::move(baked.scattering), filtering);
 }
 
 // "Transmittance table": optical depth, bilinear at u = v_mu(x_mu, size_mu, ground),

@@ -133,6 +133,13 @@ Manifest read_manifest(const std::filesystem::path& dir);  // parses and validat
 // the first problem found.
 void check_directory(const std::filesystem::path& dir);
 
+// The same validation, keeping what it read: each table is read (and hashed) once.
+struct BakedDirectory {
+  Manifest manifest;
+  std::optional<Table> transmittance, scattering;
+};
+BakedDirectory load_directory(const std::filesystem::path& dir);
+
 // JSON text describing a table file or a directory (for `skylut info PATH --json`), and a
 // human-readable version.
 std::string describe_json(const std::filesystem::path& path);
