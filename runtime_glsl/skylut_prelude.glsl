@@ -1,8 +1,16 @@
 // GLSL prelude for the shared math (shared_math/skylut_math/*.glsl): float32 with `highp`
-// precision, `precise` where the dialect has it (GLSL 4.00+ and GL_EXT_gpu_shader5), so the
-// factored ray-sphere formulas are not re-associated by the compiler (field notes section 3).
+// precision, `precise` where the dialect has it (GLSL 4.00+), so the factored ray-sphere
+// formulas are not re-associated by the compiler (field notes section 3).
 #ifndef SKYLUT_PRELUDE_GLSL
 #define SKYLUT_PRELUDE_GLSL
+
+#ifdef GL_ES
+// GLSL ES 3.00 (WebGL2): highp everywhere; ES has no default precision for sampler3D.
+precision highp float;
+precision highp int;
+precision highp sampler2D;
+precision highp sampler3D;
+#endif
 
 #define skylut_real float
 #define SKYLUT_R(x) x

@@ -1,0 +1,84 @@
+// Conversion of baked tables into the textures and parameter block the GLSL runtime samples
+// (docs/glsl_api.md "What the engine uploads").
+#include "skylut/engine_tables.hpp"
+
+namespace skylut::lut {
+namespace {
+
+float f(double v) { return static_cast<float>(v); }
+
+void copy_rgb(float (&dst)[3], const Rgb& src) {
+  for (int c = 0; c < 3; ++c) dst[c] = f(src[c]);
+}
+
+// Channels [first, first + 3) of every texel of `table`, as RGBA with alpha 0. The table's
+// rows are already the texture's rows (docs/lut_format.md): the scattering image's row
+// y = i_r * size_mu + i_mu is row i_mu of 3D slice i_r, so copying in order gives the 3D
+// layout (x fastest, then mu, then r).
+std::vector<float> rgba_from_channels(const Table& table, int first) {
+  const std::size_t texels = static_cast<std::size_t>(table.meta.width()) * table.meta.height();
+  const std::size_t channels = static_cast<std::size_t>(table.channels());
+  std::vector<float> out(texels * 4, 0.0f);
+  for (std::size_t i = 0; i < texels; ++i)
+    for (int c = 0; c < 3; ++c) out[i * 4 + c] = table.pixels[i * channels + first + c];
+  return out;
+}
+
+}  // namespace
+
+SkylutParamsBlock make_params_block(const Atmosphere& a, const TableMetadata* t,
+                                    const TableMetadata* s, double sun_angular_radius_rad) {
+  SkylutParamsBlock p{};
+  copy_rgb(p.solar_irradiance, a.solar_irradiance);
+  p.bottom_radius_m = f(a.bottom_radius_m);
+  p.thickness_m = f(a.thickness_m());
+  copy_rgb(p.rayleigh_scattering_per_m, a.rayleigh.scattering_per_m);
+  copy_rgb(p.rayleigh_extinction_per_m, a.rayleigh.extinction_per_m);
+  p.rayleigh_inverse_scale_height_per_m = f(a.rayleigh.density.inverse_scale_height_per_m());
+  copy_rgb(p.mie_scattering_per_m, a.mie.scattering_per_m);
+  copy_rgb(p.mie_extinction_per_m, a.mie.extinction_per_m);
+  p.mie_inverse_scale_height_per_m = f(a.mie.density.inverse_scale_height_per_m());
+  p.mie_g = f(a.mie_phase.g);
+  p.mie_phase_model = a.mie_phase.type == PhaseType::henyey_greenstein ? 1.0f : 0.0f;
+  p.sun_angular_radius_rad = f(sun_angular_radius_rad);
+  p.has_rayleigh = a.rayleigh.present ? 1.0f : 0.0f;
+  p.has_mie = a.mie.present ? 1.0f : 0.0f;
+  if (t) {
+    p.transmittance_size_mu = f(t->size_mu);
+    p.transmittance_size_r = f(t->size_r);
+  }
+  if (s) {
+    p.mu_s_min = f(s->mu_s_min);
+    p.scattering_size_r = f(s->size_r);
+    p.scattering_size_mu = f(s->size_mu);
+    p.scattering_size_mu_s = f(s->size_mu_s);
+    p.scattering_size_nu = f(s->size_nu);
+  }
+  return p;
+}
+
+EngineTables make_engine_tables(const Atmosphere& atmosphere, const std::optional<Table>& t,
+                                const std::optional<Table>& s, double sun_angular_radius_rad) {
+  EngineTables out;
+  out.params = make_params_block(atmosphere, t ? &t->meta : nullptr, s ? &s->meta : nullptr,
+                                 sun_angular_radius_rad);
+  if (t) {
+    out.transmittance = EngineTexture{"transmittance", 2, t->meta.size_mu, t->meta.size_r, 1,
+                                      rgba_from_channels(*t, 0)};
+  }
+  if (s) {
+    const int w = s->meta.width(), h = s->meta.size_mu, d = s->meta.size_r;
+    out.scattering_rayleigh = EngineTexture{"scattering_rayleigh", 3, w, h, d, rgba_from_channels(*s, 0)};
+    out.scattering_mie = EngineTexture{"scattering_mie", 3, w, h, d, rgba_from_channels(*s, 3)};
+  }
+  return out;
+}
+
+EngineTables load_engine_tables(const std::filesystem::path& dir, double sun_angular_radius_rad) {
+  BakedDirectory baked = load_directory(dir);
+  const Atmosphere atmosphere =
+      parse_atmosphere_json(baked.manifest.atmosphere_json, (dir / kManifestFile).string());
+  return make_engine_tables(atmosphere, baked.transmittance, baked.scattering, sun_angular_radius_rad);
+}
+
+}  // namespace skylut::lut

@@ -1,0 +1,37 @@
+// The parameter block: everything the runtime needs to know about the atmosphere and the
+// tables, filled by the engine from the baked files' metadata (lut_formats'
+// SkylutParamsBlock is the same struct in C++: upload its 128 bytes as they are). No table
+// size or atmosphere constant is written in shader text.
+// Layout: each vec3 is followed by a float, so std140, std430 and scalar layouts coincide
+// and equal the C++ struct. Declare it, for example, as
+//     layout(std140, binding = 0) uniform SkylutBlock { SkylutParams skylut_params; };
+// Part of skylut.glsl: include that file, not this one.
+#ifndef SKYLUT_PARAMS_GLSL
+#define SKYLUT_PARAMS_GLSL
+
+struct SkylutParams {
+    vec3  solar_irradiance;                     // E at the top of the atmosphere; radiance is E/sr
+    float bottom_radius_m;                      // R, ground radius
+    vec3  rayleigh_scattering_per_m;            // beta_s at density 1 (ray-march only)
+    float thickness_m;                          // H = top radius - R
+    vec3  rayleigh_extinction_per_m;            // beta_e at density 1 (ray-march only)
+    float rayleigh_inverse_scale_height_per_m;  // 1/H_R; 0: constant density (ray-march only)
+    vec3  mie_scattering_per_m;                 // (ray-march only)
+    float mie_inverse_scale_height_per_m;       // (ray-march only)
+    vec3  mie_extinction_per_m;                 // (ray-march only)
+    float mie_g;                                // Mie asymmetry parameter
+    float mie_phase_model;                      // 0 Cornette-Shanks, 1 Henyey-Greenstein
+    float sun_angular_radius_rad;               // sun disc, for skylut_sun_disc_radiance
+    float mu_s_min;                             // cosine of the largest sun zenith in the table
+    float transmittance_size_mu;                // transmittance texture width, texels
+    float transmittance_size_r;                 // transmittance texture height
+    float scattering_size_r;                    // scattering 3D texture depth
+    float scattering_size_mu;                   // scattering 3D texture height (even)
+    float scattering_size_mu_s;                 // texels per view-sun slice
+    float scattering_size_nu;                   // view-sun slices; width = size_nu * size_mu_s
+    float has_rayleigh;                         // 1 or 0
+    float has_mie;                              // 1 or 0
+    float reserved;                             // 0 (pads to 128 bytes)
+};
+
+#endif  // SKYLUT_PARAMS_GLSL

@@ -1,0 +1,194 @@
+// The public sky functions (docs/glsl_api.md): sky radiance, aerial perspective,
+// transmittance, sunlight and the sun disc, for a camera anywhere (ground, air, space).
+// Inputs are the camera altitude above the ground (carried separately from the planet
+// radius: a float radius resolves altitude to ~0.5 m only, field notes section 3) and the
+// cosines of the view and sun directions with the local zenith and with each other; the
+// overloads taking vectors compute those cosines from unit vectors.
+// Radiance is per steradian in the unit of the solar irradiance E (SkylutParams).
+// Part of skylut.glsl: include that file, not this one.
+#ifndef SKYLUT_SKY_GLSL
+#define SKYLUT_SKY_GLSL
+
+// Mie phase of the atmosphere (Cornette-Shanks or Henyey-Greenstein, as baked).
+float skylut_mie_phase(SkylutParams p, float nu)
+{
+    return p.mie_phase_model > 0.5 ? skylut_henyey_greenstein_phase(p.mie_g, nu)
+                                   : skylut_cornette_shanks_phase(p.mie_g, nu);
+}
+
+// A view ray in the table's domain (docs/lut_format.md "Cameras outside the table's
+// domain"): a camera below the ground is put on it; one above the top is moved along its
+// ray to the top sphere, `entry_m` being the distance moved. Returns false if the ray
+// misses the atmosphere (it then sees nothing: radiance 0, transmittance 1).
+bool skylut_enter_atmosphere(SkylutParams p, inout float altitude_m, inout float mu,
+                             inout float mu_s, float nu, out float entry_m)
+{
+    entry_m = 0.0;
+    altitude_m = max(altitude_m, 0.0);
+    if (altitude_m <= p.thickness_m) return true;
+    float R = p.bottom_radius_m;
+    float t_in = skylut_distance_to_top_from_outside(R, p.thickness_m, altitude_m, mu);
+    if (t_in < 0.0) return false;
+    float r = R + altitude_m;
+    float r_in = skylut_radius_along_ray(R, altitude_m, mu, t_in);
+    mu_s = skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
+    mu = skylut_zenith_cosine_along_ray(r, mu, 1.0, t_in, r_in);
+    altitude_m = p.thickness_m;
+    entry_m = t_in;
+    return true;
+}
+
+// Radiance of phase-weighted scattering (S_rayleigh, S_mie from skylut_scattering).
+vec3 skylut_apply_phase(SkylutParams p, vec3 rayleigh, vec3 mie, float nu)
+{
+    return p.solar_irradiance * (skylut_rayleigh_phase(nu) * rayleigh + skylut_mie_phase(p, nu) * mie);
+}
+
+// Transmittance from the camera to the end of its view ray (the ground or space).
+vec3 skylut_transmittance(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu)
+{
+    float mu_s = 0.0;
+    float entry_m;
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, 0.0, entry_m)) return vec3(1.0);
+    bool ground = skylut_ray_hits_ground(p.bottom_radius_m, altitude_m, mu);
+    return exp(-skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground));
+}
+
+// Transmittance from the camera to the point at distance_m along its view ray (a point
+// beyond the end of the ray is taken at the end): exp(-(tau(camera) - tau(point))) with
+// both optical depths looked up in the half of the camera's ray (docs/lut_format.md).
+vec3 skylut_transmittance_to_point(SkylutParams p, sampler2D transmittance_texture,
+                                   float altitude_m, float mu, float distance_m)
+{
+    float mu_s = 0.0;
+    float entry_m;
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, 0.0, entry_m)) return vec3(1.0);
+    float t = distance_m - entry_m;
+    if (t <= 0.0) return vec3(1.0);
+    float R = p.bottom_radius_m;
+    bool ground = skylut_ray_hits_ground(R, altitude_m, mu);
+    t = min(t, skylut_ray_length_m(p, altitude_m, mu, ground));
+    float r = R + altitude_m;
+    float r_t = skylut_radius_along_ray(R, altitude_m, mu, t);
+    float h_t = skylut_altitude_along_ray(R, altitude_m, mu, t);
+    float mu_t = skylut_zenith_cosine_along_ray(r, mu, 1.0, t, r_t);
+    vec3 tau = skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground)
+               - skylut_optical_depth(p, transmittance_texture, h_t, mu_t, ground);
+    return exp(-max(tau, vec3(0.0)));
+}
+
+// Transmittance of sunlight reaching a point at altitude_m with the sun at zenith cosine
+// mu_s: 0 in the planet's shadow (the sun ray hits the ground; a point sun).
+vec3 skylut_sun_transmittance(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu_s)
+{
+    float nu = 1.0;
+    float mu = mu_s;
+    float entry_m;
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, nu, entry_m)) return vec3(1.0);
+    if (skylut_ray_hits_ground(p.bottom_radius_m, altitude_m, mu)) return vec3(0.0);
+    return exp(-skylut_optical_depth(p, transmittance_texture, altitude_m, mu, false));
+}
+
+// Direct sunlight on a surface facing the sun at that point: E * transmittance (irradiance,
+// unit of E). Multiply by max(dot(normal, sun), 0) for a surface.
+vec3 skylut_sun_irradiance(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu_s)
+{
+    return p.solar_irradiance * skylut_sun_transmittance(p, transmittance_texture, altitude_m, mu_s);
+}
+
+// Radiance of the sun disc seen along the view ray (0 outside the disc of angular radius
+// sun_angular_radius_rad, or if the ray hits the ground): E / solid angle * transmittance,
+// solid angle 2 pi (1 - cos a) = 4 pi sin^2(a / 2) (uniform disc, no limb darkening).
+vec3 skylut_sun_disc_radiance(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
+                              float mu, float nu)
+{
+    float a = p.sun_angular_radius_rad;
+    if (nu < cos(a)) return vec3(0.0);
+    float h = max(altitude_m, 0.0);
+    if (h <= p.thickness_m && skylut_ray_hits_ground(p.bottom_radius_m, h, mu)) return vec3(0.0);
+    float s = sin(0.5 * a);
+    return p.solar_irradiance / (4.0 * SKYLUT_PI * s * s)
+           * skylut_transmittance(p, transmittance_texture, altitude_m, mu);
+}
+
+// Sky radiance along the view ray, from the camera to the ground or to space, with the
+// transmittance of the same ray (docs/lut_format.md "A sampler, step by step").
+vec3 skylut_sky_radiance(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+                         sampler3D mie_texture, float altitude_m, float mu, float mu_s, float nu,
+                         out vec3 transmittance)
+{
+    transmittance = vec3(1.0);
+    float entry_m;
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, nu, entry_m)) return vec3(0.0);
+    bool ground = skylut_ray_hits_ground(p.bottom_radius_m, altitude_m, mu);
+    transmittance = exp(-skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground));
+    vec3 rayleigh;
+    vec3 mie;
+    skylut_scattering(p, rayleigh_texture, mie_texture, altitude_m, mu, mu_s, nu, ground, rayleigh, mie);
+    return skylut_apply_phase(p, rayleigh, mie, nu);
+}
+
+// Aerial perspective: radiance scattered into the view ray between the camera and the point
+// at distance_m along it, and the transmittance between them. Single scattering is additive
+// along a ray: S(camera -> end) = S(camera -> point) + T(camera, point) S(point -> end), both
+// looked up in the half of the camera's ray (Bruneton 2017, GetSkyRadianceToPoint).
+vec3 skylut_radiance_to_point(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+                              sampler3D mie_texture, float altitude_m, float mu, float mu_s, float nu,
+                              float distance_m, out vec3 transmittance)
+{
+    transmittance = vec3(1.0);
+    float entry_m;
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, nu, entry_m)) return vec3(0.0);
+    float t = distance_m - entry_m;
+    if (t <= 0.0) return vec3(0.0);
+    float R = p.bottom_radius_m;
+    bool ground = skylut_ray_hits_ground(R, altitude_m, mu);
+    t = min(t, skylut_ray_length_m(p, altitude_m, mu, ground));
+    float r = R + altitude_m;
+    float r_t = skylut_radius_along_ray(R, altitude_m, mu, t);
+    float h_t = skylut_altitude_along_ray(R, altitude_m, mu, t);
+    float mu_t = skylut_zenith_cosine_along_ray(r, mu, 1.0, t, r_t);
+    float mu_s_t = skylut_zenith_cosine_along_ray(r, mu_s, nu, t, r_t);
+    vec3 tau = skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground)
+               - skylut_optical_depth(p, transmittance_texture, h_t, mu_t, ground);
+    transmittance = exp(-max(tau, vec3(0.0)));
+    vec3 rayleigh;
+    vec3 mie;
+    vec3 rayleigh_t;
+    vec3 mie_t;
+    skylut_scattering(p, rayleigh_texture, mie_texture, altitude_m, mu, mu_s, nu, ground, rayleigh, mie);
+    skylut_scattering(p, rayleigh_texture, mie_texture, h_t, mu_t, mu_s_t, nu, ground, rayleigh_t, mie_t);
+    return skylut_apply_phase(p, max(rayleigh - transmittance * rayleigh_t, vec3(0.0)),
+                              max(mie - transmittance * mie_t, vec3(0.0)), nu);
+}
+
+// --- the same with direction vectors ------------------------------------------------------
+// up: unit local zenith at the camera (normalize(camera - planet centre)); view_dir, sun_dir:
+// unit vectors in the same frame (sun_dir points towards the sun).
+
+vec3 skylut_sky_radiance(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+                         sampler3D mie_texture, float altitude_m, vec3 up, vec3 view_dir,
+                         vec3 sun_dir, out vec3 transmittance)
+{
+    return skylut_sky_radiance(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m,
+                               dot(view_dir, up), dot(sun_dir, up),
+                               clamp(dot(view_dir, sun_dir), -1.0, 1.0), transmittance);
+}
+
+vec3 skylut_radiance_to_point(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+                              sampler3D mie_texture, float altitude_m, vec3 up, vec3 view_dir,
+                              vec3 sun_dir, float distance_m, out vec3 transmittance)
+{
+    return skylut_radiance_to_point(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m,
+                                    dot(view_dir, up), dot(sun_dir, up),
+                                    clamp(dot(view_dir, sun_dir), -1.0, 1.0), distance_m, transmittance);
+}
+
+vec3 skylut_sun_disc_radiance(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
+                              vec3 up, vec3 view_dir, vec3 sun_dir)
+{
+    return skylut_sun_disc_radiance(p, transmittance_texture, altitude_m, dot(view_dir, up),
+                                    clamp(dot(view_dir, sun_dir), -1.0, 1.0));
+}
+
+#endif  // SKYLUT_SKY_GLSL

@@ -1,0 +1,101 @@
+// Table lookups, exactly as docs/lut_format.md ("A sampler, step by step") and the C++ CPU
+// sampler (lut_formats/src/cpu_sampler.cpp) compute them: the shared mapping, bilinear /
+// trilinear filtering with clamp to edge, and the view-sun axis interpolated by hand.
+// Filtering: hardware by default. Real GPUs filter with 8-bit fractional weights (an error
+// up to delta/512 between neighbouring texels; field notes section 4); define
+// SKYLUT_MANUAL_FILTERING before including skylut.glsl to interpolate with texelFetch + mix
+// in float32 instead (exact weights on every GPU, 4x / 8x the fetches).
+// Part of skylut.glsl: include that file, not this one.
+#ifndef SKYLUT_TABLES_GLSL
+#define SKYLUT_TABLES_GLSL
+
+// A decoded scattering value below this is an exact zero (fully shadowed ray); the format
+// stores ln(max(S H / d, 1e-30)) (docs/lut_format.md, lut_file.hpp kScatteringZero).
+#define SKYLUT_SCATTERING_ZERO 1e-25
+
+// GL_LINEAR + GL_CLAMP_TO_EDGE of a 2D texture of `size` texels at texture coordinate uv.
+vec3 skylut_filter_2d(sampler2D tex, vec2 uv, vec2 size)
+{
+#ifdef SKYLUT_MANUAL_FILTERING
+    vec2 x = clamp(uv * size - 0.5, vec2(0.0), size - 1.0);
+    vec2 i0 = min(floor(x), size - 2.0);
+    vec2 f = x - i0;
+    ivec2 i = ivec2(i0);
+    vec3 a = mix(texelFetch(tex, i, 0).rgb, texelFetch(tex, i + ivec2(1, 0), 0).rgb, f.x);
+    vec3 b = mix(texelFetch(tex, i + ivec2(0, 1), 0).rgb, texelFetch(tex, i + ivec2(1, 1), 0).rgb, f.x);
+    return mix(a, b, f.y);
+#else
+    return texture(tex, uv).rgb;
+#endif
+}
+
+// The same for a 3D texture (trilinear).
+vec3 skylut_filter_3d(sampler3D tex, vec3 uvw, vec3 size)
+{
+#ifdef SKYLUT_MANUAL_FILTERING
+    vec3 x = clamp(uvw * size - 0.5, vec3(0.0), size - 1.0);
+    vec3 i0 = min(floor(x), size - 2.0);
+    vec3 f = x - i0;
+    ivec3 i = ivec3(i0);
+    vec3 c00 = mix(texelFetch(tex, i, 0).rgb, texelFetch(tex, i + ivec3(1, 0, 0), 0).rgb, f.x);
+    vec3 c10 = mix(texelFetch(tex, i + ivec3(0, 1, 0), 0).rgb, texelFetch(tex, i + ivec3(1, 1, 0), 0).rgb, f.x);
+    vec3 c01 = mix(texelFetch(tex, i + ivec3(0, 0, 1), 0).rgb, texelFetch(tex, i + ivec3(1, 0, 1), 0).rgb, f.x);
+    vec3 c11 = mix(texelFetch(tex, i + ivec3(0, 1, 1), 0).rgb, texelFetch(tex, i + ivec3(1, 1, 1), 0).rgb, f.x);
+    return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
+#else
+    return texture(tex, uvw).rgb;
+#endif
+}
+
+// View-axis coordinate x of either half (docs/lut_format.md "The view axis").
+float skylut_view_x(SkylutParams p, float altitude_m, float mu, bool hits_ground)
+{
+    return hits_ground ? skylut_x_mu_ground(p.bottom_radius_m, altitude_m, mu)
+                       : skylut_x_mu_sky(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
+}
+
+// Optical depth (per channel, dimensionless) from altitude h along mu to the end of the ray:
+// the ground if `hits_ground` (decided once per ray by the caller), else the top.
+vec3 skylut_optical_depth(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
+                          float mu, bool hits_ground)
+{
+    float x_r = skylut_x_r(p.bottom_radius_m, p.thickness_m, altitude_m);
+    vec2 uv = vec2(skylut_v_mu(skylut_view_x(p, altitude_m, mu, hits_ground), p.transmittance_size_mu, hits_ground),
+                   skylut_tc_from_unit(x_r, p.transmittance_size_r));
+    return skylut_filter_2d(transmittance_texture, uv, vec2(p.transmittance_size_mu, p.transmittance_size_r));
+}
+
+// Length of the view ray inside the atmosphere (to the ground or the top), m.
+float skylut_ray_length_m(SkylutParams p, float altitude_m, float mu, bool hits_ground)
+{
+    return hits_ground ? skylut_distance_to_ground(p.bottom_radius_m, altitude_m, mu)
+                       : skylut_distance_to_top(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
+}
+
+// Single scattering per unit solar irradiance, without phase, from (h, mu) to the end of the
+// ray, with the sun at mu_s and the view-sun cosine nu: S_rayleigh, S_mie per channel
+// (docs/lut_format.md "Decoding and radiance", the d / H factor applied).
+void skylut_scattering(SkylutParams p, sampler3D rayleigh_texture, sampler3D mie_texture,
+                       float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+                       out vec3 rayleigh, out vec3 mie)
+{
+    float R = p.bottom_radius_m;
+    float H = p.thickness_m;
+    vec3 size = vec3(p.scattering_size_nu * p.scattering_size_mu_s, p.scattering_size_mu, p.scattering_size_r);
+    float w = skylut_tc_from_unit(skylut_x_r(R, H, altitude_m), p.scattering_size_r);
+    float v = skylut_v_mu(skylut_view_x(p, altitude_m, mu, hits_ground), p.scattering_size_mu, hits_ground);
+    float u_s = skylut_tc_from_unit(skylut_x_mu_s(R, H, mu_s, p.mu_s_min), p.scattering_size_mu_s);
+    float c = (nu + 1.0) * 0.5 * (p.scattering_size_nu - 1.0);
+    float k = clamp(floor(c), 0.0, p.scattering_size_nu - 2.0);
+    float f = clamp(c - k, 0.0, 1.0);
+    vec3 uvw0 = vec3((k + u_s) / p.scattering_size_nu, v, w);
+    vec3 uvw1 = vec3((k + 1.0 + u_s) / p.scattering_size_nu, v, w);
+    float d_over_h = skylut_ray_length_m(p, altitude_m, mu, hits_ground) / H;
+    vec3 zero = vec3(SKYLUT_SCATTERING_ZERO);
+    vec3 s = exp(mix(skylut_filter_3d(rayleigh_texture, uvw0, size), skylut_filter_3d(rayleigh_texture, uvw1, size), f));
+    rayleigh = d_over_h * s * step(zero, s);
+    s = exp(mix(skylut_filter_3d(mie_texture, uvw0, size), skylut_filter_3d(mie_texture, uvw1, size), f));
+    mie = d_over_h * s * step(zero, s);
+}
+
+#endif  // SKYLUT_TABLES_GLSL
