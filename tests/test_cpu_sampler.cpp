@@ -119,6 +119,67 @@ TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
         }
 }
 
+// view_ray_scattering: a lit camera gets scattering() unchanged; a camera in the planet's
+// shadow gets scattering() at the shadow exit x times exp(-(tau(camera) - tau(x))) from the
+// transmittance table (docs/lut_format.md, "A sampler, step by step"); a ray wholly in the
+// shadow gets zero.
+TEST(CpuSampler, ViewRayScatteringStartsAtTheShadowExit) {
+  const Atmosphere a = earth();
+  // Optical depth falling with altitude, as real ones do (the synthetic one above grows):
+  // tau = 1e-3 x + 0.1 (size_r - 1 - y), so T(camera, x) < 1 for a point x above the camera.
+  Table t = transmittance(a, 16, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 3; ++c) t.pixels[(y * 16 + x) * 3 + c] = 1e-3f * float(x) + 0.1f * float(7 - y);
+  const lut::CpuSampler s(a, t, scattering(a, 4, 16, 8, 4));
+  auto run = [&](double h, double mu, double mu_s, double nu, bool view_ray) {
+    std::array<float, 3> ray{}, mie{};
+    if (view_ray)
+      s.view_ray_scattering(float(h), float(mu), float(mu_s), float(nu), false, ray, mie);
+    else
+      s.scattering(float(h), float(mu), float(mu_s), float(nu), false, ray, mie);
+    return std::pair{ray, mie};
+  };
+  // Lit camera (sun at the zenith): identical to scattering().
+  EXPECT_EQ(run(5000.0, 0.3, 1.0, 0.3, true), run(5000.0, 0.3, 1.0, 0.3, false));
+  // Camera on the night side (sun 30 deg below) looking at the zenith, away from the sun:
+  // all of the ray is in the shadow.
+  const auto dark = run(5000.0, 1.0, -0.5, -0.5, true);
+  EXPECT_EQ(dark.first, (std::array<float, 3>{}));
+  EXPECT_EQ(dark.second, (std::array<float, 3>{}));
+  // Camera at 30 km in the shadow (sun 6.9 deg below its horizon plane, its geometric
+  // horizon dips 5.6 deg) looking up towards the sun's azimuth: the ray leaves the shadow.
+  // The exit found here independently, by bisection on the shadow's definition (behind the
+  // planet and within R of the axis) in a plane with z the camera's zenith.
+  const double R = a.bottom_radius_m, h = 30000.0, mu = 0.2, mu_s = -0.12;
+  const double nu = mu * mu_s + std::sqrt((1 - mu * mu) * (1 - mu_s * mu_s));  // same azimuth
+  const double vx = std::sqrt(1 - mu * mu), sx = std::sqrt(1 - mu_s * mu_s);
+  auto shadowed = [&](double t) {
+    const double x = t * vx, z = R + h + t * mu, along = x * sx + z * mu_s;
+    return along < 0 && x * x + z * z - along * along < R * R;
+  };
+  ASSERT_TRUE(shadowed(0.0));
+  double lo = 0.0, hi = 1e6;
+  ASSERT_FALSE(shadowed(hi));
+  for (int i = 0; i < 100; ++i) (shadowed(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  const double x = hi * vx, z = R + h + hi * mu, r_x = std::hypot(x, z);
+  const double h_x = r_x - R, mu_x = (x * vx + z * mu) / r_x, mu_s_x = (x * sx + z * mu_s) / r_x;
+  const auto at_x = run(h_x, mu_x, mu_s_x, nu, false);
+  const auto got = run(h, mu, mu_s, nu, true);
+  const auto tau = s.optical_depth(float(h), float(mu), false);
+  const auto tau_x = s.optical_depth(float(h_x), float(mu_x), false);
+  for (int c = 0; c < 3; ++c) {
+    ASSERT_GT(tau[c], tau_x[c]);
+    const double t = std::exp(-(double(tau[c]) - double(tau_x[c])));
+    ASSERT_GT(at_x.first[c], 0.0f);
+    // The sampler finds x in float: ~1e-7 relative in its position and cosines, times the
+    // synthetic tables' slopes (<= 1e-3 per texel, texels ~1e-2 wide in the coordinates)
+    // stays far below 1e-4; bound 1e-4.
+    EXPECT_NEAR(got.first[c] / (t * at_x.first[c]), 1.0, 1e-4) << c;
+    EXPECT_NEAR(got.second[c] / (t * at_x.second[c]), 1.0, 1e-4) << c;
+  }
+}
+
 TEST(CpuSampler, EightBitWeightsStayWithinHalfAStep) {
   // Hardware filtering rounds each weight to 1/256, moving the result along each filtered axis
   // by at most half a step (1/512) of the difference between neighbours. In log units of this

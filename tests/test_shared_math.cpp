@@ -83,6 +83,34 @@ double sphere_integral(double (*phase)(double, double), double g) {
   return skylut::quadrature::integrate<1>(f, iv, tol).value[0];
 }
 
+// skylut_scattering_start: 0 for a lit camera, the shadow's exit for a camera in the shadow
+// (where the sun stands exactly on the geometric horizon), the ray length or more for a ray
+// wholly in the shadow.
+TEST(RaySphere, ScatteringStartIsTheShadowExit) {
+  // Lit: sun at the zenith.
+  EXPECT_EQ(d::skylut_scattering_start(kR, 1000.0, 0.3, 1.0, 0.3, 1e5), 0.0);
+  // Night side, looking at the nadir: all shadow.
+  EXPECT_GE(d::skylut_scattering_start(kR, 5000.0, -1.0, -0.5, 0.5, 5000.0), 5000.0);
+  // Cameras in the shadow (30 km: sun 6.9 deg below the horizon plane, the geometric horizon
+  // dips 5.6 deg; 60 km: 9.2 against 7.9 deg) looking up towards the sun's azimuth: they
+  // leave the shadow part-way along the ray.
+  for (const auto [h, mu_s] : {std::pair{30000.0, -0.12}, std::pair{60000.0, -0.16}}) {
+    const double mu = 0.2;
+    const double nu = mu * mu_s + std::sqrt((1 - mu * mu) * (1 - mu_s * mu_s));
+    const double len = d::skylut_distance_to_top(kR, kH, h, mu);
+    const double t0 = d::skylut_scattering_start(kR, h, mu, mu_s, nu, len);
+    ASSERT_GT(t0, 0.0) << h;
+    ASSERT_LT(t0, len) << h;
+    EXPECT_EQ(t0, d::skylut_shadow_bound(kR, h, mu, mu_s, nu, true));
+    // At the exit the sun is on that point's geometric horizon. Double rounding of the
+    // quadratic's root (t0 ~ 1e5 m, relative 1e-15) moves the cosine by ~1e-12; bound 1e-9.
+    const double r = kR + h, r_x = d::skylut_radius_along_ray(kR, h, mu, t0);
+    const double mu_s_x = d::skylut_zenith_cosine_along_ray(r, mu_s, nu, t0, r_x);
+    const double h_x = d::skylut_altitude_along_ray(kR, h, mu, t0);
+    EXPECT_NEAR(mu_s_x, d::skylut_horizon_mu(kR, h_x), 1e-9) << h;
+  }
+}
+
 TEST(Phase, IntegratesToOneOverTheSphere) {
   auto rayleigh = [](double, double nu) { return d::skylut_rayleigh_phase(nu); };
   EXPECT_NEAR(sphere_integral(rayleigh, 0.0), 1.0, 1e-11);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 #include <ostream>
 
@@ -17,10 +18,12 @@ namespace {
 
 struct Stat {
   std::vector<double> errors;
+  std::vector<std::pair<double, std::size_t>> ranked;  // (error, geometry index), for --worst
   double max = -1.0;
   Geometry where{};
-  void add(double e, const Geometry& g) {
+  void add(double e, const Geometry& g, std::size_t index) {
     errors.push_back(e);
+    ranked.emplace_back(e, index);
     if (e > max) {
       max = e;
       where = g;
@@ -73,17 +76,34 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   const auto refs = evaluate_batch(ref, set, c.threads, progress);
   const SkySample noon = ref.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});
 
-  Stat transmittance, day, all;
+  // The transmittance of the geometry the sampler actually sees: altitude and view cosine
+  // rounded to float as the sampler takes them (the view angle recovered from the float
+  // cosine in double, ~1e-16 rad off), the reference evaluated there. Its difference from the
+  // end-to-end statistic is what rounding the inputs alone costs.
+  std::vector<Geometry> float_set(set.begin(), set.end());
+  for (Geometry& g : float_set) {
+    g.altitude_m = static_cast<float>(g.altitude_m);
+    const float mu = static_cast<float>(std::cos(g.view_zenith_deg * std::numbers::pi / 180.0));
+    g.view_zenith_deg = std::acos(static_cast<double>(mu)) * 180.0 / std::numbers::pi;
+  }
+  const auto float_refs = sampler.has_transmittance() ? evaluate_batch(ref, float_set, c.threads)
+                                                      : std::vector<SkySample>{};
+  Stat transmittance, transmittance_float, day, all;
+  std::vector<lut::SampledSky> samples(set.size());
   double ref_error = 0.0;
   for (std::size_t i = 0; i < set.size(); ++i) {
     const Geometry& g = set[i];
     const SkySample& r = refs[i];
     ref_error = std::max(ref_error, r.error_estimate);
     const auto s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    samples[i] = s;
     if (sampler.has_transmittance()) {
       double e = 0.0;
       for (int ch = 0; ch < 3; ++ch) e = std::max(e, rel(s.transmittance[ch], r.transmittance[ch], 0.0));
-      transmittance.add(e, g);
+      transmittance.add(e, g, i);
+      double e_f = 0.0;
+      for (int ch = 0; ch < 3; ++ch) e_f = std::max(e_f, rel(s.transmittance[ch], float_refs[i].transmittance[ch], 0.0));
+      transmittance_float.add(e_f, g, i);
     }
     if (sampler.has_scattering()) {
       double e_day = 0.0, e_all = 0.0;
@@ -95,8 +115,8 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
         }
         e_all = std::max(e_all, rel(s.radiance[ch], r.radiance[ch], 1e-4 * noon.radiance[ch]));
       }
-      if (g.sun_zenith_deg <= 90.0 && lit) day.add(e_day, g);
-      all.add(e_all, g);
+      if (g.sun_zenith_deg <= 90.0 && lit) day.add(e_day, g, i);
+      all.add(e_all, g, i);
     }
   }
 
@@ -105,7 +125,10 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   j["geometries"] = set.size();
   j["reference_tolerance"] = c.tolerance;
   j["reference_max_error_estimate"] = ref_error;
-  if (sampler.has_transmittance()) j["transmittance"] = transmittance.json();
+  if (sampler.has_transmittance()) {
+    j["transmittance"] = transmittance.json();
+    j["transmittance_at_float_inputs"] = transmittance_float.json();
+  }
   if (sampler.has_scattering()) {
     j["radiance_sun_above_horizon"] = day.json();
     j["radiance_all_suns_floor_1e-4_noon"] = all.json();
@@ -125,11 +148,45 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   };
   out << "relative error of " << c.lut_dir.string() << " against the reference (tolerance "
       << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries:\n";
-  if (sampler.has_transmittance()) line("transmittance", j["transmittance"]);
+  if (sampler.has_transmittance()) {
+    line("transmittance", j["transmittance"]);
+    line("transmittance, reference at float inputs", j["transmittance_at_float_inputs"]);
+  }
   if (sampler.has_scattering()) {
     line("radiance, sun above the horizon", j["radiance_sun_above_horizon"]);
     line("radiance, all suns, floor 1e-4 x noon", j["radiance_all_suns_floor_1e-4_noon"]);
   }
+  // --worst N: the geometries behind each maximum, with the sampled and reference values
+  // in the channel with the largest error.
+  auto worst = [&](const char* name, Stat& stat, bool radiance) {
+    if (c.worst == 0) return;
+    const std::size_t n = std::min(c.worst, stat.ranked.size());
+    std::partial_sort(stat.ranked.begin(), stat.ranked.begin() + static_cast<std::ptrdiff_t>(n),
+                      stat.ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    out << "worst " << n << ", " << name << ": error  altitude_m  view_zenith  sun_zenith  azimuth  sampled  reference  channel\n";
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto [e, i] = stat.ranked[k];
+      const Geometry& g = set[i];
+      int ch = 0;  // the channel with the largest error
+      double e_ch = -1.0;
+      for (int k3 = 0; k3 < 3; ++k3) {
+        const double e_k = radiance ? rel(samples[i].radiance[k3], refs[i].radiance[k3], 1e-4 * noon.radiance[k3])
+                                    : rel(samples[i].transmittance[k3], refs[i].transmittance[k3], 0.0);
+        if (e_k > e_ch) {
+          e_ch = e_k;
+          ch = k3;
+        }
+      }
+      const double got = radiance ? samples[i].radiance[ch] : samples[i].transmittance[ch];
+      const double want = radiance ? refs[i].radiance[ch] : refs[i].transmittance[ch];
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "  %.3e  %9.1f  %9.4f  %7.3f  %6.1f  %.4e  %.4e  %d\n", e, g.altitude_m,
+                    g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg, got, want, ch);
+      out << buf;
+    }
+  };
+  if (sampler.has_transmittance()) worst("transmittance", transmittance, false);
+  if (sampler.has_scattering()) worst("radiance, all suns", all, true);
 }
 
 }  // namespace skylut::cli

@@ -129,6 +129,8 @@ int main(int argc, char** argv) {
       ->default_val(0);
   accuracy_cmd->add_flag("--json", accuracy.json, "Machine-readable JSON");
   accuracy_cmd->add_flag("--quiet,-q", accuracy.quiet, "No progress on stderr");
+  accuracy_cmd->add_option("--worst", accuracy.worst, "List the N worst geometries per statistic")
+      ->default_val(0);
 
   try {
     app.parse(argc, argv);

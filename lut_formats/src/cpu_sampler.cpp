@@ -110,6 +110,39 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   }
 }
 
+// "A sampler, step by step": a camera in the planet's shadow sees no single scattering
+// before the shadow's exit x, so S(camera -> end) = T(camera, x) S(x -> end), with S(x -> end)
+// looked up at x's altitude, zenith cosine and sun cosine (same nu, same half of the view
+// axis) and T from the optical depths of the camera and of x along the same ray.
+void CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bool ground,
+                                     std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const float d = ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu);
+  const float t0 = sm::skylut_scattering_start(R, h, mu, mu_s, nu, d);
+  if (!(t0 > 0.0f) || !transmittance_) {
+    scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
+    return;
+  }
+  if (t0 >= d) {  // the whole ray is in the shadow
+    rayleigh = {};
+    mie = {};
+    return;
+  }
+  const float r = R + h;
+  const float r_x = sm::skylut_radius_along_ray(R, h, mu, t0);
+  const float h_x = std::clamp(sm::skylut_altitude_along_ray(R, h, mu, t0), 0.0f, H);
+  const float mu_x = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0f, t0, r_x);
+  const float mu_s_x = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t0, r_x);
+  scattering(h_x, mu_x, mu_s_x, nu, ground, rayleigh, mie);
+  const auto tau = optical_depth(h, mu, ground), tau_x = optical_depth(h_x, mu_x, ground);
+  for (int c = 0; c < 3; ++c) {
+    const float t = std::exp(-std::max(tau[c] - tau_x[c], 0.0f));
+    rayleigh[c] *= t;
+    mie[c] *= t;
+  }
+}
+
 SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
                               double azimuth_deg) const {
   SampledSky out;
@@ -146,7 +179,7 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
   if (scattering_) {
     out.sun_below_table = mu_s < static_cast<float>(scattering_->meta.mu_s_min);
     std::array<float, 3> ray{}, mie{};
-    scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
+    view_ray_scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
     const float p_r = sm::skylut_rayleigh_phase(nu);
     const float g = static_cast<float>(atmosphere_.mie_phase.g);
     const float p_m = atmosphere_.mie_phase.type == PhaseType::cornette_shanks

@@ -150,3 +150,21 @@ SKYLUT_FN skylut_real skylut_shadow_bound(skylut_real bottom_radius_m, skylut_re
     }
     return upper ? hi : lo;
 }
+
+// Where a sampler should start its scattering lookup along a view ray of length `length_m`
+// (docs/lut_format.md, "A sampler, step by step"): single scattering is additive along the
+// ray, S(camera -> end) = S(camera -> x) + T(camera, x) S(x -> end), and S(camera -> x) = 0
+// when [camera, x] lies in the planet's shadow. So for a camera in the shadow this returns
+// the shadow's exit distance x (the table is then looked up at x, where the sun is at the
+// horizon and the table is smooth, instead of at the camera, where it interpolates between a
+// lit and a black texel); `length_m` or more when the whole ray is in shadow (no single
+// scattering); 0 for a lit camera.
+SKYLUT_FN skylut_real skylut_scattering_start(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                              skylut_real mu, skylut_real mu_s, skylut_real nu,
+                                              skylut_real length_m)
+{
+    skylut_real lo = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, false);
+    skylut_real hi = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, true);
+    bool camera_in_shadow = hi > lo && lo <= SKYLUT_R(0.0) && hi > SKYLUT_R(0.0);
+    return camera_in_shadow ? min(hi, length_m) : SKYLUT_R(0.0);
+}

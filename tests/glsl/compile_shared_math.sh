@@ -27,7 +27,8 @@ void main() {
             + skylut_ground_discriminant(R, h, -mu)
             + skylut_distance_to_top_from_outside(R, H, 2.0 * H, -0.9)
             + skylut_shadow_bound(R, h, mu, -0.1, 0.2, false)
-            + skylut_shadow_bound(R, h, mu, -0.1, 0.2, true);
+            + skylut_shadow_bound(R, h, mu, -0.1, 0.2, true)
+            + skylut_scattering_start(R, h, mu, -0.1, 0.2, 1.0e5);
     if (skylut_ray_hits_ground(R, h, -mu)) v += skylut_distance_to_ground(R, h, -mu) + skylut_x_mu_ground(R, h, -mu);
     skylut_out = vec4(v);
 }

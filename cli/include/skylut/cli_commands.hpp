@@ -91,6 +91,7 @@ struct AccuracyCommand {
   unsigned threads = 0;
   bool json = false;
   bool quiet = false;
+  std::size_t worst = 0;     // --worst: list this many worst geometries per statistic
 };
 void run_accuracy(const AccuracyCommand& command, std::ostream& out, std::ostream& err);
 

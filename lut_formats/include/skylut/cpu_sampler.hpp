@@ -45,6 +45,12 @@ class CpuSampler {
   // Scattering without phase (S_rayleigh, S_mie) per docs/lut_format.md.
   void scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                   std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
+  // Scattering of the whole view ray (what sample() uses): scattering() at the camera, or,
+  // for a camera in the planet's shadow, scattering() at the shadow's exit point times the
+  // transmittance from the camera to it (docs/lut_format.md, "A sampler, step by step";
+  // skylut_scattering_start). Without a transmittance table it is scattering().
+  void view_ray_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+                           std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
 
   bool has_transmittance() const { return transmittance_.has_value(); }
   bool has_scattering() const { return scattering_.has_value(); }
