@@ -54,6 +54,7 @@ add_subdirectory(atmosphere)
 add_subdirectory(reference)
 add_subdirectory(lut_formats)
 add_subdirectory(generator)
+add_subdirectory(gpu_vulkan)
 add_subdirectory(cli)
 
 if(SKYLUT_BUILD_TESTS)

@@ -63,3 +63,23 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 add_test(NAME glsl.shared_math_compiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/compile_shared_math.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(glsl.shared_math_compiles PROPERTIES LABELS glsl SKIP_RETURN_CODE 77)
+
+# Headless Vulkan compute (gpu_vulkan/): glslang compile, buffers, bilinear/trilinear sampling,
+# timestamps (label `vulkan`; skipped where no Vulkan device exists). The shader cache is off
+# so every run compiles what it tests.
+add_executable(skylut_vulkan_tests test_vulkan_compute.cpp)
+target_link_libraries(skylut_vulkan_tests PRIVATE skylut_vulkan skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_vulkan_tests PROPERTIES LABELS vulkan
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+if(SKYLUT_SANITIZE)
+  # Mesa 22.3's Vulkan stack leaks 128 bytes per instance inside the driver, which is unloaded
+  # by exit so no LSan suppression can name it: leak checks off for this suite only. (A second
+  # ENVIRONMENT entry cannot go through gtest_discover_tests, which splits lists.)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_vulkan_tests_env.cmake"
+    "if(skylut_vulkan_tests_TESTS)\n"
+    "  set_tests_properties(\${skylut_vulkan_tests_TESTS} PROPERTIES ENVIRONMENT\n"
+    "    \"MESA_SHADER_CACHE_DISABLE=true;ASAN_OPTIONS=detect_leaks=0\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    "${CMAKE_CURRENT_BINARY_DIR}/skylut_vulkan_tests_env.cmake")
+endif()
