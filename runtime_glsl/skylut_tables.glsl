@@ -84,8 +84,8 @@ void skylut_scattering(SkylutParams p, sampler3D rayleigh_texture, sampler3D mie
     vec3 size = vec3(p.scattering_size_nu * p.scattering_size_mu_s, p.scattering_size_mu, p.scattering_size_r);
     float w = skylut_tc_from_unit(skylut_x_r(R, H, altitude_m), p.scattering_size_r);
     float v = skylut_v_mu(skylut_view_x(p, altitude_m, mu, hits_ground), p.scattering_size_mu, hits_ground);
-    float u_s = skylut_tc_from_unit(skylut_x_mu_s(R, H, mu_s, p.mu_s_min), p.scattering_size_mu_s);
-    float c = (nu + 1.0) * 0.5 * (p.scattering_size_nu - 1.0);
+    float u_s = skylut_tc_from_unit(skylut_x_mu_s(R, H, altitude_m, mu_s), p.scattering_size_mu_s);
+    float c = skylut_x_nu(mu, mu_s, nu) * (p.scattering_size_nu - 1.0);
     float k = clamp(floor(c), 0.0, p.scattering_size_nu - 2.0);
     float f = clamp(c - k, 0.0, 1.0);
     vec3 uvw0 = vec3((k + u_s) / p.scattering_size_nu, v, w);

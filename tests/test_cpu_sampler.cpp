@@ -97,20 +97,25 @@ TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
   const int nr = 4, nmu = 16, nmus = 8, nnu = 4;
   const lut::CpuSampler s(a, std::nullopt, scattering(a, nr, nmu, nmus, nnu));
   const auto rows = view_texels(a, nr, nmu);
-  const auto mus = scattering_mu_s(a, nmus, -0.5);
+  const auto mus = scattering_mu_s(a, nr, nmus);  // per altitude slice (mapping version 2)
   for (int i_r = 0; i_r < nr; ++i_r)
     for (int i_mu = 0; i_mu < nmu; ++i_mu)
       for (int i_mus = 0; i_mus < nmus; ++i_mus)
         for (int i_nu = 0; i_nu < nnu; ++i_nu) {
           const auto& row = rows[i_r * nmu + i_mu];
           if (row.length_m <= 0.0) continue;  // decoded value times d = 0
-          const double nu = -1.0 + 2.0 * i_nu / (nnu - 1);  // unclamped slice value
+          const double mu_s = mus[i_r * nmus + i_mus];
+          const double nu = scattering_nu(i_nu, nnu, row.mu, mu_s);
           std::array<float, 3> ray{}, mie{};
-          s.scattering(float(row.altitude_m), float(row.mu), float(mus[i_mus]), float(nu),
+          s.scattering(float(row.altitude_m), float(row.mu), float(mu_s), float(nu),
                        row.hits_ground, ray, mie);
           const double d_over_h = row.length_m / a.thickness_m();
           const double got = std::log(ray[0] / d_over_h);
-          const int x = i_nu * nmus + i_mus, y = i_r * nmu + i_mu;
+          // View or sun at the zenith or nadir (s = 0 in float): nu cannot depend on the
+          // azimuth, every slice holds the same geometry and the lookup reads the last one.
+          const float muf = float(row.mu), musf = float(mu_s);
+          const bool no_azimuth = (1 - muf * muf) * (1 - musf * musf) == 0.0f;
+          const int x = (no_azimuth ? nnu - 1 : i_nu) * nmus + i_mus, y = i_r * nmu + i_mu;
           // float32 coordinates land near the centre (value slope 1e-3 per texel in x, 0.1 in
           // y): measured max deviation 8.7e-5; bound 1e-3.
           EXPECT_NEAR(got, 1e-3 * (x + 100 * y) - 5.0, 1e-3) << i_r << " " << i_mu << " " << i_mus << " " << i_nu;

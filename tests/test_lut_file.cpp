@@ -321,7 +321,7 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
   EXPECT_EQ(m.top_radius_m, 6460000.0);
   EXPECT_EQ(m.atmosphere_json, earth_json());
   EXPECT_EQ(m.mapping, "skylut-bruneton-split-horizon");
-  EXPECT_EQ(m.mapping_version, 1);
+  EXPECT_EQ(m.mapping_version, 2);
   EXPECT_EQ(m.generator_version, "0.1.0");
   EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
   EXPECT_EQ(m.samples, 96);
@@ -543,7 +543,7 @@ TEST_F(LutFile, RejectsUnknownTableAndMapping) {
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
     set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 3);
   });
-  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 3; expected 1"});
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 3; expected 2"});
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
     set_attr<Imf::StringAttribute>(raw.header, "skylut:row_order", std::string("flipped"));
   });
@@ -908,7 +908,7 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   EXPECT_EQ(t["top_radius_m"], 6460000.0);
   EXPECT_EQ(t["atmosphere"]["name"], "earth");
   EXPECT_EQ(t["mapping"], "skylut-bruneton-split-horizon");
-  EXPECT_EQ(t["mapping_version"], 1);
+  EXPECT_EQ(t["mapping_version"], 2);
   EXPECT_EQ(t["generator_version"], "0.1.0");
   EXPECT_EQ(t["quadrature"], "gauss-legendre-8-geometric");
   EXPECT_EQ(t["samples"], 48);

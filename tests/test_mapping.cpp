@@ -1,5 +1,6 @@
 // Forward and inverse table mappings (shared_math/skylut_math/mapping.glsl), tested in pairs:
 // inverse(forward(x)) == x at texel centres and at the axis boundaries, in double and float.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -101,25 +102,87 @@ TEST(Mapping, SeamSitsOnTheHorizon) {
   }
 }
 
+// Sun axis (mapping version 2): relative to each altitude's horizon. Round trip at texel
+// centres and boundaries (measured worst |x' - x| 3e-13 in double; bound 1e-9 as the other
+// axes), x = 0 exactly the local horizon, x = 1 the zenith, suns below the horizon clamped.
 TEST(Mapping, SunZenithAxisPair) {
-  for (double mu_s_min : {-0.5, -0.2, -0.9}) {
-    for (double x : unit_points(32)) {
-      const double mu_s = d::skylut_mu_s_from_x(kR, kH, x, mu_s_min);
-      EXPECT_NEAR(d::skylut_x_mu_s(kR, kH, mu_s, mu_s_min), x, 1e-9) << x;
+  for (double h : kAltitudes) {
+    const double mu_h = d::skylut_horizon_mu(kR, h);
+    for (double x : unit_points(40)) {
+      const double mu_s = d::skylut_mu_s_from_x(kR, kH, h, x);
+      EXPECT_GE(mu_s, mu_h) << h << " " << x;
+      EXPECT_NEAR(d::skylut_x_mu_s(kR, kH, h, mu_s), x, 1e-9) << "h " << h << " x " << x;
     }
-    EXPECT_NEAR(d::skylut_mu_s_from_x(kR, kH, 0.0, mu_s_min), mu_s_min, 1e-12);
-    EXPECT_NEAR(d::skylut_mu_s_from_x(kR, kH, 1.0, mu_s_min), 1.0, 1e-12);
-    EXPECT_EQ(d::skylut_x_mu_s(kR, kH, -1.0, mu_s_min), 0.0);  // below the range: clamped
+    EXPECT_NEAR(d::skylut_mu_s_from_x(kR, kH, h, 0.0), mu_h, 1e-15) << h;
+    EXPECT_NEAR(d::skylut_mu_s_from_x(kR, kH, h, 1.0), 1.0, 1e-15) << h;
+    EXPECT_EQ(d::skylut_x_mu_s(kR, kH, h, -1.0), 0.0);  // below the horizon: clamped
+    EXPECT_EQ(d::skylut_x_mu_s(kR, kH, h, mu_h - 1e-3), 0.0);
+    EXPECT_GT(d::skylut_x_mu_s(kR, kH, h, mu_h + 1e-6), 0.0);
   }
+  // The lowest sun stored anywhere is the top's horizon (cos 100.09 deg on earth).
+  EXPECT_NEAR(d::skylut_mu_s_min(kR, kH), -std::sqrt(kH * (2 * kR + kH)) / (kR + kH), 1e-15);
+  EXPECT_NEAR(std::acos(d::skylut_mu_s_min(kR, kH)) * 180 / 3.141592653589793, 100.09, 0.01);
 }
 
-TEST(Mapping, ViewSunAxisAndClamp) {
-  EXPECT_DOUBLE_EQ(d::skylut_nu_from_index(0, 8), -1.0);
-  EXPECT_DOUBLE_EQ(d::skylut_nu_from_index(7, 8), 1.0);
-  // Looking at the zenith with the sun at 60 deg: nu can only be cos 60 deg.
+// The seam of the sun axis: the sun on the geometric horizon of any altitude is texel centre 0
+// (u = 0.5 / n) of that altitude's slice, exactly, in double and in float (both compute
+// m = (mu_h - mu_h) / (1 - mu_h) = 0 from the same skylut_horizon_mu). So a lookup at a
+// shadow exit point, whose sun is on its own horizon, reads texel 0 of both altitude slices
+// and never interpolates towards a sun texel with the point in the shadow.
+TEST(Mapping, SunAxisSeamSitsOnEachAltitudesHorizon) {
+  const int n = 40;
+  for (double h : kAltitudes) {
+    EXPECT_EQ(d::skylut_x_mu_s(kR, kH, h, d::skylut_horizon_mu(kR, h)), 0.0) << h;
+    const float hf = float(h);
+    EXPECT_EQ(f::skylut_x_mu_s(float(kR), float(kH), hf, f::skylut_horizon_mu(float(kR), hf)), 0.0f) << h;
+    EXPECT_NEAR(d::skylut_tc_from_unit(0.0, n), 0.5 / n, 1e-15);
+  }
+  // Shadow exits computed in float as the sampler does (skylut_scattering_start, then the sun
+  // cosine at the exit): within 3e-3 of x = 0 (measured worst 1.1e-3 over this grid: the
+  // exit's float sun cosine is ~1e-7 off its horizon and x ~ (1 - x_lin)^0.6 amplifies
+  // that), under 1/10 of the first texel (1/39).
+  const float R = float(kR), H = float(kH);
+  double worst = 0.0;
+  for (float h : {1000.0f, 12000.0f, 40000.0f, 80000.0f})
+    for (float mu : {-0.3f, -0.05f, 0.0f, 0.1f, 0.5f})
+      for (float mu_s : {-0.3f, -0.2f, -0.12f, -0.05f})
+        for (float c : {-0.9f, -0.3f, 0.3f, 0.9f}) {
+          const float s = std::sqrt((1 - mu * mu) * (1 - mu_s * mu_s));
+          const float nu = mu * mu_s + s * c;
+          const bool ground = f::skylut_ray_hits_ground(R, h, mu);
+          const float len = ground ? f::skylut_distance_to_ground(R, h, mu) : f::skylut_distance_to_top(R, H, h, mu);
+          const float t0 = f::skylut_scattering_start(R, h, mu, mu_s, nu, len);
+          if (!(t0 > 0.0f) || t0 >= len) continue;
+          const float r_x = f::skylut_radius_along_ray(R, h, mu, t0);
+          const float h_x = std::clamp(f::skylut_altitude_along_ray(R, h, mu, t0), 0.0f, H);
+          const float mu_s_x = f::skylut_zenith_cosine_along_ray(R + h, mu_s, nu, t0, r_x);
+          worst = std::max(worst, double(f::skylut_x_mu_s(R, H, h_x, mu_s_x)));
+        }
+  EXPECT_LE(worst, 3e-3);
+}
+
+// View-sun axis (mapping version 2): nu rescaled to the range mu and mu_s allow; x = 0 and 1
+// are its ends (sun opposite / on the view's side in azimuth), round trip at slices (measured
+// worst 2e-16; bound 1e-12), and x = 1 where nu cannot depend on the azimuth.
+TEST(Mapping, ViewSunAxisPair) {
+  for (double mu : {-0.99, -0.3, 0.0, 0.2, 0.8})
+    for (double mu_s : {-0.4, -0.1, 0.0, 0.5, 0.95}) {
+      const double s = std::sqrt((1 - mu * mu) * (1 - mu_s * mu_s));
+      EXPECT_NEAR(d::skylut_nu_from_x(mu, mu_s, 0.0), mu * mu_s - s, 1e-15);
+      EXPECT_NEAR(d::skylut_nu_from_x(mu, mu_s, 1.0), mu * mu_s + s, 1e-15);
+      for (int k = 0; k < 13; ++k) {
+        const double x = k / 12.0;
+        EXPECT_NEAR(d::skylut_x_nu(mu, mu_s, d::skylut_nu_from_x(mu, mu_s, x)), x, 1e-12) << mu << " " << mu_s;
+      }
+      EXPECT_EQ(d::skylut_x_nu(mu, mu_s, -1.0), 0.0);  // outside the range: clamped
+      EXPECT_EQ(d::skylut_x_nu(mu, mu_s, 1.0), 1.0);
+    }
+  EXPECT_EQ(d::skylut_x_nu(1.0, 0.3, 0.3), 1.0);  // view at the zenith
+  EXPECT_EQ(d::skylut_x_nu(0.3, -1.0, -0.3), 1.0);  // sun at the nadir
+  EXPECT_DOUBLE_EQ(d::skylut_nu_from_x(1.0, 0.5, 0.0), 0.5);
+  // skylut_clamp_nu (shared math, no longer used by the mapping): nu within what mu, mu_s allow.
   EXPECT_NEAR(d::skylut_clamp_nu(-1.0, 1.0, 0.5), 0.5, 1e-15);
   EXPECT_NEAR(d::skylut_clamp_nu(1.0, 1.0, 0.5), 0.5, 1e-15);
-  // Horizontal view, sun at the horizon: every nu in [-1, 1] is possible.
   EXPECT_DOUBLE_EQ(d::skylut_clamp_nu(-1.0, 0.0, 0.0), -1.0);
 }
 

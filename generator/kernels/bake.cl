@@ -221,7 +221,8 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
 // outputs are indexed over the whole table.
 __kernel void skylut_single_scattering(
     __global const float4* rows,      // per (i_r, i_mu): (h, mu, ray length, 0)
-    __global const float* mu_s_values, int size_mu, int size_mu_s, int size_nu, int r_first,
+    __global const float* mu_s_values,  // per (i_r, i_mu_s): the sun axis follows each altitude's horizon
+    int size_mu, int size_mu_s, int size_nu, int r_first,
     skylut_shell s, float4 extinction_rayleigh, float4 extinction_mie,
     __global const float4* tau, int tau_width, int tau_height,
     __constant float* gl, int segments,
@@ -236,8 +237,8 @@ __kernel void skylut_single_scattering(
 
     float4 row = rows[y];
     float h = row.x, mu = row.y;
-    float mu_s = mu_s_values[i_mu_s];
-    float nu = skylut_clamp_nu(skylut_nu_from_index((float)i_nu, (float)size_nu), mu, mu_s);
+    float mu_s = mu_s_values[(y / size_mu) * size_mu_s + i_mu_s];
+    float nu = skylut_nu_from_x(mu, mu_s, (float)i_nu / (float)(size_nu - 1));
     float R = s.bottom_radius_m;
     float r = R + h;
 

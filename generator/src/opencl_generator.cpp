@@ -17,6 +17,7 @@
 #include "skylut/generator.hpp"
 #include "skylut/texel_geometry.hpp"
 #include "skylut/version.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace skylut {
 namespace {
@@ -231,7 +232,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   out.timing.warnings = quadrature_warnings(atmosphere, o);
 
   const std::string atmosphere_json = atmosphere_to_json(atmosphere);
-  const double mu_s_min = std::cos(o.max_sun_zenith_deg * std::numbers::pi / 180.0);
+  // Mapping version 2: the sun axis of every altitude runs from its own horizon to the zenith,
+  // so the lowest sun stored is the top's horizon (every sun below it leaves the whole
+  // atmosphere in the planet's shadow as seen from the camera's zenith); o.max_sun_zenith_deg
+  // no longer shapes the table.
+  const double mu_s_min = shared_f64::skylut_mu_s_min(atmosphere.bottom_radius_m, atmosphere.thickness_m());
   const auto gl = detail::gauss_legendre(kNodesPerSegment);
   std::vector<cl_float> gl_data;
   for (double v : gl.nodes) gl_data.push_back(static_cast<cl_float>(v));
@@ -315,7 +320,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
         rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
                          static_cast<cl_float>(r.length_m), 0.0f}});
       std::vector<cl_float> mu_s;
-      for (double v : scattering_mu_s(atmosphere, nmus, mu_s_min)) mu_s.push_back(static_cast<cl_float>(v));
+      for (double v : scattering_mu_s(atmosphere, nr, nmus)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
       cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));

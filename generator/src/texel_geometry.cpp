@@ -35,12 +35,22 @@ std::vector<ViewTexel> view_texels(const Atmosphere& a, int size_r, int size_mu)
   return out;
 }
 
-std::vector<double> scattering_mu_s(const Atmosphere& a, int size_mu_s, double mu_s_min) {
+std::vector<double> scattering_mu_s(const Atmosphere& a, int size_r, int size_mu_s) {
+  const double R = a.bottom_radius_m, H = a.thickness_m();
   std::vector<double> out;
-  for (int i = 0; i < size_mu_s; ++i)
-    out.push_back(sm::skylut_mu_s_from_x(a.bottom_radius_m, a.thickness_m(),
-                                         unit_of_texel(i, size_mu_s), mu_s_min));
+  out.reserve(static_cast<std::size_t>(size_r) * size_mu_s);
+  for (int i_r = 0; i_r < size_r; ++i_r) {
+    // The altitude exactly as view_texels() computes it: the sun axis is relative to this
+    // altitude's horizon (mapping version 2).
+    const double h = sm::skylut_altitude_from_x_r(R, H, unit_of_texel(i_r, size_r));
+    for (int i = 0; i < size_mu_s; ++i)
+      out.push_back(sm::skylut_mu_s_from_x(R, H, h, unit_of_texel(i, size_mu_s)));
+  }
   return out;
+}
+
+std::vector<double> scattering_mu_s(const Atmosphere& a, int size_mu_s, double /*mu_s_min*/) {
+  return scattering_mu_s(a, 1, size_mu_s);
 }
 
 TexelAngles texel_angles(double altitude_m, double mu, double mu_s, double nu) {
@@ -51,7 +61,7 @@ TexelAngles texel_angles(double altitude_m, double mu, double mu_s, double nu) {
 }
 
 double scattering_nu(int i_nu, int size_nu, double mu, double mu_s) {
-  return sm::skylut_clamp_nu(sm::skylut_nu_from_index(i_nu, size_nu), mu, mu_s);
+  return sm::skylut_nu_from_x(mu, mu_s, double(i_nu) / double(size_nu - 1));
 }
 
 }  // namespace skylut

@@ -71,9 +71,9 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r(R, H, h), float(nr));
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
-  const float u_mus = sm::skylut_tc_from_unit(
-      sm::skylut_x_mu_s(R, H, mu_s, static_cast<float>(s.meta.mu_s_min)), float(nmus));
-  const float c_nu = (nu + 1.0f) * 0.5f * float(nnu - 1);
+  // Mapping version 2: the sun coordinate is relative to this altitude's horizon.
+  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s(R, H, h, mu_s), float(nmus));
+  const float c_nu = sm::skylut_x_nu(mu, mu_s, nu) * float(nnu - 1);
   const int k = std::clamp(static_cast<int>(std::floor(c_nu)), 0, nnu - 2);
   const float f_nu = std::clamp(c_nu - float(k), 0.0f, 1.0f);
 

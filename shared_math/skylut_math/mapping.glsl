@@ -1,5 +1,5 @@
 // Table mappings: texel coordinate <-> physical value for every axis of the transmittance and
-// scattering tables (docs/lut_format.md, mapping "skylut-bruneton-split-horizon" version 1).
+// scattering tables (docs/lut_format.md, mapping "skylut-bruneton-split-horizon" version 2).
 // Forward and inverse are written next to each other and tested in pairs
 // (tests/test_mapping.cpp). Lengths in metres; n is an axis size in texels (as skylut_real).
 // Part of skylut_math.glsl: include that file, not this one.
@@ -108,68 +108,77 @@ SKYLUT_FN skylut_real skylut_v_mu(skylut_real x, skylut_real size_mu, bool hits_
     return hits_ground ? SKYLUT_R(0.5) + SKYLUT_R(0.5) * half_u : SKYLUT_R(0.5) * half_u;
 }
 
-// Sun zenith axis (Bruneton 2017): a = (d - d_min) / (d_max - d_min) with d the distance to
-// the top from the ground towards the sun, d_min = H, d_max = rho(top); A the same for
-// mu_s_min; x = max(1 - a / A, 0) / (1 + a). Dense near the horizon, where the light changes
-// fastest; suns below mu_s_min are clamped to it.
-SKYLUT_FN skylut_real skylut_mu_s_a(skylut_real bottom_radius_m, skylut_real thickness_m,
-                                    skylut_real mu_s)
-{
-    skylut_real d = skylut_distance_to_top(bottom_radius_m, thickness_m, SKYLUT_R(0.0), mu_s);
-    skylut_real d_max = skylut_rho(bottom_radius_m, thickness_m);
-    return (d - thickness_m) / (d_max - thickness_m);
-}
-
-// Warp of Bruneton's sun coordinate x_b towards the horizon (x_b of mu_s = 0 is
-// x_h = (1 - 1/A) / 2): x = x_h + (1 - x_h) ((x_b - x_h) / (1 - x_h))^p above it and
-// x = x_h - x_h ((x_h - x_b) / x_h)^p below, p = 0.8 < 1, so texels crowd where the planet's
-// shadow sweeps over the sky. Measured (docs/accuracy.md): p99 of the sky with the sun up
-// 1.22 % -> 1.07 % on the default table; p = 0.65 and 0.5 gain nothing more.
-#define SKYLUT_MU_S_WARP SKYLUT_R(0.8)
-
-SKYLUT_FN skylut_real skylut_mu_s_horizon_x(skylut_real big_a)
-{
-    return max(SKYLUT_R(1.0) - SKYLUT_R(1.0) / big_a, SKYLUT_R(0.0)) * SKYLUT_R(0.5);
-}
-
-SKYLUT_FN skylut_real skylut_mu_s_warp(skylut_real x, skylut_real x_h, skylut_real p)
-{
-    skylut_real t = x - x_h;
-    return t >= SKYLUT_R(0.0) ? x_h + (SKYLUT_R(1.0) - x_h) * pow(t / (SKYLUT_R(1.0) - x_h), p)
-                              : x_h - x_h * pow(-t / x_h, p);
-}
+// Sun zenith axis (mapping version 2), per altitude and relative to the local horizon:
+// x = 0 is the sun on the geometric horizon of the texel's (or the query's) altitude h,
+// mu_h = skylut_horizon_mu(h), and x = 1 the sun at the zenith. The sun cosine is first
+// rescaled to the ground's horizon, m = (mu_s - mu_h) / (1 - mu_h) in [0, 1], then mapped as
+// Bruneton's sun axis from the ground: d = d_top(0, m), d_min = H, d_max = rho(top),
+// x_lin = (d - d_min) / (d_max - d_min), x = (1 - x_lin)^q, q < 1 crowding texels towards
+// the horizon (q = 0.6: measured all-suns p99 2.04 % / 2.00 % / 2.31 % for q = 0.5 / 0.6 /
+// 0.9 on 32 x 80 x 43 x 12, docs/accuracy.md). (The distance from h itself would not do: at h = H every sun above the
+// horizontal has d = 0.) A point whose sun is below its horizon is in the planet's shadow and
+// samplers never look it up (docs/lut_format.md, the shadow-exit step: the exit point has its
+// sun exactly on its horizon, x = 0, in every altitude slice); such suns clamp to x = 0.
+// Trilinear filtering uses one x for both altitude slices, as the view axis does.
+#define SKYLUT_MU_S_EXPONENT SKYLUT_R(0.6)
 
 SKYLUT_FN skylut_real skylut_x_mu_s(skylut_real bottom_radius_m, skylut_real thickness_m,
-                                    skylut_real mu_s, skylut_real mu_s_min)
+                                    skylut_real altitude_m, skylut_real mu_s)
 {
-    skylut_real a = skylut_mu_s_a(bottom_radius_m, thickness_m, mu_s);
-    skylut_real big_a = skylut_mu_s_a(bottom_radius_m, thickness_m, mu_s_min);
-    skylut_real x_b = clamp(max(SKYLUT_R(1.0) - a / big_a, SKYLUT_R(0.0)) / (SKYLUT_R(1.0) + a),
-                            SKYLUT_R(0.0), SKYLUT_R(1.0));
-    return skylut_mu_s_warp(x_b, skylut_mu_s_horizon_x(big_a), SKYLUT_MU_S_WARP);
+    skylut_real mu_h = skylut_horizon_mu(bottom_radius_m, altitude_m);
+    skylut_real m = clamp((mu_s - mu_h) / (SKYLUT_R(1.0) - mu_h), SKYLUT_R(0.0), SKYLUT_R(1.0));
+    skylut_real d = skylut_distance_to_top(bottom_radius_m, thickness_m, SKYLUT_R(0.0), m);
+    skylut_real d_max = skylut_rho(bottom_radius_m, thickness_m);
+    skylut_real x_lin = clamp((d - thickness_m) / (d_max - thickness_m), SKYLUT_R(0.0), SKYLUT_R(1.0));
+    return pow(SKYLUT_R(1.0) - x_lin, SKYLUT_MU_S_EXPONENT);
 }
 
-// Inverse: unwarp, then a = (A - x A) / (1 + x A), d = d_min + min(a, A)(d_max - d_min), and
-// from d^2 + 2 R mu_s d - rho(top)^2 = 0: mu_s = (rho(top)^2 - d^2) / (2 R d), 1 when d = 0.
+// Inverse: x_lin = 1 - x^(1/q), d = d_min + x_lin (d_max - d_min), from
+// d^2 + 2 R m d - rho(top)^2 = 0: m = (rho(top)^2 - d^2) / (2 R d), then
+// mu_s = mu_h + m (1 - mu_h).
 SKYLUT_FN skylut_real skylut_mu_s_from_x(skylut_real bottom_radius_m, skylut_real thickness_m,
-                                         skylut_real x, skylut_real mu_s_min)
+                                         skylut_real altitude_m, skylut_real x)
 {
-    skylut_real big_a = skylut_mu_s_a(bottom_radius_m, thickness_m, mu_s_min);
-    skylut_real x_b = skylut_mu_s_warp(x, skylut_mu_s_horizon_x(big_a), SKYLUT_R(1.0) / SKYLUT_MU_S_WARP);
-    skylut_real a = (big_a - x_b * big_a) / (SKYLUT_R(1.0) + x_b * big_a);
     skylut_real rho_top = skylut_rho(bottom_radius_m, thickness_m);
-    skylut_real d = thickness_m + min(a, big_a) * (rho_top - thickness_m);
-    return d <= SKYLUT_R(0.0)
-               ? SKYLUT_R(1.0)
-               : clamp((rho_top * rho_top - d * d) / (SKYLUT_R(2.0) * bottom_radius_m * d),
-                       SKYLUT_R(-1.0), SKYLUT_R(1.0));
+    skylut_real x_lin = SKYLUT_R(1.0) - pow(clamp(x, SKYLUT_R(0.0), SKYLUT_R(1.0)),
+                                            SKYLUT_R(1.0) / SKYLUT_MU_S_EXPONENT);
+    skylut_real d = thickness_m + x_lin * (rho_top - thickness_m);
+    skylut_real m = clamp((rho_top - d) * (rho_top + d) / (SKYLUT_R(2.0) * bottom_radius_m * d),
+                          SKYLUT_R(0.0), SKYLUT_R(1.0));
+    skylut_real mu_h = skylut_horizon_mu(bottom_radius_m, altitude_m);
+    return clamp(mu_h + m * (SKYLUT_R(1.0) - mu_h), SKYLUT_R(-1.0), SKYLUT_R(1.0));
 }
 
-// View-sun axis: linear, texel k holds nu = -1 + 2 k / (size_nu - 1) exactly (not
-// texel-centred: it is interpolated by hand between two slices).
-SKYLUT_FN skylut_real skylut_nu_from_index(skylut_real k, skylut_real size_nu)
+// The lowest sun the table holds at any altitude: the horizon of the top,
+// -rho(top) / (R + H) (the `skylut:mu_s_min` attribute; cos 100.09 deg on earth). A camera
+// whose sun is below it is in the planet's shadow from every altitude.
+SKYLUT_FN skylut_real skylut_mu_s_min(skylut_real bottom_radius_m, skylut_real thickness_m)
 {
-    return SKYLUT_R(-1.0) + SKYLUT_R(2.0) * k / (size_nu - SKYLUT_R(1.0));
+    return skylut_horizon_mu(bottom_radius_m, thickness_m);
+}
+
+// View-sun axis (mapping version 2): nu rescaled to the range that the view and sun zenith
+// cosines allow, nu = mu mu_s + s c with s = sqrt((1 - mu^2)(1 - mu_s^2)) and c the cosine of
+// the sun's azimuth relative to the view (spherical law of cosines): x = (1 + c) / 2, so x = 0
+// is the sun opposite the view in azimuth and x = 1 on the view's side, and every slice holds
+// a geometry that exists (linear in nu over [-1, 1], slices outside the range were clamped
+// duplicates). Where s = 0 (view or sun at the zenith or nadir) nu does not depend on the
+// azimuth: x = 1. Not texel-centred: slice k holds x = k / (size_nu - 1) exactly
+// (interpolated by hand between two slices). Measured (docs/accuracy.md): all-suns p99
+// 3.3 % -> 2.5 % on 32 x 80 x 64 x 8; linear in the azimuth angle instead was worse (3.8 %).
+SKYLUT_FN skylut_real skylut_x_nu(skylut_real mu, skylut_real mu_s, skylut_real nu)
+{
+    skylut_real s = sqrt(max((SKYLUT_R(1.0) - mu * mu) * (SKYLUT_R(1.0) - mu_s * mu_s), SKYLUT_R(0.0)));
+    skylut_real c = s > SKYLUT_R(0.0) ? clamp((nu - mu * mu_s) / s, SKYLUT_R(-1.0), SKYLUT_R(1.0))
+                                      : SKYLUT_R(1.0);
+    return SKYLUT_R(0.5) * (SKYLUT_R(1.0) + c);
+}
+
+// Inverse: nu = mu mu_s + s (2 x - 1), clamped to [-1, 1].
+SKYLUT_FN skylut_real skylut_nu_from_x(skylut_real mu, skylut_real mu_s, skylut_real x)
+{
+    skylut_real s = sqrt(max((SKYLUT_R(1.0) - mu * mu) * (SKYLUT_R(1.0) - mu_s * mu_s), SKYLUT_R(0.0)));
+    return clamp(mu * mu_s + s * (SKYLUT_R(2.0) * x - SKYLUT_R(1.0)), SKYLUT_R(-1.0), SKYLUT_R(1.0));
 }
 
 // The range of nu that a view with zenith cosine mu and a sun with mu_s allow:

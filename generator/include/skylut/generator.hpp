@@ -33,9 +33,11 @@ struct BakeOptions {
   int transmittance_size_r = 128;            // altitude texels
   int scattering_size_r = 32;
   int scattering_size_mu = 80;               // even: two halves split at the horizon
-  int scattering_size_mu_s = 64;             // the axis that limits the sky: docs/accuracy.md
-  int scattering_size_nu = 8;
-  double max_sun_zenith_deg = 120.0;         // mu_s_min = cos of this
+  int scattering_size_mu_s = 40;             // sizes from the sweep in docs/accuracy.md
+  int scattering_size_nu = 13;
+  // Not used since mapping version 2 (every altitude's sun axis runs from its own horizon to
+  // the zenith, and skylut:mu_s_min is the top's horizon); still validated for the CLI.
+  double max_sun_zenith_deg = 120.0;
   int transmittance_samples = 64;            // quadrature nodes per ray, multiple of 8
   int scattering_samples = 16;               // quadrature nodes per view ray, multiple of 8
   lut::Precision scattering_precision = lut::Precision::float32;

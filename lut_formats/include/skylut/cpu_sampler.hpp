@@ -22,7 +22,9 @@ struct SampledSky {
   bool hits_ground = false;
   bool misses_atmosphere = false;
   bool altitude_clamped = false;
-  bool sun_below_table = false;       // sun zenith beyond the table's range: clamped to it
+  bool sun_below_table = false;       // sun below skylut:mu_s_min (the top's horizon, mapping 2):
+                                      // the camera is in the shadow, answered by the shadow-exit
+                                      // step, not by a clamped lookup
   Rgb transmittance{1, 1, 1};         // camera to the ray's end (needs the transmittance table)
   Rgb rayleigh{}, mie{}, radiance{};  // phase and solar irradiance applied (needs scattering)
 };

@@ -14,7 +14,7 @@ namespace skylut::lut {
 
 inline constexpr int kSchemaVersion = 1;
 inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
-inline constexpr int kMappingVersion = 1;
+inline constexpr int kMappingVersion = 2;
 inline constexpr const char* kRowOrder = "first-scanline-is-row-0";
 inline constexpr const char* kTransmittanceFile = "transmittance.exr";
 inline constexpr const char* kScatteringFile = "scattering.exr";
