@@ -83,3 +83,30 @@ if(SKYLUT_SANITIZE)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
     "${CMAKE_CURRENT_BINARY_DIR}/skylut_vulkan_tests_env.cmake")
 endif()
+
+# `skylut render` as users run it (test_cli_render.cpp): tiny images and tables; the tests
+# that render skip where `skylut render` reports no Vulkan device (those that need tables also
+# without OpenCL). Labels "cli;vulkan", set like skylut_cli_bake_tests' above.
+# The images are read back with OpenImageIO, a decoder independent of the writers. Debian 12's
+# OpenImageIO config lists /usr/include/opencv4 among its include directories without
+# depending on libopencv-dev, and CMake refuses a missing include path: drop it when absent.
+foreach(_prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(_dirs OpenImageIO::OpenImageIO ${_prop})
+  if(_dirs AND NOT EXISTS /usr/include/opencv4)
+    list(FILTER _dirs EXCLUDE REGEX "/opencv4$")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${_prop} "${_dirs}")
+  endif()
+endforeach()
+add_executable(skylut_cli_render_tests test_cli_render.cpp)
+target_link_libraries(skylut_cli_render_tests PRIVATE skylut_compile_options
+  nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO GTest::gtest_main)
+target_compile_definitions(skylut_cli_render_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_render_tests skylut)
+gtest_discover_tests(skylut_cli_render_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_render_tests_labels.cmake"
+  "if(skylut_cli_render_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_render_tests_TESTS} PROPERTIES LABELS \"cli;vulkan\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_render_tests_labels.cmake")

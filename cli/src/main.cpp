@@ -132,6 +132,50 @@ int main(int argc, char** argv) {
   accuracy_cmd->add_option("--worst", accuracy.worst, "List the N worst geometries per statistic")
       ->default_val(0);
 
+  RenderOptions render;
+  auto* render_cmd = app.add_subcommand(
+      "render", "Render a PNG/EXR of the sky through the GLSL runtime on Vulkan (tables or ray-march), "
+                "optionally compared pixel by pixel with the reference (docs/cli.md)");
+  add_atmosphere_options(*render_cmd, render.atmosphere);
+  render_cmd->add_option("--lut", render.lut_dir, "Baked directory (instead of --preset/--atmosphere)")
+      ->excludes("--preset")
+      ->excludes("--atmosphere");
+  render_cmd->add_option("--out", render.out, "Output image: FILE.png (tone-mapped sRGB) or FILE.exr (linear)")
+      ->required();
+  render_cmd->add_option("--width", render.width, "Image width, pixels, 1..8192")->required();
+  render_cmd->add_option("--height", render.height, "Image height, pixels, 1..8192")->required();
+  render_cmd->add_option("--projection", render.projection, "perspective | fisheye (equidistant)")->required();
+  render_cmd->add_option("--camera-altitude", render.camera_altitude_m, "Camera altitude above the ground, m, [0, 1e9]")
+      ->required();
+  render_cmd->add_option("--view-zenith", render.view_zenith_deg,
+                         "Zenith angle of the image centre, deg, [0, 180] (default 90 perspective, 0 fisheye)");
+  render_cmd->add_option("--view-azimuth", render.view_azimuth_deg,
+                         "Azimuth of the image centre, deg, [-360, 360], 0 = north, 90 = east (default 0)");
+  render_cmd->add_option("--fov", render.fov_deg,
+                         "Field of view, deg: horizontal, (0, 180) perspective (default 90); across the image "
+                         "circle, (0, 360] fisheye (default 180)");
+  render_cmd->add_option("--sun-zenith", render.sun_zenith_deg, "Sun zenith angle, deg, [0, 180]")->required();
+  render_cmd->add_option("--sun-azimuth", render.sun_azimuth_deg, "Sun azimuth, deg, [-360, 360] (default 0)");
+  render_cmd->add_option("--method", render.method, "lut (the tables) | raymarch (no tables)")->default_val("lut");
+  render_cmd->add_option("--filtering", render.filtering,
+                         "lut: hardware (texture filtering, default) | manual (texelFetch + mix, exact weights)");
+  render_cmd->add_option("--steps", render.steps, "raymarch: VIEWxLIGHT steps per ray (default 16x8)");
+  render_cmd->add_option("--exposure", render.exposure_ev, "PNG exposure, EV, [-64, 64] (default 0)")
+      ->default_val(0.0);
+  render_cmd->add_option("--channel", render.channel, "r | g | b: keep one channel, the others zero | all")
+      ->default_val("all");
+  render_cmd->add_flag("--no-sun-disc", render.no_sun_disc, "Leave the sun disc out");
+  render_cmd->add_flag("--compare", render.compare,
+                       "Also evaluate the reference per pixel: STEM_error.png/.exr next to --out, statistics");
+  render_cmd->add_option("--tolerance", render.tolerance, "--compare: reference tolerance, [1e-12, 0.1]")
+      ->default_val(1e-4);
+  render_cmd->add_option("--threads", render.threads, "--compare: reference threads (0: all cores)")
+      ->default_val(0);
+  render_cmd->add_option("--repeat", render.repeat, "Timed GPU dispatches, 1..1000; the median is reported")
+      ->default_val(1);
+  render_cmd->add_flag("--json", render.json, "Print a JSON summary on stdout");
+  render_cmd->add_flag("--quiet,-q", render.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -147,6 +191,7 @@ int main(int argc, char** argv) {
     if (*info_cmd) run_info(info_path, info_json, std::cout);
     if (*check_cmd) run_check(check_dir, std::cout);
     if (*accuracy_cmd) run_accuracy(accuracy, std::cout, std::cerr);
+    if (*render_cmd) run_render(render, std::cout, std::cerr);
     if (*eval_cmd) {
       if (alt->count() > 0) eval.geometry = geometry;
       run_eval(eval, std::cout, std::cerr);

@@ -95,6 +95,34 @@ struct AccuracyCommand {
 };
 void run_accuracy(const AccuracyCommand& command, std::ostream& out, std::ostream& err);
 
+// `skylut render` (docs/cli.md): options as given; run_render validates all of them first.
+struct RenderOptions {
+  AtmosphereSource atmosphere;               // --preset / --atmosphere, or
+  std::filesystem::path lut_dir;             // --lut DIR: exactly one of the three
+  std::filesystem::path out;                 // --out FILE.png | FILE.exr
+  int width = 0, height = 0;                 // --width, --height, pixels
+  std::string projection;                    // --projection perspective | fisheye
+  std::optional<double> camera_altitude_m;   // --camera-altitude, m
+  std::optional<double> view_zenith_deg;     // default: 90 perspective, 0 fisheye
+  std::optional<double> view_azimuth_deg;    // default 0
+  std::optional<double> fov_deg;             // default: 90 perspective, 180 fisheye
+  std::optional<double> sun_zenith_deg;      // --sun-zenith
+  double sun_azimuth_deg = 0.0;              // --sun-azimuth
+  std::string method = "lut";                // --method lut | raymarch
+  std::optional<std::string> filtering;      // --filtering hardware | manual (lut only)
+  std::optional<std::string> steps;          // --steps VIEWxLIGHT (raymarch only; 16x8)
+  double exposure_ev = 0.0;                  // --exposure, EV (PNG only)
+  std::string channel = "all";               // --channel r | g | b | all
+  bool no_sun_disc = false;                  // --no-sun-disc
+  bool compare = false;                      // --compare: reference + error images
+  double tolerance = 1e-4;                   // --tolerance of the reference (--compare)
+  unsigned threads = 0;                      // --threads of the reference, 0: all cores
+  int repeat = 1;                            // --repeat: timed dispatches (median)
+  bool json = false;                         // --json summary on stdout
+  bool quiet = false;                        // --quiet: no progress on stderr
+};
+void run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
+
 void run_presets(std::ostream& out);                          // one name per line
 void run_preset(const std::string& name, std::ostream& out);  // the preset's JSON
 

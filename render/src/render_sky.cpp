@@ -1,0 +1,124 @@
+// The GPU image of a camera and its comparison with the reference, ray for ray.
+#include "skylut/render_sky.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace skylut::render {
+namespace {
+
+// Queries per dispatch: 2^20 rays keep every buffer at <= 32 MiB (well inside any device's
+// maxStorageBufferRange) and the group count at 16384 (< the guaranteed 65535).
+constexpr std::size_t kChunkQueries = std::size_t{1} << 20;
+
+struct Timing {
+  double gpu_ms = 0.0, wall_ms = 0.0;
+  bool has_gpu_time = true;
+};
+
+// Evaluates the rays chunk by chunk into `image` (RGBA, alpha 1 at each ray's pixel).
+Timing evaluate_into(gpu::GpuSky& sky, const Camera& camera, const Sun& sun, const std::vector<PixelRay>& rays,
+                     const gpu::QueryOptions& options, FloatImage& image) {
+  Timing t;
+  std::vector<gpu::SkyQuery> chunk;
+  for (std::size_t begin = 0; begin < rays.size(); begin += kChunkQueries) {
+    const std::size_t end = std::min(rays.size(), begin + kChunkQueries);
+    chunk.clear();
+    for (std::size_t i = begin; i < end; ++i) chunk.push_back(sky_query(camera, sun, rays[i]));
+    const gpu::QueryRun run = sky.evaluate(chunk, options);
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto& l = run.results[i - begin].radiance;
+      float* p = image.at(rays[i].x_px, rays[i].y_px);
+      p[0] = l[0], p[1] = l[1], p[2] = l[2], p[3] = 1.0f;
+    }
+    t.gpu_ms += run.timing.gpu_ms_median;
+    t.wall_ms += run.timing.wall_ms;
+    if (run.timing.gpu_ms.empty()) t.has_gpu_time = false;
+  }
+  return t;
+}
+
+double rank(const std::vector<double>& sorted, double q) {
+  const auto n = sorted.size();
+  return sorted[std::min(n - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(n))))];
+}
+
+}  // namespace
+
+RenderedSky render_sky(gpu::GpuSky& sky, const Camera& camera, const Sun& sun,
+                       const gpu::QueryOptions& options, bool want_sky) {
+  validate_camera(camera);
+  validate_sun(sun);
+  RenderedSky out;
+  out.rays = camera_rays(camera);
+  gpu::QueryOptions o = options;
+  o.radiance_only = true;
+  out.image = FloatImage(camera.width_px, camera.height_px, 4);
+  const Timing t = evaluate_into(sky, camera, sun, out.rays, o, out.image);
+  out.gpu_ms = t.gpu_ms;
+  out.wall_ms = t.wall_ms;
+  out.has_gpu_time = t.has_gpu_time && !out.rays.empty();
+  if (want_sky && o.sun_disc) {
+    o.sun_disc = false;
+    o.repetitions = 1;  // not timed
+    out.sky_image = FloatImage(camera.width_px, camera.height_px, 4);
+    evaluate_into(sky, camera, sun, out.rays, o, *out.sky_image);
+  }
+  return out;
+}
+
+Comparison compare_with_reference(const ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
+                                  const RenderedSky& rendered, unsigned threads,
+                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  Comparison c;
+  c.error = FloatImage(camera.width_px, camera.height_px, 2);
+  const SkySample noon = reference.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});
+  c.noon_radiance = noon.radiance;
+  // In chunks of kChunkQueries rays, so that the reference's results (~130 bytes each) never
+  // all live at once.
+  const FloatImage& sky_image = rendered.sky();
+  const std::size_t total = rendered.rays.size();
+  std::vector<double> errors(total);
+  std::vector<Geometry> geometries;
+  for (std::size_t begin = 0; begin < total; begin += kChunkQueries) {
+    const std::size_t end = std::min(total, begin + kChunkQueries);
+    geometries.clear();
+    for (std::size_t i = begin; i < end; ++i) geometries.push_back(reference_geometry(camera, sun, rendered.rays[i]));
+    std::function<void(std::size_t, std::size_t)> chunk_progress;
+    if (progress) chunk_progress = [&](std::size_t done, std::size_t) { progress(begin + done, total); };
+    const std::vector<SkySample> refs = evaluate_batch(reference, geometries, threads, chunk_progress);
+    for (std::size_t i = begin; i < end; ++i) {
+      const SkySample& ref = refs[i - begin];
+      const PixelRay& ray = rendered.rays[i];
+      const float* got = sky_image.at(ray.x_px, ray.y_px);
+      double e = 0.0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double want = ref.radiance[ch];
+        const double floor = kErrorFloorOfNoon * c.noon_radiance[ch];
+        // A NaN from the GPU must show as the worst error, not vanish in std::max.
+        const double e_ch = std::isfinite(got[ch]) ? std::abs(got[ch] - want) / std::max(std::abs(want), floor)
+                                                   : std::numeric_limits<double>::infinity();
+        e = std::max(e, e_ch);
+      }
+      errors[i] = e;
+      c.reference_max_error_estimate = std::max(c.reference_max_error_estimate, ref.error_estimate);
+      float* p = c.error.at(ray.x_px, ray.y_px);
+      p[0] = static_cast<float>(e);
+      p[1] = 1.0f;
+      if (i == 0 || e > c.max) {
+        c.max = e;
+        c.max_at = {ray.x_px, ray.y_px, geometries[i - begin], {got[0], got[1], got[2]}, ref.radiance};
+      }
+    }
+  }
+  c.count = errors.size();
+  if (!errors.empty()) {
+    std::sort(errors.begin(), errors.end());
+    c.median = rank(errors, 0.5);
+    c.p99 = rank(errors, 0.99);
+  }
+  return c;
+}
+
+}  // namespace skylut::render
