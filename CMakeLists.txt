@@ -50,11 +50,13 @@ add_library(skylut_version INTERFACE)
 target_include_directories(skylut_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
 add_subdirectory(shared_math)
+add_subdirectory(runtime_glsl)
 add_subdirectory(atmosphere)
 add_subdirectory(reference)
 add_subdirectory(lut_formats)
 add_subdirectory(generator)
 add_subdirectory(gpu_vulkan)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 if(SKYLUT_BUILD_TESTS)

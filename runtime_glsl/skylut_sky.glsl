@@ -44,6 +44,36 @@ vec3 skylut_apply_phase(SkylutParams p, vec3 rayleigh, vec3 mie, float nu)
     return p.solar_irradiance * (skylut_rayleigh_phase(nu) * rayleigh + skylut_mie_phase(p, nu) * mie);
 }
 
+// Single scattering along the whole view ray from a camera inside the atmosphere (no phase):
+// the table at the camera, or, for a camera in the planet's shadow, at the shadow's exit x
+// times the transmittance to x: S(camera -> end) = T(camera, x) S(x -> end), since nothing
+// before x is lit (skylut_scattering_start; docs/lut_format.md "A sampler, step by step").
+void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+                                sampler3D mie_texture, float altitude_m, float mu, float mu_s, float nu,
+                                bool hits_ground, out vec3 rayleigh, out vec3 mie)
+{
+    float R = p.bottom_radius_m;
+    float d = skylut_ray_length_m(p, altitude_m, mu, hits_ground);
+    float t0 = skylut_scattering_start(R, altitude_m, mu, mu_s, nu, d);
+    if (!(t0 > 0.0)) {
+        skylut_scattering(p, rayleigh_texture, mie_texture, altitude_m, mu, mu_s, nu, hits_ground, rayleigh, mie);
+        return;
+    }
+    rayleigh = vec3(0.0);
+    mie = vec3(0.0);
+    if (t0 >= d) return;  // the whole ray is in the shadow
+    float r = R + altitude_m;
+    float r_x = skylut_radius_along_ray(R, altitude_m, mu, t0);
+    float h_x = clamp(skylut_altitude_along_ray(R, altitude_m, mu, t0), 0.0, p.thickness_m);
+    float mu_x = skylut_zenith_cosine_along_ray(r, mu, 1.0, t0, r_x);
+    float mu_s_x = skylut_zenith_cosine_along_ray(r, mu_s, nu, t0, r_x);
+    skylut_scattering(p, rayleigh_texture, mie_texture, h_x, mu_x, mu_s_x, nu, hits_ground, rayleigh, mie);
+    vec3 t = exp(-max(skylut_optical_depth(p, transmittance_texture, altitude_m, mu, hits_ground)
+                      - skylut_optical_depth(p, transmittance_texture, h_x, mu_x, hits_ground), vec3(0.0)));
+    rayleigh *= t;
+    mie *= t;
+}
+
 // Transmittance from the camera to the end of its view ray (the ground or space).
 vec3 skylut_transmittance(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu)
 {
@@ -96,19 +126,34 @@ vec3 skylut_sun_irradiance(SkylutParams p, sampler2D transmittance_texture, floa
     return p.solar_irradiance * skylut_sun_transmittance(p, transmittance_texture, altitude_m, mu_s);
 }
 
-// Radiance of the sun disc seen along the view ray (0 outside the disc of angular radius
-// sun_angular_radius_rad, or if the ray hits the ground): E / solid angle * transmittance,
-// solid angle 2 pi (1 - cos a) = 4 pi sin^2(a / 2) (uniform disc, no limb darkening).
-vec3 skylut_sun_disc_radiance(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
-                              float mu, float nu)
+// Radiance of the sun disc along a view ray that does not hit the ground and has the given
+// transmittance: E / solid angle * transmittance inside the disc of angular radius
+// sun_angular_radius_rad, else 0; solid angle 2 pi (1 - cos a) = 4 pi sin^2(a / 2) (uniform
+// disc, no limb darkening). For the ray-march, which has no transmittance table.
+vec3 skylut_sun_disc_radiance_through(SkylutParams p, float nu, vec3 view_transmittance)
 {
     float a = p.sun_angular_radius_rad;
     if (nu < cos(a)) return vec3(0.0);
-    float h = max(altitude_m, 0.0);
-    if (h <= p.thickness_m && skylut_ray_hits_ground(p.bottom_radius_m, h, mu)) return vec3(0.0);
     float s = sin(0.5 * a);
-    return p.solar_irradiance / (4.0 * SKYLUT_PI * s * s)
-           * skylut_transmittance(p, transmittance_texture, altitude_m, mu);
+    return p.solar_irradiance / (4.0 * SKYLUT_PI * s * s) * view_transmittance;
+}
+
+// Whether the view ray from a camera anywhere (below the ground: on it) hits the ground.
+bool skylut_view_hits_ground(SkylutParams p, float altitude_m, float mu)
+{
+    float mu_s = 0.0;
+    float entry_m;
+    return skylut_enter_atmosphere(p, altitude_m, mu, mu_s, 0.0, entry_m)
+           && skylut_ray_hits_ground(p.bottom_radius_m, altitude_m, mu);
+}
+
+// Radiance of the sun disc seen along the view ray: 0 outside the disc or if the ray hits
+// the ground, else the disc's radiance times the view ray's transmittance.
+vec3 skylut_sun_disc_radiance(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
+                              float mu, float nu)
+{
+    if (skylut_view_hits_ground(p, altitude_m, mu)) return vec3(0.0);
+    return skylut_sun_disc_radiance_through(p, nu, skylut_transmittance(p, transmittance_texture, altitude_m, mu));
 }
 
 // Sky radiance along the view ray, from the camera to the ground or to space, with the
@@ -124,7 +169,8 @@ vec3 skylut_sky_radiance(SkylutParams p, sampler2D transmittance_texture, sample
     transmittance = exp(-skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground));
     vec3 rayleigh;
     vec3 mie;
-    skylut_scattering(p, rayleigh_texture, mie_texture, altitude_m, mu, mu_s, nu, ground, rayleigh, mie);
+    skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu,
+                               mu_s, nu, ground, rayleigh, mie);
     return skylut_apply_phase(p, rayleigh, mie, nu);
 }
 
@@ -156,8 +202,10 @@ vec3 skylut_radiance_to_point(SkylutParams p, sampler2D transmittance_texture, s
     vec3 mie;
     vec3 rayleigh_t;
     vec3 mie_t;
-    skylut_scattering(p, rayleigh_texture, mie_texture, altitude_m, mu, mu_s, nu, ground, rayleigh, mie);
-    skylut_scattering(p, rayleigh_texture, mie_texture, h_t, mu_t, mu_s_t, nu, ground, rayleigh_t, mie_t);
+    skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu,
+                               mu_s, nu, ground, rayleigh, mie);
+    skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, h_t, mu_t,
+                               mu_s_t, nu, ground, rayleigh_t, mie_t);
     return skylut_apply_phase(p, max(rayleigh - transmittance * rayleigh_t, vec3(0.0)),
                               max(mie - transmittance * mie_t, vec3(0.0)), nu);
 }

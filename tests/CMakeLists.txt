@@ -64,6 +64,12 @@ add_test(NAME glsl.shared_math_compiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/compile_shared_math.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(glsl.shared_math_compiles PROPERTIES LABELS glsl SKIP_RETURN_CODE 77)
 
+# The GLSL runtime compiles in every dialect, flattened and through #include, with and without
+# SKYLUT_MANUAL_FILTERING, without a diagnostic; its global names are prefixed (label `glsl`).
+add_test(NAME glsl.runtime_compiles
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/compile_runtime.sh ${PROJECT_SOURCE_DIR} ${SKYLUT_GLSL_DIR})
+set_tests_properties(glsl.runtime_compiles PROPERTIES LABELS glsl SKIP_RETURN_CODE 77)
+
 # Headless Vulkan compute (gpu_vulkan/): glslang compile, buffers, bilinear/trilinear sampling,
 # timestamps (label `vulkan`; skipped where no Vulkan device exists). The shader cache is off
 # so every run compiles what it tests.
@@ -83,6 +89,20 @@ if(SKYLUT_SANITIZE)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
     "${CMAKE_CURRENT_BINARY_DIR}/skylut_vulkan_tests_env.cmake")
 endif()
+
+# The GLSL runtime on Vulkan against the CPU sampler and the reference (labels `vulkan` and
+# `opencl`: it bakes the default tables in-process; skipped where either device is missing).
+add_executable(skylut_runtime_vulkan_tests test_runtime_vulkan.cpp)
+target_link_libraries(skylut_runtime_vulkan_tests PRIVATE skylut_render skylut_generator skylut_reference
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_runtime_vulkan_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake"
+  "if(skylut_runtime_vulkan_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_runtime_vulkan_tests_TESTS} PROPERTIES LABELS \"vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake")
 
 # `skylut render` as users run it (test_cli_render.cpp): tiny images and tables; the tests
 # that render skip where `skylut render` reports no Vulkan device (those that need tables also

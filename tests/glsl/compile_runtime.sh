@@ -37,6 +37,7 @@ void main() {
     c += skylut_radiance_to_point(skylut_params, transmittance_texture, rayleigh_texture, mie_texture,
                                   1000.0, up, view, sun, 5000.0, t2);
     c += skylut_sun_disc_radiance(skylut_params, transmittance_texture, 1000.0, up, view, sun);
+    if (!skylut_view_hits_ground(skylut_params, 1000.0, view.z)) c += skylut_sun_disc_radiance_through(skylut_params, 0.9, t1);
     c += skylut_sun_irradiance(skylut_params, transmittance_texture, 1000.0, sun.z);
     c += skylut_transmittance(skylut_params, transmittance_texture, 1000.0, view.z);
     c += skylut_transmittance_to_point(skylut_params, transmittance_texture, 1000.0, view.z, 500.0);

@@ -1,0 +1,71 @@
+// Evaluates the GLSL runtime (skylut_glsl450.glsl, prepended at run time with #version 450 and
+// the method's defines) for a list of view rays: the shader behind `skylut render` and the
+// lavapipe validation. One invocation per query.
+//   default                  the tables, hardware filtering
+//   SKYLUT_MANUAL_FILTERING  the tables, texelFetch + mix
+//   SKYLUT_QUERY_RAYMARCH    the ray-march, job.y view steps x job.z light steps
+layout(local_size_x = 64) in;
+
+layout(std140, binding = 0) uniform SkylutBlock { SkylutParams skylut_params; };
+layout(binding = 1) uniform sampler2D transmittance_texture;
+layout(binding = 2) uniform sampler3D rayleigh_texture;
+layout(binding = 3) uniform sampler3D mie_texture;
+// x: query count; y, z: ray-march view and light steps; w: flags (1: add the sun disc,
+// 2: write the radiance only).
+layout(std140, binding = 4) uniform SkylutJob { ivec4 job; };
+// Two vec4 per query: (altitude_m, mu, mu_s, nu), (distance_m, -, -, -); distance >= 1e29:
+// the whole view ray (sky), else aerial perspective to that point.
+layout(std430, binding = 5) readonly buffer SkylutQueries { vec4 queries[]; };
+// Four vec4 per query: (transmittance, hits_ground), (radiance, 0), (rayleigh, 0), (mie, 0)
+// with phase and irradiance applied (0 for the ray-march); one (radiance) with flag 2.
+layout(std430, binding = 6) writeonly buffer SkylutResults { vec4 results[]; };
+
+void main()
+{
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= uint(job.x)) return;
+    vec4 q = queries[2u * i];
+    float h = q.x;
+    float mu = q.y;
+    float mu_s = q.z;
+    float nu = q.w;
+    float distance_m = queries[2u * i + 1u].x;
+    vec3 transmittance;
+    vec3 rayleigh = vec3(0.0);
+    vec3 mie = vec3(0.0);
+    vec3 radiance;
+    bool ground = false;
+#ifdef SKYLUT_QUERY_RAYMARCH
+    radiance = skylut_raymarch_radiance(skylut_params, h, mu, mu_s, nu, distance_m, job.y, job.z, transmittance);
+#else
+    if (distance_m < 1e29) {
+        radiance = skylut_radiance_to_point(skylut_params, transmittance_texture, rayleigh_texture,
+                                            mie_texture, h, mu, mu_s, nu, distance_m, transmittance);
+    } else {
+        radiance = skylut_sky_radiance(skylut_params, transmittance_texture, rayleigh_texture,
+                                       mie_texture, h, mu, mu_s, nu, transmittance);
+        // The two components, as skylut_sky_radiance computes them (for the validation).
+        float hh = h;
+        float m = mu;
+        float ms = mu_s;
+        float entry_m;
+        if ((job.w & 2) == 0 && skylut_enter_atmosphere(skylut_params, hh, m, ms, nu, entry_m)) {
+            ground = skylut_ray_hits_ground(skylut_params.bottom_radius_m, hh, m);
+            skylut_view_ray_scattering(skylut_params, transmittance_texture, rayleigh_texture, mie_texture,
+                                       hh, m, ms, nu, ground, rayleigh, mie);
+            rayleigh *= skylut_params.solar_irradiance * skylut_rayleigh_phase(nu);
+            mie *= skylut_params.solar_irradiance * skylut_mie_phase(skylut_params, nu);
+        }
+    }
+#endif
+    if ((job.w & 1) != 0 && distance_m >= 1e29 && !skylut_view_hits_ground(skylut_params, h, mu))
+        radiance += skylut_sun_disc_radiance_through(skylut_params, nu, transmittance);
+    if ((job.w & 2) != 0) {
+        results[i] = vec4(radiance, 1.0);
+        return;
+    }
+    results[4u * i] = vec4(transmittance, ground ? 1.0 : 0.0);
+    results[4u * i + 1u] = vec4(radiance, 0.0);
+    results[4u * i + 2u] = vec4(rayleigh, 0.0);
+    results[4u * i + 3u] = vec4(mie, 0.0);
+}

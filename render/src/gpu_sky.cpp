@@ -1,0 +1,122 @@
+// GpuSky: the embedded flattened GLSL runtime + sky_queries.comp, compiled per method with
+// glslang, run through skylut::vk::ComputeContext.
+#include "skylut/gpu_sky.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "render_shaders.hpp"
+
+namespace skylut::gpu {
+namespace {
+
+std::string embedded(const std::string& key) {
+  for (const auto& [name, text] : detail::embedded_render_shaders())
+    if (name == key) return std::string(text);
+  throw std::logic_error("render shader not embedded: " + key);
+}
+
+// A 2D or 3D texture for the shader's sampler at `binding`; an absent table becomes a 2^n
+// texture of zeros so the descriptor layout stays the same (the ray-march never reads it).
+vk::Texture texture(std::uint32_t binding, const std::optional<lut::EngineTexture>& t, bool is_3d) {
+  vk::Texture out;
+  out.binding = binding;
+  out.is_3d = is_3d;
+  if (t) {
+    out.width = static_cast<std::uint32_t>(t->width);
+    out.height = static_cast<std::uint32_t>(t->height);
+    out.depth = static_cast<std::uint32_t>(t->depth);
+    out.rgba = t->rgba;
+  } else {
+    out.width = out.height = 2;
+    out.depth = is_3d ? 2 : 1;
+    out.rgba.assign(static_cast<std::size_t>(out.width) * out.height * out.depth * 4, 0.0f);
+  }
+  return out;
+}
+
+template <class T>
+std::vector<std::byte> bytes_of(const T* data, std::size_t count) {
+  std::vector<std::byte> out(sizeof(T) * count);
+  std::memcpy(out.data(), data, out.size());
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::lut: return "lut";
+    case Method::lut_manual: return "lut-manual";
+    case Method::raymarch: return "raymarch";
+  }
+  return "?";
+}
+
+GpuSky::GpuSky(vk::ComputeContext& context, lut::EngineTables tables)
+    : context_(context), tables_(std::move(tables)) {
+  textures_.push_back(texture(1, tables_.transmittance, false));
+  textures_.push_back(texture(2, tables_.scattering_rayleigh, true));
+  textures_.push_back(texture(3, tables_.scattering_mie, true));
+}
+
+const std::vector<std::uint32_t>& GpuSky::program(Method method) {
+  auto it = programs_.find(method);
+  if (it != programs_.end()) return it->second;
+  std::vector<std::string> defines;
+  if (method == Method::lut_manual) defines.push_back("SKYLUT_MANUAL_FILTERING");
+  if (method == Method::raymarch) defines.push_back("SKYLUT_QUERY_RAYMARCH");
+  // The runtime's flattened 450 file after #version, then the query shader.
+  const std::string source = "#version 450\n" + embedded("skylut_glsl450.glsl") + "\n" +
+                             embedded("sky_queries.comp");
+  return programs_[method] = vk::compile_compute_shader(
+             source, std::string("sky_queries.comp (") + to_string(method) + ")", {}, defines);
+}
+
+QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options) {
+  if (queries.empty()) return {};
+  const bool needs_tables = options.method != Method::raymarch;
+  if (needs_tables && (!tables_.transmittance || !tables_.scattering_rayleigh))
+    throw std::invalid_argument("GpuSky: method '" + std::string(to_string(options.method)) +
+                                "' needs the transmittance and scattering tables");
+  if (options.view_steps < 1 || options.light_steps < 1)
+    throw std::invalid_argument("GpuSky: ray-march steps must be >= 1");
+  const std::size_t n = queries.size();
+  std::vector<float> packed(n * 8, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const SkyQuery& q = queries[i];
+    float* p = &packed[i * 8];
+    p[0] = q.altitude_m, p[1] = q.mu, p[2] = q.mu_s, p[3] = q.nu, p[4] = q.distance_m;
+  }
+  const int flags = (options.sun_disc ? 1 : 0) | (options.radiance_only ? 2 : 0);
+  const std::int32_t job[4] = {static_cast<std::int32_t>(n), options.view_steps, options.light_steps, flags};
+  const std::size_t out_vec4 = options.radiance_only ? 1 : 4;
+  std::vector<vk::Buffer> buffers(4);
+  buffers[0] = {0, vk::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
+  buffers[1] = {4, vk::BufferKind::uniform, bytes_of(job, 4), false};
+  buffers[2] = {5, vk::BufferKind::storage, bytes_of(packed.data(), packed.size()), false};
+  buffers[3] = {6, vk::BufferKind::storage, std::vector<std::byte>(n * out_vec4 * 16), true};
+  QueryRun run;
+  const auto groups = static_cast<std::uint32_t>((n + 63) / 64);
+  run.timing = context_.run(program(options.method), textures_, buffers, groups, 1, 1,
+                            std::max(options.repetitions, 1));
+  const auto* out = reinterpret_cast<const float*>(buffers[3].data.data());
+  run.results.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    SkyResult& r = run.results[i];
+    const float* o = out + i * out_vec4 * 4;
+    if (options.radiance_only) {
+      r.radiance = {o[0], o[1], o[2]};
+      continue;
+    }
+    r.transmittance = {o[0], o[1], o[2]};
+    r.hits_ground = o[3] > 0.5f;
+    r.radiance = {o[4], o[5], o[6]};
+    r.rayleigh = {o[8], o[9], o[10]};
+    r.mie = {o[12], o[13], o[14]};
+  }
+  return run;
+}
+
+}  // namespace skylut::gpu

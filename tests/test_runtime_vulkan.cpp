@@ -1,0 +1,368 @@
+// The GLSL runtime (runtime_glsl/) on Vulkan — lavapipe here, any Vulkan 1.1 device — against
+// the C++ CPU sampler, which implements docs/lut_format.md independently in C++ float32, and
+// against the double reference. The default `earth` tables are baked in-process on OpenCL.
+// Skips where no Vulkan device or no OpenCL device exists.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "skylut/cpu_sampler.hpp"
+#include "skylut/generator.hpp"
+#include "skylut/geometry_set.hpp"
+#include "skylut/gpu_sky.hpp"
+#include "skylut/reference.hpp"
+
+namespace {
+using namespace skylut;
+using gpu::Method;
+
+struct Fixture {
+  Atmosphere atmosphere;
+  BakedTables baked;
+  std::vector<Geometry> set;
+  std::vector<gpu::SkyQuery> queries;
+  std::vector<SkySample> reference;
+  SkySample noon;
+  std::optional<vk::ComputeContext> context;
+  std::string skip;
+};
+
+double radians(double deg) { return deg * std::numbers::pi / 180.0; }
+
+// The cosines exactly as CpuSampler::sample computes them (double, then rounded to float),
+// so both samplers see identical inputs.
+gpu::SkyQuery query_of(const Geometry& g) {
+  const double vz = radians(g.view_zenith_deg), sz = radians(g.sun_zenith_deg), az = radians(g.azimuth_deg);
+  return {static_cast<float>(g.altitude_m), static_cast<float>(std::cos(vz)), static_cast<float>(std::cos(sz)),
+          static_cast<float>(std::clamp(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0, 1.0)),
+          gpu::kWholeRay};
+}
+
+Fixture& fixture() {
+  static Fixture f = [] {
+    Fixture x;
+    try {
+      x.context.emplace(vk::ComputeContext::create());
+    } catch (const vk::VulkanUnavailable& e) {
+      x.skip = std::string("no Vulkan device: ") + e.what();
+      return x;
+    }
+    x.atmosphere = preset_atmosphere("earth");
+    try {
+      x.baked = OpenClGenerator().bake(x.atmosphere, BakeOptions{});
+    } catch (const GeneratorError& e) {
+      x.skip = std::string("no OpenCL device to bake the tables: ") + e.what();
+      return x;
+    }
+    x.set = accuracy_geometry_set(x.atmosphere.bottom_radius_m, x.atmosphere.thickness_m(), 10000);
+    for (const auto& g : x.set) x.queries.push_back(query_of(g));
+    // Tolerance 1e-6: its error estimate is far below every table error compared here.
+    const ReferenceIntegrator ref(x.atmosphere, ReferenceOptions{1e-6});
+    x.reference = evaluate_batch(ref, x.set);
+    x.noon = ref.evaluate(Geometry{0, 0, 0, 0});
+    return x;
+  }();
+  return f;
+}
+
+#define SKIP_IF_UNAVAILABLE()                        \
+  if (!fixture().skip.empty()) GTEST_SKIP() << fixture().skip;
+
+gpu::GpuSky gpu_sky() {
+  Fixture& f = fixture();
+  return gpu::GpuSky(*f.context, lut::make_engine_tables(f.atmosphere, f.baked.transmittance, f.baked.scattering));
+}
+
+double rel(double got, double want, double floor) {
+  return std::abs(got - want) / std::max(std::abs(want), floor);
+}
+
+struct Stats {
+  double median = 0, p99 = 0, max = 0;
+  std::size_t worst = 0;
+};
+Stats stats(std::vector<double> e) {
+  Stats s;
+  if (e.empty()) return s;
+  s.worst = static_cast<std::size_t>(std::max_element(e.begin(), e.end()) - e.begin());
+  s.max = e[s.worst];
+  std::sort(e.begin(), e.end());
+  s.median = e[e.size() / 2];
+  s.p99 = e[std::min(e.size() - 1, static_cast<std::size_t>(0.99 * double(e.size())))];
+  return s;
+}
+
+// Errors of (transmittance, radiance) results against the reference: transmittance of all
+// geometries, radiance with the sun up, radiance of all suns with the 1e-4 x noon floor
+// (the three statistics of docs/accuracy.md).
+struct Accuracy {
+  Stats transmittance, day, all;
+};
+template <class GetT, class GetL>
+Accuracy accuracy(std::size_t n, GetT get_t, GetL get_l) {
+  const Fixture& f = fixture();
+  std::vector<double> et, ed, ea;
+  for (std::size_t i = 0; i < n; ++i) {
+    const SkySample& r = f.reference[i];
+    double t = 0, d = 0, a = 0;
+    for (int c = 0; c < 3; ++c) {
+      t = std::max(t, rel(get_t(i, c), r.transmittance[c], 0.0));
+      d = std::max(d, rel(get_l(i, c), r.radiance[c], 0.0));
+      a = std::max(a, rel(get_l(i, c), r.radiance[c], 1e-4 * f.noon.radiance[c]));
+    }
+    et.push_back(t);
+    if (f.set[i].sun_zenith_deg <= 90.0 && r.radiance[0] > 0) ed.push_back(d);
+    ea.push_back(a);
+  }
+  return {stats(et), stats(ed), stats(ea)};
+}
+
+void print(const char* name, const Accuracy& a) {
+  std::printf("%-34s T median %.2e p99 %.2e max %.2e | L(sun up) median %.3f%% p99 %.3f%% | "
+              "L(all, floor) p99 %.2f%%\n",
+              name, a.transmittance.median, a.transmittance.p99, a.transmittance.max, 100 * a.day.median,
+              100 * a.day.p99, 100 * a.all.p99);
+}
+
+// GPU vs CPU sampler on identical inputs, for one method.
+void expect_matches_cpu_sampler(Method method) {
+  Fixture& f = fixture();
+  auto sky = gpu_sky();
+  const auto run = sky.evaluate(f.queries, {.method = method});
+  const lut::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering);
+  std::vector<double> dt, dl;
+  std::size_t flag_mismatch = 0;
+  for (std::size_t i = 0; i < f.set.size(); ++i) {
+    const auto& g = f.set[i];
+    const lut::SampledSky c = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    const gpu::SkyResult& r = run.results[i];
+    if (c.hits_ground != r.hits_ground) ++flag_mismatch;
+    double t = 0, l = 0;
+    for (int ch = 0; ch < 3; ++ch) {
+      // Floors: lavapipe flushes denormals (exp(-tau) is 0 beyond tau ~ 87 where the CPU keeps
+      // a denormal), so transmittance counts absolutely below 1e-30; radiance below
+      // 1e-4 x noon, the floor of the accuracy statistics.
+      t = std::max(t, rel(r.transmittance[ch], c.transmittance[ch], 1e-30));
+      l = std::max({l, rel(r.rayleigh[ch], c.rayleigh[ch], 1e-4 * f.noon.radiance[ch]),
+                    rel(r.mie[ch], c.mie[ch], 1e-4 * f.noon.radiance[ch]),
+                    rel(r.radiance[ch], c.radiance[ch], 1e-4 * f.noon.radiance[ch])});
+    }
+    dt.push_back(t);
+    dl.push_back(l);
+  }
+  const Stats st = stats(dt), sl = stats(dl);
+  std::printf("%s vs CPU sampler (%s): transmittance rel diff median %.2e p99 %.2e max %.2e; "
+              "radiance median %.2e p99 %.2e max %.2e (geometry %zu); ground-flag mismatches %zu\n",
+              gpu::to_string(method), f.context->device_name().c_str(), st.median, st.p99, st.max,
+              sl.median, sl.p99, sl.max, sl.worst, flag_mismatch);
+  // The ground flag is computed by the same shared-math function with `precise` (no
+  // contraction) on both sides: it must agree exactly.
+  EXPECT_EQ(flag_mismatch, 0u);
+  // Tolerance: lavapipe's exp is off by up to 132 ulp and pow by 18 ulp (field notes 4):
+  // 132 * 2^-23 = 1.6e-5 on each exp, and pow in the sun-axis warp moves the texture
+  // coordinate by ~18 ulp, which the log-encoded texels turn into ~1e-5 more where they
+  // change fastest; two exps in a row (decode, then transmittance in the shadow-exit case)
+  // bound a ray by ~1e-4. Measured on lavapipe (printed line): p99 1.9e-6, max 6.7e-5 for
+  // radiance, max 2.9e-6 for transmittance. Bounds: max 1e-4, p99 1e-5 (5x the measured).
+  EXPECT_LT(st.p99, 1e-5);
+  EXPECT_LT(sl.p99, 1e-5);
+  EXPECT_LT(st.max, 1e-4);
+  EXPECT_LT(sl.max, 1e-4);
+}
+
+TEST(RuntimeVulkan, TablesMatchCpuSampler) {
+  SKIP_IF_UNAVAILABLE();
+  expect_matches_cpu_sampler(Method::lut);
+}
+
+TEST(RuntimeVulkan, ManualFilteringMatchesCpuSampler) {
+  SKIP_IF_UNAVAILABLE();
+  expect_matches_cpu_sampler(Method::lut_manual);
+}
+
+// Accuracy against the reference: the GPU's figures must be the CPU sampler's (both are the
+// same tables sampled the same way), and the 8-bit-weight emulation shows what a real GPU's
+// hardware filtering adds (reported; the manual mode avoids it).
+TEST(RuntimeVulkan, AccuracyAgainstReference) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  auto sky = gpu_sky();
+  const auto hw = sky.evaluate(f.queries, {.method = Method::lut});
+  const auto manual = sky.evaluate(f.queries, {.method = Method::lut_manual});
+  const auto n = f.set.size();
+  auto cpu_stats = [&](lut::Filtering filtering) {
+    const lut::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering, filtering);
+    std::vector<lut::SampledSky> s;
+    for (const auto& g : f.set) s.push_back(cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg));
+    return accuracy(n, [&](std::size_t i, int c) { return s[i].transmittance[c]; },
+                    [&](std::size_t i, int c) { return s[i].radiance[c]; });
+  };
+  const Accuracy a_hw = accuracy(n, [&](std::size_t i, int c) { return hw.results[i].transmittance[c]; },
+                                 [&](std::size_t i, int c) { return hw.results[i].radiance[c]; });
+  const Accuracy a_manual = accuracy(n, [&](std::size_t i, int c) { return manual.results[i].transmittance[c]; },
+                                     [&](std::size_t i, int c) { return manual.results[i].radiance[c]; });
+  const Accuracy a_cpu = cpu_stats(lut::Filtering::exact);
+  const Accuracy a_8bit = cpu_stats(lut::Filtering::gpu_8bit_weights);
+  print("GPU, hardware filtering", a_hw);
+  print("GPU, manual filtering", a_manual);
+  print("CPU sampler, exact weights", a_cpu);
+  print("CPU sampler, 8-bit weights", a_8bit);
+  // Same tables, same sampling: statistics within 2 % of each other (the per-ray differences
+  // are <= 1e-4 relative, test above; a p99 moves by less than that in relative terms unless
+  // rays sit exactly at the percentile, hence a 2 % margin).
+  for (const Accuracy* a : {&a_hw, &a_manual}) {
+    EXPECT_NEAR(a->day.median, a_cpu.day.median, 0.02 * a_cpu.day.median);
+    EXPECT_NEAR(a->day.p99, a_cpu.day.p99, 0.02 * a_cpu.day.p99);
+    EXPECT_NEAR(a->transmittance.p99, a_cpu.transmittance.p99, 0.02 * a_cpu.transmittance.p99);
+  }
+  // The tables' sun-up targets (docs/accuracy.md) hold on the GPU too.
+  EXPECT_LE(a_hw.day.median, 0.002);
+  EXPECT_LE(a_hw.day.p99, 0.01);
+}
+
+// The ray-march in GLSL converges to the reference: the seed's 16 x 8 and finer settings.
+TEST(RuntimeVulkan, RaymarchConvergesToReference) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  auto sky = gpu_sky();
+  const std::size_t n = 2000;  // the ray-march is slow on lavapipe; the first 2,000 of the set
+  std::vector<gpu::SkyQuery> q(f.queries.begin(), f.queries.begin() + n);
+  double previous_p99 = 1e30;
+  for (auto [view, light] : {std::pair{16, 8}, std::pair{64, 16}, std::pair{256, 64}}) {
+    const auto run = sky.evaluate(q, {.method = Method::raymarch, .view_steps = view, .light_steps = light});
+    const Accuracy a = accuracy(n, [&](std::size_t i, int c) { return run.results[i].transmittance[c]; },
+                                [&](std::size_t i, int c) { return run.results[i].radiance[c]; });
+    char name[64];
+    std::snprintf(name, sizeof name, "ray-march %d x %d", view, light);
+    print(name, a);
+    EXPECT_LT(a.day.p99, previous_p99) << name;  // more steps, smaller error
+    previous_p99 = a.day.p99;
+  }
+  // Converged: the midpoint rule's O(N^-2) on smooth rays, limited by the shadow edge's O(1/N);
+  // measured p99 at 256 x 64 printed above; 2 % leaves a margin above it.
+  EXPECT_LT(previous_p99, 0.02);
+}
+
+// Aerial perspective: S(camera -> point) and T(camera, point) against the reference by the
+// additivity of single scattering, S(c->p) = S(c->end) - T(c, p) S(p->end), every term in
+// double; also the limits distance -> 0 (nothing) and distance -> ray length (the sky).
+TEST(RuntimeVulkan, AerialPerspectiveAgainstReference) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  auto sky = gpu_sky();
+  const ReferenceIntegrator ref(f.atmosphere, ReferenceOptions{1e-6});
+  const double R = f.atmosphere.bottom_radius_m;
+  std::vector<gpu::SkyQuery> q;
+  std::vector<Geometry> cam, point;
+  std::vector<double> dist;
+  // Ground-level cameras with the sun up, looking over the ground at 1-50 km: the scenes
+  // aerial perspective is for (sky rays that do not graze the horizon).
+  for (std::size_t i = 0; i < f.set.size() && q.size() < 300; ++i) {
+    const Geometry& g = f.set[i];
+    if (g.altitude_m > 2000 || g.sun_zenith_deg > 80 || g.view_zenith_deg < 30 || g.view_zenith_deg > 88) continue;
+    const double t = 1000.0 + 49000.0 * double(q.size() % 50) / 49.0;
+    const double mu = std::cos(radians(g.view_zenith_deg)), r = R + g.altitude_m;
+    const double r_p = std::sqrt(r * r + t * (2 * r * mu + t));
+    const double mu_p = (r * mu + t) / r_p;
+    const double mu_s = std::cos(radians(g.sun_zenith_deg)), nu = view_sun_cosine(g);
+    const double mu_s_p = (r * mu_s + t * nu) / r_p;
+    // The point's geometry: same nu; its azimuth from the spherical law of cosines.
+    const double vz_p = std::acos(std::clamp(mu_p, -1.0, 1.0)), sz_p = std::acos(std::clamp(mu_s_p, -1.0, 1.0));
+    const double cos_az = (nu - mu_p * mu_s_p) / std::max(std::sin(vz_p) * std::sin(sz_p), 1e-12);
+    Geometry p{r_p - R, vz_p * 180 / std::numbers::pi, sz_p * 180 / std::numbers::pi,
+               std::acos(std::clamp(cos_az, -1.0, 1.0)) * 180 / std::numbers::pi};
+    cam.push_back(g);
+    point.push_back(p);
+    dist.push_back(t);
+    gpu::SkyQuery sq = query_of(g);
+    sq.distance_m = static_cast<float>(t);
+    q.push_back(sq);
+  }
+  ASSERT_GE(q.size(), 100u);
+  const auto run = sky.evaluate(q, {.method = Method::lut});
+  std::vector<double> et, el;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const SkySample a = ref.evaluate(cam[i]), b = ref.evaluate(point[i]);
+    const Rgb t = ref.transmittance(cam[i].altitude_m, std::cos(radians(cam[i].view_zenith_deg)), dist[i]);
+    double e_t = 0, e_l = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double want = a.radiance[c] - t[c] * b.radiance[c];
+      e_t = std::max(e_t, rel(run.results[i].transmittance[c], t[c], 0.0));
+      e_l = std::max(e_l, rel(run.results[i].radiance[c], want, 1e-4 * f.noon.radiance[c]));
+    }
+    et.push_back(e_t);
+    el.push_back(e_l);
+  }
+  const Stats st = stats(et), sl = stats(el);
+  std::printf("aerial perspective, %zu rays of 1-50 km: T median %.2e max %.2e | L median %.3f%% p99 %.3f%% max %.3f%%\n",
+              q.size(), st.median, st.max, 100 * sl.median, 100 * sl.p99, 100 * sl.max);
+  // The difference of two table values, each within the tables' sun-up error (p99 1 %),
+  // relative to a smaller result: measured above; bounds 2x the measured values, rounded up.
+  EXPECT_LT(st.max, 1e-3);
+  EXPECT_LT(sl.median, 0.01);
+  EXPECT_LT(sl.p99, 0.1);
+
+  // Limits: distance 0 sees nothing; beyond the end of the ray it is the sky.
+  std::vector<gpu::SkyQuery> limits;
+  for (std::size_t i = 0; i < 50; ++i) {
+    gpu::SkyQuery a = q[i], b = q[i];
+    a.distance_m = 0.0f;
+    b.distance_m = 1e9f;
+    limits.push_back(a);
+    limits.push_back(b);
+    limits.push_back(q[i]);
+    limits.back().distance_m = gpu::kWholeRay;
+  }
+  const auto lim = sky.evaluate(limits, {.method = Method::lut});
+  for (std::size_t i = 0; i < 50; ++i) {
+    const auto& zero = lim.results[3 * i];
+    const auto& far = lim.results[3 * i + 1];
+    const auto& whole = lim.results[3 * i + 2];
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(zero.radiance[c], 0.0f);
+      EXPECT_EQ(zero.transmittance[c], 1.0f);
+      // The point at the end of the ray looks up tau and S at the ray's end (0 up to float
+      // rounding of the end point): within 1e-4 of the sky value.
+      EXPECT_NEAR(far.radiance[c], whole.radiance[c], 1e-4 * whole.radiance[c] + 1e-12);
+      EXPECT_NEAR(far.transmittance[c], whole.transmittance[c], 1e-4);
+    }
+  }
+}
+
+// Cameras in space: a ray that misses the atmosphere sees nothing with transmittance 1; one
+// that enters sees what a camera at the entry point sees.
+TEST(RuntimeVulkan, CameraInSpace) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  auto sky = gpu_sky();
+  const double R = f.atmosphere.bottom_radius_m, H = f.atmosphere.thickness_m();
+  const double h = 10 * R;  // 10 planet radii away
+  const double r = R + h;
+  const double mu_edge = -std::sqrt(1 - std::pow((R + H) / r, 2));  // grazes the top sphere
+  std::vector<gpu::SkyQuery> q = {
+      {float(h), 1.0f, 0.5f, 0.5f, gpu::kWholeRay},                       // away from the planet
+      {float(h), float(mu_edge + 1e-3), 0.5f, 0.0f, gpu::kWholeRay},      // misses, just outside
+      {float(h), -1.0f, 0.5f, -0.5f, gpu::kWholeRay},                     // straight down
+      {float(H), -1.0f, 0.5f, -0.5f, gpu::kWholeRay},                     // the same ray at the top
+  };
+  const auto run = sky.evaluate(q, {.method = Method::lut});
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(run.results[k].radiance[c], 0.0f) << k;
+      EXPECT_EQ(run.results[k].transmittance[c], 1.0f) << k;
+    }
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GT(run.results[2].radiance[c], 0.0f);
+    // The entry point is computed in float from 10 radii away (~0.5 m of 7e7 m per ulp):
+    // the same texel coordinates to ~1e-6.
+    EXPECT_NEAR(run.results[2].radiance[c], run.results[3].radiance[c], 1e-4 * run.results[3].radiance[c]);
+    EXPECT_NEAR(run.results[2].transmittance[c], run.results[3].transmittance[c], 1e-4);
+  }
+}
+
+}  // namespace
