@@ -159,8 +159,8 @@ TEST(CpuSampler, ViewRayScatteringStartsAtTheShadowExit) {
   const double R = a.bottom_radius_m, h = 30000.0, mu = 0.2, mu_s = -0.12;
   const double nu = mu * mu_s + std::sqrt((1 - mu * mu) * (1 - mu_s * mu_s));  // same azimuth
   const double vx = std::sqrt(1 - mu * mu), sx = std::sqrt(1 - mu_s * mu_s);
-  auto shadowed = [&](double t) {
-    const double x = t * vx, z = R + h + t * mu, along = x * sx + z * mu_s;
+  auto shadowed = [&](double t_m) {
+    const double x = t_m * vx, z = R + h + t_m * mu, along = x * sx + z * mu_s;
     return along < 0 && x * x + z * z - along * along < R * R;
   };
   ASSERT_TRUE(shadowed(0.0));
@@ -175,13 +175,13 @@ TEST(CpuSampler, ViewRayScatteringStartsAtTheShadowExit) {
   const auto tau_x = s.optical_depth(float(h_x), float(mu_x), false);
   for (int c = 0; c < 3; ++c) {
     ASSERT_GT(tau[c], tau_x[c]);
-    const double t = std::exp(-(double(tau[c]) - double(tau_x[c])));
+    const double t_x = std::exp(-(double(tau[c]) - double(tau_x[c])));
     ASSERT_GT(at_x.first[c], 0.0f);
     // The sampler finds x in float: ~1e-7 relative in its position and cosines, times the
     // synthetic tables' slopes (<= 1e-3 per texel, texels ~1e-2 wide in the coordinates)
     // stays far below 1e-4; bound 1e-4.
-    EXPECT_NEAR(got.first[c] / (t * at_x.first[c]), 1.0, 1e-4) << c;
-    EXPECT_NEAR(got.second[c] / (t * at_x.second[c]), 1.0, 1e-4) << c;
+    EXPECT_NEAR(got.first[c] / (t_x * at_x.first[c]), 1.0, 1e-4) << c;
+    EXPECT_NEAR(got.second[c] / (t_x * at_x.second[c]), 1.0, 1e-4) << c;
   }
 }
 

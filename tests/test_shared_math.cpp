@@ -94,7 +94,7 @@ TEST(RaySphere, ScatteringStartIsTheShadowExit) {
   // Cameras in the shadow (30 km: sun 6.9 deg below the horizon plane, the geometric horizon
   // dips 5.6 deg; 60 km: 9.2 against 7.9 deg) looking up towards the sun's azimuth: they
   // leave the shadow part-way along the ray.
-  for (const auto [h, mu_s] : {std::pair{30000.0, -0.12}, std::pair{60000.0, -0.16}}) {
+  for (const auto& [h, mu_s] : {std::pair{30000.0, -0.12}, std::pair{60000.0, -0.16}}) {
     const double mu = 0.2;
     const double nu = mu * mu_s + std::sqrt((1 - mu * mu) * (1 - mu_s * mu_s));
     const double len = d::skylut_distance_to_top(kR, kH, h, mu);
