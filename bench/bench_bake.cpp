@@ -50,17 +50,19 @@ void BM_ReferenceSameTexels(benchmark::State& state) {
   const BakeOptions o;
   const ReferenceIntegrator ref(earth());
   const auto rows = view_texels(earth(), o.scattering_size_r, o.scattering_size_mu);
-  const double mu_s_min = std::cos(o.max_sun_zenith_deg * std::numbers::pi / 180.0);
-  const auto mus = scattering_mu_s(earth(), o.scattering_size_mu_s, mu_s_min);
+  // Sun cosines per (altitude, sun) texel: each altitude's axis starts at its own horizon.
+  const auto mus = scattering_mu_s(earth(), o.scattering_size_r, o.scattering_size_mu_s);
   const long total = long(o.scattering_size_r) * o.scattering_size_mu * o.scattering_size_mu_s *
                      o.scattering_size_nu;
   std::vector<Geometry> sample;
   for (long i = 0; i < total; i += 499) {
     const int i_nu = int(i % o.scattering_size_nu);
     const auto i_mus = std::size_t(i / o.scattering_size_nu % o.scattering_size_mu_s);
-    const auto& row = rows[std::size_t(i / (o.scattering_size_nu * o.scattering_size_mu_s))];
-    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mus[i_mus]);
-    const TexelAngles t = texel_angles(row.altitude_m, row.mu, mus[i_mus], nu);
+    const auto i_row = std::size_t(i / (o.scattering_size_nu * o.scattering_size_mu_s));
+    const auto& row = rows[i_row];
+    const double mu_s = mus[i_row / std::size_t(o.scattering_size_mu) * std::size_t(o.scattering_size_mu_s) + i_mus];
+    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mu_s);
+    const TexelAngles t = texel_angles(row.altitude_m, row.mu, mu_s, nu);
     sample.push_back({t.altitude_m, t.view_zenith_deg, t.sun_zenith_deg, t.azimuth_deg});
   }
   for (auto _ : state)

@@ -167,10 +167,11 @@ void expect_matches_cpu_sampler(Method method) {
   // 132 * 2^-23 = 1.6e-5 on each exp, and pow in the sun-axis warp moves the texture
   // coordinate by ~18 ulp, which the log-encoded texels turn into ~1e-5 more where they
   // change fastest; two exps in a row (decode, then transmittance in the shadow-exit case)
-  // bound a ray by ~1e-4. Measured on lavapipe (printed line): p99 1.9e-6, max 6.7e-5 for
-  // radiance, max 2.9e-6 for transmittance. Bounds: max 1e-4, p99 1e-5 (5x the measured).
-  EXPECT_LT(st.p99, 1e-5);
-  EXPECT_LT(sl.p99, 1e-5);
+  // bound a ray by ~1e-4. Measured on lavapipe (printed line, table mapping 2): p99 4.7e-6,
+  // max 5.1e-5 for radiance, max 2.9e-6 for transmittance. Bounds: max 1e-4 (the derived
+  // per-ray bound), p99 2e-5 (4x the measured).
+  EXPECT_LT(st.p99, 2e-5);
+  EXPECT_LT(sl.p99, 2e-5);
   EXPECT_LT(st.max, 1e-4);
   EXPECT_LT(sl.max, 1e-4);
 }

@@ -61,7 +61,11 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   }
   if (c.samples) o.scattering_samples = *c.samples;
   if (c.transmittance_samples) o.transmittance_samples = *c.transmittance_samples;
-  if (c.max_sun_zenith_deg) o.max_sun_zenith_deg = *c.max_sun_zenith_deg;
+  if (c.max_sun_zenith_deg) {
+    o.max_sun_zenith_deg = *c.max_sun_zenith_deg;  // still validated, as before
+    err << "bake: warning: --max-sun-zenith has no effect since table mapping 2 (docs/lut_format.md): "
+           "every altitude's sun axis runs from its own horizon to the zenith\n";
+  }
   if (c.half) o.scattering_precision = lut::Precision::float16;
   if (c.no_compression) o.compression = lut::Compression::none;
   o.device = c.device;

@@ -56,7 +56,7 @@ void add_lut_fields(nlohmann::ordered_json& j, const SkySample& ref, const lut::
     j["lut_mie"] = rgb(s.mie);
     j["lut_radiance"] = rgb(s.radiance);
     j["lut_rel_error"] = max_rel_error(s.radiance, ref.radiance);
-    if (s.sun_below_table) j["lut_note"] = "sun below the table's sun zenith range: clamped";
+    if (s.sun_below_table) j["lut_note"] = "sun below skylut:mu_s_min (the top's horizon): camera in the planet's shadow, shadow-exit lookup";
   }
 }
 

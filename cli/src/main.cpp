@@ -90,13 +90,14 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--size-transmittance", bake.size_transmittance,
                        "Transmittance table size MUxR (default 512x128; MU even)");
   bake_cmd->add_option("--size-scattering", bake.size_scattering,
-                       "Scattering table size RxMUxMU_SxNU (default 32x80x64x8; MU even)");
+                       "Scattering table size RxMUxMU_SxNU (default 32x80x40x13; MU even)");
   bake_cmd->add_option("--samples", bake.samples,
                        "Quadrature nodes per view ray for scattering, multiple of 8 (default 16)");
   bake_cmd->add_option("--transmittance-samples", bake.transmittance_samples,
                        "Quadrature nodes per ray for transmittance, multiple of 8 (default 64)");
   bake_cmd->add_option("--max-sun-zenith", bake.max_sun_zenith_deg,
-                       "Largest sun zenith angle stored, deg, (90, 180) (default 120)");
+                       "Deprecated, no effect since table mapping 2 (each altitude's sun axis runs from its own "
+                       "horizon to the zenith); accepted, with a warning, for old scripts");
   bake_cmd->add_flag("--half", bake.half, "Store the scattering table as half floats");
   bake_cmd->add_flag("--no-compression", bake.no_compression, "Write uncompressed EXR (default ZIP)");
   bake_cmd->add_option("--device", bake.device,

@@ -49,10 +49,6 @@ std::vector<double> scattering_mu_s(const Atmosphere& a, int size_r, int size_mu
   return out;
 }
 
-std::vector<double> scattering_mu_s(const Atmosphere& a, int size_mu_s, double /*mu_s_min*/) {
-  return scattering_mu_s(a, 1, size_mu_s);
-}
-
 TexelAngles texel_angles(double altitude_m, double mu, double mu_s, double nu) {
   const double s = std::sqrt(std::max(0.0, (1 - mu * mu) * (1 - mu_s * mu_s)));
   const double cos_az = s > 0 ? std::clamp((nu - mu * mu_s) / s, -1.0, 1.0) : 1.0;

@@ -24,10 +24,6 @@ std::vector<ViewTexel> view_texels(const Atmosphere& atmosphere, int size_r, int
 // mu_s per (i_r, i_mu_s), index i_r * size_mu_s + i_mu_s: the sun axis is relative to each
 // altitude's horizon (mapping version 2), so every altitude slice has its own sun cosines.
 std::vector<double> scattering_mu_s(const Atmosphere& atmosphere, int size_r, int size_mu_s);
-// The ground slice's (i_r = 0) sun cosines only; mu_s_min is ignored since mapping version 2.
-// Kept for callers written against version 1 (bench/bench_bake.cpp); new code uses the
-// per-altitude overload above.
-std::vector<double> scattering_mu_s(const Atmosphere& atmosphere, int size_mu_s, double mu_s_min);
 
 // nu of slice i_nu, clamped to what mu and mu_s allow.
 double scattering_nu(int i_nu, int size_nu, double mu, double mu_s);
