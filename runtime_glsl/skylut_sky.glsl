@@ -44,6 +44,38 @@ vec3 skylut_apply_phase(SkylutParams p, vec3 rayleigh, vec3 mie, float nu)
     return p.solar_irradiance * (skylut_rayleigh_phase(nu) * rayleigh + skylut_mie_phase(p, nu) * mie);
 }
 
+// The point at distance t_m along the view ray from a camera inside the atmosphere: its
+// altitude, the ray's zenith cosine there and the sun's (Bruneton 2017, eqs. for r_d, mu_d).
+void skylut_point_on_ray(SkylutParams p, float altitude_m, float mu, float mu_s, float nu, float t_m,
+                         out float point_altitude_m, out float point_mu, out float point_mu_s)
+{
+    float R = p.bottom_radius_m;
+    float r = R + altitude_m;
+    float r_t = skylut_radius_along_ray(R, altitude_m, mu, t_m);
+    point_altitude_m = skylut_altitude_along_ray(R, altitude_m, mu, t_m);
+    point_mu = skylut_zenith_cosine_along_ray(r, mu, 1.0, t_m, r_t);
+    point_mu_s = skylut_zenith_cosine_along_ray(r, mu_s, nu, t_m, r_t);
+}
+
+// Distance from a camera inside the atmosphere to the point distance_m along its ray,
+// clamped to the ray's end (the ground or the top); the ray's ground flag, decided here once.
+float skylut_clamp_to_ray(SkylutParams p, float altitude_m, float mu, float distance_m, out bool hits_ground)
+{
+    hits_ground = skylut_ray_hits_ground(p.bottom_radius_m, altitude_m, mu);
+    return min(distance_m, skylut_ray_length_m(p, altitude_m, mu, hits_ground));
+}
+
+// Transmittance between the camera and a point on its view ray: exp(-(tau(camera) -
+// tau(point))) with both optical depths looked up in the half of the camera's ray
+// (docs/lut_format.md).
+vec3 skylut_segment_transmittance(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
+                                  float mu, float point_altitude_m, float point_mu, bool hits_ground)
+{
+    vec3 tau = skylut_optical_depth(p, transmittance_texture, altitude_m, mu, hits_ground)
+               - skylut_optical_depth(p, transmittance_texture, point_altitude_m, point_mu, hits_ground);
+    return exp(-max(tau, vec3(0.0)));
+}
+
 // Single scattering along the whole view ray from a camera inside the atmosphere (no phase):
 // the table at the camera, or, for a camera in the planet's shadow, at the shadow's exit x
 // times the transmittance to x: S(camera -> end) = T(camera, x) S(x -> end), since nothing
@@ -62,14 +94,13 @@ void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture,
     rayleigh = vec3(0.0);
     mie = vec3(0.0);
     if (t0 >= d) return;  // the whole ray is in the shadow
-    float r = R + altitude_m;
-    float r_x = skylut_radius_along_ray(R, altitude_m, mu, t0);
-    float h_x = clamp(skylut_altitude_along_ray(R, altitude_m, mu, t0), 0.0, p.thickness_m);
-    float mu_x = skylut_zenith_cosine_along_ray(r, mu, 1.0, t0, r_x);
-    float mu_s_x = skylut_zenith_cosine_along_ray(r, mu_s, nu, t0, r_x);
+    float h_x;
+    float mu_x;
+    float mu_s_x;
+    skylut_point_on_ray(p, altitude_m, mu, mu_s, nu, t0, h_x, mu_x, mu_s_x);
+    h_x = clamp(h_x, 0.0, p.thickness_m);
     skylut_scattering(p, rayleigh_texture, mie_texture, h_x, mu_x, mu_s_x, nu, hits_ground, rayleigh, mie);
-    vec3 t = exp(-max(skylut_optical_depth(p, transmittance_texture, altitude_m, mu, hits_ground)
-                      - skylut_optical_depth(p, transmittance_texture, h_x, mu_x, hits_ground), vec3(0.0)));
+    vec3 t = skylut_segment_transmittance(p, transmittance_texture, altitude_m, mu, h_x, mu_x, hits_ground);
     rayleigh *= t;
     mie *= t;
 }
@@ -85,26 +116,21 @@ vec3 skylut_transmittance(SkylutParams p, sampler2D transmittance_texture, float
 }
 
 // Transmittance from the camera to the point at distance_m along its view ray (a point
-// beyond the end of the ray is taken at the end): exp(-(tau(camera) - tau(point))) with
-// both optical depths looked up in the half of the camera's ray (docs/lut_format.md).
+// beyond the end of the ray is taken at the end).
 vec3 skylut_transmittance_to_point(SkylutParams p, sampler2D transmittance_texture,
                                    float altitude_m, float mu, float distance_m)
 {
     float mu_s = 0.0;
     float entry_m;
-    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, 0.0, entry_m)) return vec3(1.0);
-    float t = distance_m - entry_m;
-    if (t <= 0.0) return vec3(1.0);
-    float R = p.bottom_radius_m;
-    bool ground = skylut_ray_hits_ground(R, altitude_m, mu);
-    t = min(t, skylut_ray_length_m(p, altitude_m, mu, ground));
-    float r = R + altitude_m;
-    float r_t = skylut_radius_along_ray(R, altitude_m, mu, t);
-    float h_t = skylut_altitude_along_ray(R, altitude_m, mu, t);
-    float mu_t = skylut_zenith_cosine_along_ray(r, mu, 1.0, t, r_t);
-    vec3 tau = skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground)
-               - skylut_optical_depth(p, transmittance_texture, h_t, mu_t, ground);
-    return exp(-max(tau, vec3(0.0)));
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, 0.0, entry_m) || distance_m <= entry_m)
+        return vec3(1.0);
+    bool ground;
+    float t = skylut_clamp_to_ray(p, altitude_m, mu, distance_m - entry_m, ground);
+    float h_t;
+    float mu_t;
+    float mu_s_t;
+    skylut_point_on_ray(p, altitude_m, mu, mu_s, 0.0, t, h_t, mu_t, mu_s_t);
+    return skylut_segment_transmittance(p, transmittance_texture, altitude_m, mu, h_t, mu_t, ground);
 }
 
 // Transmittance of sunlight reaching a point at altitude_m with the sun at zenith cosine
@@ -184,20 +210,15 @@ vec3 skylut_radiance_to_point(SkylutParams p, sampler2D transmittance_texture, s
 {
     transmittance = vec3(1.0);
     float entry_m;
-    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, nu, entry_m)) return vec3(0.0);
-    float t = distance_m - entry_m;
-    if (t <= 0.0) return vec3(0.0);
-    float R = p.bottom_radius_m;
-    bool ground = skylut_ray_hits_ground(R, altitude_m, mu);
-    t = min(t, skylut_ray_length_m(p, altitude_m, mu, ground));
-    float r = R + altitude_m;
-    float r_t = skylut_radius_along_ray(R, altitude_m, mu, t);
-    float h_t = skylut_altitude_along_ray(R, altitude_m, mu, t);
-    float mu_t = skylut_zenith_cosine_along_ray(r, mu, 1.0, t, r_t);
-    float mu_s_t = skylut_zenith_cosine_along_ray(r, mu_s, nu, t, r_t);
-    vec3 tau = skylut_optical_depth(p, transmittance_texture, altitude_m, mu, ground)
-               - skylut_optical_depth(p, transmittance_texture, h_t, mu_t, ground);
-    transmittance = exp(-max(tau, vec3(0.0)));
+    if (!skylut_enter_atmosphere(p, altitude_m, mu, mu_s, nu, entry_m) || distance_m <= entry_m)
+        return vec3(0.0);
+    bool ground;
+    float t = skylut_clamp_to_ray(p, altitude_m, mu, distance_m - entry_m, ground);
+    float h_t;
+    float mu_t;
+    float mu_s_t;
+    skylut_point_on_ray(p, altitude_m, mu, mu_s, nu, t, h_t, mu_t, mu_s_t);
+    transmittance = skylut_segment_transmittance(p, transmittance_texture, altitude_m, mu, h_t, mu_t, ground);
     vec3 rayleigh;
     vec3 mie;
     vec3 rayleigh_t;
