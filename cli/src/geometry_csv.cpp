@@ -34,7 +34,10 @@ std::vector<std::string> split(const std::string& line) {
 
 std::string expected_header() {
   std::string h;
-  for (const char* c : kColumns) h += (h.empty() ? "" : ",") + std::string(c);
+  for (const char* c : kColumns) {  // appended piecewise: GCC 12 warns (-Wrestrict, a false
+    if (!h.empty()) h += ',';        // positive) on "" + std::string in this loop
+    h += c;
+  }
   return h;
 }
 
