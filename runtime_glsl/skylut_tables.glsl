@@ -1,10 +1,15 @@
 // Table lookups, exactly as docs/lut_format.md ("A sampler, step by step") and the C++ CPU
-// sampler (lut_formats/src/cpu_sampler.cpp) compute them: the shared mapping, bilinear /
-// trilinear filtering with clamp to edge, and the view-sun axis interpolated by hand.
-// Filtering: hardware by default. Real GPUs filter with 8-bit fractional weights (an error
-// up to delta/512 between neighbouring texels; field notes section 4); define
-// SKYLUT_MANUAL_FILTERING before including skylut.glsl to interpolate with texelFetch + mix
-// in float32 instead (exact weights on every GPU, 4x / 8x the fetches).
+// sampler (lut_formats/src/cpu_sampler.cpp) compute them: the shared mapping, cubic filtering
+// of the transmittance table ("Transmittance filtering"), trilinear filtering with clamp to
+// edge of the scattering table, and the view-sun axis interpolated by hand.
+// Transmittance: cubic from 4 x 4 texelFetch texels by default (weights computed here, exact
+// on every GPU); define SKYLUT_BILINEAR_TRANSMITTANCE before including skylut.glsl for the
+// bilinear lookup instead (one hardware fetch; ~100x the transmittance error near the horizon,
+// docs/accuracy.md).
+// Scattering (and bilinear transmittance) filtering: hardware by default. Real GPUs filter
+// with 8-bit fractional weights (an error up to delta/512 between neighbouring texels; field
+// notes section 4); define SKYLUT_MANUAL_FILTERING to interpolate with texelFetch + mix in
+// float32 instead (exact weights on every GPU, 4x / 8x the fetches).
 // Part of skylut.glsl: include that file, not this one.
 #ifndef SKYLUT_TABLES_GLSL
 #define SKYLUT_TABLES_GLSL
@@ -54,13 +59,59 @@ float skylut_view_x(SkylutParams p, float altitude_m, float mu, bool hits_ground
                        : skylut_x_mu_sky(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
 }
 
+// Cubic Lagrange weights of the four stencil texels at offset t in [0, 3] from the first
+// (docs/lut_format.md "Transmittance filtering"). At t = 0, 1, 2, 3 one weight is exactly 1.
+vec4 skylut_cubic_weights(float t)
+{
+    float a = t - 1.0;
+    float b = t - 2.0;
+    float c = t - 3.0;
+    return vec4(-(a * b * c) / 6.0, (t * b * c) / 2.0, -(t * a * c) / 2.0, (t * a * b) / 6.0);
+}
+
+// First texel of the 4-texel stencil around texel-space position s on texels lo .. lo + m - 1
+// (m >= 4): centred inside, one-sided at either end, never outside the range.
+float skylut_stencil_start(float s, float lo, float m)
+{
+    return clamp(floor(s) - 1.0, lo, lo + m - 4.0);
+}
+
+// One stencil row: the four texels from i along x, weighted.
+vec3 skylut_cubic_row(sampler2D tex, ivec2 i, vec4 w)
+{
+    return w.x * texelFetch(tex, i, 0).rgb + w.y * texelFetch(tex, i + ivec2(1, 0), 0).rgb
+           + w.z * texelFetch(tex, i + ivec2(2, 0), 0).rgb + w.w * texelFetch(tex, i + ivec2(3, 0), 0).rgb;
+}
+
 // Optical depth (per channel, dimensionless) from altitude h along mu to the end of the ray:
-// the ground if `hits_ground` (decided once per ray by the caller), else the top.
+// the ground if `hits_ground` (decided once per ray by the caller), else the top. Cubic in
+// 4 x 4 texels, the view stencil inside the ray's half (never across the horizon seam), or
+// bilinear (SKYLUT_BILINEAR_TRANSMITTANCE, or halves / altitude axis under 4 texels).
 vec3 skylut_optical_depth(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
                           float mu, bool hits_ground)
 {
     float x_r = skylut_x_r(p.bottom_radius_m, p.thickness_m, altitude_m);
-    vec2 uv = vec2(skylut_v_mu(skylut_view_x(p, altitude_m, mu, hits_ground), p.transmittance_size_mu, hits_ground),
+    float x_mu = skylut_view_x(p, altitude_m, mu, hits_ground);
+#ifndef SKYLUT_BILINEAR_TRANSMITTANCE
+    float n = 0.5 * p.transmittance_size_mu;
+    float m_r = p.transmittance_size_r;
+    if (n >= 4.0 && m_r >= 4.0) {
+        float lo = hits_ground ? n : 0.0;
+        float s_mu = lo + clamp(x_mu, 0.0, 1.0) * (n - 1.0);
+        float s_r = clamp(x_r, 0.0, 1.0) * (m_r - 1.0);
+        float i0 = skylut_stencil_start(s_mu, lo, n);
+        float j0 = skylut_stencil_start(s_r, 0.0, m_r);
+        vec4 wx = skylut_cubic_weights(s_mu - i0);
+        vec4 wy = skylut_cubic_weights(s_r - j0);
+        ivec2 i = ivec2(int(i0), int(j0));
+        vec3 tau = wy.x * skylut_cubic_row(transmittance_texture, i, wx)
+                   + wy.y * skylut_cubic_row(transmittance_texture, i + ivec2(0, 1), wx)
+                   + wy.z * skylut_cubic_row(transmittance_texture, i + ivec2(0, 2), wx)
+                   + wy.w * skylut_cubic_row(transmittance_texture, i + ivec2(0, 3), wx);
+        return max(tau, vec3(0.0));
+    }
+#endif
+    vec2 uv = vec2(skylut_v_mu(x_mu, p.transmittance_size_mu, hits_ground),
                    skylut_tc_from_unit(x_r, p.transmittance_size_r));
     return skylut_filter_2d(transmittance_texture, uv, vec2(p.transmittance_size_mu, p.transmittance_size_r));
 }

@@ -2,7 +2,8 @@
 // own indices, so sampling at a texel centre (geometry from the inverse mappings) must return
 // exactly that texel — forward mapping, packing, half selection and filtering agree with the
 // spec — and between centres the filter must interpolate linearly (exact weights) or with
-// 8-bit weights (error <= half a 1/256 step per axis).
+// 8-bit weights (error <= half a 1/256 step per axis); the transmittance table's cubic filter
+// must reproduce cubics, stay inside the ray's half and return texels at their centres.
 #include <cmath>
 #include <numbers>
 
@@ -75,6 +76,104 @@ TEST(CpuSampler, TransmittanceHalvesNeverMix) {
       EXPECT_GE(s.optical_depth(h, mu_h - eps, true)[0], float(W / 2)) << h << " " << eps;
     }
   }
+}
+
+// The cubic transmittance filter (docs/lut_format.md "Transmittance filtering") on tables of
+// 32 x 12 texels (two view halves of 16), at texel-space positions s (texel i's centre at
+// s = i).
+Table transmittance_of(const Atmosphere& a, int size_mu, int size_r, double (*tau)(int x, int y, int c)) {
+  Table t = transmittance(a, size_mu, size_r);
+  for (int y = 0; y < size_r; ++y)
+    for (int x = 0; x < size_mu; ++x)
+      for (int c = 0; c < 3; ++c) t.pixels[(std::size_t(y) * size_mu + x) * 3 + c] = float(tau(x, y, c));
+  return t;
+}
+
+// A cubic in each texel index (a tensor product plus cubics of either index alone, values
+// 0.5-10 over the table), defined across the whole view axis.
+double cubic_tau(double x, double y, int c) {
+  const double u = x / 31.0, v = y / 11.0;
+  const double p = 1.0 + 2.0 * u - 3.0 * u * u + 4.0 * u * u * u;
+  const double q = 0.5 - v + 2.0 * v * v - 0.75 * v * v * v;
+  return p * q + 3.0 * v * v * v - 2.0 * u * u * u + 1.0 + 0.25 * c;
+}
+
+TEST(CpuSampler, CubicTransmittanceReproducesCubics) {
+  // Cubic Lagrange interpolation is exact for cubics, with centred and with one-sided
+  // stencils, so anywhere in either half (edges and seam included) the filter returns the
+  // polynomial up to float rounding: values <= 10, weights and position in float, measured max
+  // deviation 2.2e-6; bound 1e-5. Bilinear is not exact (3.4e-3 off at the mid-table ray below).
+  const Atmosphere a = earth();
+  const Table t = transmittance_of(a, 32, 12, [](int x, int y, int c) { return cubic_tau(x, y, c); });
+  const lut::CpuSampler s(a, t, std::nullopt);
+  double worst = 0.0;
+  for (int half = 0; half < 2; ++half)
+    for (int i = 0; i <= 150; ++i)
+      for (int j = 0; j <= 110; ++j) {
+        const float s_mu = float(16 * half) + 15.0f * float(i) / 150.0f, s_r = 11.0f * float(j) / 110.0f;
+        const auto tau = s.cubic_optical_depth(s_mu, s_r, half == 1);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(tau[c] - cubic_tau(s_mu, s_r, c)));
+      }
+  EXPECT_LE(worst, 1e-5);
+  // Through the sampler (mapping included): a sky ray mid-table, at its position from the
+  // spec's mapping in double (docs/lut_format.md "The view axis").
+  const float h = 20000.0f, mu = 0.3f;
+  const double R = a.bottom_radius_m, H = a.thickness_m(), r = R + h;
+  const double rho = std::sqrt(double(h) * (2 * R + h)), rho_top = std::sqrt(H * (2 * R + H));
+  const double d = -r * mu + std::sqrt(r * r * mu * mu + (R + H) * (R + H) - r * r);
+  const double x_lin = (d - (H - h)) / (rho + rho_top - (H - h));
+  const double s_mu = (1.0 - std::sqrt(1.0 - x_lin)) * 15.0, s_r = rho / rho_top * 11.0;
+  EXPECT_NEAR(s.optical_depth(h, mu, false)[0], cubic_tau(s_mu, s_r, 0), 1e-5);
+  const lut::CpuSampler bilinear(a, t, std::nullopt, lut::Filtering::exact, lut::TransmittanceFilter::bilinear);
+  EXPECT_GT(std::abs(bilinear.optical_depth(h, mu, false)[0] - cubic_tau(s_mu, s_r, 0)), 1e-3);
+}
+
+TEST(CpuSampler, CubicTransmittanceNeverCrossesTheSeam) {
+  // A jump of 100 at the seam between the halves, each half a cubic: the filter reproduces
+  // each half's cubic up to its own edge only if no stencil reaches across (one texel of the
+  // other half would move the result by ~100 x a weight of >= 0.06).
+  const Atmosphere a = earth();
+  auto jump = [](int x, int y, int c) { return cubic_tau(x, y, c) + (x >= 16 ? 100.0 : 0.0); };
+  const lut::CpuSampler s(a, transmittance_of(a, 32, 12, jump), std::nullopt);
+  double worst = 0.0;
+  for (int half = 0; half < 2; ++half)
+    for (float d : {0.0f, 0.01f, 0.3f, 0.5f, 0.99f, 1.0f, 1.5f, 2.0f, 2.7f})
+      for (float s_r : {0.0f, 0.4f, 5.5f, 11.0f}) {
+        // Both ends of each half: the seam side (s = 15 - d sky, 16 + d ground) and the far edge.
+        for (float s_mu : {half ? 16.0f + d : 15.0f - d, half ? 31.0f - d : d}) {
+          const auto tau = s.cubic_optical_depth(s_mu, s_r, half == 1);
+          worst = std::max(worst, std::abs(tau[1] - (cubic_tau(s_mu, s_r, 1) + (half ? 100.0 : 0.0))));
+        }
+      }
+  EXPECT_LE(worst, 1e-4);  // values up to ~110 in float: measured max deviation 1.6e-5
+  // Positions beyond the ray's half are clamped to its edge texel, not read in the other half.
+  EXPECT_NEAR(s.cubic_optical_depth(20.0f, 3.0f, false)[0], jump(15, 3, 0), 1e-5);
+  EXPECT_NEAR(s.cubic_optical_depth(10.0f, 3.0f, true)[0], jump(16, 3, 0), 1e-5);
+  // And through the sampler, rays just above and below the horizon.
+  for (float h : {500.0f, 5000.0f, 40000.0f}) {
+    const double R = a.bottom_radius_m;
+    const float mu_h = float(-std::sqrt(h * (2 * R + h)) / (R + h));
+    for (float eps : {1e-3f, 1e-5f}) {
+      EXPECT_LT(s.optical_depth(h, mu_h + eps, false)[0], 50.0f) << h << " " << eps;
+      EXPECT_GT(s.optical_depth(h, mu_h - eps, true)[0], 50.0f) << h << " " << eps;
+    }
+  }
+}
+
+TEST(CpuSampler, CubicTransmittanceEqualsTheTexelAtTexelCentres) {
+  // At s = i one cubic weight is exactly 1 and the others exactly 0, whatever the stencil
+  // (centred or one-sided): the texel itself, bit for bit, on an irregular table.
+  const Atmosphere a = earth();
+  auto noise = [](int x, int y, int c) {
+    return 5.0 + 4.0 * std::sin(12.9898 * x + 78.233 * y + 3.7 * c) * std::cos(0.37 * x * y);
+  };
+  const Table t = transmittance_of(a, 32, 12, noise);
+  const lut::CpuSampler s(a, t, std::nullopt);
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 32; ++x) {
+      const auto tau = s.cubic_optical_depth(float(x), float(y), x >= 16);
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(tau[c], t.at(x, y, c)) << x << "," << y << "," << c;
+    }
 }
 
 // Scattering: ln texel = 1e-3 (x + 100 y) - 5 for both components, channels apart by 0.1.

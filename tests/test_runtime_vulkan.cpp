@@ -167,9 +167,13 @@ void expect_matches_cpu_sampler(Method method) {
   // 132 * 2^-23 = 1.6e-5 on each exp, and pow in the sun-axis warp moves the texture
   // coordinate by ~18 ulp, which the log-encoded texels turn into ~1e-5 more where they
   // change fastest; two exps in a row (decode, then transmittance in the shadow-exit case)
-  // bound a ray by ~1e-4. Measured on lavapipe (printed line, table mapping 2): p99 4.7e-6,
-  // max 5.1e-5 for radiance, max 2.9e-6 for transmittance. Bounds: max 1e-4 (the derived
-  // per-ray bound), p99 2e-5 (4x the measured).
+  // bound a ray by ~1e-4. The transmittance lookup is a cubic from 16 texelFetch texels
+  // (docs/lut_format.md "Transmittance filtering") with polynomial weights, no exp or pow,
+  // computed in the same order on both sides: it adds only float rounding (a few ulp of tau,
+  // ~1e-6 of T at tau ~ 20), so the derivation stands. Measured on lavapipe (printed line,
+  // table mapping 2, cubic transmittance): p99 4.7e-6, max 5.1e-5 for radiance, p99 6.9e-7,
+  // max 1.0e-6 for transmittance (bilinear hardware filtering: max 2.9e-6). Bounds: max 1e-4
+  // (the derived per-ray bound), p99 2e-5 (4x the measured radiance).
   EXPECT_LT(st.p99, 2e-5);
   EXPECT_LT(sl.p99, 2e-5);
   EXPECT_LT(st.max, 1e-4);
@@ -215,12 +219,22 @@ TEST(RuntimeVulkan, AccuracyAgainstReference) {
   print("CPU sampler, 8-bit weights", a_8bit);
   // Same tables, same sampling: statistics within 2 % of each other (the per-ray differences
   // are <= 1e-4 relative, test above; a p99 moves by less than that in relative terms unless
-  // rays sit exactly at the percentile, hence a 2 % margin).
+  // rays sit exactly at the percentile, hence a 2 % margin). Transmittance: with the cubic
+  // filter its p99 error is ~2e-5, so the per-ray GPU-CPU difference itself (max 1.0e-6
+  // measured, test above) is 5 % of it; a quantile moves by at most the largest per-ray
+  // difference, so the bound is 2 % plus 2e-6 (2x that difference). Measured: p99 2.07e-5
+  // (GPU) against 2.10e-5 (CPU).
   for (const Accuracy* a : {&a_hw, &a_manual}) {
     EXPECT_NEAR(a->day.median, a_cpu.day.median, 0.02 * a_cpu.day.median);
     EXPECT_NEAR(a->day.p99, a_cpu.day.p99, 0.02 * a_cpu.day.p99);
-    EXPECT_NEAR(a->transmittance.p99, a_cpu.transmittance.p99, 0.02 * a_cpu.transmittance.p99);
+    EXPECT_NEAR(a->transmittance.p99, a_cpu.transmittance.p99, 0.02 * a_cpu.transmittance.p99 + 2e-6);
   }
+  // The transmittance target's remaining gap (docs/accuracy.md): the cubic filter brings the
+  // p99 to ~2e-5; the maximum (8.7e-4) is a ground ray grazing the ground within 1e-5 deg of
+  // the horizon, limited by float32 inputs. Guard the filter's gain: p99 <= 5e-5 (bilinear:
+  // 9.7e-4).
+  EXPECT_LE(a_hw.transmittance.p99, 5e-5);
+  EXPECT_LE(a_cpu.transmittance.p99, 5e-5);
   // The tables' sun-up targets (docs/accuracy.md) hold on the GPU too.
   EXPECT_LE(a_hw.day.median, 0.002);
   EXPECT_LE(a_hw.day.p99, 0.01);
@@ -304,7 +318,9 @@ TEST(RuntimeVulkan, AerialPerspectiveAgainstReference) {
               q.size(), st.median, st.max, 100 * sl.median, 100 * sl.p99, 100 * sl.max);
   // The difference of two table values, each within the tables' sun-up error (p99 1 %),
   // relative to a smaller result: measured above; bounds 2x the measured values, rounded up.
-  EXPECT_LT(st.max, 1e-3);
+  // Transmittance (cubic filter): measured median 1.8e-7, max 4.3e-6 (bilinear: 6.3e-5,
+  // 3.8e-4); bound 1e-4, well under bilinear's maximum.
+  EXPECT_LT(st.max, 1e-4);
   EXPECT_LT(sl.median, 0.01);
   EXPECT_LT(sl.p99, 0.1);
 

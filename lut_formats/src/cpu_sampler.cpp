@@ -22,40 +22,92 @@ void locate(float u, int n, Filtering filtering, int& i0, float& f) {
   f = x - static_cast<float>(i0);
   if (filtering == Filtering::gpu_8bit_weights) f = std::round(f * 256.0f) / 256.0f;
 }
+
+// Cubic Lagrange weights of the four stencil texels at offset t in [0, 3] from the first
+// (docs/lut_format.md "Transmittance filtering"); written as skylut_cubic_weights
+// (runtime_glsl/skylut_tables.glsl) computes them. At t = 0, 1, 2, 3 one weight is exactly 1.
+std::array<float, 4> cubic_weights(float t) {
+  const float a = t - 1.0f, b = t - 2.0f, c = t - 3.0f;
+  return {-(a * b * c) / 6.0f, (t * b * c) / 2.0f, -(t * a * c) / 2.0f, (t * a * b) / 6.0f};
+}
+
+// First texel of the 4-texel stencil around texel-space position s on texels lo .. lo + m - 1
+// (m >= 4): centred (floor(s) - 1) inside, shifted inwards (one-sided) at either end, so the
+// stencil never leaves [lo, lo + m - 1].
+int stencil_start(float s, int lo, int m) {
+  return std::clamp(static_cast<int>(std::floor(s)) - 1, lo, lo + m - 4);
+}
 }  // namespace
 
 CpuSampler::CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transmittance,
-                       std::optional<Table> scattering, Filtering filtering)
+                       std::optional<Table> scattering, Filtering filtering,
+                       TransmittanceFilter transmittance_filter)
     : atmosphere_(atmosphere),
       transmittance_(std::move(transmittance)),
       scattering_(std::move(scattering)),
-      filtering_(filtering) {}
+      filtering_(filtering),
+      transmittance_filter_(transmittance_filter) {}
 
-CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering) {
+CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering,
+                            TransmittanceFilter transmittance_filter) {
   BakedDirectory baked = load_directory(dir);  // validates, reading each table once
   return CpuSampler(parse_atmosphere_json(baked.manifest.atmosphere_json, (dir / kManifestFile).string()),
-                    std::move(baked.transmittance), std::move(baked.scattering), filtering);
+                    std::move(baked.transmittance), std::move(baked.scattering), filtering,
+                    transmittance_filter);
 }
 
-// "Transmittance table": optical depth, bilinear at u = v_mu(x_mu, size_mu, ground),
-// v = tc(x_r, size_r); sky half to the top, ground half to the ground.
+// "Transmittance table": optical depth to the top (sky half) or the ground (ground half);
+// "A sampler, step by step" / "Transmittance filtering": cubic from 4 x 4 texels by default,
+// or bilinear at u = v_mu(x_mu, size_mu, ground), v = tc(x_r, size_r) (hardware filtering).
 std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) const {
   const Table& t = *transmittance_;
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
-  const int w = t.meta.size_mu, hgt = t.meta.size_r;
+  const int w = t.meta.size_mu, hgt = t.meta.size_r, n = w / 2;
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
+  const float x_r = sm::skylut_x_r(R, H, h);
+  std::array<float, 3> out{};
+  if (transmittance_filter_ == TransmittanceFilter::cubic && n >= 4 && hgt >= 4) {
+    // "Transmittance filtering": texel-space positions straight from the unit coordinates,
+    // x (m - 1) inside the half (offset by the half's first texel) and along the altitude axis.
+    const float s_mu = float(ground ? n : 0) + std::clamp(x_mu, 0.0f, 1.0f) * float(n - 1);
+    const float s_r = std::clamp(x_r, 0.0f, 1.0f) * float(hgt - 1);
+    return cubic_optical_depth(s_mu, s_r, ground);
+  }
   const float u = sm::skylut_v_mu(x_mu, float(w), ground);
-  const float v = sm::skylut_tc_from_unit(sm::skylut_x_r(R, H, h), float(hgt));
+  const float v = sm::skylut_tc_from_unit(x_r, float(hgt));
   int x0, y0;
   float fx, fy;
   locate(u, w, filtering_, x0, fx);
   locate(v, hgt, filtering_, y0, fy);
-  std::array<float, 3> out{};
   for (int c = 0; c < 3; ++c) {
     const float a = (1 - fx) * t.at(x0, y0, c) + fx * t.at(x0 + 1, y0, c);
     const float b = (1 - fx) * t.at(x0, y0 + 1, c) + fx * t.at(x0 + 1, y0 + 1, c);
     out[c] = (1 - fy) * a + fy * b;
+  }
+  return out;
+}
+
+// "Transmittance filtering": 4 x 4 texels, the view stencil inside the ray's half, separable
+// cubic Lagrange weights (rows along the view axis first, then along altitude, in this order
+// as skylut_optical_depth sums them), optical depth clamped at 0.
+std::array<float, 3> CpuSampler::cubic_optical_depth(float s_mu, float s_r, bool ground) const {
+  const Table& t = *transmittance_;
+  const int n = t.meta.size_mu / 2, hgt = t.meta.size_r, lo = ground ? n : 0;
+  s_mu = std::clamp(s_mu, float(lo), float(lo + n - 1));
+  s_r = std::clamp(s_r, 0.0f, float(hgt - 1));
+  const int i0 = stencil_start(s_mu, lo, n), j0 = stencil_start(s_r, 0, hgt);
+  const auto wx = cubic_weights(s_mu - float(i0)), wy = cubic_weights(s_r - float(j0));
+  std::array<float, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    float sum = 0.0f;
+    for (int dy = 0; dy < 4; ++dy) {
+      const int y = j0 + dy;
+      const float row = wx[0] * t.at(i0, y, c) + wx[1] * t.at(i0 + 1, y, c) + wx[2] * t.at(i0 + 2, y, c) +
+                        wx[3] * t.at(i0 + 3, y, c);
+      sum += wy[dy] * row;
+    }
+    out[c] = std::max(sum, 0.0f);
   }
   return out;
 }

@@ -1,7 +1,8 @@
 // CPU sampler of baked tables, written from docs/lut_format.md alone and computing what the
-// GLSL runtime computes: float32 arithmetic, the shared mapping (skylut::shared_f32), bilinear
-// and trilinear filtering with clamp-to-edge, and the manual interpolation across the
-// view-sun axis. `skylut eval --lut` reports its values next to the reference.
+// GLSL runtime computes: float32 arithmetic, the shared mapping (skylut::shared_f32), cubic
+// filtering of the transmittance table (4 x 4 texels, never across the horizon seam; or
+// bilinear), trilinear filtering with clamp-to-edge of the scattering table, and the manual
+// interpolation across the view-sun axis. `skylut eval --lut` reports its values next to the reference.
 #pragma once
 
 #include <array>
@@ -18,6 +19,12 @@ enum class Filtering {
   gpu_8bit_weights,  // weights rounded to 1/256, as real GPUs filter (field notes section 4)
 };
 
+// How optical depth is interpolated in the transmittance table (docs/lut_format.md
+// "Transmittance filtering"). cubic: separable cubic Lagrange from 4 x 4 texels, stencils
+// kept inside the ray's half of the view axis and the table (the GLSL runtime's default);
+// bilinear: GL_LINEAR (the runtime's SKYLUT_BILINEAR_TRANSMITTANCE; `Filtering` applies).
+enum class TransmittanceFilter { cubic, bilinear };
+
 struct SampledSky {
   bool hits_ground = false;
   bool misses_atmosphere = false;
@@ -33,17 +40,26 @@ class CpuSampler {
  public:
   // Either table may be absent; sample() fills only what the present tables give.
   CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transmittance,
-             std::optional<Table> scattering, Filtering filtering = Filtering::exact);
+             std::optional<Table> scattering, Filtering filtering = Filtering::exact,
+             TransmittanceFilter transmittance_filter = TransmittanceFilter::cubic);
 
   // Validates the directory (check_directory) and loads what it holds.
-  static CpuSampler load(const std::filesystem::path& dir, Filtering filtering = Filtering::exact);
+  static CpuSampler load(const std::filesystem::path& dir, Filtering filtering = Filtering::exact,
+                         TransmittanceFilter transmittance_filter = TransmittanceFilter::cubic);
 
   SampledSky sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
                     double azimuth_deg) const;
 
   // Optical depth from altitude h along mu to the ray's end: the top for a sky ray, the
-  // ground for a ground ray (`hits_ground`, decided once per ray), bilinear in the table.
+  // ground for a ground ray (`hits_ground`, decided once per ray), filtered in the table as
+  // the TransmittanceFilter says (cubic by default; the 8-bit weights of `Filtering` apply to
+  // bilinear only: the cubic weights are computed in the shader, exact on every GPU).
   std::array<float, 3> optical_depth(float altitude_m, float mu, bool hits_ground) const;
+  // The cubic filter alone (docs/lut_format.md "Transmittance filtering") at texel-space
+  // position (s_mu, s_r): texel i's centre is s = i (s = u * size - 0.5), s_mu over the whole
+  // width, clamped into the ray's half [0, size_mu/2 - 1] (sky) or [size_mu/2, size_mu - 1]
+  // (ground). Needs size_mu/2 >= 4 and size_r >= 4.
+  std::array<float, 3> cubic_optical_depth(float s_mu, float s_r, bool hits_ground) const;
   // Scattering without phase (S_rayleigh, S_mie) per docs/lut_format.md.
   void scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                   std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
@@ -62,6 +78,7 @@ class CpuSampler {
   Atmosphere atmosphere_;
   std::optional<Table> transmittance_, scattering_;
   Filtering filtering_;
+  TransmittanceFilter transmittance_filter_;
 };
 
 }  // namespace skylut::lut
