@@ -43,11 +43,13 @@ if(SKYLUT_SANITIZE)
 endif()
 
 include(cmake/SkylutEmbed.cmake)
+include(cmake/SkylutInstall.cmake)  # skylut_install_library()
 
 # skylut/version.hpp (kVersion), for every library that stamps its version into outputs.
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/skylut/version.hpp @ONLY)
 add_library(skylut_version INTERFACE)
-target_include_directories(skylut_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(skylut_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+skylut_install_library(skylut_version NAME version SET core HEADERS ${CMAKE_BINARY_DIR}/generated)
 
 add_subdirectory(shared_math)
 add_subdirectory(runtime_glsl)
@@ -58,6 +60,8 @@ add_subdirectory(generator)
 add_subdirectory(gpu_vulkan)
 add_subdirectory(render)
 add_subdirectory(cli)
+# After every library: the export sets, package config, pkg-config file and docs.
+include(cmake/SkylutPackage.cmake)
 
 if(SKYLUT_BUILD_TESTS)
   enable_testing()

@@ -15,7 +15,9 @@ add_library(skylut_atmosphere
   src/validate.cpp
   src/presets.cpp
   ${_gen})
-target_include_directories(skylut_atmosphere PUBLIC include PRIVATE src)
+target_include_directories(skylut_atmosphere PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src)
 target_link_libraries(skylut_atmosphere
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE skylut_compile_options)
+  PRIVATE $<BUILD_INTERFACE:skylut_compile_options>)
+# The package (cmake/SkylutInstall.cmake): skylut::atmosphere, headers into include/skylut/.
+skylut_install_library(skylut_atmosphere NAME atmosphere SET core HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

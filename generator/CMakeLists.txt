@@ -18,11 +18,13 @@ add_library(skylut_generator
   src/opencl_generator.cpp
   src/bake_directory.cpp
   ${_gen})
-target_include_directories(skylut_generator PUBLIC include PRIVATE src)
+target_include_directories(skylut_generator PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src)
 target_compile_definitions(skylut_generator PRIVATE
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 target_link_libraries(skylut_generator
   PUBLIC skylut_atmosphere skylut_lut_formats
-  PRIVATE skylut_shared_math skylut_version OpenCL::OpenCL skylut_compile_options)
+  PRIVATE skylut_shared_math skylut_version OpenCL::OpenCL $<BUILD_INTERFACE:skylut_compile_options>)
 # The C++ bindings header trips -Wconversion/-Wshadow; it is a system header here.
 target_compile_options(skylut_generator PRIVATE -Wno-ignored-attributes)
+# The package (cmake/SkylutInstall.cmake): skylut::generator, headers into include/skylut/.
+skylut_install_library(skylut_generator NAME generator SET generator HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -15,7 +15,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cpu_sampler.cpp)
   target_sources(skylut_lut_formats PRIVATE src/cpu_sampler.cpp)
   target_link_libraries(skylut_lut_formats PRIVATE skylut_shared_math)
 endif()
-target_include_directories(skylut_lut_formats PUBLIC include PRIVATE src)
+target_include_directories(skylut_lut_formats PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src)
 target_link_libraries(skylut_lut_formats
   PUBLIC skylut_atmosphere OpenEXR::OpenEXR nlohmann_json::nlohmann_json
-  PRIVATE OpenSSL::Crypto skylut_compile_options)
+  PRIVATE OpenSSL::Crypto $<BUILD_INTERFACE:skylut_compile_options>)
+# The package (cmake/SkylutInstall.cmake): skylut::lut_formats, headers into include/skylut/.
+skylut_install_library(skylut_lut_formats NAME lut_formats SET core HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,7 +4,9 @@ add_library(skylut_reference
   src/reference_integrator.cpp
   src/batch.cpp
   src/geometry_set.cpp)
-target_include_directories(skylut_reference PUBLIC include)
+target_include_directories(skylut_reference PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(skylut_reference
   PUBLIC skylut_atmosphere
-  PRIVATE skylut_shared_math Threads::Threads skylut_compile_options)
+  PRIVATE skylut_shared_math Threads::Threads $<BUILD_INTERFACE:skylut_compile_options>)
+# The package (cmake/SkylutInstall.cmake): skylut::reference, headers into include/skylut/.
+skylut_install_library(skylut_reference NAME reference SET core HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

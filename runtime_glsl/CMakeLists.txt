@@ -42,3 +42,7 @@ foreach(f ${SKYLUT_SHARED_MATH_GLSL_FILES})
 endforeach()
 add_custom_target(skylut_glsl ALL DEPENDS ${_outputs})
 set(SKYLUT_GLSL_FLAT_450 ${SKYLUT_GLSL_DIR}/skylut_glsl450.glsl PARENT_SCOPE)
+# Installed in the same layout (docs/integrating.md): the include tree and the flattened files
+# under share/skylut/glsl/ (find_package(skylut) sets skylut_GLSL_DIR to it).
+install(FILES ${SKYLUT_RUNTIME_GLSL_FILES} ${_outputs} DESTINATION ${SKYLUT_INSTALL_GLSLDIR})
+install(FILES ${SKYLUT_SHARED_MATH_GLSL_FILES} DESTINATION ${SKYLUT_INSTALL_GLSLDIR}/skylut_math)

@@ -130,3 +130,22 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_render_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_render_tests_labels.cmake")
+
+# The installed package as an engine gets it (tests/consumer/run_consumer_test.sh): install
+# into a temporary prefix, move it, check the package's components and pkg-config file, build
+# examples/consumer against it and compare its image with `skylut render`'s. Labels
+# install;vulkan, and opencl: it bakes its tables. Skipped (77) without either device.
+add_executable(skylut_compare_exr consumer/compare_exr.cpp)
+target_link_libraries(skylut_compare_exr PRIVATE OpenEXR::OpenEXR skylut_compile_options)
+add_test(NAME install.consumer_matches_render
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:skylut_compare_exr> ${PROJECT_VERSION} ${CMAKE_CXX_COMPILER})
+set(_consumer_env "MESA_SHADER_CACHE_DISABLE=true")
+if(SKYLUT_SANITIZE)
+  # A sanitizer build installs instrumented archives: what links them (the consumer, the
+  # pkg-config reader) links the sanitizer runtimes too; Mesa's driver leak (skylut_vulkan_tests
+  # above) turns leak checks off.
+  list(APPEND _consumer_env "SKYLUT_CONSUMER_FLAGS=-fsanitize=address,undefined" "ASAN_OPTIONS=detect_leaks=0")
+endif()
+set_tests_properties(install.consumer_matches_render PROPERTIES LABELS "install;vulkan;opencl"
+  SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_consumer_env}")
