@@ -24,6 +24,16 @@ target_compile_definitions(skylut_cli_tests PRIVATE
 add_dependencies(skylut_cli_tests skylut)
 gtest_discover_tests(skylut_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
+# The header-only table reader (lut_formats/include/skylut/exr_table_reader.hpp) with OpenEXR
+# alone: this program links nothing else; its test reads a missing file and must name it.
+add_executable(skylut_exr_reader_only exr_reader_only.cpp)
+target_include_directories(skylut_exr_reader_only PRIVATE ${PROJECT_SOURCE_DIR}/lut_formats/include)
+target_link_libraries(skylut_exr_reader_only PRIVATE OpenEXR::OpenEXR)
+add_test(NAME unit.exr_reader_needs_openexr_only
+         COMMAND skylut_exr_reader_only ${CMAKE_CURRENT_BINARY_DIR}/no_such_table.exr)
+set_tests_properties(unit.exr_reader_needs_openexr_only PROPERTIES LABELS unit WILL_FAIL FALSE
+  PASS_REGULAR_EXPRESSION "no_such_table.exr: not a readable OpenEXR table")
+
 # Table files and baked directories (lut_formats/): OpenEXR I/O, hashes, manifest, check.
 add_executable(skylut_lut_tests test_lut_file.cpp)
 target_link_libraries(skylut_lut_tests PRIVATE skylut_lut_formats skylut_atmosphere

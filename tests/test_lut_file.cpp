@@ -32,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skylut/atmosphere.hpp"
+#include "skylut/exr_table_reader.hpp"
 #include "skylut/lut_file.hpp"
 
 namespace {
@@ -976,3 +977,77 @@ TEST_F(LutFile, OiiotoolListsTheSkylutAttributes) {
 }
 
 }  // namespace
+
+// The header-only reader (exr_table_reader.hpp, OpenEXR alone) reads what write_table writes,
+// texel for texel, and rejects what the versioning rule says a reader must reject.
+namespace header_only_reader {
+static_assert(skylut::exr_reader::kSchemaVersion == skylut::lut::kSchemaVersion);
+static_assert(skylut::exr_reader::kMappingVersion == skylut::lut::kMappingVersion);
+}  // namespace header_only_reader
+
+TEST_F(LutFile, HeaderOnlyReaderReadsWhatWriteTableWrites) {
+  for (const TableKind kind : {TableKind::transmittance, TableKind::scattering})
+    for (const Precision precision : {Precision::float32, Precision::float16}) {
+      if (kind == TableKind::transmittance && precision == Precision::float16) continue;
+      const fs::path file = path(std::string(to_string(kind)) + to_string(precision) + ".exr");
+      write_table(file, make_table(kind, precision));
+      const Table want = read_table(file);
+      const skylut::exr_reader::TableFile got = skylut::exr_reader::read_table_file(file.string());
+      EXPECT_EQ(got.table, to_string(kind));
+      EXPECT_EQ(got.width, want.meta.width());
+      EXPECT_EQ(got.height, want.meta.height());
+      EXPECT_EQ(got.size_r, want.meta.size_r);
+      EXPECT_EQ(got.size_mu, want.meta.size_mu);
+      EXPECT_EQ(got.size_mu_s, want.meta.size_mu_s);
+      EXPECT_EQ(got.size_nu, want.meta.size_nu);
+      EXPECT_EQ(got.channels, want.meta.channel_names());
+      EXPECT_EQ(got.atmosphere_json, want.meta.atmosphere_json);
+      EXPECT_EQ(got.bottom_radius_m, want.meta.bottom_radius_m);
+      // Same file, same OpenEXR conversion (half -> float included): identical floats.
+      EXPECT_EQ(got.pixels, want.pixels);
+    }
+}
+
+TEST_F(LutFile, HeaderOnlyReaderRejectsWhatTheVersioningRuleRejects) {
+  auto expect_error = [](const fs::path& file, const std::string& part) {
+    try {
+      skylut::exr_reader::read_table_file(file.string());
+      ADD_FAILURE() << "expected an error containing " << part;
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(part), std::string::npos) << msg;
+      EXPECT_NE(msg.find(file.string()), std::string::npos) << msg;  // names the file
+    }
+  };
+  expect_error(rewritten(TableKind::scattering,
+                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:schema_version", 2); }),
+               "skylut:schema_version = 2");
+  expect_error(rewritten(TableKind::scattering,
+                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:mapping_version", 1); }),
+               "skylut:mapping");
+  expect_error(rewritten(TableKind::transmittance, [](RawExr& r) { erase_attr(r.header, "skylut:size_r"); }),
+               "skylut:size_r: missing");
+  expect_error(rewritten(TableKind::transmittance,
+                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:size_mu", 6); }),
+               "data window");
+  expect_error(rewritten(TableKind::transmittance,
+                         [](RawExr& r) {
+                           set_channels(r, {"optical_depth.R", "optical_depth.G"}, Imf::FLOAT);
+                         }),
+               "channel optical_depth.B: missing");
+  expect_error(rewritten(TableKind::transmittance,
+                         [](RawExr& r) { r.channels["optical_depth.G"][3] = std::nanf(""); }),
+               "channel optical_depth.G is not finite");
+  // Truncated and non-EXR files.
+  const fs::path good = path("good.exr");
+  write_table(good, make_table(TableKind::transmittance));
+  const auto size = fs::file_size(good);
+  const fs::path cut = path("cut.exr");
+  fs::copy_file(good, cut);
+  fs::resize_file(cut, size / 2);
+  expect_error(cut, "not a readable OpenEXR table");
+  const fs::path text = path("text.exr");
+  std::ofstream(text) << "not an image\n";
+  expect_error(text, "not a readable OpenEXR table");
+}
+
