@@ -59,6 +59,7 @@ add_subdirectory(lut_formats)
 add_subdirectory(generator)
 add_subdirectory(gpu_vulkan)
 add_subdirectory(render)
+add_subdirectory(benchsuite)
 add_subdirectory(cli)
 # After every library: the export sets, package config, pkg-config file and docs.
 include(cmake/SkylutPackage.cmake)

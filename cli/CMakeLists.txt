@@ -6,12 +6,13 @@ add_library(skylut_cli
   src/geometry_set_command.cpp
   src/bake_command.cpp
   src/accuracy_command.cpp
-  src/render_command.cpp)
+  src/render_command.cpp
+  src/bench_command.cpp)
 target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
   PUBLIC skylut_reference skylut_atmosphere skylut_lut_formats skylut_generator skylut_version
          skylut_render
-  PRIVATE nlohmann_json::nlohmann_json skylut_compile_options)
+  PRIVATE nlohmann_json::nlohmann_json skylut_compile_options skylut_benchsuite)
 
 # The one executable: argument parsing only.
 add_executable(skylut src/main.cpp)

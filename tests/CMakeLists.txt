@@ -159,3 +159,21 @@ if(SKYLUT_SANITIZE)
 endif()
 set_tests_properties(install.consumer_matches_render PROPERTIES LABELS "install;vulkan;opencl"
   SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_consumer_env}")
+
+# `skylut bench` as users run it (test_cli_bench.cpp): --help, --list, rejected options, and
+# one small run over the full 10,000-geometry set that skips where `skylut bench` reports no
+# Vulkan or OpenCL device; plus the sweep's analysis and reports on made-up results (linked
+# from skylut_benchsuite, no device). Labels "cli;vulkan;opencl", set like the suites above.
+add_executable(skylut_cli_bench_tests test_cli_bench.cpp)
+target_link_libraries(skylut_cli_bench_tests PRIVATE skylut_benchsuite skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_bench_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_bench_tests skylut)
+gtest_discover_tests(skylut_cli_bench_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake"
+  "if(skylut_cli_bench_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_bench_tests_TESTS} PROPERTIES LABELS \"cli;vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake")

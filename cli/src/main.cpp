@@ -177,6 +177,34 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--json", render.json, "Print a JSON summary on stdout");
   render_cmd->add_flag("--quiet,-q", render.quiet, "No progress on stderr");
 
+  BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand(
+      "bench", "Sweep table sizes, quadrature nodes, ray-march steps and runtime methods: bake time, bytes, GPU "
+               "cost per pixel and error against the reference; results.json/.csv, SVG plots (docs/cli.md)");
+  add_atmosphere_options(*bench_cmd, bench.atmosphere);
+  bench_cmd->add_option("--out", bench.out_dir,
+                        "Output directory (created if needed): results.json, results.csv, summary.json, "
+                        "benchmarks_section.md, the reference cache");
+  bench_cmd->add_flag("--quick", bench.quick, "The small subset (under 3 minutes here), 3 timing rounds, 1 bake each");
+  bench_cmd->add_option("--configs", bench.configs,
+                        "Only these configurations of the full sweep, comma-separated ids (see --list)");
+  bench_cmd->add_flag("--list", bench.list, "Print the configurations (id, family, description) and exit");
+  bench_cmd->add_option("--repetitions", bench.repetitions,
+                        "Timing rounds, each timing every configuration and method once; the median is reported, 1..100 "
+                        "(default 9, --quick 3)");
+  bench_cmd->add_option("--bake-runs", bench.bake_runs, "Bakes per table configuration, best kept, 1..10 (default 3, --quick 1)");
+  bench_cmd->add_option("--device", bench.device, "OpenCL device: index or name substring (see `skylut devices`)");
+  bench_cmd->add_option("--tolerance", bench.tolerance, "Reference tolerance, [1e-12, 0.1]")->default_val(1e-8);
+  bench_cmd->add_option("--threads", bench.threads, "Reference worker threads (0: all cores)")->default_val(0);
+  bench_cmd->add_flag("--no-cache", bench.no_cache, "Neither read nor write the reference cache in --out");
+  bench_cmd->add_option("--plot-dir", bench.plot_dir,
+                        "Directory of bench_pareto.svg and bench_table_sizes.svg (default: --out)");
+  bench_cmd->add_option("--docs", bench.docs,
+                        "Markdown file whose section between <!-- skylut bench begin --> and <!-- skylut bench end --> "
+                        "is rewritten (e.g. docs/benchmarks.md); without it no document is touched");
+  bench_cmd->add_flag("--json", bench.json, "Print the summary (summary.json) on stdout");
+  bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -193,6 +221,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) run_check(check_dir, std::cout);
     if (*accuracy_cmd) run_accuracy(accuracy, std::cout, std::cerr);
     if (*render_cmd) run_render(render, std::cout, std::cerr);
+    if (*bench_cmd) run_bench(bench, std::cout, std::cerr);
     if (*eval_cmd) {
       if (alt->count() > 0) eval.geometry = geometry;
       run_eval(eval, std::cout, std::cerr);

@@ -123,6 +123,28 @@ struct RenderOptions {
 };
 void run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
 
+// `skylut bench` (docs/cli.md, docs/benchmarks.md): the sweep of table sizes, quadrature
+// nodes, ray-march steps and runtime methods; bake time, bytes, GPU cost and error per
+// configuration. run_bench validates every option before any work.
+struct BenchOptions {
+  AtmosphereSource atmosphere;          // default: --preset earth
+  std::filesystem::path out_dir;        // --out DIR: results.json, results.csv, summary.json, ...
+  bool quick = false;                   // --quick: the small subset, fewer repetitions
+  std::string configs;                  // --configs ID,ID,...: only these (of the full sweep)
+  bool list = false;                    // --list: print the configurations and exit
+  std::optional<int> repetitions;       // --repetitions: timing rounds (default 9, quick 3)
+  std::optional<int> bake_runs;         // --bake-runs: bakes per table (default 3, quick 1)
+  std::string device;                   // --device: OpenCL device (as `skylut bake`)
+  double tolerance = 1e-8;              // --tolerance of the reference
+  unsigned threads = 0;                 // --threads of the reference, 0: all cores
+  bool no_cache = false;                // --no-cache: neither read nor write DIR/reference-*.cache
+  std::filesystem::path plot_dir;       // --plot-dir: where the SVG plots go (default --out)
+  std::filesystem::path docs;           // --docs FILE: rewrite its generated section
+  bool json = false;                    // --json: the summary on stdout
+  bool quiet = false;                   // --quiet: no progress on stderr
+};
+void run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
+
 void run_presets(std::ostream& out);                          // one name per line
 void run_preset(const std::string& name, std::ostream& out);  // the preset's JSON
 

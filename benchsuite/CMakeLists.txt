@@ -1,0 +1,12 @@
+# The benchmark sweep behind `skylut bench` (include/skylut/bench_suite.hpp): configurations,
+# the measurement on the OpenCL and Vulkan devices, the analysis and the reports.
+add_library(skylut_benchsuite
+  src/configs.cpp
+  src/sweep.cpp
+  src/analysis.cpp
+  src/report.cpp)
+target_include_directories(skylut_benchsuite PUBLIC include)
+target_link_libraries(skylut_benchsuite
+  PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_lut_formats
+  PRIVATE skylut_render skylut_vulkan skylut_version nlohmann_json::nlohmann_json OpenSSL::Crypto
+          skylut_compile_options)
