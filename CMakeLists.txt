@@ -13,6 +13,7 @@ endif()
 option(SKYLUT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKYLUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKYLUT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SKYLUT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; docs/testing.md)" OFF)
 
 # Every dependency comes from a Debian 12 package (scripts/install_deps.sh lists them).
 # The ones the current code does not link yet are still required here, so that a machine
@@ -70,4 +71,7 @@ if(SKYLUT_BUILD_TESTS)
 endif()
 if(SKYLUT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SKYLUT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

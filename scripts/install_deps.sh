@@ -10,6 +10,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools
   libvulkan-dev mesa-vulkan-drivers vulkan-tools
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-15 libclang-common-15-dev  # .ci/fuzz.sh: clang and its libFuzzer runtime
 )
 missing=()
 for p in "${packages[@]}"; do

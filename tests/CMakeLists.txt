@@ -141,6 +141,9 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_render_tests_labels.cmake"
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_render_tests_labels.cmake")
 
+# Stress suite and fuzz-corpus replay (tests/stress/, docs/testing.md): label `stress`.
+add_subdirectory(stress)
+
 # The installed package as an engine gets it (tests/consumer/run_consumer_test.sh): install
 # into a temporary prefix, move it, check the package's components and pkg-config file, build
 # examples/consumer against it and compare its image with `skylut render`'s. Labels
