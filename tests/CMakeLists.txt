@@ -33,6 +33,17 @@ add_test(NAME unit.exr_reader_needs_openexr_only
          COMMAND skylut_exr_reader_only ${CMAKE_CURRENT_BINARY_DIR}/no_such_table.exr)
 set_tests_properties(unit.exr_reader_needs_openexr_only PROPERTIES LABELS unit WILL_FAIL FALSE
   PASS_REGULAR_EXPRESSION "no_such_table.exr: not a readable OpenEXR table")
+# The fuzzers' regression inputs through the header-only reader too: each is rejected by name
+# before OpenEXR sizes a buffer from its header. 256 MiB: the reader of a valid 8 x 4 table
+# peaks at a few MiB (ASan's shadow memory adds tens); without the check these took 1.9 GiB.
+file(GLOB _exr_regressions ${PROJECT_SOURCE_DIR}/fuzz/regressions/exr_table/*.exr)
+foreach(_input IN LISTS _exr_regressions)
+  get_filename_component(_name ${_input} NAME_WE)
+  add_test(NAME unit.exr_reader_rejects_${_name} COMMAND skylut_exr_reader_only ${_input} 256)
+  set_tests_properties(unit.exr_reader_rejects_${_name} PROPERTIES LABELS "unit;fuzz"
+    PASS_REGULAR_EXPRESSION "${_name}.exr: not a readable OpenEXR table"
+    FAIL_REGULAR_EXPRESSION "limit exceeded")
+endforeach()
 
 # Table files and baked directories (lut_formats/): OpenEXR I/O, hashes, manifest, check.
 add_executable(skylut_lut_tests test_lut_file.cpp)

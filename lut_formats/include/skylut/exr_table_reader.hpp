@@ -11,6 +11,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +31,9 @@ namespace skylut::exr_reader {
 inline constexpr int kSchemaVersion = 1;          // = skylut::lut::kSchemaVersion
 inline constexpr const char* kMapping = "skylut-bruneton-split-horizon";
 inline constexpr int kMappingVersion = 2;         // = skylut::lut::kMappingVersion
+// Largest size of one axis this reader accepts: 2^15 keeps width and height (products of two
+// axes) below 2^30 in int; real tables use at most a few hundred texels per axis.
+inline constexpr int kMaxAxisSize = 1 << 15;
 
 struct TableFile {
   std::string table;                  // "transmittance" or "scattering"
@@ -66,12 +72,144 @@ inline std::string string_attr(const Imf::Header& h, const std::string& path, co
   return attribute<Imf::StringAttribute>(h, path, name, "string").value();
 }
 
+// OpenEXR 3.1 sizes buffers from the header before anything can check it: a string attribute
+// that claims 2 GB is resized to 2 GB, an attribute of unknown type gets a buffer of its
+// claimed size, a data window of 2^31 lines an offset table of as many entries, a wide one line
+// buffers of its width (found by fuzz/fuzz_exr_table.cpp: 1.3-2 KB files took 2 GB). And it
+// reads a known type by its own length, not the declared one, so a declared size that
+// disagrees makes it read the following attributes from other bytes. So the header's
+// structure is checked against the file first: every attribute's declared size must be its
+// type's (OpenEXR 3.1's types: fixed sizes, a channel list ending exactly there, a preview of
+// 8 + 4 w h bytes, string-vector lengths inside it) and fit in the file, and so must the
+// line-offset table and the pixel data that the header implies (at deflate's best ratio,
+// 1032:1, for ZIP; the format allows only ZIP or no compression, docs/lut_format.md). A file
+// that OpenEXR itself writes always passes.
+// Returns "" when the structure is sound (or the file is not OpenEXR at all, which OpenEXR
+// itself then reports), else what is wrong.
+inline std::string header_structure_problem(const std::string& path) {
+  struct Problem {
+    std::string what;
+  };
+  auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
+  try {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::streamoff end_of_file = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+    if (end_of_file < 0) return {};  // unreadable or not a file: OpenEXR reports it
+    const std::uintmax_t file_size = static_cast<std::uintmax_t>(end_of_file);
+    in.seekg(0);
+    std::uintmax_t pos = 0;
+    auto bad = [](const std::string& what) { throw Problem{what}; };
+    auto read = [&](void* dst, std::uintmax_t n) {
+      if (pos + n > file_size || !in.read(static_cast<char*>(dst), static_cast<std::streamsize>(n)))
+        bad("the header ends early");
+      pos += n;
+    };
+    auto read_i32 = [&] {
+      unsigned char b[4];
+      read(b, 4);
+      return static_cast<std::int32_t>(std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 |
+                                       std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24);
+    };
+    auto read_name = [&] {
+      std::string name;
+      for (char ch = 0;;) {
+        read(&ch, 1);
+        if (ch == '\0') return name;
+        if (name.size() == 255) bad("a header name longer than 255 bytes");
+        name += ch;
+      }
+    };
+    if (read_i32() != 20000630) return {};  // not OpenEXR: OpenEXR reports it
+    const std::int32_t version = read_i32();
+    if ((version & 0xff) != 2 || (version & 0x1a00) != 0)  // tiled, deep or multi-part
+      bad("version field " + std::to_string(version) + ": not a single-part scanline image");
+    static const std::pair<const char*, int> fixed_sizes[] = {
+        {"box2i", 16},  {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"double", 8},
+        {"envmap", 1},  {"float", 4},  {"int", 4},             {"keycode", 28},    {"lineOrder", 1},
+        {"m33f", 36},   {"m33d", 72},  {"m44f", 64},           {"m44d", 128},      {"rational", 8},
+        {"tiledesc", 9}, {"timecode", 8}, {"v2i", 8},          {"v2f", 8},         {"v2d", 16},
+        {"v3i", 12},    {"v3f", 12},   {"v3d", 24},            {"deepImageState", 1}};
+    long long width = -1, lines = -1, bytes_per_pixel = 0;
+    int compression = -1;
+    for (std::string name = read_name(); !name.empty(); name = read_name()) {
+      const std::string type = read_name();
+      const std::int32_t size = read_i32();
+      const std::string what = "attribute " + quoted(name) + " of type " + quoted(type);
+      if (size < 0 || pos + std::uintmax_t(size) > file_size)
+        bad("attribute " + quoted(name) + " claims " + std::to_string(size) +
+            " bytes, beyond the end of the " + std::to_string(file_size) + "-byte file");
+      const std::uintmax_t end = pos + std::uintmax_t(size);
+      for (const auto& [t, n] : fixed_sizes)
+        if (type == t && size != n)
+          bad(what + " has size " + std::to_string(size) + "; expected " + std::to_string(n));
+      if (name == "dataWindow" && type == "box2i") {
+        const long long x0 = read_i32(), y0 = read_i32(), x1 = read_i32(), y1 = read_i32();
+        width = x1 - x0 + 1;
+        lines = y1 - y0 + 1;
+      } else if (name == "compression" && type == "compression") {
+        unsigned char c = 0;
+        read(&c, 1);
+        compression = c;
+      } else if (type == "chlist") {
+        for (std::string channel = read_name(); !channel.empty(); channel = read_name()) {
+          const std::int32_t pixel_type = read_i32();
+          unsigned char skip[4];
+          read(skip, 4);
+          (void)read_i32();  // x and y sampling
+          (void)read_i32();
+          bytes_per_pixel += pixel_type == 1 ? 2 : 4;  // HALF, else UINT or FLOAT
+          if (pos > end) break;
+        }
+        if (pos != end)
+          bad(what + " has size " + std::to_string(size) + "; its channels take " +
+              std::to_string(pos - (end - std::uintmax_t(size))));
+      } else if (type == "preview") {
+        const std::uint32_t w = std::uint32_t(read_i32()), h = std::uint32_t(read_i32());
+        const std::uintmax_t takes = 8 + 4 * std::uintmax_t(w) * h;
+        if (takes != std::uintmax_t(size))
+          bad(what + " has size " + std::to_string(size) + "; a " + std::to_string(w) + " x " +
+              std::to_string(h) + " preview takes " + std::to_string(takes));
+      } else if (type == "stringvector") {
+        while (pos < end) {
+          const std::int32_t n = read_i32();
+          if (n < 0 || pos + std::uintmax_t(n) > end)
+            bad(what + ": a string of " + std::to_string(n) + " bytes overruns the attribute");
+          in.seekg(static_cast<std::streamoff>(pos + std::uintmax_t(n)));
+          pos += std::uintmax_t(n);
+        }
+      }
+      if (pos > end) bad(what + " overruns its size");
+      in.seekg(static_cast<std::streamoff>(end));
+      pos = end;
+    }
+    if (width <= 0 || lines <= 0) return {};  // OpenEXR reports a missing or empty data window
+    // Lines per chunk (OpenEXR's): none and ZIPS 1, ZIP 16; the other compressions are not the
+    // format's, and no bound on their ratio would hold.
+    if (compression != 0 && compression != 2 && compression != 3)
+      bad("compression " + std::to_string(compression) + "; expected ZIP or none (docs/lut_format.md)");
+    const long long per_chunk = compression == 3 ? 16 : 1;
+    const long long chunks = (lines + per_chunk - 1) / per_chunk;
+    const double pixel_bytes = double(width) * double(lines) * double(bytes_per_pixel);
+    const double least =
+        double(pos) + 8.0 * double(chunks) + pixel_bytes / (compression == 0 ? 1.0 : 1032.0);
+    if (least > double(file_size))
+      bad("a " + std::to_string(width) + " x " + std::to_string(lines) + " image needs at least " +
+          std::to_string(static_cast<unsigned long long>(std::ceil(least))) + " bytes; the file has " + std::to_string(file_size));
+    return {};
+  } catch (const Problem& p) {
+    return p.what;
+  }
+}
+
 }  // namespace detail
 
 // Reads and checks one table file (transmittance.exr or scattering.exr).
 inline TableFile read_table_file(const std::string& path) {
   using detail::fail;
   TableFile t;
+  // Before OpenEXR sizes any buffer from the header (see header_structure_problem).
+  if (const std::string problem = detail::header_structure_problem(path); !problem.empty())
+    fail(path, "not a readable OpenEXR table: " + problem);
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& h = file.header();
@@ -93,9 +231,13 @@ inline TableFile read_table_file(const std::string& path) {
     const std::string row_order = detail::string_attr(h, path, "skylut:row_order");
     if (row_order != "first-scanline-is-row-0")
       fail(path, "skylut:row_order = \"" + row_order + "\"; expected \"first-scanline-is-row-0\"");
-    if (t.size_r < 2 || t.size_mu < 4 || t.size_mu % 2 != 0)
+    // Upper bounds keep every product below in int (the image must also fit in the file).
+    if (t.size_r < 2 || t.size_mu < 4 || t.size_mu % 2 != 0 || t.size_r > kMaxAxisSize ||
+        t.size_mu > kMaxAxisSize)
       fail(path, "skylut:size_r = " + std::to_string(t.size_r) + ", skylut:size_mu = " +
-                     std::to_string(t.size_mu) + "; expected size_r >= 2 and an even size_mu >= 4");
+                     std::to_string(t.size_mu) + "; expected size_r in [2, " +
+                     std::to_string(kMaxAxisSize) + "] and an even size_mu in [4, " +
+                     std::to_string(kMaxAxisSize) + "]");
     if (t.table == "transmittance") {
       t.width = t.size_mu;
       t.height = t.size_r;
@@ -104,9 +246,10 @@ inline TableFile read_table_file(const std::string& path) {
       t.size_mu_s = detail::int_attr(h, path, "skylut:size_mu_s");
       t.size_nu = detail::int_attr(h, path, "skylut:size_nu");
       t.mu_s_min = detail::double_attr(h, path, "skylut:mu_s_min");
-      if (t.size_mu_s < 2 || t.size_nu < 2)
+      if (t.size_mu_s < 2 || t.size_nu < 2 || t.size_mu_s > kMaxAxisSize || t.size_nu > kMaxAxisSize)
         fail(path, "skylut:size_mu_s = " + std::to_string(t.size_mu_s) + ", skylut:size_nu = " +
-                       std::to_string(t.size_nu) + "; expected >= 2 each");
+                       std::to_string(t.size_nu) + "; expected each in [2, " +
+                       std::to_string(kMaxAxisSize) + "]");
       t.width = t.size_nu * t.size_mu_s;
       t.height = t.size_r * t.size_mu;
       t.channels = {"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.G", "mie.B"};
