@@ -14,6 +14,7 @@ skylut_embed_files(OUT ${_gen} HEADER kernel_source.hpp NAMESPACE skylut::detail
 add_library(skylut_generator
   src/gauss_legendre.cpp
   src/texel_geometry.cpp
+  src/apply_profile.cpp
   src/kernel_source.cpp
   src/opencl_generator.cpp
   src/bake_directory.cpp

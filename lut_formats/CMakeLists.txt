@@ -8,7 +8,8 @@ add_library(skylut_lut_formats
   src/manifest.cpp
   src/check_directory.cpp
   src/describe.cpp
-  src/engine_tables.cpp)
+  src/engine_tables.cpp
+  src/scene_profile.cpp)
 # The CPU sampler (lut_formats/src/cpu_sampler.cpp) is written separately; it joins this
 # library as soon as it exists.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cpu_sampler.cpp)

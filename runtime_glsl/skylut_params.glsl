@@ -1,6 +1,6 @@
 // The parameter block: everything the runtime needs to know about the atmosphere and the
 // tables, filled by the engine from the baked files' metadata (lut_formats'
-// SkylutParamsBlock is the same struct in C++: upload its 128 bytes as they are). No table
+// SkylutParamsBlock is the same struct in C++: upload its 160 bytes as they are). No table
 // size or atmosphere constant is written in shader text.
 // Layout: each vec3 is followed by a float, so std140, std430 and scalar layouts coincide
 // and equal the C++ struct. Declare it, for example, as
@@ -22,16 +22,26 @@ struct SkylutParams {
     float mie_g;                                // Mie asymmetry parameter
     float mie_phase_model;                      // 0 Cornette-Shanks, 1 Henyey-Greenstein
     float sun_angular_radius_rad;               // sun disc, for skylut_sun_disc_radiance
-    float mu_s_min;                             // cosine of the largest sun zenith in the table
+    float mu_s_min;                             // cosine of the lowest sun the table holds
     float transmittance_size_mu;                // transmittance texture width, texels
     float transmittance_size_r;                 // transmittance texture height
     float scattering_size_r;                    // scattering 3D texture depth
     float scattering_size_mu;                   // scattering 3D texture height (even)
     float scattering_size_mu_s;                 // texels per view-sun slice
     float scattering_size_nu;                   // view-sun slices; width = size_nu * size_mu_s
-    float has_rayleigh;                         // 1 or 0
-    float has_mie;                              // 1 or 0
-    float reserved;                             // 0 (pads to 128 bytes)
+    float has_rayleigh;                         // 1 or 0: the atmosphere has the component
+    float has_mie;                              // 1 or 0 (ray-march only)
+    float scattering_has_rayleigh;              // 1 or 0: the scattering table holds it
+    // The scattering table's domain (docs/lut_format.md "Domain"; a scene profile's ranges):
+    // lookups outside it are clamped to it.
+    float scattering_altitude_min_m;
+    float scattering_altitude_max_m;
+    float scattering_x_mu_s_lo;                 // the sun axis's crop of the full axis
+    float scattering_x_mu_s_hi;                 // (skylut_sun_axis_lo / _hi; 0 and 1: full)
+    float scattering_has_mie;                   // 1 or 0: the scattering table holds it
+    float reserved0;                            // 0 (pads to 160 bytes)
+    float reserved1;
+    float reserved2;
 };
 
 #endif  // SKYLUT_PARAMS_GLSL

@@ -25,6 +25,11 @@ bool skylut_enter_atmosphere(SkylutParams p, inout float altitude_m, inout float
 {
     entry_m = 0.0;
     altitude_m = max(altitude_m, 0.0);
+#ifdef SKYLUT_CAMERA_INSIDE
+    // The scene profile's camera never leaves the atmosphere: no view-from-space path.
+    altitude_m = min(altitude_m, p.thickness_m);
+    return true;
+#else
     if (altitude_m <= p.thickness_m) return true;
     float R = p.bottom_radius_m;
     float t_in = skylut_distance_to_top_from_outside(R, p.thickness_m, altitude_m, mu);
@@ -36,6 +41,7 @@ bool skylut_enter_atmosphere(SkylutParams p, inout float altitude_m, inout float
     altitude_m = p.thickness_m;
     entry_m = t_in;
     return true;
+#endif
 }
 
 // Radiance of phase-weighted scattering (S_rayleigh, S_mie from skylut_scattering).

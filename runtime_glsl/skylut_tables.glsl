@@ -39,13 +39,14 @@ vec3 skylut_filter_3d(sampler3D tex, vec3 uvw, vec3 size)
 {
 #ifdef SKYLUT_MANUAL_FILTERING
     vec3 x = clamp(uvw * size - 0.5, vec3(0.0), size - 1.0);
-    vec3 i0 = min(floor(x), size - 2.0);
+    vec3 i0 = max(min(floor(x), size - 2.0), vec3(0.0));  // an axis of one texel: i0 = 0, f = 0
     vec3 f = x - i0;
     ivec3 i = ivec3(i0);
+    ivec3 dz = ivec3(0, 0, size.z > 1.0 ? 1 : 0);
     vec3 c00 = mix(texelFetch(tex, i, 0).rgb, texelFetch(tex, i + ivec3(1, 0, 0), 0).rgb, f.x);
     vec3 c10 = mix(texelFetch(tex, i + ivec3(0, 1, 0), 0).rgb, texelFetch(tex, i + ivec3(1, 1, 0), 0).rgb, f.x);
-    vec3 c01 = mix(texelFetch(tex, i + ivec3(0, 0, 1), 0).rgb, texelFetch(tex, i + ivec3(1, 0, 1), 0).rgb, f.x);
-    vec3 c11 = mix(texelFetch(tex, i + ivec3(0, 1, 1), 0).rgb, texelFetch(tex, i + ivec3(1, 1, 1), 0).rgb, f.x);
+    vec3 c01 = mix(texelFetch(tex, i + dz, 0).rgb, texelFetch(tex, i + dz + ivec3(1, 0, 0), 0).rgb, f.x);
+    vec3 c11 = mix(texelFetch(tex, i + dz + ivec3(0, 1, 0), 0).rgb, texelFetch(tex, i + dz + ivec3(1, 1, 0), 0).rgb, f.x);
     return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
 #else
     return texture(tex, uvw).rgb;
@@ -125,28 +126,56 @@ float skylut_ray_length_m(SkylutParams p, float altitude_m, float mu, bool hits_
 
 // Single scattering per unit solar irradiance, without phase, from (h, mu) to the end of the
 // ray, with the sun at mu_s and the view-sun cosine nu: S_rayleigh, S_mie per channel
-// (docs/lut_format.md "Decoding and radiance", the d / H factor applied).
+// (docs/lut_format.md "Decoding and radiance", the d / H factor applied). The altitude and the
+// sun are clamped to the table's domain ("Domain"; a scene profile's ranges). Compile-time
+// switches (define before including skylut.glsl; EngineTables::glsl_defines lists the ones a
+// baked directory allows): SKYLUT_FIXED_ALTITUDE and SKYLUT_FIXED_SUN skip the mapping of an
+// axis of one texel; SKYLUT_NO_MIE / SKYLUT_NO_RAYLEIGH skip a component the table does not
+// hold (its texture is then never read and may be any texture). Without them the same tables
+// work, at the cost of the mapping and a uniform branch.
 void skylut_scattering(SkylutParams p, sampler3D rayleigh_texture, sampler3D mie_texture,
                        float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                        out vec3 rayleigh, out vec3 mie)
 {
     float R = p.bottom_radius_m;
     float H = p.thickness_m;
+    float h = clamp(altitude_m, p.scattering_altitude_min_m, p.scattering_altitude_max_m);
     vec3 size = vec3(p.scattering_size_nu * p.scattering_size_mu_s, p.scattering_size_mu, p.scattering_size_r);
-    float w = skylut_tc_from_unit(skylut_x_r(R, H, altitude_m), p.scattering_size_r);
-    float v = skylut_v_mu(skylut_view_x(p, altitude_m, mu, hits_ground), p.scattering_size_mu, hits_ground);
-    float u_s = skylut_tc_from_unit(skylut_x_mu_s(R, H, altitude_m, mu_s), p.scattering_size_mu_s);
+#ifdef SKYLUT_FIXED_ALTITUDE
+    float w = 0.5;
+#else
+    float w = skylut_tc_from_unit(skylut_x_r_domain(R, h, p.scattering_altitude_min_m, p.scattering_altitude_max_m),
+                                  p.scattering_size_r);
+#endif
+    float v = skylut_v_mu(skylut_view_x(p, h, mu, hits_ground), p.scattering_size_mu, hits_ground);
+#ifdef SKYLUT_FIXED_SUN
+    float u_s = 0.5;
+#else
+    float u_s = skylut_tc_from_unit(skylut_x_mu_s_domain(R, H, h, mu_s, p.scattering_x_mu_s_lo, p.scattering_x_mu_s_hi),
+                                    p.scattering_size_mu_s);
+#endif
     float c = skylut_x_nu(mu, mu_s, nu) * (p.scattering_size_nu - 1.0);
     float k = clamp(floor(c), 0.0, p.scattering_size_nu - 2.0);
     float f = clamp(c - k, 0.0, 1.0);
     vec3 uvw0 = vec3((k + u_s) / p.scattering_size_nu, v, w);
     vec3 uvw1 = vec3((k + 1.0 + u_s) / p.scattering_size_nu, v, w);
-    float d_over_h = skylut_ray_length_m(p, altitude_m, mu, hits_ground) / H;
+    float d_over_h = skylut_ray_length_m(p, h, mu, hits_ground) / H;
     vec3 zero = vec3(SKYLUT_SCATTERING_ZERO);
-    vec3 s = exp(mix(skylut_filter_3d(rayleigh_texture, uvw0, size), skylut_filter_3d(rayleigh_texture, uvw1, size), f));
-    rayleigh = d_over_h * s * step(zero, s);
-    s = exp(mix(skylut_filter_3d(mie_texture, uvw0, size), skylut_filter_3d(mie_texture, uvw1, size), f));
-    mie = d_over_h * s * step(zero, s);
+    vec3 s;
+    rayleigh = vec3(0.0);
+    mie = vec3(0.0);
+#ifndef SKYLUT_NO_RAYLEIGH
+    if (p.scattering_has_rayleigh > 0.5) {
+        s = exp(mix(skylut_filter_3d(rayleigh_texture, uvw0, size), skylut_filter_3d(rayleigh_texture, uvw1, size), f));
+        rayleigh = d_over_h * s * step(zero, s);
+    }
+#endif
+#ifndef SKYLUT_NO_MIE
+    if (p.scattering_has_mie > 0.5) {
+        s = exp(mix(skylut_filter_3d(mie_texture, uvw0, size), skylut_filter_3d(mie_texture, uvw1, size), f));
+        mie = d_over_h * s * step(zero, s);
+    }
+#endif
 }
 
 #endif  // SKYLUT_TABLES_GLSL

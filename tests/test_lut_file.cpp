@@ -322,7 +322,7 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
   EXPECT_EQ(m.top_radius_m, 6460000.0);
   EXPECT_EQ(m.atmosphere_json, earth_json());
   EXPECT_EQ(m.mapping, "skylut-bruneton-split-horizon");
-  EXPECT_EQ(m.mapping_version, 2);
+  EXPECT_EQ(m.mapping_version, 3);
   EXPECT_EQ(m.generator_version, "0.1.0");
   EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
   EXPECT_EQ(m.samples, 96);
@@ -542,9 +542,14 @@ TEST_F(LutFile, RejectsUnknownTableAndMapping) {
   });
   expect_lut_error([&] { read_table(bad); }, {"skylut:mapping: \"linear\"; expected"});
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
-    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 3);
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 4);
   });
-  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 3; expected 2"});
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 4; expected 3"});
+  // Version 2 (before scene-profile domains) is rejected too: its readers would ignore a domain.
+  bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 2);
+  });
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 2; expected 3"});
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
     set_attr<Imf::StringAttribute>(raw.header, "skylut:row_order", std::string("flipped"));
   });
@@ -754,8 +759,11 @@ TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
   const Json& s = j["tables"]["scattering"];
   keys.clear();
   for (auto it = s.begin(); it != s.end(); ++it) keys.push_back(it.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"file", "width", "height", "sizes", "mu_s_min",
-                                            "precision", "bytes", "sha256", "content_hash"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"file", "width", "height", "sizes", "mu_s_min", "domain",
+                                            "components", "precision", "bytes", "sha256", "content_hash"}));
+  EXPECT_EQ(s["domain"]["altitude_m"], Json::array({0.0, 100000.0}));  // the full domain
+  EXPECT_EQ(s["domain"]["sun_zenith_deg"], Json::array({0.0, 180.0}));
+  EXPECT_EQ(s["components"], "rayleigh,mie");
   EXPECT_EQ(s["file"], "scattering.exr");
   EXPECT_EQ(s["width"], 10);
   EXPECT_EQ(s["height"], 12);
@@ -909,7 +917,7 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   EXPECT_EQ(t["top_radius_m"], 6460000.0);
   EXPECT_EQ(t["atmosphere"]["name"], "earth");
   EXPECT_EQ(t["mapping"], "skylut-bruneton-split-horizon");
-  EXPECT_EQ(t["mapping_version"], 2);
+  EXPECT_EQ(t["mapping_version"], 3);
   EXPECT_EQ(t["generator_version"], "0.1.0");
   EXPECT_EQ(t["quadrature"], "gauss-legendre-8-geometric");
   EXPECT_EQ(t["samples"], 48);

@@ -67,14 +67,48 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   }
   const ReferenceIntegrator& ref = *maybe_ref;
   if (c.count == 0) throw InputError("--count = 0; allowed: >= 1");
-  const auto set = accuracy_geometry_set(atm.bottom_radius_m, atm.thickness_m(), c.count);
+  // The domain: the scattering table's (a scene profile's ranges), suns at most 120 deg, or
+  // the ranges given.
+  double h0 = 0.0, h1 = atm.thickness_m(), s0 = 0.0, s1 = 120.0;
+  if (const lut::TableMetadata* m = sampler.scattering_metadata()) {
+    h0 = m->altitude_min_m;
+    h1 = m->altitude_top_m();
+    s0 = m->sun_zenith_min_deg;
+    s1 = std::min(m->sun_zenith_max_deg, 120.0);
+    s0 = std::min(s0, s1);
+  }
+  auto range = [](const std::string& flag, const std::string& text, double& lo, double& hi) {
+    if (text.empty()) return;
+    const auto comma = text.find(',');
+    try {
+      if (comma == std::string::npos) throw std::invalid_argument(text);
+      lo = std::stod(text.substr(0, comma));
+      hi = std::stod(text.substr(comma + 1));
+    } catch (const std::logic_error&) {
+      throw InputError(flag + " = '" + text + "'; expected MIN,MAX");
+    }
+    if (!(lo <= hi)) throw InputError(flag + " = '" + text + "'; expected MIN <= MAX");
+  };
+  range("--altitude-range", c.altitude_range, h0, h1);
+  range("--sun-zenith-range", c.sun_zenith_range, s0, s1);
+  if (h0 < 0.0 || h1 > atm.thickness_m())
+    throw InputError("--altitude-range: [" + std::to_string(h0) + ", " + std::to_string(h1) +
+                     "] m; allowed: within [0, " + std::to_string(atm.thickness_m()) + "]");
+  if (s0 < 0.0 || s1 > 180.0) throw InputError("--sun-zenith-range: allowed: within [0, 180] deg");
+  const auto set = domain_geometry_set(atm.bottom_radius_m, h0, h1, s0, s1, c.count);
+  // Radiance against the components the table holds (a profile may leave one out).
+  const bool with_rayleigh = !sampler.scattering_metadata() || sampler.scattering_metadata()->rayleigh;
+  const bool with_mie = !sampler.scattering_metadata() || sampler.scattering_metadata()->mie;
+  auto held = [&](const SkySample& r, int ch) {
+    return (with_rayleigh ? r.rayleigh[ch] : 0.0) + (with_mie ? r.mie[ch] : 0.0);
+  };
   std::function<void(std::size_t, std::size_t)> progress;
   if (!c.quiet)
     progress = [&err](std::size_t done, std::size_t total) {
       err << "accuracy: reference " << done << "/" << total << "\n" << std::flush;
     };
   const auto refs = evaluate_batch(ref, set, c.threads, progress);
-  const SkySample noon = ref.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});
+  const SkySample noon = ref.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});  // the floor: full sky
 
   // The transmittance of the geometry the sampler actually sees: altitude and view cosine
   // rounded to float as the sampler takes them (the view angle recovered from the float
@@ -109,11 +143,12 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
       double e_day = 0.0, e_all = 0.0;
       bool lit = false;
       for (int ch = 0; ch < 3; ++ch) {
-        if (r.radiance[ch] > 0.0) {
+        const double want = held(r, ch);
+        if (want > 0.0) {
           lit = true;
-          e_day = std::max(e_day, rel(s.radiance[ch], r.radiance[ch], 0.0));
+          e_day = std::max(e_day, rel(s.radiance[ch], want, 0.0));
         }
-        e_all = std::max(e_all, rel(s.radiance[ch], r.radiance[ch], 1e-4 * noon.radiance[ch]));
+        e_all = std::max(e_all, rel(s.radiance[ch], want, 1e-4 * noon.radiance[ch]));
       }
       if (g.sun_zenith_deg <= 90.0 && lit) day.add(e_day, g, i);
       all.add(e_all, g, i);
@@ -123,6 +158,7 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   nlohmann::ordered_json j;
   j["lut"] = c.lut_dir.string();
   j["geometries"] = set.size();
+  j["domain"] = {{"altitude_m", {h0, h1}}, {"sun_zenith_deg", {s0, s1}}};
   j["reference_tolerance"] = c.tolerance;
   j["reference_max_error_estimate"] = ref_error;
   if (sampler.has_transmittance()) {
@@ -147,7 +183,8 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
     out << buf;
   };
   out << "relative error of " << c.lut_dir.string() << " against the reference (tolerance "
-      << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries:\n";
+      << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries, altitudes ["
+      << h0 << ", " << h1 << "] m, sun zeniths [" << s0 << ", " << s1 << "] deg:\n";
   if (sampler.has_transmittance()) {
     line("transmittance", j["transmittance"]);
     line("transmittance, reference at float inputs", j["transmittance_at_float_inputs"]);
@@ -170,7 +207,7 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
       int ch = 0;  // the channel with the largest error
       double e_ch = -1.0;
       for (int k3 = 0; k3 < 3; ++k3) {
-        const double e_k = radiance ? rel(samples[i].radiance[k3], refs[i].radiance[k3], 1e-4 * noon.radiance[k3])
+        const double e_k = radiance ? rel(samples[i].radiance[k3], held(refs[i], k3), 1e-4 * noon.radiance[k3])
                                     : rel(samples[i].transmittance[k3], refs[i].transmittance[k3], 0.0);
         if (e_k > e_ch) {
           e_ch = e_k;
@@ -178,7 +215,7 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
         }
       }
       const double got = radiance ? samples[i].radiance[ch] : samples[i].transmittance[ch];
-      const double want = radiance ? refs[i].radiance[ch] : refs[i].transmittance[ch];
+      const double want = radiance ? held(refs[i], ch) : refs[i].transmittance[ch];
       char buf[256];
       std::snprintf(buf, sizeof buf, "  %.3e  %9.1f  %9.4f  %7.3f  %6.1f  %.4e  %.4e  %d\n", e, g.altitude_m,
                     g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg, got, want, ch);

@@ -36,28 +36,78 @@ std::vector<int> parse_size(const std::string& flag, const std::string& text, st
 
 }  // namespace
 
-void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
-  if (c.out_dir.empty()) throw InputError("--out DIR is required");
-  const Atmosphere atmosphere = load_atmosphere(c.atmosphere);
-  BakeOptions o;
-  o.transmittance = o.scattering = false;
-  std::stringstream list(c.tables);
-  for (std::string t; std::getline(list, t, ',');) {
-    if (t == "transmittance") o.transmittance = true;
-    else if (t == "scattering") o.scattering = true;
-    else throw InputError("--tables: unknown table '" + t + "'; allowed: transmittance, scattering");
+namespace {
+// "MIN,MAX" of a range flag.
+lut::Range parse_range(const std::string& flag, const std::string& text) {
+  const auto comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_a = 0, used_b = 0;
+    const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
+    const double lo = std::stod(a, &used_a), hi = std::stod(b, &used_b);
+    if (used_a != a.size() || used_b != b.size()) throw std::invalid_argument(text);
+    return {lo, hi};
+  } catch (const std::logic_error&) {
+    throw InputError(flag + " = '" + text + "'; expected MIN,MAX, e.g. 0,2000");
   }
+}
+}  // namespace
+
+lut::SceneProfile bake_profile(const BakeCommand& c) {
+  lut::SceneProfile p;
+  try {
+    p = lut::load_profile(c.profile);
+  } catch (const lut::ProfileError& e) {
+    throw InputError(std::string("--profile: ") + e.what());
+  }
+  if (c.altitude_m) p.altitude_m = lut::Range{*c.altitude_m, *c.altitude_m};
+  if (!c.altitude_range.empty()) p.altitude_m = parse_range("--altitude-range", c.altitude_range);
+  if (c.sun_zenith_deg) p.sun_zenith_deg = {*c.sun_zenith_deg, *c.sun_zenith_deg};
+  if (!c.sun_zenith_range.empty()) p.sun_zenith_deg = parse_range("--sun-zenith-range", c.sun_zenith_range);
+  if (!c.components.empty()) {
+    p.rayleigh = p.mie = false;
+    std::stringstream list(c.components);
+    for (std::string t; std::getline(list, t, ',');) {
+      if (t == "rayleigh") p.rayleigh = true;
+      else if (t == "mie") p.mie = true;
+      else throw InputError("--components: unknown component '" + t + "'; allowed: rayleigh, mie");
+    }
+  }
+  if (!c.tables.empty()) {
+    p.transmittance = p.scattering = false;
+    std::stringstream list(c.tables);
+    for (std::string t; std::getline(list, t, ',');) {
+      if (t == "transmittance") p.transmittance = true;
+      else if (t == "scattering") p.scattering = true;
+      else throw InputError("--tables: unknown table '" + t + "'; allowed: transmittance, scattering");
+    }
+  }
+  if (c.camera_inside) p.camera_leaves_atmosphere = false;
+  if (c.half) p.scattering_precision = lut::Precision::float16;
   if (!c.size_transmittance.empty()) {
     const auto v = parse_size("--size-transmittance", c.size_transmittance, 2, "MUxR, e.g. 256x64");
-    o.transmittance_size_mu = v[0];
-    o.transmittance_size_r = v[1];
+    p.transmittance_size_mu = v[0];
+    p.transmittance_size_r = v[1];
   }
   if (!c.size_scattering.empty()) {
     const auto v = parse_size("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU, e.g. 32x128x32x8");
-    o.scattering_size_r = v[0];
-    o.scattering_size_mu = v[1];
-    o.scattering_size_mu_s = v[2];
-    o.scattering_size_nu = v[3];
+    p.scattering_size_r = v[0];
+    p.scattering_size_mu = v[1];
+    p.scattering_size_mu_s = v[2];
+    p.scattering_size_nu = v[3];
+  }
+  return p;
+}
+
+void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
+  if (c.out_dir.empty()) throw InputError("--out DIR is required");
+  const Atmosphere atmosphere = load_atmosphere(c.atmosphere);
+  const lut::SceneProfile profile = bake_profile(c);
+  BakeOptions o;
+  try {
+    o = apply_profile(o, profile, atmosphere);
+  } catch (const lut::ProfileError& e) {
+    throw InputError(e.what());
   }
   if (c.samples) o.scattering_samples = *c.samples;
   if (c.transmittance_samples) o.transmittance_samples = *c.transmittance_samples;
@@ -66,7 +116,6 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     err << "bake: warning: --max-sun-zenith has no effect since table mapping 2 (docs/lut_format.md): "
            "every altitude's sun axis runs from its own horizon to the zenith\n";
   }
-  if (c.half) o.scattering_precision = lut::Precision::float16;
   if (c.no_compression) o.compression = lut::Compression::none;
   o.device = c.device;
   try {
@@ -103,7 +152,21 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     j["bake_kernel_s"] = t.transmittance_kernel_s + t.scattering_kernel_s;
     j["wall_s"] = t.wall_s;
     j["warnings"] = t.warnings;
+    j["profile"] = nlohmann::ordered_json::parse(o.profile_json);
     out << j.dump() << '\n';
+  }
+}
+
+void run_profiles(std::ostream& out) {
+  for (const auto& name : lut::builtin_profile_names())
+    out << name << "\t" << lut::builtin_profile(name).description << '\n';
+}
+
+void run_profile(const std::string& name, std::ostream& out) {
+  try {
+    out << nlohmann::ordered_json::parse(lut::profile_to_json(lut::load_profile(name))).dump(2) << '\n';
+  } catch (const lut::ProfileError& e) {
+    throw InputError(e.what());
   }
 }
 

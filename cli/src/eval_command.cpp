@@ -3,12 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
+#include <vector>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
 #include "skylut/cli_commands.hpp"
 #include "skylut/cpu_sampler.hpp"
+#include "skylut/number_text.hpp"
 
 namespace skylut::cli {
 namespace {
@@ -55,8 +58,29 @@ void add_lut_fields(nlohmann::ordered_json& j, const SkySample& ref, const lut::
     j["lut_rayleigh"] = rgb(s.rayleigh);
     j["lut_mie"] = rgb(s.mie);
     j["lut_radiance"] = rgb(s.radiance);
-    j["lut_rel_error"] = max_rel_error(s.radiance, ref.radiance);
-    if (s.sun_below_table) j["lut_note"] = "sun below skylut:mu_s_min (the top's horizon): camera in the planet's shadow, shadow-exit lookup";
+    // Against the components the table holds (a profile may leave one out, docs/profiles.md).
+    const lut::TableMetadata& m = *sampler.scattering_metadata();
+    Rgb want{};
+    for (int c = 0; c < 3; ++c) want[c] = (m.rayleigh ? ref.rayleigh[c] : 0.0) + (m.mie ? ref.mie[c] : 0.0);
+    j["lut_rel_error"] = max_rel_error(s.radiance, want);
+    std::vector<std::string> notes;
+    if (s.altitude_outside_domain)
+      notes.push_back("altitude outside the table's domain [" + number_text(m.altitude_min_m) + ", " +
+                      number_text(m.altitude_top_m()) + "] m: clamped");
+    if (s.sun_outside_domain)
+      notes.push_back("sun zenith outside the table's domain [" + number_text(m.sun_zenith_min_deg) +
+                      ", " + number_text(m.sun_zenith_max_deg) + "] deg: clamped");
+    if (s.shadow_exit_outside_domain)
+      notes.push_back("the shadow's exit lies outside the table's domain: clamped");
+    if (s.sun_below_table)
+      notes.push_back("sun below skylut:mu_s_min (the top's horizon): camera in the planet's shadow, shadow-exit lookup");
+    if (!m.rayleigh || !m.mie)
+      notes.push_back(std::string("table holds ") + m.components() + " only: lut_rel_error against that component");
+    if (!notes.empty()) {
+      std::string text;
+      for (const auto& n : notes) text += (text.empty() ? "" : "; ") + n;
+      j["lut_note"] = text;
+    }
   }
 }
 

@@ -84,9 +84,26 @@ int main(int argc, char** argv) {
       "bake", "Bake transmittance and single-scattering tables (OpenEXR) with OpenCL");
   add_atmosphere_options(*bake_cmd, bake.atmosphere);
   bake_cmd->add_option("--out", bake.out_dir, "Output directory (created if needed)")->required();
+  bake_cmd->add_option("--profile", bake.profile,
+                       "Scene profile: a built-in name (see `skylut profiles`) or a profile JSON file "
+                       "(docs/profiles.md); the flags below change it")
+      ->default_val("full");
   bake_cmd->add_option("--tables", bake.tables,
-                       "Comma-separated tables to bake: transmittance, scattering")
-      ->default_val("transmittance,scattering");
+                       "Comma-separated tables to bake: transmittance, scattering (default: the profile's)");
+  auto* bake_alt = bake_cmd->add_option("--altitude", bake.altitude_m,
+                                        "One fixed camera altitude, m: a 3D scattering table");
+  bake_cmd->add_option("--altitude-range", bake.altitude_range,
+                       "Camera altitudes MIN,MAX in m covered by the scattering table")
+      ->excludes(bake_alt);
+  auto* bake_sun = bake_cmd->add_option("--sun-zenith", bake.sun_zenith_deg,
+                                        "One fixed sun zenith angle, deg (with --altitude: a 2D sky table)");
+  bake_cmd->add_option("--sun-zenith-range", bake.sun_zenith_range,
+                       "Sun zenith angles MIN,MAX in deg covered by the scattering table")
+      ->excludes(bake_sun);
+  bake_cmd->add_option("--components", bake.components,
+                       "Scattering components to bake: rayleigh, mie (default: the profile's)");
+  bake_cmd->add_flag("--camera-inside", bake.camera_inside,
+                     "The camera never leaves the atmosphere (the runtime drops the view-from-space path)");
   bake_cmd->add_option("--size-transmittance", bake.size_transmittance,
                        "Transmittance table size MUxR (default 512x128; MU even)");
   bake_cmd->add_option("--size-scattering", bake.size_scattering,
@@ -104,6 +121,12 @@ int main(int argc, char** argv) {
                        "OpenCL device: index or name substring (see `skylut devices`)");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
   bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");
+
+  auto* profiles_cmd = app.add_subcommand("profiles", "List the built-in scene profiles (docs/profiles.md)");
+  std::string profile_name;
+  auto* profile_cmd = app.add_subcommand(
+      "profile", "Print a scene profile's JSON (a built-in name or a file; usable with bake --profile)");
+  profile_cmd->add_option("name", profile_name, "Built-in profile name or profile JSON file")->required();
 
   auto* devices_cmd = app.add_subcommand("devices", "List the OpenCL devices `bake --device` accepts");
 
@@ -129,6 +152,10 @@ int main(int argc, char** argv) {
   accuracy_cmd->add_option("--threads", accuracy.threads, "Worker threads (0: all cores)")
       ->default_val(0);
   accuracy_cmd->add_flag("--json", accuracy.json, "Machine-readable JSON");
+  accuracy_cmd->add_option("--altitude-range", accuracy.altitude_range,
+                           "Altitudes MIN,MAX of the geometry set, m (default: the scattering table's domain)");
+  accuracy_cmd->add_option("--sun-zenith-range", accuracy.sun_zenith_range,
+                           "Sun zeniths MIN,MAX of the geometry set, deg (default: the table's domain, at most 0,120)");
   accuracy_cmd->add_flag("--quiet,-q", accuracy.quiet, "No progress on stderr");
   accuracy_cmd->add_option("--worst", accuracy.worst, "List the N worst geometries per statistic")
       ->default_val(0);
@@ -205,6 +232,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "Print the summary (summary.json) on stdout");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress on stderr");
 
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -216,6 +244,8 @@ int main(int argc, char** argv) {
     if (*preset_cmd) run_preset(preset_name, std::cout);
     if (*set_cmd) run_geometry_set(set_options, std::cout);
     if (*bake_cmd) run_bake(bake, std::cout, std::cerr);
+    if (*profiles_cmd) run_profiles(std::cout);
+    if (*profile_cmd) run_profile(profile_name, std::cout);
     if (*devices_cmd) run_list_devices(std::cout);
     if (*info_cmd) run_info(info_path, info_json, std::cout);
     if (*check_cmd) run_check(check_dir, std::cout);

@@ -221,7 +221,7 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     tables = lut::load_engine_tables(o.lut_dir);
     const auto m = lut::read_manifest(o.lut_dir);
     atmosphere = parse_atmosphere_json(m.atmosphere_json, (o.lut_dir / lut::kManifestFile).string());
-    if (p.gpu.method != gpu::Method::raymarch && (!tables->transmittance || !tables->scattering_rayleigh))
+    if (p.gpu.method != gpu::Method::raymarch && (!tables->transmittance || (!tables->scattering_rayleigh && !tables->scattering_mie)))
       throw InputError("--lut = " + quoted(o.lut_dir.string()) +
                        ": --method lut needs the transmittance and scattering tables; this directory lacks one "
                        "(bake both, or use --method raymarch)");
@@ -286,7 +286,12 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
         err << "render: reference " << done << "/" << total << '\n' << std::flush;
       };
     const auto t0 = std::chrono::steady_clock::now();
-    comparison = render::compare_with_reference(reference, p.camera, p.sun, rendered, o.threads, progress);
+    // Against the components the tables hold (a profile may leave one out; the ray-march has both).
+    const bool tables_used = p.gpu.method != gpu::Method::raymarch;
+    const bool with_rayleigh = !tables_used || tables->params.scattering_has_rayleigh > 0.5f;
+    const bool with_mie = !tables_used || tables->params.scattering_has_mie > 0.5f;
+    comparison = render::compare_with_reference(reference, p.camera, p.sun, rendered, o.threads, progress,
+                                                with_rayleigh, with_mie);
     reference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     char line[256];
     const Geometry& g = comparison->max_at.geometry;

@@ -14,7 +14,7 @@ namespace {
 // quadrature rule, or the bake is refused before any work. Returns its sample count (0 if
 // there is no such table).
 int kept_table_samples(const fs::path& dir, const char* file, const std::string& atmosphere_json,
-                       const char* quadrature) {
+                       const char* quadrature, const std::string& profile_json) {
   const fs::path p = dir / file;
   std::error_code ec;
   if (!fs::exists(p, ec)) return 0;
@@ -28,6 +28,7 @@ int kept_table_samples(const fs::path& dir, const char* file, const std::string&
   const char* what = meta.atmosphere_json != atmosphere_json   ? "another atmosphere"
                      : meta.generator_version != kVersion       ? "another skylut version"
                      : meta.quadrature != quadrature            ? "another quadrature rule"
+                     : !lut::compatible_profiles(meta.profile_json, profile_json) ? "another scene profile"
                                                                 : nullptr;
   if (what)
     throw lut::LutError(p.string() + " was baked for " + std::string(what) +
@@ -41,9 +42,9 @@ BakeTiming bake_to_directory(const Atmosphere& atmosphere, const BakeOptions& op
   validate_bake_options(options);
   const std::string atmosphere_json = atmosphere_to_json(atmosphere);
   const int kept_transmittance_samples =
-      options.transmittance ? 0 : kept_table_samples(dir, lut::kTransmittanceFile, atmosphere_json, kQuadratureRule);
+      options.transmittance ? 0 : kept_table_samples(dir, lut::kTransmittanceFile, atmosphere_json, kQuadratureRule, options.profile_json);
   const int kept_scattering_samples =
-      options.scattering ? 0 : kept_table_samples(dir, lut::kScatteringFile, atmosphere_json, kQuadratureRule);
+      options.scattering ? 0 : kept_table_samples(dir, lut::kScatteringFile, atmosphere_json, kQuadratureRule, options.profile_json);
 
   const OpenClGenerator generator(options.device);
   BakedTables baked = generator.bake(atmosphere, options, progress);
@@ -59,6 +60,14 @@ BakeTiming bake_to_directory(const Atmosphere& atmosphere, const BakeOptions& op
   base.generator_version = kVersion;
   base.atmosphere_json = atmosphere_json;
   base.quadrature = kQuadratureRule;
+  // The profile, its tables being what the directory now holds (baked now or kept).
+  base.profile_json = options.profile_json;
+  if (!options.profile_json.empty()) {
+    lut::SceneProfile p = lut::parse_profile_json(options.profile_json, "the bake's profile");
+    p.transmittance = options.transmittance || kept_transmittance_samples > 0;
+    p.scattering = options.scattering || kept_scattering_samples > 0;
+    base.profile_json = lut::profile_to_json(p);
+  }
   // A table kept from an earlier bake keeps its own sample count in the manifest.
   base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
   base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;

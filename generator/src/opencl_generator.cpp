@@ -106,11 +106,11 @@ void validate_bake_options(const BakeOptions& o) {
   require(o.transmittance_size_mu % 2 == 0, "--size-transmittance (mu)",
           std::to_string(o.transmittance_size_mu), "an even number (two halves split at the horizon)");
   size("--size-transmittance (r)", o.transmittance_size_r, 2);
-  size("--size-scattering (r)", o.scattering_size_r, 2);
+  size("--size-scattering (r)", o.scattering_size_r, 1);
   size("--size-scattering (mu)", o.scattering_size_mu, 4);
   require(o.scattering_size_mu % 2 == 0, "--size-scattering (mu)",
           std::to_string(o.scattering_size_mu), "an even number (two halves split at the horizon)");
-  size("--size-scattering (mu_s)", o.scattering_size_mu_s, 2);
+  size("--size-scattering (mu_s)", o.scattering_size_mu_s, 1);
   size("--size-scattering (nu)", o.scattering_size_nu, 2);
   require(o.max_sun_zenith_deg > 90.0 && o.max_sun_zenith_deg < 180.0, "--max-sun-zenith",
           std::to_string(o.max_sun_zenith_deg), "90 < degrees < 180");
@@ -120,6 +120,15 @@ void validate_bake_options(const BakeOptions& o) {
             name, std::to_string(v), "a multiple of 8 from 8 to 192");
   require(o.transmittance || o.scattering, "--tables", "(none)",
           "transmittance, scattering or both");
+  require(o.rayleigh || o.mie, "--components", "(none)", "rayleigh, mie or both");
+  const bool fixed_altitude = o.altitude_max_m >= 0.0 && o.altitude_min_m == o.altitude_max_m;
+  require((o.scattering_size_r == 1) == fixed_altitude, "--size-scattering (r)",
+          std::to_string(o.scattering_size_r),
+          fixed_altitude ? "1 (the altitude is one value)" : ">= 2 (the altitude is a range)");
+  const bool fixed_sun = o.sun_zenith_min_deg == o.sun_zenith_max_deg;
+  require((o.scattering_size_mu_s == 1) == fixed_sun, "--size-scattering (mu_s)",
+          std::to_string(o.scattering_size_mu_s),
+          fixed_sun ? "1 (the sun zenith is one value)" : ">= 2 (the sun zenith is a range)");
   if (o.scattering) {
     const long long texels = 1LL * o.scattering_size_r * o.scattering_size_mu *
                              o.scattering_size_mu_s * o.scattering_size_nu;
@@ -236,7 +245,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   // so the lowest sun stored is the top's horizon (every sun below it leaves the whole
   // atmosphere in the planet's shadow as seen from the camera's zenith); o.max_sun_zenith_deg
   // no longer shapes the table.
-  const double mu_s_min = shared_f64::skylut_mu_s_min(atmosphere.bottom_radius_m, atmosphere.thickness_m());
+  // With a scene profile (docs/profiles.md) the lowest sun is also bounded by the domain: the
+  // horizon of its highest altitude, and its largest sun zenith.
+  const double h_min = o.altitude_min_m, h_max = o.altitude_max_m < 0.0 ? atmosphere.thickness_m() : o.altitude_max_m;
+  const double mu_s_lo = lut::sun_cosine(o.sun_zenith_max_deg), mu_s_hi = lut::sun_cosine(o.sun_zenith_min_deg);
+  const double mu_s_min = std::max(shared_f64::skylut_horizon_mu(atmosphere.bottom_radius_m, h_max), mu_s_lo);
   const auto gl = detail::gauss_legendre(kNodesPerSegment);
   std::vector<cl_float> gl_data;
   for (double v : gl.nodes) gl_data.push_back(static_cast<cl_float>(v));
@@ -261,6 +274,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     m.atmosphere_json = atmosphere_json;
     m.generator_version = kVersion;
     m.quadrature = kQuadratureRule;
+    m.profile_json = o.profile_json;
     return m;
   };
 
@@ -316,11 +330,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       const int width = nnu * nmus, height = nr * nmu;
       const std::size_t count = static_cast<std::size_t>(width) * height;
       std::vector<cl_float4> rows;
-      for (const auto& r : view_texels(atmosphere, nr, nmu))
+      for (const auto& r : view_texels(atmosphere, nr, nmu, h_min, h_max))
         rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
                          static_cast<cl_float>(r.length_m), 0.0f}});
       std::vector<cl_float> mu_s;
-      for (double v : scattering_mu_s(atmosphere, nr, nmus)) mu_s.push_back(static_cast<cl_float>(v));
+      for (double v : scattering_mu_s(atmosphere, nr, nmus, h_min, h_max, mu_s_lo, mu_s_hi)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
       cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
@@ -382,7 +396,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       }
       std::vector<cl_float4> ray(count), mie(count);
       q.enqueueReadBuffer(ray_buf, CL_TRUE, 0, count * sizeof(cl_float4), ray.data());
-      q.enqueueReadBuffer(mie_buf, CL_TRUE, 0, count * sizeof(cl_float4), mie.data());
+      if (o.mie) q.enqueueReadBuffer(mie_buf, CL_TRUE, 0, count * sizeof(cl_float4), mie.data());
 
       lut::Table table;
       table.meta = metadata(lut::TableKind::scattering);
@@ -393,13 +407,21 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       table.meta.mu_s_min = mu_s_min;
       table.meta.samples = o.scattering_samples;
       table.meta.precision = o.scattering_precision;
-      table.pixels.reserve(count * 6);
+      table.meta.altitude_min_m = h_min;
+      table.meta.altitude_max_m = h_max;
+      table.meta.sun_zenith_min_deg = o.sun_zenith_min_deg;
+      table.meta.sun_zenith_max_deg = o.sun_zenith_max_deg;
+      table.meta.rayleigh = o.rayleigh;
+      table.meta.mie = o.mie;
+      table.pixels.reserve(count * table.meta.channel_names().size());
       // Log-encoded: filtering ln S interpolates geometrically, exact for the exponential
       // fall-off with altitude and far better at the shadow's edge (docs/accuracy.md).
       auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, lut::kScatteringFloor))); };
       for (std::size_t i = 0; i < count; ++i) {
-        for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
-        for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_m[c] * mie[i].s[c]));
+        if (o.rayleigh)
+          for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
+        if (o.mie)
+          for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_m[c] * mie[i].s[c]));
       }
       out.scattering = std::move(table);
     }

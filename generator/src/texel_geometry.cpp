@@ -14,13 +14,14 @@ namespace {
 double unit_of_texel(int i, int n) { return n > 1 ? double(i) / double(n - 1) : 0.0; }
 }  // namespace
 
-std::vector<ViewTexel> view_texels(const Atmosphere& a, int size_r, int size_mu) {
+std::vector<ViewTexel> view_texels(const Atmosphere& a, int size_r, int size_mu, double h_min, double h_max) {
   const double R = a.bottom_radius_m, H = a.thickness_m();
+  if (h_max < 0.0) h_max = H;
   const int half = size_mu / 2;
   std::vector<ViewTexel> out;
   out.reserve(static_cast<std::size_t>(size_r) * size_mu);
   for (int i_r = 0; i_r < size_r; ++i_r) {
-    const double h = sm::skylut_altitude_from_x_r(R, H, unit_of_texel(i_r, size_r));
+    const double h = sm::skylut_altitude_from_x_r_domain(R, unit_of_texel(i_r, size_r), h_min, h_max);
     for (int i = 0; i < size_mu; ++i) {
       const bool ground = i >= half;
       const double x = unit_of_texel(ground ? i - half : i, half);
@@ -35,16 +36,20 @@ std::vector<ViewTexel> view_texels(const Atmosphere& a, int size_r, int size_mu)
   return out;
 }
 
-std::vector<double> scattering_mu_s(const Atmosphere& a, int size_r, int size_mu_s) {
+std::vector<double> scattering_mu_s(const Atmosphere& a, int size_r, int size_mu_s, double h_min,
+                                    double h_max, double mu_s_lo, double mu_s_hi) {
   const double R = a.bottom_radius_m, H = a.thickness_m();
+  if (h_max < 0.0) h_max = H;
+  const double x_lo = sm::skylut_sun_axis_lo(R, H, h_min, mu_s_lo), x_hi = sm::skylut_sun_axis_hi(R, H, h_max, mu_s_hi);
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(size_r) * size_mu_s);
   for (int i_r = 0; i_r < size_r; ++i_r) {
     // The altitude exactly as view_texels() computes it: the sun axis is relative to this
     // altitude's horizon (mapping version 2).
-    const double h = sm::skylut_altitude_from_x_r(R, H, unit_of_texel(i_r, size_r));
+    const double h = sm::skylut_altitude_from_x_r_domain(R, unit_of_texel(i_r, size_r), h_min, h_max);
     for (int i = 0; i < size_mu_s; ++i)
-      out.push_back(sm::skylut_mu_s_from_x(R, H, h, unit_of_texel(i, size_mu_s)));
+      out.push_back(mu_s_lo == mu_s_hi ? mu_s_hi  // a fixed sun: the sun itself
+                                       : sm::skylut_mu_s_from_x_domain(R, H, h, unit_of_texel(i, size_mu_s), x_lo, x_hi));
   }
   return out;
 }

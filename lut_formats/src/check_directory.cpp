@@ -61,6 +61,15 @@ BakedDirectory load_directory(const fs::path& dir) {
         fail(where, "skylut:mu_s_min: " + detail::format_number(meta.mu_s_min) +
                         "; expected " + detail::format_number(entry.meta.mu_s_min) +
                         " (skylut.json " + listed + ".mu_s_min)");
+      if (meta.altitude_min_m != entry.meta.altitude_min_m ||
+          meta.altitude_top_m() != entry.meta.altitude_top_m() ||
+          meta.sun_zenith_min_deg != entry.meta.sun_zenith_min_deg ||
+          meta.sun_zenith_max_deg != entry.meta.sun_zenith_max_deg)
+        fail(where, "skylut:altitude_*_m / skylut:sun_zenith_*_deg: the domain differs from skylut.json " +
+                        listed + ".domain");
+      if (meta.components() != entry.meta.components())
+        fail(where, "skylut:components: " + quote(meta.components()) + "; expected " +
+                        quote(entry.meta.components()) + " (skylut.json " + listed + ".components)");
     }
     if (meta.precision != entry.meta.precision)
       fail(where, std::string("skylut:precision: ") + to_string(meta.precision) +

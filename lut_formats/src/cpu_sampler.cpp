@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "skylut/engine_tables.hpp"
 #include "skylut_math/shared_math.hpp"
 
 namespace skylut::lut {
@@ -16,10 +17,11 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 // Texel-space position of texture coordinate u on an axis of n texels, as GL_LINEAR with
 // GL_CLAMP_TO_EDGE finds it: index i0 in [0, n-2] and the weight of texel i0 + 1, rounded to
 // 1/256 when emulating real GPUs' 8-bit filtering weights.
+// An axis of one texel (a scene profile's fixed altitude or sun) gives i0 = 0, f = 0.
 void locate(float u, int n, Filtering filtering, int& i0, float& f) {
   float x = std::clamp(u * static_cast<float>(n) - 0.5f, 0.0f, static_cast<float>(n - 1));
-  i0 = std::min(static_cast<int>(x), n - 2);
-  f = x - static_cast<float>(i0);
+  i0 = std::max(std::min(static_cast<int>(x), n - 2), 0);
+  f = n > 1 ? x - static_cast<float>(i0) : 0.0f;
   if (filtering == Filtering::gpu_8bit_weights) f = std::round(f * 256.0f) / 256.0f;
 }
 
@@ -113,18 +115,23 @@ std::array<float, 3> CpuSampler::cubic_optical_depth(float s_mu, float s_r, bool
 }
 
 // "Scattering table" / "Axes": 3D texture (size_nu * size_mu_s, size_mu, size_r), trilinear
-// inside one nu slice, nu interpolated by hand between slices k and k + 1.
+// inside one nu slice, nu interpolated by hand between slices k and k + 1; "Domain": the
+// altitude and sun axes over the table's domain, a camera outside it clamped to it.
 void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground,
                             std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
   const Table& s = *scattering_;
+  const TableMetadata& m = s.meta;
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
-  const int nr = s.meta.size_r, nmu = s.meta.size_mu, nmus = s.meta.size_mu_s, nnu = s.meta.size_nu;
-  const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r(R, H, h), float(nr));
+  const float h_lo = static_cast<float>(m.altitude_min_m), h_hi = static_cast<float>(m.altitude_top_m());
+  const auto sun_crop = scattering_sun_axis_bounds(m);  // "Domain": the crop of the sun axis
+  h = std::clamp(h, h_lo, h_hi);
+  const int nr = m.size_r, nmu = m.size_mu, nmus = m.size_mu_s, nnu = m.size_nu;
+  const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_domain(R, h, h_lo, h_hi), float(nr));
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
   // Mapping version 2: the sun coordinate is relative to this altitude's horizon.
-  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s(R, H, h, mu_s), float(nmus));
+  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop[0], sun_crop[1]), float(nmus));
   const float c_nu = sm::skylut_x_nu(mu, mu_s, nu) * float(nnu - 1);
   const int k = std::clamp(static_cast<int>(std::floor(c_nu)), 0, nnu - 2);
   const float f_nu = std::clamp(c_nu - float(k), 0.0f, 1.0f);
@@ -133,6 +140,7 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   float fy, fz;
   locate(v_mu, nmu, filtering_, y0, fy);
   locate(w_r, nr, filtering_, z0, fz);
+  const int z1 = std::min(z0 + 1, nr - 1);
   const int width = nnu * nmus;
   auto fetch3 = [&](float u, int channel) {
     int x0;
@@ -143,7 +151,8 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
     for (int dz = 0; dz < 2; ++dz)
       for (int dy = 0; dy < 2; ++dy) {
         const float wyz = (dz ? fz : 1 - fz) * (dy ? fy : 1 - fy);
-        sum += wyz * ((1 - fx) * texel(x0, y0 + dy, z0 + dz) + fx * texel(x0 + 1, y0 + dy, z0 + dz));
+        const int z = dz ? z1 : z0;
+        sum += wyz * ((1 - fx) * texel(x0, y0 + dy, z) + fx * texel(x0 + 1, y0 + dy, z));
       }
     return sum;
   };
@@ -156,9 +165,11 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   // Texels hold S H / d (scattering scaled to a ray as long as the atmosphere is thick):
   // multiply by this ray's length d over H.
   const float d = (ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu)) / H;
+  // "Channels": a component the profile left out is absent (its scattering is 0 here).
+  const int ray_channel = 0, mie_channel = m.rayleigh ? 3 : 0;
   for (int c = 0; c < 3; ++c) {
-    rayleigh[c] = d * decode((1 - f_nu) * fetch3(u0, c) + f_nu * fetch3(u1, c));
-    mie[c] = d * decode((1 - f_nu) * fetch3(u0, 3 + c) + f_nu * fetch3(u1, 3 + c));
+    rayleigh[c] = m.rayleigh ? d * decode((1 - f_nu) * fetch3(u0, ray_channel + c) + f_nu * fetch3(u1, ray_channel + c)) : 0.0f;
+    mie[c] = m.mie ? d * decode((1 - f_nu) * fetch3(u0, mie_channel + c) + f_nu * fetch3(u1, mie_channel + c)) : 0.0f;
   }
 }
 
@@ -166,7 +177,7 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
 // before the shadow's exit x, so S(camera -> end) = T(camera, x) S(x -> end), with S(x -> end)
 // looked up at x's altitude, zenith cosine and sun cosine (same nu, same half of the view
 // axis) and T from the optical depths of the camera and of x along the same ray.
-void CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bool ground,
+bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bool ground,
                                      std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
@@ -174,12 +185,12 @@ void CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
   const float t0 = sm::skylut_scattering_start(R, h, mu, mu_s, nu, d);
   if (!(t0 > 0.0f) || !transmittance_) {
     scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
-    return;
+    return true;
   }
   if (t0 >= d) {  // the whole ray is in the shadow
     rayleigh = {};
     mie = {};
-    return;
+    return true;
   }
   const float r = R + h;
   const float r_x = sm::skylut_radius_along_ray(R, h, mu, t0);
@@ -193,6 +204,10 @@ void CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
     rayleigh[c] *= t;
     mie[c] *= t;
   }
+  const TableMetadata& m = scattering_->meta;
+  // Slack 1e-5 on the cosine: the exit point's float geometry (a few ulps of terms ~1).
+  return h_x >= float(m.altitude_min_m) && h_x <= float(m.altitude_top_m()) &&
+         mu_s_x >= float(m.mu_s_lo()) - 1e-5f && mu_s_x <= float(m.mu_s_hi()) + 1e-5f;
 }
 
 SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
@@ -230,8 +245,13 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
   }
   if (scattering_) {
     out.sun_below_table = mu_s < static_cast<float>(scattering_->meta.mu_s_min);
+    // "Domain": report a lookup outside the table's ranges (clamped). Sun cosines compare with
+    // 4e-7 of slack: a few float ulps of cos, so a float cosine of a bound is inside.
+    const TableMetadata& m = scattering_->meta;
+    out.altitude_outside_domain = h < float(m.altitude_min_m) || h > float(m.altitude_top_m());
+    out.sun_outside_domain = mu_s < float(m.mu_s_lo()) - 4e-7f || mu_s > float(m.mu_s_hi()) + 4e-7f;
     std::array<float, 3> ray{}, mie{};
-    view_ray_scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
+    out.shadow_exit_outside_domain = !view_ray_scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
     const float p_r = sm::skylut_rayleigh_phase(nu);
     const float g = static_cast<float>(atmosphere_.mie_phase.g);
     const float p_m = atmosphere_.mie_phase.type == PhaseType::cornette_shanks

@@ -26,7 +26,13 @@ Json table_json(const fs::path& path, const TableMetadata& m) {
     j["size_mu_s"] = m.size_mu_s;
     j["size_nu"] = m.size_nu;
     j["mu_s_min"] = m.mu_s_min;
+    j["altitude_min_m"] = m.altitude_min_m;
+    j["altitude_max_m"] = m.altitude_top_m();
+    j["sun_zenith_min_deg"] = m.sun_zenith_min_deg;
+    j["sun_zenith_max_deg"] = m.sun_zenith_max_deg;
+    j["components"] = m.components();
   }
+  if (!m.profile_json.empty()) j["profile"] = Json::parse(m.profile_json);
   j["width"] = m.width();
   j["height"] = m.height();
   j["channels"] = m.channel_names();

@@ -2,6 +2,9 @@
 // (docs/glsl_api.md "What the engine uploads").
 #include "skylut/engine_tables.hpp"
 
+#include "skylut/scene_profile.hpp"
+#include "skylut_math/shared_math.hpp"
+
 namespace skylut::lut {
 namespace {
 
@@ -25,6 +28,13 @@ std::vector<float> rgba_from_channels(const Table& table, int first) {
 }
 
 }  // namespace
+
+std::array<float, 2> scattering_sun_axis_bounds(const TableMetadata& s) {
+  namespace sm = shared_f32;
+  const float R = f(s.bottom_radius_m), H = f(s.top_radius_m - s.bottom_radius_m);
+  return {sm::skylut_sun_axis_lo(R, H, f(s.altitude_min_m), f(s.mu_s_lo())),
+          sm::skylut_sun_axis_hi(R, H, f(s.altitude_top_m()), f(s.mu_s_hi()))};
+}
 
 SkylutParamsBlock make_params_block(const Atmosphere& a, const TableMetadata* t,
                                     const TableMetadata* s, double sun_angular_radius_rad) {
@@ -53,6 +63,13 @@ SkylutParamsBlock make_params_block(const Atmosphere& a, const TableMetadata* t,
     p.scattering_size_mu = f(s->size_mu);
     p.scattering_size_mu_s = f(s->size_mu_s);
     p.scattering_size_nu = f(s->size_nu);
+    p.scattering_has_rayleigh = s->rayleigh ? 1.0f : 0.0f;
+    p.scattering_has_mie = s->mie ? 1.0f : 0.0f;
+    p.scattering_altitude_min_m = f(s->altitude_min_m);
+    p.scattering_altitude_max_m = f(s->altitude_top_m());
+    const auto crop = scattering_sun_axis_bounds(*s);
+    p.scattering_x_mu_s_lo = crop[0];
+    p.scattering_x_mu_s_hi = crop[1];
   }
   return p;
 }
@@ -68,9 +85,29 @@ EngineTables make_engine_tables(const Atmosphere& atmosphere, const std::optiona
   }
   if (s) {
     const int w = s->meta.width(), h = s->meta.size_mu, d = s->meta.size_r;
-    out.scattering_rayleigh = EngineTexture{"scattering_rayleigh", 3, w, h, d, rgba_from_channels(*s, 0)};
-    out.scattering_mie = EngineTexture{"scattering_mie", 3, w, h, d, rgba_from_channels(*s, 3)};
+    const TableMetadata& m = s->meta;
+    if (m.rayleigh)
+      out.scattering_rayleigh = EngineTexture{"scattering_rayleigh", 3, w, h, d, rgba_from_channels(*s, 0)};
+    if (m.mie)
+      out.scattering_mie = EngineTexture{"scattering_mie", 3, w, h, d, rgba_from_channels(*s, m.rayleigh ? 3 : 0)};
+    if (!m.mie) out.glsl_defines.push_back("SKYLUT_NO_MIE");
+    if (!m.rayleigh) out.glsl_defines.push_back("SKYLUT_NO_RAYLEIGH");
+    if (m.size_r == 1) out.glsl_defines.push_back("SKYLUT_FIXED_ALTITUDE");
+    if (m.size_mu_s == 1) out.glsl_defines.push_back("SKYLUT_FIXED_SUN");
+    if (!m.profile_json.empty()) {
+      try {
+        if (!parse_profile_json(m.profile_json, "skylut:profile").camera_leaves_atmosphere)
+          out.glsl_defines.push_back("SKYLUT_CAMERA_INSIDE");
+      } catch (const ProfileError&) {  // a profile this version cannot read: no switch
+      }
+    }
   }
+  return out;
+}
+
+std::string EngineTables::glsl_define_lines() const {
+  std::string out;
+  for (const auto& d : glsl_defines) out += "#define " + d + "\n";
   return out;
 }
 

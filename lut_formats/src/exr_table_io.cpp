@@ -109,7 +109,18 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
     meta.size_mu_s = attrs.get_int("skylut:size_mu_s");
     meta.size_nu = attrs.get_int("skylut:size_nu");
     meta.mu_s_min = attrs.get_double("skylut:mu_s_min");
+    meta.altitude_min_m = attrs.get_double("skylut:altitude_min_m");
+    meta.altitude_max_m = attrs.get_double("skylut:altitude_max_m");
+    meta.sun_zenith_min_deg = attrs.get_double("skylut:sun_zenith_min_deg");
+    meta.sun_zenith_max_deg = attrs.get_double("skylut:sun_zenith_max_deg");
+    const std::string components = attrs.get_string("skylut:components");
+    meta.rayleigh = components == "rayleigh,mie" || components == "rayleigh";
+    meta.mie = components == "rayleigh,mie" || components == "mie";
+    if (!meta.rayleigh && !meta.mie)
+      fail(where, "skylut:components: " + quote(components) +
+                      "; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
   }
+  meta.profile_json = attrs.get_string("skylut:profile");
   meta.bottom_radius_m = attrs.get_double("skylut:bottom_radius_m");
   meta.top_radius_m = attrs.get_double("skylut:top_radius_m");
   meta.atmosphere_json = attrs.get_string("skylut:atmosphere");
@@ -257,6 +268,11 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
       header.insert("skylut:size_mu_s", Imf::IntAttribute(meta.size_mu_s));
       header.insert("skylut:size_nu", Imf::IntAttribute(meta.size_nu));
       header.insert("skylut:mu_s_min", Imf::DoubleAttribute(meta.mu_s_min));
+      header.insert("skylut:altitude_min_m", Imf::DoubleAttribute(meta.altitude_min_m));
+      header.insert("skylut:altitude_max_m", Imf::DoubleAttribute(meta.altitude_top_m()));
+      header.insert("skylut:sun_zenith_min_deg", Imf::DoubleAttribute(meta.sun_zenith_min_deg));
+      header.insert("skylut:sun_zenith_max_deg", Imf::DoubleAttribute(meta.sun_zenith_max_deg));
+      header.insert("skylut:components", Imf::StringAttribute(meta.components()));
     }
     header.insert("skylut:bottom_radius_m", Imf::DoubleAttribute(meta.bottom_radius_m));
     header.insert("skylut:top_radius_m", Imf::DoubleAttribute(meta.top_radius_m));
@@ -268,6 +284,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     header.insert("skylut:samples", Imf::IntAttribute(meta.samples));
     header.insert("skylut:precision", Imf::StringAttribute(to_string(meta.precision)));
     header.insert("skylut:row_order", Imf::StringAttribute(kRowOrder));
+    header.insert("skylut:profile", Imf::StringAttribute(meta.profile_json));
     header.insert("skylut:content_hash", Imf::StringAttribute(hash));
 
     Imf::FrameBuffer frame;

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "lut_internal.hpp"
+#include "skylut/scene_profile.hpp"
 
 namespace skylut::lut {
 namespace {
@@ -33,7 +34,12 @@ Json entry_to_json(const ManifestEntry& e) {
   j["width"] = m.width();
   j["height"] = m.height();
   j["sizes"] = sizes;
-  if (e.kind == TableKind::scattering) j["mu_s_min"] = m.mu_s_min;
+  if (e.kind == TableKind::scattering) {
+    j["mu_s_min"] = m.mu_s_min;
+    j["domain"] = Json{{"altitude_m", Json::array({m.altitude_min_m, m.altitude_top_m()})},
+                       {"sun_zenith_deg", Json::array({m.sun_zenith_min_deg, m.sun_zenith_max_deg})}};
+    j["components"] = m.components();
+  }
   j["precision"] = to_string(m.precision);
   j["bytes"] = e.bytes;
   j["sha256"] = e.sha256;
@@ -56,6 +62,13 @@ std::string manifest_text(const Manifest& m, const std::string& where) {
   j["generator_version"] = m.generator_version;
   j["atmosphere"] = atmosphere;
   j["tables"] = tables;
+  if (!m.profile_json.empty()) {
+    try {
+      j["profile"] = Json::parse(m.profile_json);
+    } catch (const Json::exception& e) {
+      fail(where, std::string("profile: not valid JSON (") + e.what() + ")");
+    }
+  }
   j["quadrature"] = Json{{"rule", m.quadrature},
                          {"transmittance_samples", m.transmittance_samples},
                          {"scattering_samples", m.scattering_samples}};
@@ -148,8 +161,24 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
     meta.size_mu_s = sizes.integer("mu_s", 1);
     meta.size_nu = sizes.integer("nu", 2);
     meta.mu_s_min = f.number("mu_s_min");
-    if (!(meta.mu_s_min >= -1.0 && meta.mu_s_min < 1.0))
-      f.wrong("mu_s_min", Json(meta.mu_s_min), "a value in [-1, 1)");
+    if (!(meta.mu_s_min >= -1.0 && meta.mu_s_min <= 1.0))
+      f.wrong("mu_s_min", Json(meta.mu_s_min), "a value in [-1, 1]");
+    const Fields domain = f.object("domain");
+    auto range = [&](const char* key, double& lo, double& hi) {
+      const Json& v = domain.get(key, "[min, max]");
+      if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
+          !(v[0].get<double>() <= v[1].get<double>()))
+        domain.wrong(key, v, "[min, max] with min <= max");
+      lo = v[0].get<double>();
+      hi = v[1].get<double>();
+    };
+    range("altitude_m", meta.altitude_min_m, meta.altitude_max_m);
+    range("sun_zenith_deg", meta.sun_zenith_min_deg, meta.sun_zenith_max_deg);
+    const std::string components = f.string("components");
+    meta.rayleigh = components == "rayleigh,mie" || components == "rayleigh";
+    meta.mie = components == "rayleigh,mie" || components == "mie";
+    if (!meta.rayleigh && !meta.mie)
+      f.wrong("components", Json(components), "\"rayleigh,mie\", \"rayleigh\" or \"mie\"");
   }
   (void)detail::pixel_count(meta, where);
   const int width = f.integer("width");
@@ -224,6 +253,9 @@ void check_agrees_with_manifest(const Manifest& manifest, const TableMetadata& m
   if (meta.quadrature != manifest.quadrature)
     fail(where, "skylut:quadrature: " + quote(meta.quadrature) + "; expected " +
                     quote(manifest.quadrature) + " (the manifest's quadrature.rule)");
+  if (!compatible_profiles(meta.profile_json, manifest.profile_json))
+    fail(where, "skylut:profile: " + quote(meta.profile_json) + "; expected " +
+                    quote(manifest.profile_json) + " (the manifest's profile)");
   const bool t = meta.kind == TableKind::transmittance;
   const int samples = t ? manifest.transmittance_samples : manifest.scattering_samples;
   if (meta.samples != samples)
@@ -315,6 +347,10 @@ Manifest read_manifest(const fs::path& dir) {
   m.quadrature = quadrature.string("rule");
   m.transmittance_samples = quadrature.integer("transmittance_samples", 0);
   m.scattering_samples = quadrature.integer("scattering_samples", 0);
+  if (const auto it = json.find("profile"); it != json.end()) {
+    if (!it->is_object()) top.wrong("profile", *it, "an object (docs/profiles.md)");
+    m.profile_json = it->dump();
+  }
 
   const Fields tables = top.object("tables");
   if (tables.json().empty())

@@ -47,7 +47,25 @@ int TableMetadata::height() const {
 std::vector<std::string> TableMetadata::channel_names() const {
   if (kind == TableKind::transmittance)
     return {"optical_depth.R", "optical_depth.G", "optical_depth.B"};
-  return {"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.G", "mie.B"};
+  std::vector<std::string> names;
+  if (rayleigh) names.insert(names.end(), {"rayleigh.R", "rayleigh.G", "rayleigh.B"});
+  if (mie) names.insert(names.end(), {"mie.R", "mie.G", "mie.B"});
+  return names;
+}
+
+double sun_cosine(double zenith_deg) {
+  if (zenith_deg <= 0.0) return 1.0;
+  if (zenith_deg >= 180.0) return -1.0;
+  if (zenith_deg == 90.0) return 0.0;
+  return std::cos(zenith_deg * (3.14159265358979323846 / 180.0));
+}
+
+double TableMetadata::altitude_top_m() const {
+  return altitude_max_m < 0.0 ? top_radius_m - bottom_radius_m : altitude_max_m;
+}
+
+std::string TableMetadata::components() const {
+  return rayleigh && mie ? "rayleigh,mie" : rayleigh ? "rayleigh" : mie ? "mie" : "";
 }
 
 namespace detail {
@@ -119,9 +137,11 @@ Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where
     check_positive_size("skylut:size_mu_s", meta.size_mu_s, where);
     if (meta.size_nu < 2)
       fail(where, "skylut:size_nu: " + std::to_string(meta.size_nu) + "; expected >= 2");
-    if (!std::isfinite(meta.mu_s_min) || meta.mu_s_min < -1.0 || meta.mu_s_min >= 1.0)
+    if (!std::isfinite(meta.mu_s_min) || meta.mu_s_min < -1.0 || meta.mu_s_min > 1.0)
       fail(where, "skylut:mu_s_min: " + format_number(meta.mu_s_min) +
-                      "; expected a finite value in [-1, 1)");
+                      "; expected a finite value in [-1, 1]");
+    if (!meta.rayleigh && !meta.mie)
+      fail(where, "skylut:components: \"\"; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
   }
   (void)pixel_count(meta, where);  // width/height/count fit
 
@@ -147,6 +167,25 @@ Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where
     fail(where, "skylut:top_radius_m: " + format_number(meta.top_radius_m) + "; expected " +
                     format_number(atmosphere.top_radius_m) +
                     " (top_radius_m of skylut:atmosphere)");
+  if (scattering) {  // the domain (docs/lut_format.md "Domain")
+    const double h0 = meta.altitude_min_m, h1 = meta.altitude_top_m(), top = atmosphere.thickness_m();
+    if (!std::isfinite(h0) || !std::isfinite(h1) || h0 < 0.0 || h1 < h0 || h1 > top)
+      fail(where, "skylut:altitude_min_m, skylut:altitude_max_m: " + format_number(h0) + ", " +
+                      format_number(h1) + "; expected 0 <= min <= max <= " + format_number(top) +
+                      " (the atmosphere's thickness)");
+    const double s0 = meta.sun_zenith_min_deg, s1 = meta.sun_zenith_max_deg;
+    if (!std::isfinite(s0) || !std::isfinite(s1) || s0 < 0.0 || s1 < s0 || s1 > 180.0)
+      fail(where, "skylut:sun_zenith_min_deg, skylut:sun_zenith_max_deg: " + format_number(s0) +
+                      ", " + format_number(s1) + "; expected 0 <= min <= max <= 180");
+    if ((meta.size_r == 1) != (h0 == h1))
+      fail(where, "skylut:size_r: " + std::to_string(meta.size_r) + " with altitudes [" +
+                      format_number(h0) + ", " + format_number(h1) +
+                      "]; expected 1 exactly when the altitude is one value");
+    if ((meta.size_mu_s == 1) != (s0 == s1))
+      fail(where, "skylut:size_mu_s: " + std::to_string(meta.size_mu_s) + " with sun zeniths [" +
+                      format_number(s0) + ", " + format_number(s1) +
+                      "]; expected 1 exactly when the sun zenith is one value");
+  }
 
   if (meta.generator_version.empty())
     fail(where, "skylut:generator_version: \"\"; expected the skylut version that baked it");

@@ -22,6 +22,13 @@ struct SplitMix64 {
 std::vector<Geometry> accuracy_geometry_set(double bottom_radius_m, double thickness_m,
                                             std::size_t count, double max_sun_zenith_deg,
                                             std::uint64_t seed) {
+  return domain_geometry_set(bottom_radius_m, 0.0, thickness_m, 0.0, max_sun_zenith_deg, count, seed);
+}
+
+std::vector<Geometry> domain_geometry_set(double bottom_radius_m, double altitude_min_m,
+                                          double altitude_max_m, double sun_zenith_min_deg,
+                                          double sun_zenith_max_deg, std::size_t count,
+                                          std::uint64_t seed) {
   SplitMix64 rng{seed};
   std::vector<Geometry> out;
   out.reserve(count);
@@ -29,7 +36,7 @@ std::vector<Geometry> accuracy_geometry_set(double bottom_radius_m, double thick
   for (std::size_t i = 0; i < count; ++i) {
     Geometry g;
     const double u = rng.uniform();
-    g.altitude_m = thickness_m * u * u;
+    g.altitude_m = altitude_min_m + (altitude_max_m - altitude_min_m) * u * u;
     if (rng.uniform() < 0.3) {
       // Horizon zenith angle: 90 deg + dip, cos(zenith) = -sqrt(h (2R + h)) / (R + h).
       const double h = g.altitude_m, R = bottom_radius_m;
@@ -38,7 +45,7 @@ std::vector<Geometry> accuracy_geometry_set(double bottom_radius_m, double thick
     } else {
       g.view_zenith_deg = 180.0 * rng.uniform();
     }
-    g.sun_zenith_deg = max_sun_zenith_deg * rng.uniform();
+    g.sun_zenith_deg = sun_zenith_min_deg + (sun_zenith_max_deg - sun_zenith_min_deg) * rng.uniform();
     g.azimuth_deg = 360.0 * rng.uniform();
     out.push_back(g);
   }

@@ -67,6 +67,9 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method) {
   std::vector<std::string> defines;
   if (method == Method::lut_manual) defines.push_back("SKYLUT_MANUAL_FILTERING");
   if (method == Method::raymarch) defines.push_back("SKYLUT_QUERY_RAYMARCH");
+  // The switches the tables allow (a scene profile's: fixed axes, a component left out).
+  if (method != Method::raymarch)
+    defines.insert(defines.end(), tables_.glsl_defines.begin(), tables_.glsl_defines.end());
   // The runtime's flattened 450 file after #version, then the query shader.
   const std::string source = "#version 450\n" + embedded("skylut_glsl450.glsl") + "\n" +
                              embedded("sky_queries.comp");
@@ -77,7 +80,7 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method) {
 QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options) {
   if (queries.empty()) return {};
   const bool needs_tables = options.method != Method::raymarch;
-  if (needs_tables && (!tables_.transmittance || !tables_.scattering_rayleigh))
+  if (needs_tables && (!tables_.transmittance || (!tables_.scattering_rayleigh && !tables_.scattering_mie)))
     throw std::invalid_argument("GpuSky: method '" + std::string(to_string(options.method)) +
                                 "' needs the transmittance and scattering tables");
   if (options.view_steps < 1 || options.light_steps < 1)

@@ -70,7 +70,8 @@ RenderedSky render_sky(gpu::GpuSky& sky, const Camera& camera, const Sun& sun,
 
 Comparison compare_with_reference(const ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
                                   const RenderedSky& rendered, unsigned threads,
-                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+                                  const std::function<void(std::size_t, std::size_t)>& progress,
+                                  bool rayleigh, bool mie) {
   Comparison c;
   c.error = FloatImage(camera.width_px, camera.height_px, 2);
   const SkySample noon = reference.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});
@@ -94,7 +95,7 @@ Comparison compare_with_reference(const ReferenceIntegrator& reference, const Ca
       const float* got = sky_image.at(ray.x_px, ray.y_px);
       double e = 0.0;
       for (int ch = 0; ch < 3; ++ch) {
-        const double want = ref.radiance[ch];
+        const double want = (rayleigh ? ref.rayleigh[ch] : 0.0) + (mie ? ref.mie[ch] : 0.0);
         const double floor = kErrorFloorOfNoon * c.noon_radiance[ch];
         // A NaN from the GPU must show as the worst error, not vanish in std::max.
         const double e_ch = std::isfinite(got[ch]) ? std::abs(got[ch] - want) / std::max(std::abs(want), floor)
@@ -108,7 +109,10 @@ Comparison compare_with_reference(const ReferenceIntegrator& reference, const Ca
       p[1] = 1.0f;
       if (i == 0 || e > c.max) {
         c.max = e;
-        c.max_at = {ray.x_px, ray.y_px, geometries[i - begin], {got[0], got[1], got[2]}, ref.radiance};
+        c.max_at = {ray.x_px, ray.y_px, geometries[i - begin], {got[0], got[1], got[2]},
+                    {(rayleigh ? ref.rayleigh[0] : 0.0) + (mie ? ref.mie[0] : 0.0),
+                     (rayleigh ? ref.rayleigh[1] : 0.0) + (mie ? ref.mie[1] : 0.0),
+                     (rayleigh ? ref.rayleigh[2] : 0.0) + (mie ? ref.mie[2] : 0.0)}};
       }
     }
   }

@@ -188,3 +188,71 @@ SKYLUT_FN skylut_real skylut_clamp_nu(skylut_real nu, skylut_real mu, skylut_rea
     skylut_real s = sqrt(max((SKYLUT_R(1.0) - mu * mu) * (SKYLUT_R(1.0) - mu_s * mu_s), SKYLUT_R(0.0)));
     return clamp(nu, mu * mu_s - s, mu * mu_s + s);
 }
+
+// --- Scene-profile domains of the scattering table (mapping version 3) ----------------------
+// A profile (docs/profiles.md) bakes the scattering table over a sub-range of the altitude and
+// sun axes. Each axis is the full axis above restricted to the domain and rescaled to [0, 1],
+// so the full domain (altitudes [0, H], sun cosines [-1, 1]) gives exactly the full axes. An
+// axis whose domain is one value has one texel (size 1: x is 0, the lookup is that slice).
+
+// Altitude axis over [h_min, h_max]: x = (rho(h) - rho(h_min)) / (rho(h_max) - rho(h_min)).
+SKYLUT_FN skylut_real skylut_x_r_domain(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                        skylut_real altitude_min_m, skylut_real altitude_max_m)
+{
+    skylut_real rho_min = skylut_rho(bottom_radius_m, altitude_min_m);
+    skylut_real span = skylut_rho(bottom_radius_m, altitude_max_m) - rho_min;
+    return span > SKYLUT_R(0.0)
+               ? clamp((skylut_rho(bottom_radius_m, altitude_m) - rho_min) / span, SKYLUT_R(0.0), SKYLUT_R(1.0))
+               : SKYLUT_R(0.0);
+}
+
+// Inverse: rho = rho(h_min) + x (rho(h_max) - rho(h_min)), h = skylut_altitude_from_rho(rho).
+SKYLUT_FN skylut_real skylut_altitude_from_x_r_domain(skylut_real bottom_radius_m, skylut_real x,
+                                                      skylut_real altitude_min_m, skylut_real altitude_max_m)
+{
+    skylut_real rho_min = skylut_rho(bottom_radius_m, altitude_min_m);
+    skylut_real rho_max = skylut_rho(bottom_radius_m, altitude_max_m);
+    return x <= SKYLUT_R(0.0) ? altitude_min_m
+         : x >= SKYLUT_R(1.0) ? altitude_max_m
+                              : skylut_altitude_from_rho(bottom_radius_m, rho_min + x * (rho_max - rho_min));
+}
+
+// Sun axis over sun cosines [mu_s_lo, mu_s_hi]: a crop [x_lo, x_hi] of the full sun axis,
+// the same for every altitude slice, so each slice keeps the full axis's meaning (its sun
+// relative to its own horizon) and trilinear filtering across slices stays as consistent as
+// in the full table. x_full(h, mu_s) grows with h for a fixed mu_s (the horizon drops), so the
+// crop holding every sun of the domain at every altitude of it is
+// x_lo = x_full(h_min, mu_s_lo), x_hi = x_full(h_max, mu_s_hi) (skylut_sun_axis_lo / _hi).
+// The full domain gives x_lo = 0, x_hi = 1 exactly: the full axis. A fixed sun has one texel
+// on the axis (its coordinate is then irrelevant; the generator bakes the fixed sun itself).
+SKYLUT_FN skylut_real skylut_sun_axis_lo(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                         skylut_real altitude_min_m, skylut_real mu_s_lo)
+{
+    return skylut_x_mu_s(bottom_radius_m, thickness_m, altitude_min_m, mu_s_lo);
+}
+
+SKYLUT_FN skylut_real skylut_sun_axis_hi(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                         skylut_real altitude_max_m, skylut_real mu_s_hi)
+{
+    return skylut_x_mu_s(bottom_radius_m, thickness_m, altitude_max_m, mu_s_hi);
+}
+
+// x = (x_full(h, mu_s) - x_lo) / (x_hi - x_lo), clamped to [0, 1].
+SKYLUT_FN skylut_real skylut_x_mu_s_domain(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                           skylut_real altitude_m, skylut_real mu_s,
+                                           skylut_real x_lo, skylut_real x_hi)
+{
+    skylut_real x = skylut_x_mu_s(bottom_radius_m, thickness_m, altitude_m, mu_s);
+    if (x_lo <= SKYLUT_R(0.0) && x_hi >= SKYLUT_R(1.0)) return x;
+    return x_hi > x_lo ? clamp((x - x_lo) / (x_hi - x_lo), SKYLUT_R(0.0), SKYLUT_R(1.0)) : SKYLUT_R(0.0);
+}
+
+// Inverse: mu_s = skylut_mu_s_from_x(x_lo + x (x_hi - x_lo)).
+SKYLUT_FN skylut_real skylut_mu_s_from_x_domain(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                                skylut_real altitude_m, skylut_real x,
+                                                skylut_real x_lo, skylut_real x_hi)
+{
+    if (x_lo <= SKYLUT_R(0.0) && x_hi >= SKYLUT_R(1.0))
+        return skylut_mu_s_from_x(bottom_radius_m, thickness_m, altitude_m, x);
+    return skylut_mu_s_from_x(bottom_radius_m, thickness_m, altitude_m, x_lo + x * (x_hi - x_lo));
+}

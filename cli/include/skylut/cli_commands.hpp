@@ -13,6 +13,7 @@
 
 #include "skylut/atmosphere.hpp"
 #include "skylut/reference.hpp"
+#include "skylut/scene_profile.hpp"
 
 namespace skylut::cli {
 
@@ -65,7 +66,14 @@ void run_geometry_set(const GeometrySetOptions& options, std::ostream& out);
 struct BakeCommand {
   AtmosphereSource atmosphere;
   std::filesystem::path out_dir;
-  std::string tables = "transmittance,scattering";  // --tables
+  std::string tables;                               // --tables ("": the profile's)
+  std::string profile = "full";                     // --profile NAME|FILE (docs/profiles.md)
+  std::optional<double> altitude_m;                 // --altitude: one fixed camera altitude
+  std::string altitude_range;                       // --altitude-range MIN,MAX (m)
+  std::optional<double> sun_zenith_deg;             // --sun-zenith: one fixed sun
+  std::string sun_zenith_range;                     // --sun-zenith-range MIN,MAX (deg)
+  std::string components;                           // --components rayleigh,mie ("": the profile's)
+  bool camera_inside = false;                       // --camera-inside: never above the top
   std::string size_transmittance;                   // --size-transmittance MUxR
   std::string size_scattering;                      // --size-scattering RxMUxMU_SxNU
   std::optional<int> samples;                       // --samples (absent: default)
@@ -79,6 +87,10 @@ struct BakeCommand {
 };
 void run_bake(const BakeCommand& command, std::ostream& out, std::ostream& err);
 void run_list_devices(std::ostream& out);
+// The profile a bake command asks for: --profile with the flags that change it applied.
+lut::SceneProfile bake_profile(const BakeCommand& command);
+void run_profiles(std::ostream& out);                          // `skylut profiles`
+void run_profile(const std::string& name, std::ostream& out);  // `skylut profile NAME|FILE`
 
 void run_info(const std::filesystem::path& path, bool json, std::ostream& out);
 // Prints "DIR: valid ..." and returns normally, or throws lut::LutError with the reason.
@@ -92,6 +104,10 @@ struct AccuracyCommand {
   bool json = false;
   bool quiet = false;
   std::size_t worst = 0;     // --worst: list this many worst geometries per statistic
+  // The geometry set's domain, "MIN,MAX": default the scattering table's (suns capped at 120
+  // deg), e.g. to measure the full table inside a profile's domain.
+  std::string altitude_range;  // --altitude-range, m
+  std::string sun_zenith_range;  // --sun-zenith-range, deg
 };
 void run_accuracy(const AccuracyCommand& command, std::ostream& out, std::ostream& err);
 

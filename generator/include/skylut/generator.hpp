@@ -13,6 +13,7 @@
 
 #include "skylut/atmosphere.hpp"
 #include "skylut/lut_file.hpp"
+#include "skylut/scene_profile.hpp"
 
 namespace skylut {
 
@@ -44,7 +45,21 @@ struct BakeOptions {
   lut::Compression compression = lut::Compression::zip;
   std::string device;                        // "" default; an index from list_devices() or a
                                              // case-insensitive substring of the device name
+  // The scattering table's domain and components (docs/profiles.md; set by apply_profile).
+  // A one-value range has one texel on its axis (its size must be 1).
+  double altitude_min_m = 0.0;
+  double altitude_max_m = -1.0;              // < 0: the top of the atmosphere
+  double sun_zenith_min_deg = 0.0;
+  double sun_zenith_max_deg = 180.0;
+  bool rayleigh = true;                      // components of the scattering table
+  bool mie = true;
+  std::string profile_json;                  // recorded in the tables and the manifest
 };
+
+// `base` with a scene profile applied: validates the profile against the atmosphere
+// (lut::validate_profile, throws lut::ProfileError) and sets the tables, domain, components,
+// precision and the sizes the profile names (a fixed axis gets size 1).
+BakeOptions apply_profile(BakeOptions base, const lut::SceneProfile& profile, const Atmosphere& atmosphere);
 
 // Throws std::invalid_argument naming the option (as the CLI spells it), value and range.
 void validate_bake_options(const BakeOptions& options);

@@ -19,11 +19,17 @@ struct ViewTexel {
                      // cannot get it at grazing rays (the tangent texel would lose ~500 m)
 };
 // Index i_r * size_mu + i_mu (the transmittance table's pixel y * width + x).
-std::vector<ViewTexel> view_texels(const Atmosphere& atmosphere, int size_r, int size_mu);
+// The altitude axis covers [altitude_min_m, altitude_max_m] (a scene profile's domain; < 0:
+// the top), one texel at altitude_min_m if size_r is 1.
+std::vector<ViewTexel> view_texels(const Atmosphere& atmosphere, int size_r, int size_mu,
+                                   double altitude_min_m = 0.0, double altitude_max_m = -1.0);
 
 // mu_s per (i_r, i_mu_s), index i_r * size_mu_s + i_mu_s: the sun axis is relative to each
 // altitude's horizon (mapping version 2), so every altitude slice has its own sun cosines.
-std::vector<double> scattering_mu_s(const Atmosphere& atmosphere, int size_r, int size_mu_s);
+// The domain as for view_texels, and sun cosines [mu_s_lo, mu_s_hi].
+std::vector<double> scattering_mu_s(const Atmosphere& atmosphere, int size_r, int size_mu_s,
+                                    double altitude_min_m = 0.0, double altitude_max_m = -1.0,
+                                    double mu_s_lo = -1.0, double mu_s_hi = 1.0);
 
 // nu of slice i_nu, clamped to what mu and mu_s allow.
 double scattering_nu(int i_nu, int size_nu, double mu, double mu_s);

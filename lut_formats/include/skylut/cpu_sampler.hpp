@@ -32,6 +32,11 @@ struct SampledSky {
   bool sun_below_table = false;       // sun below skylut:mu_s_min (the top's horizon, mapping 2):
                                       // the camera is in the shadow, answered by the shadow-exit
                                       // step, not by a clamped lookup
+  // Outside the scattering table's domain (a scene profile's ranges, docs/lut_format.md
+  // "Domain"): the lookup was clamped to the nearest altitude / sun zenith of the domain.
+  bool altitude_outside_domain = false;
+  bool sun_outside_domain = false;
+  bool shadow_exit_outside_domain = false;  // the twilight step's lookup at the shadow's exit
   Rgb transmittance{1, 1, 1};         // camera to the ray's end (needs the transmittance table)
   Rgb rayleigh{}, mie{}, radiance{};  // phase and solar irradiance applied (needs scattering)
 };
@@ -67,11 +72,13 @@ class CpuSampler {
   // for a camera in the planet's shadow, scattering() at the shadow's exit point times the
   // transmittance from the camera to it (docs/lut_format.md, "A sampler, step by step";
   // skylut_scattering_start). Without a transmittance table it is scattering().
-  void view_ray_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+  // Returns false if the shadow's exit lies outside the table's domain (clamped lookup).
+  bool view_ray_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
 
   bool has_transmittance() const { return transmittance_.has_value(); }
   bool has_scattering() const { return scattering_.has_value(); }
+  const TableMetadata* scattering_metadata() const { return scattering_ ? &scattering_->meta : nullptr; }
   const Atmosphere& atmosphere() const { return atmosphere_; }
 
  private:

@@ -3,6 +3,7 @@
 // from a baked directory or from tables in memory; depends on OpenEXR only (no GPU code).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -30,7 +31,7 @@ struct SkylutParamsBlock {
   float mie_g;                          // asymmetry parameter of the Mie phase
   float mie_phase_model;                // 0 Cornette-Shanks, 1 Henyey-Greenstein
   float sun_angular_radius_rad;         // for skylut_sun_disc_radiance (engine's choice)
-  float mu_s_min;                       // scattering table: cosine of the largest sun zenith
+  float mu_s_min;                       // scattering table: cosine of the lowest sun it holds
   float transmittance_size_mu;          // transmittance texture width (texels, as float)
   float transmittance_size_r;           // transmittance texture height
   float scattering_size_r;              // scattering 3D texture depth
@@ -39,9 +40,16 @@ struct SkylutParamsBlock {
   float scattering_size_nu;             // slices along the width (width = size_nu * size_mu_s)
   float has_rayleigh;                   // 1 if the atmosphere has a Rayleigh component, else 0
   float has_mie;                        // 1 if the atmosphere has a Mie component, else 0
-  float reserved;                       // 0; pads the block to a multiple of 16 bytes (std140)
+  float scattering_has_rayleigh;        // 1 if the scattering table holds Rayleigh, else 0
+  // The scattering table's domain (docs/lut_format.md "Domain"): lookups are clamped to it.
+  float scattering_altitude_min_m;
+  float scattering_altitude_max_m;
+  float scattering_x_mu_s_lo;           // the sun axis's crop of the full axis
+  float scattering_x_mu_s_hi;           // (scattering_sun_axis_bounds; 0 and 1: full)
+  float scattering_has_mie;             // 1 if the scattering table holds Mie, else 0
+  float reserved[3];                    // 0; pads the block to a multiple of 16 bytes (std140)
 };
-static_assert(sizeof(SkylutParamsBlock) == 128, "must match runtime_glsl/skylut_params.glsl");
+static_assert(sizeof(SkylutParamsBlock) == 160, "must match runtime_glsl/skylut_params.glsl");
 
 // The Sun's mean angular radius seen from the Earth, 0.2666 deg (959.6 arcsec).
 inline constexpr double kSunAngularRadiusRad = 4.6524e-3;
@@ -61,9 +69,19 @@ struct EngineTexture {
 struct EngineTables {
   SkylutParamsBlock params{};
   std::optional<EngineTexture> transmittance;        // sampler2D, .rgb optical depth
-  std::optional<EngineTexture> scattering_rayleigh;  // sampler3D, .rgb ln(S H / d)
-  std::optional<EngineTexture> scattering_mie;       // sampler3D, .rgb ln(S H / d)
+  std::optional<EngineTexture> scattering_rayleigh;  // sampler3D, .rgb ln(S H / d); absent
+  std::optional<EngineTexture> scattering_mie;       // if the profile left the component out
+  // The runtime's compile-time switches that the tables allow (docs/glsl_api.md "Scene
+  // profiles"): SKYLUT_NO_MIE / SKYLUT_NO_RAYLEIGH (component not baked), SKYLUT_FIXED_ALTITUDE,
+  // SKYLUT_FIXED_SUN (one-texel axes), SKYLUT_CAMERA_INSIDE (the profile's camera never leaves
+  // the atmosphere). Define each before including skylut.glsl.
+  std::vector<std::string> glsl_defines;
+  std::string glsl_define_lines() const;  // "#define NAME\n" for each
 };
+
+// The sun axis's crop [x_lo, x_hi] of the full axis (docs/lut_format.md "Domain"), computed
+// in float from the float-rounded bounds as every sampler must: skylut_sun_axis_lo / _hi.
+std::array<float, 2> scattering_sun_axis_bounds(const TableMetadata& scattering);
 
 // Values of the parameter block for an atmosphere and the table sizes (0 for absent tables).
 SkylutParamsBlock make_params_block(const Atmosphere& atmosphere, const TableMetadata* transmittance,

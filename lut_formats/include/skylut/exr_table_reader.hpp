@@ -30,7 +30,7 @@ namespace skylut::exr_reader {
 
 inline constexpr int kSchemaVersion = 1;          // = skylut::lut::kSchemaVersion
 inline constexpr const char* kMapping = "skylut-bruneton-split-horizon";
-inline constexpr int kMappingVersion = 2;         // = skylut::lut::kMappingVersion
+inline constexpr int kMappingVersion = 3;         // = skylut::lut::kMappingVersion
 // Largest size of one axis this reader accepts: 2^15 keeps width and height (products of two
 // axes) below 2^30 in int; real tables use at most a few hundred texels per axis.
 inline constexpr int kMaxAxisSize = 1 << 15;
@@ -40,6 +40,12 @@ struct TableFile {
   int size_r = 0, size_mu = 0;        // both tables
   int size_mu_s = 0, size_nu = 0;     // scattering only
   double mu_s_min = 0.0;              // scattering only (informational since mapping 2)
+  // Scattering only (mapping 3, docs/lut_format.md "Domain"): the altitude and sun-zenith
+  // ranges of the table (min == max: one texel on that axis) and the components stored.
+  double altitude_min_m = 0.0, altitude_max_m = 0.0;
+  double sun_zenith_min_deg = 0.0, sun_zenith_max_deg = 180.0;
+  bool rayleigh = true, mie = true;
+  std::string profile_json;           // the scene profile that baked it ("" none)
   double bottom_radius_m = 0.0, top_radius_m = 0.0;
   std::string atmosphere_json;        // the full atmosphere (docs/atmosphere_format.md)
   int width = 0, height = 0;          // image size: see docs/lut_format.md for the packing
@@ -232,13 +238,16 @@ inline TableFile read_table_file(const std::string& path) {
     if (row_order != "first-scanline-is-row-0")
       fail(path, "skylut:row_order = \"" + row_order + "\"; expected \"first-scanline-is-row-0\"");
     // Upper bounds keep every product below in int (the image must also fit in the file).
-    if (t.size_r < 2 || t.size_mu < 4 || t.size_mu % 2 != 0 || t.size_r > kMaxAxisSize ||
+    t.profile_json = detail::string_attr(h, path, "skylut:profile");
+    if (t.size_r < 1 || t.size_mu < 4 || t.size_mu % 2 != 0 || t.size_r > kMaxAxisSize ||
         t.size_mu > kMaxAxisSize)
       fail(path, "skylut:size_r = " + std::to_string(t.size_r) + ", skylut:size_mu = " +
-                     std::to_string(t.size_mu) + "; expected size_r in [2, " +
+                     std::to_string(t.size_mu) + "; expected size_r in [1, " +
                      std::to_string(kMaxAxisSize) + "] and an even size_mu in [4, " +
                      std::to_string(kMaxAxisSize) + "]");
     if (t.table == "transmittance") {
+      if (t.size_r < 2)
+        fail(path, "skylut:size_r = " + std::to_string(t.size_r) + "; a transmittance table has >= 2 altitudes");
       t.width = t.size_mu;
       t.height = t.size_r;
       t.channels = {"optical_depth.R", "optical_depth.G", "optical_depth.B"};
@@ -246,13 +255,28 @@ inline TableFile read_table_file(const std::string& path) {
       t.size_mu_s = detail::int_attr(h, path, "skylut:size_mu_s");
       t.size_nu = detail::int_attr(h, path, "skylut:size_nu");
       t.mu_s_min = detail::double_attr(h, path, "skylut:mu_s_min");
-      if (t.size_mu_s < 2 || t.size_nu < 2 || t.size_mu_s > kMaxAxisSize || t.size_nu > kMaxAxisSize)
+      if (t.size_mu_s < 1 || t.size_nu < 2 || t.size_mu_s > kMaxAxisSize || t.size_nu > kMaxAxisSize)
         fail(path, "skylut:size_mu_s = " + std::to_string(t.size_mu_s) + ", skylut:size_nu = " +
-                       std::to_string(t.size_nu) + "; expected each in [2, " +
-                       std::to_string(kMaxAxisSize) + "]");
+                       std::to_string(t.size_nu) + "; expected size_mu_s in [1, " +
+                       std::to_string(kMaxAxisSize) + "], size_nu in [2, " + std::to_string(kMaxAxisSize) + "]");
+      t.altitude_min_m = detail::double_attr(h, path, "skylut:altitude_min_m");
+      t.altitude_max_m = detail::double_attr(h, path, "skylut:altitude_max_m");
+      t.sun_zenith_min_deg = detail::double_attr(h, path, "skylut:sun_zenith_min_deg");
+      t.sun_zenith_max_deg = detail::double_attr(h, path, "skylut:sun_zenith_max_deg");
+      if ((t.size_r == 1) != (t.altitude_min_m == t.altitude_max_m) ||
+          (t.size_mu_s == 1) != (t.sun_zenith_min_deg == t.sun_zenith_max_deg))
+        fail(path, "skylut:size_r / skylut:size_mu_s: an axis has one texel exactly when its range "
+                   "(skylut:altitude_*_m, skylut:sun_zenith_*_deg) is one value");
+      const std::string components = detail::string_attr(h, path, "skylut:components");
+      t.rayleigh = components == "rayleigh,mie" || components == "rayleigh";
+      t.mie = components == "rayleigh,mie" || components == "mie";
+      if (!t.rayleigh && !t.mie)
+        fail(path, "skylut:components = \"" + components + "\"; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
       t.width = t.size_nu * t.size_mu_s;
       t.height = t.size_r * t.size_mu;
-      t.channels = {"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.G", "mie.B"};
+      t.channels.clear();
+      if (t.rayleigh) t.channels.insert(t.channels.end(), {"rayleigh.R", "rayleigh.G", "rayleigh.B"});
+      if (t.mie) t.channels.insert(t.channels.end(), {"mie.R", "mie.G", "mie.B"});
     } else {
       fail(path, "skylut:table = \"" + t.table + "\"; expected \"transmittance\" or \"scattering\"");
     }

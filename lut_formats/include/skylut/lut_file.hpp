@@ -14,7 +14,9 @@ namespace skylut::lut {
 
 inline constexpr int kSchemaVersion = 1;
 inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
-inline constexpr int kMappingVersion = 2;
+// Version 3: the scattering table's altitude and sun axes cover a scene profile's domain
+// (docs/lut_format.md "Domain"); the full domain is version 2's mapping.
+inline constexpr int kMappingVersion = 3;
 inline constexpr const char* kRowOrder = "first-scanline-is-row-0";
 inline constexpr const char* kTransmittanceFile = "transmittance.exr";
 inline constexpr const char* kScatteringFile = "scattering.exr";
@@ -24,6 +26,10 @@ inline constexpr const char* kManifestFile = "skylut.json";
 // values below kScatteringZero are exact zeros (fully shadowed rays).
 inline constexpr double kScatteringFloor = 1e-30;
 inline constexpr double kScatteringZero = 1e-25;
+
+// cos of a sun zenith angle in degrees, exact at 0, 90 and 180 (the domain's bounds as the
+// generator and every sampler compute them, docs/lut_format.md "Domain").
+double sun_cosine(double zenith_deg);
 
 // Every problem with a table file or directory: the message names the file and the attribute,
 // channel, size or texel at fault.
@@ -46,6 +52,17 @@ struct TableMetadata {
   int size_mu_s = 0;            // scattering only
   int size_nu = 0;              // scattering only
   double mu_s_min = -0.5;       // scattering only
+  // Scattering only: the domain of the altitude and sun axes (docs/lut_format.md "Domain") and
+  // the components stored. An altitude_max_m below 0 means the top of the atmosphere (what
+  // write_table writes); read tables always hold the value. min == max: one texel on that axis.
+  double altitude_min_m = 0.0;
+  double altitude_max_m = -1.0;
+  double sun_zenith_min_deg = 0.0;
+  double sun_zenith_max_deg = 180.0;
+  bool rayleigh = true;
+  bool mie = true;
+  // Both tables: the scene profile that baked them (docs/profiles.md), as JSON; "" for none.
+  std::string profile_json;
   double bottom_radius_m = 0.0;
   double top_radius_m = 0.0;
   std::string atmosphere_json;  // canonical atmosphere JSON
@@ -60,6 +77,10 @@ struct TableMetadata {
   int width() const;   // transmittance: size_mu;  scattering: size_nu * size_mu_s
   int height() const;  // transmittance: size_r;   scattering: size_r * size_mu
   std::vector<std::string> channel_names() const;  // in spec order
+  double altitude_top_m() const;  // altitude_max_m, or the thickness when it is below 0
+  std::string components() const;  // "rayleigh,mie", "rayleigh" or "mie" (skylut:components)
+  double mu_s_lo() const { return sun_cosine(sun_zenith_max_deg); }  // sun cosines of the domain
+  double mu_s_hi() const { return sun_cosine(sun_zenith_min_deg); }
 };
 
 // A table in memory: `pixels` holds width * height * channels floats, row-major, row 0 first
@@ -120,6 +141,7 @@ struct Manifest {
   std::string quadrature;
   int transmittance_samples = 0;
   int scattering_samples = 0;
+  std::string profile_json;  // the scene profile (docs/profiles.md); "" when none is recorded
 };
 
 // Builds the manifest from the table files present in `dir` (reads their headers, hashes

@@ -20,4 +20,13 @@ std::vector<Geometry> accuracy_geometry_set(double bottom_radius_m, double thick
                                             double max_sun_zenith_deg = 120.0,
                                             std::uint64_t seed = 20261213);
 
+// The same construction inside a domain (a scene profile's, docs/profiles.md): altitudes
+// h_min + (h_max - h_min) u^2, sun zenith uniform over [sun_min, sun_max]; the view directions
+// and azimuths as above. With h_min = 0, h_max = thickness, sun [0, max] it is exactly
+// accuracy_geometry_set.
+std::vector<Geometry> domain_geometry_set(double bottom_radius_m, double altitude_min_m,
+                                          double altitude_max_m, double sun_zenith_min_deg,
+                                          double sun_zenith_max_deg, std::size_t count = 10000,
+                                          std::uint64_t seed = 20261213);
+
 }  // namespace skylut

@@ -57,9 +57,12 @@ struct Comparison {
 inline constexpr double kErrorFloorOfNoon = 1e-4;
 
 // Per pixel: max over channels of |rendered - reference| / max(reference, 1e-4 x noon), on
-// the sky radiance (no sun disc). `progress(done, total)` as evaluate_batch calls it.
+// the sky radiance (no sun disc). `progress(done, total)` as evaluate_batch calls it. The
+// reference holds the components the image shows (`rayleigh`, `mie`: a scene profile's tables
+// may leave one out, docs/profiles.md).
 Comparison compare_with_reference(const ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
                                   const RenderedSky& rendered, unsigned threads = 0,
-                                  const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                  const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                  bool rayleigh = true, bool mie = true);
 
 }  // namespace skylut::render

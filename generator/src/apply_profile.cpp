@@ -1,0 +1,36 @@
+// Scene profiles into bake options (docs/profiles.md).
+#include "skylut/generator.hpp"
+
+namespace skylut {
+
+BakeOptions apply_profile(BakeOptions o, const lut::SceneProfile& p, const Atmosphere& atmosphere) {
+  lut::validate_profile(p, atmosphere);
+  const lut::Range h = p.altitudes(atmosphere);
+  o.transmittance = p.transmittance;
+  o.scattering = p.scattering;
+  o.altitude_min_m = h.min;
+  o.altitude_max_m = h.max;
+  o.sun_zenith_min_deg = p.sun_zenith_deg.min;
+  o.sun_zenith_max_deg = p.sun_zenith_deg.max;
+  o.rayleigh = p.rayleigh;
+  o.mie = p.mie;
+  o.scattering_precision = p.scattering_precision;
+  auto size = [](int from_profile, int& option) {
+    if (from_profile > 0) option = from_profile;
+  };
+  size(p.transmittance_size_mu, o.transmittance_size_mu);
+  size(p.transmittance_size_r, o.transmittance_size_r);
+  size(p.scattering_size_r, o.scattering_size_r);
+  size(p.scattering_size_mu, o.scattering_size_mu);
+  size(p.scattering_size_mu_s, o.scattering_size_mu_s);
+  size(p.scattering_size_nu, o.scattering_size_nu);
+  // A fixed axis has one texel; a range keeps at least two.
+  if (h.fixed()) o.scattering_size_r = 1;
+  else if (o.scattering_size_r == 1) o.scattering_size_r = BakeOptions{}.scattering_size_r;
+  if (p.sun_zenith_deg.fixed()) o.scattering_size_mu_s = 1;
+  else if (o.scattering_size_mu_s == 1) o.scattering_size_mu_s = BakeOptions{}.scattering_size_mu_s;
+  o.profile_json = lut::profile_to_json(p);
+  return o;
+}
+
+}  // namespace skylut
