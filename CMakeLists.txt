@@ -14,6 +14,7 @@ option(SKYLUT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKYLUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SKYLUT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SKYLUT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; docs/testing.md)" OFF)
+option(SKYLUT_BUILD_VIEWER "Build `skylut view` (GLFW, Dear ImGui, OpenGL 3.3; off with a message if missing)" ON)
 
 # Every dependency comes from a Debian 12 package (scripts/install_deps.sh lists them).
 # The ones the current code does not link yet are still required here, so that a machine
@@ -61,6 +62,9 @@ add_subdirectory(generator)
 add_subdirectory(gpu_vulkan)
 add_subdirectory(render)
 add_subdirectory(benchsuite)
+if(SKYLUT_BUILD_VIEWER)
+  add_subdirectory(viewer)  # before cli/, which links skylut_viewer when it exists
+endif()
 add_subdirectory(cli)
 # After every library: the export sets, package config, pkg-config file and docs.
 include(cmake/SkylutPackage.cmake)

@@ -11,6 +11,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-15 libclang-common-15-dev  # .ci/fuzz.sh: clang and its libFuzzer runtime
+  libglfw3-dev libimgui-dev libstb-dev libgl-dev xvfb  # skylut view (viewer/) and its display tests
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -154,6 +154,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 
 # Stress suite and fuzz-corpus replay (tests/stress/, docs/testing.md): label `stress`.
 add_subdirectory(stress)
+add_subdirectory(viewer)  # `skylut view` (tests/viewer/): labels viewer, unit, gl
 
 # The installed package as an engine gets it (tests/consumer/run_consumer_test.sh): install
 # into a temporary prefix, move it, check the package's components and pkg-config file, build

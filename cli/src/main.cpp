@@ -8,6 +8,9 @@
 #include "skylut/generator.hpp"
 #include "skylut/lut_file.hpp"
 #include "skylut/version.hpp"
+#ifdef SKYLUT_HAVE_VIEWER
+#include "skylut/viewer.hpp"
+#endif
 
 namespace {
 
@@ -232,6 +235,38 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "Print the summary (summary.json) on stdout");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress on stderr");
 
+#ifdef SKYLUT_HAVE_VIEWER
+  skylut::viewer::ViewerOptions view;
+  auto* view_cmd = app.add_subcommand(
+      "view", "Interactive sky viewer (OpenGL 3.3 window, parameter panel, background re-bakes); headless "
+              "with --frames/--script/--screenshot under Xvfb (docs/viewer.md)");
+  auto* view_preset = view_cmd->add_option("--preset", view.preset, "Embedded atmosphere preset (default earth)");
+  auto* view_file = view_cmd->add_option("--atmosphere", view.atmosphere, "Atmosphere JSON file");
+  auto* view_lut = view_cmd->add_option("--lut", view.lut_dir, "Start with this baked directory's tables");
+  view_preset->excludes(view_file)->excludes(view_lut);
+  view_file->excludes(view_lut);
+  view_cmd->add_option("--width", view.width, "Window width, pixels, 16..8192")->default_val(1280);
+  view_cmd->add_option("--height", view.height, "Window height, pixels, 16..8192")->default_val(720);
+  view_cmd->add_option("--frames", view.frames, "Exit after N frames (0: run until the window is closed)")
+      ->default_val(0);
+  view_cmd->add_option("--screenshot", view.screenshot, "PNG written after the last frame (needs --frames)");
+  view_cmd->add_option("--script", view.script, "Timed events: parameter changes, keys, actions (docs/viewer.md)");
+  view_cmd->add_option("--log", view.log_file, "Log file (default $XDG_STATE_HOME/skylut/view.log or "
+                                               "~/.local/state/skylut/view.log)");
+  view_cmd->add_option("--screenshot-dir", view.screenshot_dir, "Directory of F12/P screenshots")->default_val(".");
+  view_cmd->add_option("--size-transmittance", view.size_transmittance, "Bake size MUxR (default 512x128)");
+  view_cmd->add_option("--size-scattering", view.size_scattering, "Bake size RxMUxMU_SxNU (default 32x80x40x13)");
+  view_cmd->add_option("--device", view.device, "OpenCL device: index or name substring (see `skylut devices`)");
+  view_cmd->add_option("--sun-elevation", view.sun_elevation_deg, "Sun elevation at start, deg, [-90, 90]")
+      ->default_val(10.0);
+  view_cmd->add_option("--sun-azimuth", view.sun_azimuth_deg, "Sun azimuth at start, deg, [-360, 360]")
+      ->default_val(0.0);
+  view_cmd->add_option("--exposure", view.exposure_ev, "Exposure, EV, [-16, 16]")->default_val(0.0);
+  view_cmd->add_option("--mode", view.mode, "lut | raymarch | error")->default_val("lut");
+  view_cmd->add_flag("--no-ui", view.hide_ui, "Start with the panels hidden (F1 toggles)");
+  bool view_no_vsync = false;
+  view_cmd->add_flag("--no-vsync", view_no_vsync, "Swap without waiting for the display (frame-time measurements)");
+#endif
 
   try {
     app.parse(argc, argv);
@@ -239,6 +274,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+#ifdef SKYLUT_HAVE_VIEWER
+  if (*view_cmd) {
+    view.vsync = !view_no_vsync;
+    return skylut::viewer::run_viewer(view);  // prints its own errors; exit codes in viewer.hpp
+  }
+#endif
   try {
     if (*presets_cmd) run_presets(std::cout);
     if (*preset_cmd) run_preset(preset_name, std::cout);

@@ -1,0 +1,120 @@
+#include "bake_worker.hpp"
+
+#include <chrono>
+
+namespace skylut::viewer {
+
+BakeWorker::BakeWorker(BakeOptions options) : options_(std::move(options)) {
+  validate_bake_options(options_);  // refuse bad sizes before the window opens
+  thread_ = std::thread([this] { loop(); });
+}
+
+BakeWorker::~BakeWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  // A bake in flight finishes first (the generator has no cancel); at most one bake's time.
+  thread_.join();
+}
+
+std::uint64_t BakeWorker::request_tables(const Atmosphere& atmosphere) {
+  std::lock_guard lock(mutex_);
+  next_tables_ = Request{++last_id_, atmosphere, std::nullopt};
+  wake_.notify_all();
+  return last_id_;
+}
+
+std::uint64_t BakeWorker::request_directory(const Atmosphere& atmosphere, const std::filesystem::path& dir) {
+  std::lock_guard lock(mutex_);
+  next_directory_ = Request{++last_id_, atmosphere, dir};
+  wake_.notify_all();
+  return last_id_;
+}
+
+std::optional<BakeResult> BakeWorker::poll() {
+  std::lock_guard lock(mutex_);
+  if (done_.empty()) return std::nullopt;
+  BakeResult r = std::move(done_.front());
+  done_.erase(done_.begin());
+  return r;
+}
+
+bool BakeWorker::wait_idle(double timeout_s) {
+  std::unique_lock lock(mutex_);
+  return idle_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                        [this] { return !running_ && !next_tables_ && !next_directory_; });
+}
+
+bool BakeWorker::busy() const {
+  std::lock_guard lock(mutex_);
+  return running_ || next_tables_ || next_directory_;
+}
+
+std::string BakeWorker::stage() const {
+  std::lock_guard lock(mutex_);
+  return stage_;
+}
+
+void BakeWorker::loop() {
+  for (;;) {
+    Request r;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || next_tables_ || next_directory_; });
+      if (stop_) return;
+      // The screen's tables first: they are what the user is waiting to see.
+      if (next_tables_) {
+        r = std::move(*next_tables_);
+        next_tables_.reset();
+      } else {
+        r = std::move(*next_directory_);
+        next_directory_.reset();
+      }
+      running_ = true;
+      stage_ = r.directory ? "baking to " + r.directory->string() : "baking";
+      fraction_ = 0.0;
+    }
+    BakeResult result = run(r);
+    {
+      std::lock_guard lock(mutex_);
+      done_.push_back(std::move(result));
+      running_ = false;
+      stage_.clear();
+    }
+    idle_.notify_all();
+  }
+}
+
+BakeResult BakeWorker::run(const Request& r) {
+  BakeResult out;
+  out.id = r.id;
+  out.atmosphere = r.atmosphere;
+  const auto t0 = std::chrono::steady_clock::now();
+  const BakeProgress progress = [this](const std::string& stage, double fraction) {
+    {
+      std::lock_guard lock(mutex_);
+      stage_ = stage;
+    }
+    fraction_ = fraction;
+  };
+  try {
+    out.warnings = quadrature_warnings(r.atmosphere, options_);
+    if (r.directory) {
+      bake_to_directory(r.atmosphere, options_, *r.directory, progress);
+      out.directory = *r.directory;
+    } else {
+      if (!generator_) generator_ = std::make_unique<OpenClGenerator>(options_.device);
+      BakedTables baked = generator_->bake(r.atmosphere, options_, progress);
+      out.tables = lut::make_engine_tables(r.atmosphere, baked.transmittance, baked.scattering);
+    }
+    out.ok = true;
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace skylut::viewer

@@ -1,0 +1,77 @@
+// The viewer's background baker: one thread that owns the OpenCL generator and bakes the
+// latest requested atmosphere while the render loop keeps drawing the previous tables.
+// Requests made while a bake runs replace each other (only the newest is baked next), so a
+// dragged slider costs at most one bake after the one in flight.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "skylut/atmosphere.hpp"
+#include "skylut/engine_tables.hpp"
+#include "skylut/generator.hpp"
+
+namespace skylut::viewer {
+
+struct BakeResult {
+  std::uint64_t id = 0;                  // the request's id
+  bool ok = false;
+  std::string error;                     // when !ok
+  Atmosphere atmosphere;                 // what was baked
+  lut::EngineTables tables;              // when ok and !to_directory
+  std::filesystem::path directory;       // when to_directory
+  double wall_s = 0.0;                   // whole bake (or bake + write) call
+  std::vector<std::string> warnings;
+};
+
+class BakeWorker {
+ public:
+  explicit BakeWorker(BakeOptions options);
+  ~BakeWorker();
+  BakeWorker(const BakeWorker&) = delete;
+  BakeWorker& operator=(const BakeWorker&) = delete;
+
+  // Bake tables for the screen; returns the request id.
+  std::uint64_t request_tables(const Atmosphere& atmosphere);
+  // Bake and write a directory (skylut::bake_to_directory: atomic files, manifest last).
+  std::uint64_t request_directory(const Atmosphere& atmosphere, const std::filesystem::path& dir);
+
+  // A finished result, if any (each is returned once).
+  std::optional<BakeResult> poll();
+  // Blocks until nothing is queued or running; returns false on timeout.
+  bool wait_idle(double timeout_s);
+
+  bool busy() const;
+  // Progress of the bake in flight: stage name and fraction, for the panel.
+  std::string stage() const;
+  double fraction() const { return fraction_.load(); }
+  const BakeOptions& options() const { return options_; }
+
+ private:
+  struct Request {
+    std::uint64_t id = 0;
+    Atmosphere atmosphere;
+    std::optional<std::filesystem::path> directory;
+  };
+  void loop();
+  BakeResult run(const Request& r);
+
+  BakeOptions options_;
+  std::unique_ptr<OpenClGenerator> generator_;  // created on the worker thread on first use
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::optional<Request> next_tables_, next_directory_;
+  std::vector<BakeResult> done_;
+  bool running_ = false, stop_ = false;
+  std::uint64_t last_id_ = 0;
+  std::string stage_;
+  std::atomic<double> fraction_{0.0};
+  std::thread thread_;
+};
+
+}  // namespace skylut::viewer
