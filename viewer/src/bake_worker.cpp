@@ -33,6 +33,14 @@ std::uint64_t BakeWorker::request_directory(const Atmosphere& atmosphere, const 
   return last_id_;
 }
 
+void BakeWorker::drop_queued_tables() {
+  {
+    std::lock_guard lock(mutex_);
+    next_tables_.reset();
+  }
+  idle_.notify_all();
+}
+
 std::optional<BakeResult> BakeWorker::poll() {
   std::lock_guard lock(mutex_);
   if (done_.empty()) return std::nullopt;

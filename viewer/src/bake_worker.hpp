@@ -41,6 +41,9 @@ class BakeWorker {
   // Bake and write a directory (skylut::bake_to_directory: atomic files, manifest last).
   std::uint64_t request_directory(const Atmosphere& atmosphere, const std::filesystem::path& dir);
 
+  // Forgets a table bake that has not started (at exit: nobody will see it); a bake in flight
+  // and queued directory bakes still run.
+  void drop_queued_tables();
   // A finished result, if any (each is returned once).
   std::optional<BakeResult> poll();
   // Blocks until nothing is queued or running; returns false on timeout.

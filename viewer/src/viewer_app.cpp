@@ -533,7 +533,9 @@ int App::run() {
     if (last) break;
   }
 
-  // Let a bake to a directory finish: it is the user's file (the screen's tables are moot).
+  // Let a bake to a directory finish: it is the user's file. A table bake nobody will see is
+  // dropped if it has not started (the generator cannot stop one in flight).
+  worker_->drop_queued_tables();
   if (worker_->busy()) log_.info("waiting for the bake in flight before exiting");
   worker_->wait_idle(kBakeWaitTimeoutS);
   poll_bakes();
