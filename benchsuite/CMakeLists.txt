@@ -4,7 +4,8 @@ add_library(skylut_benchsuite
   src/configs.cpp
   src/sweep.cpp
   src/analysis.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/profile_bench.cpp)
 target_include_directories(skylut_benchsuite PUBLIC include)
 target_link_libraries(skylut_benchsuite
   PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_lut_formats

@@ -45,6 +45,12 @@ foreach(_input IN LISTS _exr_regressions)
     FAIL_REGULAR_EXPRESSION "limit exceeded")
 endforeach()
 
+# Scene profiles and the domain mappings (no device).
+add_executable(skylut_profile_tests test_scene_profile.cpp)
+target_link_libraries(skylut_profile_tests PRIVATE skylut_lut_formats skylut_atmosphere skylut_shared_math
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_profile_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # Table files and baked directories (lut_formats/): OpenEXR I/O, hashes, manifest, check.
 add_executable(skylut_lut_tests test_lut_file.cpp)
 target_link_libraries(skylut_lut_tests PRIVATE skylut_lut_formats skylut_atmosphere
@@ -124,6 +130,20 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake")
+
+# The built-in scene profiles baked, validated, sampled on the CPU and on Vulkan (labels
+# "opencl;vulkan"; each part skips without its device).
+add_executable(skylut_profile_bake_tests test_profiles_bake.cpp)
+target_link_libraries(skylut_profile_bake_tests PRIVATE skylut_render skylut_generator skylut_reference
+  OpenEXR::OpenEXR skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_profile_bake_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_profile_bake_tests_labels.cmake"
+  "if(skylut_profile_bake_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_profile_bake_tests_TESTS} PROPERTIES LABELS \"opencl;vulkan\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_profile_bake_tests_labels.cmake")
 
 # `skylut render` as users run it (test_cli_render.cpp): tiny images and tables; the tests
 # that render skip where `skylut render` reports no Vulkan device (those that need tables also

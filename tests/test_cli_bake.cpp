@@ -635,4 +635,64 @@ TEST_F(CliBake, OpticallyThickAtmosphereWarns) {
   EXPECT_TRUE(nlohmann::json::parse(earth.out)["warnings"].empty());
   EXPECT_FALSE(contains(earth.err, "warning"));
 }
+// --- bake: scene profiles (docs/profiles.md) --------------------------------------------------
+
+TEST_F(CliBake, ProfilesAreListedAndPrintedAsJson) {
+  const CmdResult list = run("profiles");
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  for (const char* name : {"ground", "flight", "space", "static-noon"}) EXPECT_TRUE(contains(list.out, name)) << name;
+  const CmdResult ground = run("profile ground");
+  ASSERT_EQ(ground.exit_code, 0) << ground.err;
+  const auto j = nlohmann::json::parse(ground.out);
+  EXPECT_EQ(j["altitude_m"], nlohmann::json::array({0.0, 2000.0}));
+  const CmdResult bad = run("profile nope");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "unknown profile \"nope\"")) << bad.err;
+}
+
+TEST_F(CliBake, ProfileFlagsBakeADomainThatEvalMarksOutside) {
+  REQUIRE_OPENCL();
+  const fs::path out = dir_ / "fixed";
+  const CmdResult r = run("bake -q --json --preset earth --altitude 0 --sun-zenith 40 --components rayleigh "
+                          "--camera-inside --size-scattering 1x16x1x8 --size-transmittance 64x16 --out '" +
+                          out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto timing = nlohmann::json::parse(r.out);
+  EXPECT_EQ(timing["profile"]["sun_zenith_deg"], 40.0);
+  ASSERT_EQ(check(out).exit_code, 0);
+  const auto info = nlohmann::json::parse(run("info --json '" + (out / "scattering.exr").string() + "'").out);
+  EXPECT_EQ(info["size_r"], 1);
+  EXPECT_EQ(info["components"], "rayleigh");
+  EXPECT_EQ(info["channels"], nlohmann::json::array({"rayleigh.R", "rayleigh.G", "rayleigh.B"}));
+  // Inside the domain no note about it; outside (another altitude, another sun) a lut_note.
+  const auto inside = nlohmann::json::parse(run("eval --lut '" + out.string() + "' --altitude 0 --view-zenith 60 "
+                                                "--sun-zenith 40 --azimuth 10 -q").out);
+  EXPECT_FALSE(contains(inside.value("lut_note", ""), "outside the table's domain")) << inside.dump();
+  const auto outside = nlohmann::json::parse(run("eval --lut '" + out.string() + "' --altitude 3000 --view-zenith 60 "
+                                                 "--sun-zenith 70 --azimuth 10 -q").out);
+  const std::string note = outside.value("lut_note", "");
+  EXPECT_TRUE(contains(note, "altitude outside the table's domain [0, 0] m: clamped")) << note;
+  EXPECT_TRUE(contains(note, "sun zenith outside the table's domain [40, 40] deg: clamped")) << note;
+}
+
+TEST_F(CliBake, ContradictoryProfilesAreRejectedWithExit2AndNothingWritten) {
+  const fs::path out = dir_ / "never";
+  struct Case {
+    std::string args, message;
+  };
+  const fs::path file = write("bad_profile.json", R"({"name":"mine","altitude_m":[0,5e5]})");
+  for (const Case& c : std::vector<Case>{
+           {"--profile ground --sun-zenith-range 0,110", "need lookups at the shadow's exit"},
+           {"--altitude-range 3000,1000", "empty range"},
+           {"--profile '" + file.string() + "'", "outside the atmosphere [0, 100000]"},
+           {"--profile ground --size-scattering 1x80x36x13", "sizes.scattering_r: 1"},
+           {"--components ozone", "unknown component 'ozone'"},
+           {"--profile nosuch", "unknown profile"}}) {
+    const CmdResult r = run("bake -q --preset earth " + c.args + " --out '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, c.message)) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
 }  // namespace

@@ -757,7 +757,11 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
 }
 
 std::string replace_generated_section(const std::string& document, const std::string& section) {
-  const std::string begin = kBeginMarker, end = kEndMarker;
+  return replace_section_between(document, section, kBeginMarker, kEndMarker);
+}
+
+std::string replace_section_between(const std::string& document, const std::string& section,
+                                    const std::string& begin, const std::string& end) {
   const auto b = document.find(begin);
   const auto e = document.find(end);
   if (b == std::string::npos || e == std::string::npos)
@@ -765,7 +769,7 @@ std::string replace_generated_section(const std::string& document, const std::st
                                 "' line; add both markers, '" + begin + "' then '" + end +
                                 "', each on its own line where the generated section goes");
   if (document.find(begin, b + 1) != std::string::npos || document.find(end, e + 1) != std::string::npos)
-    throw std::invalid_argument("has a 'skylut bench' marker more than once; keep one '" + begin + "' and one '" + end +
+    throw std::invalid_argument("has a '" + begin + "' or '" + end + "' marker more than once; keep one '" + begin + "' and one '" + end +
                                 "'");
   if (e < b) throw std::invalid_argument("has '" + end + "' before '" + begin + "'");
   const auto after_begin = document.find('\n', b);

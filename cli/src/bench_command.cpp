@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "skylut/bench_suite.hpp"
+#include "skylut/profile_bench.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/image_output.hpp"
 #include "skylut/vulkan_compute.hpp"
@@ -58,6 +59,53 @@ std::string shell_word(const std::string& s) {
   return q + "'";
 }
 
+// `skylut bench --profiles`: the scene-profile benchmark (benchsuite/profile_bench.hpp).
+void run_profiles_bench(const BenchOptions& o, const Atmosphere& atmosphere, int repetitions, int bake_runs,
+                        std::ostream& out, std::ostream& err) {
+  if (o.out_dir.empty()) throw InputError("--out DIR is required (where profiles.json and profiles.csv go)");
+  std::string docs_text;
+  if (!o.docs.empty()) {
+    std::error_code ec;
+    if (!fs::is_regular_file(o.docs, ec))
+      throw InputError("--docs = " + quoted(o.docs.string()) + " is not an existing file");
+    docs_text = read_text(o.docs);
+    try {
+      (void)bench::replace_profiles_section(docs_text, "");
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--docs = " + quoted(o.docs.string()) + " " + e.what());
+    }
+  }
+  check_directory("--out", o.out_dir);
+  create_directory("--out", o.out_dir);
+  bench::SweepOptions so;
+  so.repetitions = repetitions;
+  so.bake_runs = bake_runs;
+  so.opencl_device = o.device;
+  so.tolerance = o.tolerance;
+  so.threads = o.threads;
+  if (!o.quiet) so.progress = [&err](const std::string& line) { err << "bench: " << line << '\n' << std::flush; };
+  bench::ProfileBench b;
+  try {
+    b = bench::run_profile_bench(atmosphere, so);
+  } catch (const vk::VulkanUnavailable& e) {
+    throw std::runtime_error(std::string("no Vulkan device: ") + e.what());
+  }
+  render::StagedFiles staged;
+  auto write = [&](const fs::path& path, const std::string& text) {
+    std::ofstream f(staged.stage(path), std::ios::binary);
+    f << text;
+    if (!f.flush()) throw InputError(path.string() + ": cannot write the file");
+  };
+  const std::string json = bench::profiles_json(b);
+  write(o.out_dir / "profiles.json", json);
+  write(o.out_dir / "profiles.csv", bench::profiles_csv(b));
+  write(o.out_dir / "profiles_section.md", bench::profiles_markdown(b));
+  if (!o.docs.empty()) write(o.docs, bench::replace_profiles_section(read_text(o.docs), bench::profiles_markdown(b)));
+  staged.commit();
+  if (o.json) out << json;
+  else out << "results: " << (o.out_dir / "profiles.json").string() << '\n';
+}
+
 }  // namespace
 
 void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
@@ -95,6 +143,10 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     throw InputError(msg.str());
   }
   if (o.out_dir.empty()) throw InputError("--out DIR is required (where results.json, results.csv and the plots go)");
+  if (o.profiles) {
+    run_profiles_bench(o, atmosphere, repetitions, bake_runs, out, err);
+    return;
+  }
   std::string docs_text;
   if (!o.docs.empty()) {
     std::error_code ec;

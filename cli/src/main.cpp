@@ -234,6 +234,10 @@ int main(int argc, char** argv) {
                         "is rewritten (e.g. docs/benchmarks.md); without it no document is touched");
   bench_cmd->add_flag("--json", bench.json, "Print the summary (summary.json) on stdout");
   bench_cmd->add_flag("--quiet,-q", bench.quiet, "No progress on stderr");
+  bench_cmd->add_flag("--profiles", bench.profiles,
+                      "The scene-profile benchmark instead of the sweep: each built-in profile's bake time, bytes, "
+                      "GPU cost and error inside its domain against the full tables (DIR/profiles.json, "
+                      "profiles.csv; --docs rewrites the section between <!-- skylut bench profiles begin/end -->)");
 
 #ifdef SKYLUT_HAVE_VIEWER
   skylut::viewer::ViewerOptions view;

@@ -163,17 +163,19 @@ int skylut_segments_for(int segments, float a, float b, float t_end)
     return max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
 }
 
-// Adds one lit node's in-scattering (both components) to the accumulators.
+// Adds one lit node's in-scattering to the accumulators of the components baked
+// (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out). The
+// transmittance is the whole atmosphere's either way.
 void skylut_add_node(skylut_shell s, float4 ext_r, float4 ext_m, __global const float4* tau,
                      int tau_width, int tau_height, float r_mu_s, float nu, float t, float r_t,
                      float h_t, float w, float rho_r, float rho_m, float col_r, float col_m,
-                     float4* acc_r, float4* acc_m)
+                     int components, float4* acc_r, float4* acc_m)
 {
     float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, t, r_t);
     float4 tau_sun = skylut_tau_lookup(s, tau, tau_width, tau_height, h_t, mu_s_t);
     float3 transmit = exp(-(ext_r.xyz * col_r + ext_m.xyz * col_m + tau_sun.xyz));  // 3 exp, not 4
-    (*acc_r).xyz += (w * rho_r) * transmit;
-    (*acc_m).xyz += (w * rho_m) * transmit;
+    if (components & 1) (*acc_r).xyz += (w * rho_r) * transmit;
+    if (components & 2) (*acc_m).xyz += (w * rho_m) * transmit;
 }
 
 // Per view-ray row of the scattering table (i_r, i_mu): the quadrature nodes of the whole ray
@@ -228,7 +230,7 @@ __kernel void skylut_single_scattering(
     __constant float* gl, int segments,
     __global const float4* nodes_a, __global const float4* nodes_b,
     __global const int* node_count, int max_nodes,
-    __global float4* rayleigh_out, __global float4* mie_out)
+    __global float4* rayleigh_out, __global float4* mie_out, int components)
 {
     int x = (int)get_global_id(0);
     int y = (int)get_global_id(1) + r_first * size_mu;
@@ -257,7 +259,7 @@ __kernel void skylut_single_scattering(
         for (int k = 0; k < n; ++k) {
             float4 a = nodes_a[y * max_nodes + k], b = nodes_b[y * max_nodes + k];
             skylut_add_node(s, extinction_rayleigh, extinction_mie, tau, tau_width, tau_height,
-                            r_mu_s, nu, a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, &acc_r, &acc_m);
+                            r_mu_s, nu, a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, components, &acc_r, &acc_m);
         }
     } else {
         // The shadow cuts the ray: own nodes, with the shadow ends as extra cut points.
@@ -291,7 +293,7 @@ __kernel void skylut_single_scattering(
                         skylut_add_node(s, extinction_rayleigh, extinction_mie, tau, tau_width,
                                         tau_height, r_mu_s, nu, seg.t[i], seg.r[i], seg.h[i],
                                         seg.w[i], seg.rho_r[i], seg.rho_m[i], seg.col_r[i],
-                                        seg.col_m[i], &acc_r, &acc_m);
+                                        seg.col_m[i], components, &acc_r, &acc_m);
                 column = next;
                 sa = sb;
             }
@@ -316,6 +318,6 @@ __kernel void skylut_single_scattering(
     int out = y * width + x;
     acc_r.w = 0.0f;
     acc_m.w = 0.0f;
-    rayleigh_out[out] = acc_r;
-    mie_out[out] = acc_m;
+    if (components & 1) rayleigh_out[out] = acc_r;
+    if (components & 2) mie_out[out] = acc_m;
 }

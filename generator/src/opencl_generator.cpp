@@ -337,8 +337,9 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       for (double v : scattering_mu_s(atmosphere, nr, nmus, h_min, h_max, mu_s_lo, mu_s_hi)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
-      cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
-      cl::Buffer mie_buf(ctx, CL_MEM_WRITE_ONLY, count * sizeof(cl_float4));
+      // A component left out gets a one-texel placeholder (the kernel never writes it).
+      cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, (o.rayleigh ? count : 1) * sizeof(cl_float4));
+      cl::Buffer mie_buf(ctx, CL_MEM_WRITE_ONLY, (o.mie ? count : 1) * sizeof(cl_float4));
       // Shared quadrature nodes per view ray (row). A ray cut at its perigee gets
       // max(m, round(S f)) segments per piece (m = (S + 1) / 2, f the piece's share of the
       // ray; skylut_segments_for in bake.cl), so at most m + S in all.
@@ -385,6 +386,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       sk.setArg(arg++, static_cast<cl_int>(max_nodes));
       sk.setArg(arg++, ray_buf);
       sk.setArg(arg++, mie_buf);
+      sk.setArg(arg++, static_cast<cl_int>((o.rayleigh ? 1 : 0) | (o.mie ? 2 : 0)));
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       for (int i_r = 0; i_r < nr; ++i_r) {
         sk.setArg(r_first_arg, static_cast<cl_int>(i_r));
@@ -395,7 +397,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
         if (progress) progress("scattering", double(i_r + 1) / nr);
       }
       std::vector<cl_float4> ray(count), mie(count);
-      q.enqueueReadBuffer(ray_buf, CL_TRUE, 0, count * sizeof(cl_float4), ray.data());
+      if (o.rayleigh) q.enqueueReadBuffer(ray_buf, CL_TRUE, 0, count * sizeof(cl_float4), ray.data());
       if (o.mie) q.enqueueReadBuffer(mie_buf, CL_TRUE, 0, count * sizeof(cl_float4), mie.data());
 
       lut::Table table;

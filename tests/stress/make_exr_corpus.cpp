@@ -73,6 +73,16 @@ int main(int argc, char** argv) {
   write_table(dir / "scattering_float_none.exr", table(TableKind::scattering, Precision::float32),
               {Compression::none});
   write_table(dir / "scattering_half_zip.exr", table(TableKind::scattering, Precision::float16));
+  // A scene profile's table (mapping 3): one fixed altitude and sun, Rayleigh only.
+  Table fixed = table(TableKind::scattering, Precision::float32);
+  fixed.meta.size_r = 1;
+  fixed.meta.size_mu_s = 1;
+  fixed.meta.altitude_min_m = fixed.meta.altitude_max_m = 0.0;
+  fixed.meta.sun_zenith_min_deg = fixed.meta.sun_zenith_max_deg = 30.0;
+  fixed.meta.mie = false;
+  fixed.meta.profile_json = "{\"name\":\"seed\",\"altitude_m\":0.0,\"sun_zenith_deg\":30.0}";
+  fixed.pixels.assign(std::size_t(fixed.meta.width()) * fixed.meta.height() * fixed.channels(), -7.5f);
+  write_table(dir / "scattering_fixed_rayleigh.exr", fixed);
   // Damaged copies: cut in the pixel data and in the header; one pixel changed (hash mismatch).
   const std::vector<char> zip = bytes_of(dir / "transmittance_zip.exr");
   put(dir / "truncated_pixels.exr", std::vector<char>(zip.begin(), zip.begin() + std::ptrdiff_t(zip.size() * 9 / 10)));

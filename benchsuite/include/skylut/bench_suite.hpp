@@ -230,5 +230,8 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
 // `document` with the text between the kBeginMarker and kEndMarker lines replaced by
 // `section`; throws std::invalid_argument unless each marker occurs exactly once, begin first.
 std::string replace_generated_section(const std::string& document, const std::string& section);
+// The same for any pair of marker lines.
+std::string replace_section_between(const std::string& document, const std::string& section,
+                                    const std::string& begin, const std::string& end);
 
 }  // namespace skylut::bench

@@ -158,6 +158,7 @@ struct BenchOptions {
   std::filesystem::path docs;           // --docs FILE: rewrite its generated section
   bool json = false;                    // --json: the summary on stdout
   bool quiet = false;                   // --quiet: no progress on stderr
+  bool profiles = false;                // --profiles: the scene-profile benchmark instead
 };
 void run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 

@@ -74,7 +74,7 @@ std::vector<float> render_sky(vk::ComputeContext& context, const skylut::lut::En
   static_assert(sizeof(View) == 32);
 
   std::vector<vk::Buffer> buffers(4);
-  // The parameter block: its 128 bytes are the std140 layout of SkylutParams as they are.
+  // The parameter block: its 160 bytes are the std140 layout of SkylutParams as they are.
   buffers[0] = {kParamsBinding, vk::BufferKind::uniform, bytes_of(&tables.params, 1), false};
   buffers[1] = {kViewBinding, vk::BufferKind::uniform, bytes_of(&view, 1), false};
   buffers[2] = {kRaysBinding, vk::BufferKind::storage, bytes_of(rays.data(), rays.size()), false};
