@@ -41,7 +41,7 @@ skylut_embed_files(OUT ${_gen} HEADER viewer_shaders.hpp NAMESPACE skylut::detai
 add_library(skylut_viewer_core src/params.cpp src/script.cpp src/camera.cpp src/options.cpp)
 target_include_directories(skylut_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(skylut_viewer_core PUBLIC skylut_atmosphere
-  PRIVATE nlohmann_json::nlohmann_json skylut_compile_options)
+  PRIVATE skylut_lut_formats nlohmann_json::nlohmann_json skylut_compile_options)  # scene profiles
 
 add_library(skylut_viewer src/viewer_app.cpp src/bake_worker.cpp ${_gen})
 add_dependencies(skylut_viewer skylut_glsl)

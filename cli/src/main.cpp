@@ -261,6 +261,9 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--size-transmittance", view.size_transmittance, "Bake size MUxR (default 512x128)");
   view_cmd->add_option("--size-scattering", view.size_scattering, "Bake size RxMUxMU_SxNU (default 32x80x40x13)");
   view_cmd->add_option("--device", view.device, "OpenCL device: index or name substring (see `skylut devices`)");
+  view_cmd->add_option("--profile", view.profile,
+                       "Scene profile of the bakes: a built-in name (`skylut profiles`) or a profile file "
+                       "(default: the --lut directory's, else full); the panel switches it");
   view_cmd->add_option("--sun-elevation", view.sun_elevation_deg, "Sun elevation at start, deg, [-90, 90]")
       ->default_val(10.0);
   view_cmd->add_option("--sun-azimuth", view.sun_azimuth_deg, "Sun azimuth at start, deg, [-360, 360]")

@@ -8,8 +8,10 @@ BakeOptions apply_profile(BakeOptions o, const lut::SceneProfile& p, const Atmos
   const lut::Range h = p.altitudes(atmosphere);
   o.transmittance = p.transmittance;
   o.scattering = p.scattering;
+  // An unrestricted altitude axis stays "to the top" (-1): the options then follow an
+  // atmosphere whose thickness changes (the viewer's edits).
   o.altitude_min_m = h.min;
-  o.altitude_max_m = h.max;
+  o.altitude_max_m = p.altitude_m ? h.max : -1.0;
   o.sun_zenith_min_deg = p.sun_zenith_deg.min;
   o.sun_zenith_max_deg = p.sun_zenith_deg.max;
   o.rayleigh = p.rayleigh;

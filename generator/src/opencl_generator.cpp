@@ -249,6 +249,9 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   // horizon of its highest altitude, and its largest sun zenith.
   const double h_min = o.altitude_min_m, h_max = o.altitude_max_m < 0.0 ? atmosphere.thickness_m() : o.altitude_max_m;
   const double mu_s_lo = lut::sun_cosine(o.sun_zenith_max_deg), mu_s_hi = lut::sun_cosine(o.sun_zenith_min_deg);
+  if (o.scattering && (h_min < 0.0 || h_max > atmosphere.thickness_m() || h_min > h_max))
+    throw std::invalid_argument("scattering altitude domain [" + std::to_string(h_min) + ", " + std::to_string(h_max) +
+                                "] m: outside the atmosphere [0, " + std::to_string(atmosphere.thickness_m()) + "] m");
   const double mu_s_min = std::max(shared_f64::skylut_horizon_mu(atmosphere.bottom_radius_m, h_max), mu_s_lo);
   const auto gl = detail::gauss_legendre(kNodesPerSegment);
   std::vector<cl_float> gl_data;

@@ -1,6 +1,8 @@
 // The viewer's display-free parts (viewer/): script parser, FPS camera, parameter table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <set>
 
@@ -37,9 +39,12 @@ TEST(ViewerScript, ParsesEveryEventKindAndSortsByFrame) {
       {"frame":7,"key":"W","hold":10},
       {"frame":40,"action":"screenshot","path":"a.png"},
       {"frame":41,"action":"bake_directory","path":"out"},
-      {"frame":42,"action":"defaults:mie"}]})",
+      {"frame":42,"action":"defaults:mie"},
+      {"frame":43,"action":"profile:ground"}]})",
                                         "t.json");
-  ASSERT_EQ(s.events.size(), 7u);
+  ASSERT_EQ(s.events.size(), 8u);
+  EXPECT_EQ(s.events[7].name, "profile:ground");
+  EXPECT_THROW(sv::parse_script(R"({"events":[{"frame":1,"action":"profile:nope"}]})", "t.json"), std::exception);
   EXPECT_EQ(s.events[0].frame, 5);
   EXPECT_EQ(s.events[0].kind, sv::EventKind::set);
   EXPECT_EQ(s.events[0].name, "rayleigh.scale_height_m");
@@ -51,7 +56,7 @@ TEST(ViewerScript, ParsesEveryEventKindAndSortsByFrame) {
   EXPECT_EQ(s.events[4].path, "a.png");
   EXPECT_EQ(s.events_at(5).size(), 2u);
   EXPECT_EQ(s.events_at(6).size(), 0u);
-  EXPECT_EQ(s.last_frame(), 42);
+  EXPECT_EQ(s.last_frame(), 43);
 }
 
 TEST(ViewerScript, KeyHoldExtendsTheLastFrame) {
@@ -304,8 +309,13 @@ TEST(ViewerParams, ViewParametersModesAndProfiles) {
   EXPECT_EQ(sv::render_mode_index("raymarch"), 1);
   EXPECT_EQ(sv::render_mode_index("error"), 2);
   EXPECT_FALSE(sv::render_mode_index("fast").has_value());
-  // Issue 6 fills this in; until then only the full profile.
-  EXPECT_EQ(sv::scene_profile_names(), std::vector<std::string>{"full"});
+  // The built-in scene profiles that bake a sky: all but transmittance-only, "full" first.
+  const auto profiles = sv::scene_profile_names();
+  ASSERT_FALSE(profiles.empty());
+  EXPECT_EQ(profiles.front(), "full");
+  for (const char* p : {"ground", "flight", "space", "static-noon", "no-mie"})
+    EXPECT_NE(std::find(profiles.begin(), profiles.end(), p), profiles.end()) << p;
+  EXPECT_EQ(std::find(profiles.begin(), profiles.end(), "transmittance-only"), profiles.end());
 }
 
 TEST(ViewerOptions, RejectsBadValuesByName) {

@@ -249,6 +249,29 @@ TEST_F(ViewerDisplay, ScriptedParameterChangeRebakesAndChangesTheImage) {
   EXPECT_LT(b1 - r1, 0.5 * (b0 - r0)) << "before " << r0 << "/" << b0 << " after " << r1 << "/" << b1;
 }
 
+TEST_F(ViewerDisplay, SceneProfileSwitchRebakesWithItsSwitchesAndStaysBlue) {
+  REQUIRE_DISPLAY(x);
+  // Noon from the ground, then the static-noon profile's 2D table (its sun is fixed at 30 deg
+  // from the zenith, the start sun's 60 deg elevation): re-baked, the program rebuilt with
+  // SKYLUT_FIXED_ALTITUDE / SKYLUT_FIXED_SUN, the sky still blue, b > g > r by the margins of
+  // the noon test above.
+  write("s.json", R"({"events":[
+      {"frame":0,"set":"camera.pitch_deg","value":40},
+      {"frame":1,"action":"profile:static-noon"},
+      {"frame":2,"action":"wait_bake"},
+      {"frame":2,"action":"screenshot","path":"noon2d.png"}]})");
+  const ViewRun r = view("--sun-elevation 60 --frames 3 --script s.json --no-ui --width 128 --height 72", x.display());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  REQUIRE_BAKES(r);
+  EXPECT_NE(r.log.find("scene profile static-noon (re-bake)"), std::string::npos) << r.log;
+  EXPECT_EQ(count(r.log, "new tables on screen"), 2u) << r.log;
+  const Image img = read_png(dir_ / "noon2d.png");
+  ASSERT_EQ(img.height, 72);
+  const double rr = img.mean(0, 0, 36), g = img.mean(1, 0, 36), b = img.mean(2, 0, 36);
+  EXPECT_GT(b, g + 10) << rr << " " << g << " " << b;
+  EXPECT_GT(g, rr + 10) << rr << " " << g << " " << b;
+}
+
 TEST_F(ViewerDisplay, InvalidValueIsRefusedWithAMessage) {
   REQUIRE_DISPLAY(x);
   write("s.json", R"({"events":[

@@ -4,6 +4,17 @@
 
 namespace skylut::viewer {
 
+BakeOptions BakeWorker::options() const {
+  std::lock_guard lock(mutex_);
+  return options_;
+}
+
+void BakeWorker::set_options(BakeOptions options) {
+  validate_bake_options(options);
+  std::lock_guard lock(mutex_);
+  options_ = std::move(options);
+}
+
 BakeWorker::BakeWorker(BakeOptions options) : options_(std::move(options)) {
   validate_bake_options(options_);  // refuse bad sizes before the window opens
   thread_ = std::thread([this] { loop(); });
@@ -107,14 +118,15 @@ BakeResult BakeWorker::run(const Request& r) {
     }
     fraction_ = fraction;
   };
+  const BakeOptions opts = options();  // this bake's copy (set_options may change them)
   try {
-    out.warnings = quadrature_warnings(r.atmosphere, options_);
+    out.warnings = quadrature_warnings(r.atmosphere, opts);
     if (r.directory) {
-      bake_to_directory(r.atmosphere, options_, *r.directory, progress);
+      bake_to_directory(r.atmosphere, opts, *r.directory, progress);
       out.directory = *r.directory;
     } else {
-      if (!generator_) generator_ = std::make_unique<OpenClGenerator>(options_.device);
-      BakedTables baked = generator_->bake(r.atmosphere, options_, progress);
+      if (!generator_) generator_ = std::make_unique<OpenClGenerator>(opts.device);
+      BakedTables baked = generator_->bake(r.atmosphere, opts, progress);
       out.tables = lut::make_engine_tables(r.atmosphere, baked.transmittance, baked.scattering);
     }
     out.ok = true;

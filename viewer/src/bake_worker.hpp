@@ -53,7 +53,9 @@ class BakeWorker {
   // Progress of the bake in flight: stage name and fraction, for the panel.
   std::string stage() const;
   double fraction() const { return fraction_.load(); }
-  const BakeOptions& options() const { return options_; }
+  BakeOptions options() const;
+  // The options of the bakes requested from now on (a scene profile chosen in the panel).
+  void set_options(BakeOptions options);
 
  private:
   struct Request {

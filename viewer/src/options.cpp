@@ -5,6 +5,8 @@
 #include <iomanip>
 
 #include "skylut/viewer.hpp"
+
+#include "skylut/scene_profile.hpp"
 #include "skylut/viewer_params.hpp"
 
 namespace skylut::viewer {
@@ -41,6 +43,13 @@ void validate_viewer_options(const ViewerOptions& o) {
   range("--sun-elevation", o.sun_elevation_deg, -90, 90);
   range("--sun-azimuth", o.sun_azimuth_deg, -360, 360);
   range("--exposure", o.exposure_ev, -16, 16);
+  if (!o.profile.empty()) {
+    try {
+      (void)lut::load_profile(o.profile);
+    } catch (const lut::ProfileError& e) {
+      throw ViewerInputError(std::string("--profile: ") + e.what());
+    }
+  }
   if (!render_mode_index(o.mode)) throw ViewerInputError("--mode = '" + o.mode + "' is not one of lut, raymarch, error");
   if (!o.screenshot.empty() && o.frames == 0)
     throw ViewerInputError("--screenshot needs --frames N (it is written after the last frame)");

@@ -2,6 +2,8 @@
 // spans); the rules of what is valid stay validate_atmosphere's alone.
 #include "skylut/viewer_params.hpp"
 
+#include "skylut/scene_profile.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -250,8 +252,12 @@ std::optional<int> render_mode_index(std::string_view name) {
 }
 
 std::vector<std::string> scene_profile_names() {
-  // SCENE PROFILES (issue 6): replace with the scene-profile list once it exists.
-  return {"full"};
+  // The built-in scene profiles that bake a sky (docs/profiles.md); "transmittance-only" has
+  // nothing to draw.
+  std::vector<std::string> names;
+  for (const auto& n : lut::builtin_profile_names())
+    if (n != "transmittance-only") names.push_back(n);
+  return names;
 }
 
 }  // namespace skylut::viewer

@@ -33,6 +33,7 @@ const std::vector<std::string>& plain_actions() {
 std::vector<std::string> all_action_names() {
   std::vector<std::string> names = plain_actions();
   for (const auto& g : parameter_groups()) names.push_back("defaults:" + g);
+  for (const auto& p : scene_profile_names()) names.push_back("profile:" + p);
   return names;
 }
 

@@ -29,6 +29,7 @@
 #include "skylut/generator.hpp"
 #include "skylut/image_output.hpp"
 #include "skylut/lut_file.hpp"
+#include "skylut/scene_profile.hpp"
 #include "skylut/viewer.hpp"
 #include "skylut/viewer_camera.hpp"
 #include "skylut/viewer_params.hpp"
@@ -300,6 +301,9 @@ class App {
   // edits
   void edit_accepted(const EditResult& r, const std::string& what);
   void request_bake();
+  // A new scene profile for every bake from now on (the panel's combo, the script's
+  // profile:NAME): refused with a message if it contradicts the atmosphere or the sizes.
+  void switch_profile(const lut::SceneProfile& profile);
   void upload_params();
   void match_program_to_tables();
   void save_atmosphere(const std::filesystem::path& path);
@@ -340,7 +344,8 @@ class App {
   bool mouse_captured_ = false;
   double last_cursor_x_ = 0, last_cursor_y_ = 0;
   bool have_cursor_ = false;
-  int profile_index_ = 0;            // SCENE PROFILE HOOK: index into scene_profile_names()
+  lut::SceneProfile profile_;         // the scene profile of the bakes (docs/profiles.md)
+  bool profile_is_luts_ = false;      // it is the --lut directory's own (its sizes apply)
 
   // keys: held by the window or by the script (frames left)
   std::map<std::string, int> script_held_;
@@ -361,7 +366,12 @@ class App {
 
 BakeOptions App::bake_options() const {
   BakeOptions b;
-  if (!opt_.lut_dir.empty()) {
+  try {
+    b = apply_profile(b, profile_, atm_);
+  } catch (const lut::ProfileError& e) {
+    throw ViewerInputError(e.what());
+  }
+  if (!opt_.lut_dir.empty() && profile_is_luts_) {
     // Re-bakes keep the sizes of the tables the viewer started with.
     const lut::Manifest m = lut::read_manifest(opt_.lut_dir);
     for (const auto& e : m.tables) {
@@ -409,6 +419,16 @@ void App::load_start_state() {
     defaults_ = preset_atmosphere(opt_.preset.empty() ? "earth" : opt_.preset);
   }
   atm_ = defaults_;
+  // The scene profile: --profile, else the --lut directory's own, else "full".
+  if (!opt_.profile.empty()) {
+    profile_ = lut::load_profile(opt_.profile);
+  } else if (!opt_.lut_dir.empty()) {
+    const std::string json = lut::read_manifest(opt_.lut_dir).profile_json;
+    profile_ = json.empty() ? lut::builtin_profile("full") : lut::parse_profile_json(json, opt_.lut_dir.string() + "/skylut.json");
+    profile_is_luts_ = true;
+  } else {
+    profile_ = lut::builtin_profile("full");
+  }
   const auto& E = defaults_.solar_irradiance;
   exposure_reference_ = (E[0] + E[1] + E[2]) / 3.0;
   if (!(exposure_reference_ > 0)) exposure_reference_ = 1.0;  // black sun: any scale shows black
@@ -621,6 +641,26 @@ void App::upload_params() {
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
 }
 
+void App::switch_profile(const lut::SceneProfile& profile) {
+  const lut::SceneProfile old = profile_;
+  const bool old_is_luts = profile_is_luts_;
+  profile_ = profile;
+  profile_is_luts_ = false;
+  try {
+    const BakeOptions b = bake_options();
+    if (worker_) worker_->set_options(b);
+  } catch (const std::exception& e) {
+    profile_ = old;
+    profile_is_luts_ = old_is_luts;
+    refusal_ = "scene profile \"" + profile.name + "\" refused: " + e.what();
+    log_.warn(refusal_);
+    return;
+  }
+  refusal_.clear();
+  log_.info("scene profile " + profile.name + " (re-bake)");
+  request_bake();
+}
+
 void App::request_bake() {
   if (!worker_) return;
   pending_tables_ = worker_->request_tables(atm_);
@@ -705,6 +745,13 @@ void App::apply_action(const std::string& action, const std::string& path) {
     quit_ = true;
   } else if (action == "toggle_ui") {
     ui_visible_ = !ui_visible_;
+  } else if (action.rfind("profile:", 0) == 0) {
+    try {
+      switch_profile(lut::builtin_profile(action.substr(8)));
+    } catch (const lut::ProfileError& e) {
+      refusal_ = e.what();
+      log_.warn(refusal_);
+    }
   } else if (action.rfind("defaults:", 0) == 0) {
     const std::string group = action.substr(9);
     edit_accepted(reset_group(atm_, defaults_, group), "defaults " + group);
@@ -955,21 +1002,19 @@ void App::draw_ui() {
   if (ImGui::SliderFloat("Exposure (EV)", &ev, -8.0f, 8.0f, "%.1f")) exposure_ev_ = ev;
   help_marker("Each +1 doubles the displayed radiance before the tone curve 1 - exp(-x) (skylut render's PNG "
               "exposure).");
-  // ---- SCENE PROFILE HOOK (issue 6) ----------------------------------------------------
-  // Scene profiles are being added by issue 6; this combo lists scene_profile_names() (only
-  // "full" for now). When they exist, pass the selected profile to the bake options here and
-  // call request_bake() on change.
+  // ---- Scene profile (docs/profiles.md): what the next bakes hold ----------------------
   {
     const auto profiles = scene_profile_names();
-    profile_index_ = std::clamp(profile_index_, 0, static_cast<int>(profiles.size()) - 1);
-    if (ImGui::BeginCombo("Scene profile", profiles[static_cast<std::size_t>(profile_index_)].c_str())) {
-      for (int i = 0; i < static_cast<int>(profiles.size()); ++i)
-        if (ImGui::Selectable(profiles[static_cast<std::size_t>(i)].c_str(), i == profile_index_)) profile_index_ = i;
+    if (ImGui::BeginCombo("Scene profile", profile_.name.c_str())) {
+      for (const std::string& name : profiles)
+        if (ImGui::Selectable(name.c_str(), name == profile_.name) && name != profile_.name)
+          switch_profile(lut::builtin_profile(name));
       ImGui::EndCombo();
     }
-    help_marker("Which tables are baked (issue 6). Only \"full\" (transmittance + scattering) exists yet.");
+    help_marker("What the baked tables cover (docs/profiles.md): ground 0-2 km, flight 0-15 km, one static noon "
+                "scene, no Mie, ... A smaller domain means fewer bytes or lower error inside it; outside it the "
+                "sky is clamped to its edge. Switching re-bakes.");
   }
-  // ---- end of the scene profile hook ----------------------------------------------------
 
   if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) {
     float e = static_cast<float>(sun_elevation_deg_), a = static_cast<float>(sun_azimuth_deg_);

@@ -46,6 +46,9 @@ struct ViewerOptions {
   std::string size_transmittance;     // MUxR
   std::string size_scattering;        // RxMUxMU_SxNU
   std::string device;                 // OpenCL device: index or name substring
+  // The scene profile of every bake (docs/profiles.md): a built-in name or a profile file;
+  // empty: the --lut directory's own profile, else "full". The panel's combo switches it.
+  std::string profile;                // --profile NAME|FILE
 
   // Start-up state (also reachable from the panel and the script).
   double sun_elevation_deg = 10.0;    // [-90, 90]

@@ -43,7 +43,8 @@ struct Script {
 // Key names a script may press: what the window's keys do (docs/viewer.md "Controls").
 const std::vector<std::string>& script_key_names();
 // Actions: ground, space, screenshot, save_atmosphere, bake_directory, wait_bake, quit,
-// toggle_ui, defaults:<group> (a group of viewer_params.hpp).
+// toggle_ui, defaults:<group> (a group of viewer_params.hpp), profile:<name> (a built-in scene
+// profile of scene_profile_names(): switches the profile of the bakes and re-bakes).
 bool is_script_action(std::string_view action);
 bool action_needs_path(std::string_view action);
 
