@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <utility>
 #include <stdexcept>
@@ -198,9 +199,14 @@ inline std::string header_structure_problem(const std::string& path) {
     const double pixel_bytes = double(width) * double(lines) * double(bytes_per_pixel);
     const double least =
         double(pos) + 8.0 * double(chunks) + pixel_bytes / (compression == 0 ? 1.0 : 1032.0);
-    if (least > double(file_size))
-      bad("a " + std::to_string(width) + " x " + std::to_string(lines) + " image needs at least " +
-          std::to_string(static_cast<unsigned long long>(std::ceil(least))) + " bytes; the file has " + std::to_string(file_size));
+    if (least > double(file_size)) {
+      // %.0f: the bound may exceed every integer type (a converted 3.9e19 was the fuzzer's
+      // finding, fuzz/regressions/exr_table/ub_image_bytes_beyond_unsigned_long_long.exr).
+      char needed[64];
+      std::snprintf(needed, sizeof needed, "%.0f", std::ceil(least));
+      bad("a " + std::to_string(width) + " x " + std::to_string(lines) + " image needs at least " + needed +
+          " bytes; the file has " + std::to_string(file_size));
+    }
     return {};
   } catch (const Problem& p) {
     return p.what;
