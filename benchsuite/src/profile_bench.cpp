@@ -136,25 +136,26 @@ ProfileBench run_profile_bench(const Atmosphere& atmosphere, const SweepOptions&
   info.opencl_device = generator.device_name();
   say("devices: OpenCL " + info.opencl_device + ", Vulkan " + info.vulkan_device);
 
-  auto best_bake = [&](const BakeOptions& options, BakedTables& first) {
-    BakeTiming best;
-    for (int k = 0; k < o.bake_runs; ++k) {
-      BakedTables b = generator.bake(atmosphere, options);
-      const double kernel = b.timing.transmittance_kernel_s + b.timing.scattering_kernel_s;
-      if (k == 0 || kernel < best.transmittance_kernel_s + best.scattering_kernel_s) best = b.timing;
-      if (k == 0) first = std::move(b);
+  // Bakes: one per profile in its turn (its tables are needed), then bake_runs - 1 rounds over
+  // every profile, alternating the order, so that the machine's load drifting during the run
+  // reaches all profiles alike (as run_sweep); the best kernel time of each is kept.
+  struct BakeJob {
+    BakeOptions options;
+    double kernel_s = 0, wall_s = 0;
+    void keep(const BakeTiming& t) {
+      const double k = t.transmittance_kernel_s + t.scattering_kernel_s;
+      if (kernel_s == 0 || k < kernel_s) kernel_s = k;
+      if (wall_s == 0 || t.wall_s < wall_s) wall_s = t.wall_s;
     }
-    return best;
   };
-
+  std::vector<BakeJob> bake_jobs;  // [0]: the full tables, then one per row (in row order)
   BakeOptions full_options;
   full_options.device = o.opencl_device;
   full_options = apply_profile(full_options, lut::builtin_profile("full"), atmosphere);
   say("full: baking");
-  BakedTables full;
-  const BakeTiming full_timing = best_bake(full_options, full);
-  out.full_bake_kernel_s = full_timing.transmittance_kernel_s + full_timing.scattering_kernel_s;
-  out.full_bake_wall_s = full_timing.wall_s;
+  BakedTables full = generator.bake(atmosphere, full_options);
+  bake_jobs.push_back({full_options});
+  bake_jobs.back().keep(full.timing);
   const std::uint64_t full_bytes = table_bytes(full);
   gpu::GpuSky full_sky(context, lut::make_engine_tables(atmosphere, full.transmittance, full.scattering));
   full = BakedTables{};
@@ -209,10 +210,9 @@ ProfileBench run_profile_bench(const Atmosphere& atmosphere, const SweepOptions&
     row.domain = "altitudes [" + number_text(d.h0) + ", " + number_text(d.h1) + "] m, sun zeniths [" +
                  number_text(d.s0) + ", " + number_text(d.s1) + "] deg";
     say(name + ": baking " + row.sizes);
-    BakedTables baked;
-    const BakeTiming t = best_bake(options, baked);
-    row.bake_kernel_s = t.transmittance_kernel_s + t.scattering_kernel_s;
-    row.bake_wall_s = t.wall_s;
+    BakedTables baked = generator.bake(atmosphere, options);
+    bake_jobs.push_back({options});
+    bake_jobs.back().keep(baked.timing);
     row.table_bytes = table_bytes(baked);
     row.full_table_bytes = full_bytes;
     DomainReference& ref = reference_for(d);
@@ -256,6 +256,19 @@ ProfileBench run_profile_bench(const Atmosphere& atmosphere, const SweepOptions&
         t.ms.push_back(ms(*t.sky));
       }
     }
+  }
+  for (int round = 1; round < o.bake_runs; ++round) {
+    say("bake round " + std::to_string(round + 1) + "/" + std::to_string(o.bake_runs));
+    for (std::size_t n = 0; n < bake_jobs.size(); ++n) {
+      BakeJob& b = bake_jobs[round % 2 == 0 ? n : bake_jobs.size() - 1 - n];
+      b.keep(generator.bake(atmosphere, b.options).timing);
+    }
+  }
+  out.full_bake_kernel_s = bake_jobs[0].kernel_s;
+  out.full_bake_wall_s = bake_jobs[0].wall_s;
+  for (std::size_t k = 0; k < out.rows.size(); ++k) {
+    out.rows[k].bake_kernel_s = bake_jobs[k + 1].kernel_s;
+    out.rows[k].bake_wall_s = bake_jobs[k + 1].wall_s;
   }
   for (const Timed& t : timed) {
     const double rays = static_cast<double>(t.ref->timed.size());
