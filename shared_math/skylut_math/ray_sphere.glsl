@@ -137,7 +137,10 @@ SKYLUT_FN skylut_real skylut_shadow_bound(skylut_real bottom_radius_m, skylut_re
             lo = min(q / qa, q0 / q);
             hi = max(q / qa, q0 / q);
         }
-    } else if (q0 < SKYLUT_R(0.0)) {  // ray parallel to the axis, inside the cylinder
+    } else if (q0 <= SKYLUT_R(0.0)) {  // ray parallel to the axis, inside the cylinder
+        // (or on its surface: the tie of a camera on the ground looking along its horizon
+        // away from a sun on it; counted as shadow, the limit h -> 0+ of the nearby rays,
+        // which dip into the cylinder: tests/stress StressTablesEarth.GroundTangentCornerIsDark)
         lo = SKYLUT_R(-1e30);
         hi = SKYLUT_R(1e30);
     }
