@@ -19,6 +19,7 @@
 
 #include "cli_harness.hpp"
 #include "skylut/bench_suite.hpp"
+#include "skylut/profile_bench.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -322,6 +323,50 @@ TEST(BenchReport, ReplaceGeneratedSectionKeepsTheRestAndIsIdempotent) {
   EXPECT_THROW(replace_generated_section("no markers", "x"), std::invalid_argument);
   EXPECT_THROW(replace_generated_section("<!-- skylut bench end -->\n<!-- skylut bench begin -->\n", "x"),
                std::invalid_argument);
+}
+
+// `skylut bench --profiles` reports (pure functions of the results; no device).
+TEST(BenchProfilesReport, JsonCsvAndSectionHoldEveryRowAndTheRatios) {
+  skylut::bench::ProfileBench b;
+  b.info.geometries = 10000;
+  b.info.repetitions = 3;
+  b.info.bake_runs = 2;
+  skylut::bench::ProfileRow ground;
+  ground.profile = "ground";
+  ground.sizes = "T 512x128, S 8x80x36x13";
+  ground.components = "rayleigh,mie";
+  ground.table_bytes = 1000;
+  ground.full_table_bytes = 4100;
+  ground.ns_per_pixel = 900;
+  ground.full_ns_per_pixel = 1000;
+  ground.sun_up.median = 0.0005;
+  ground.full_sun_up.median = 0.0015;
+  skylut::bench::ProfileRow only_t;
+  only_t.profile = "transmittance-only";
+  only_t.scattering = false;
+  only_t.table_bytes = 100;
+  only_t.full_table_bytes = 4100;
+  b.rows = {ground, only_t};
+  const auto j = nlohmann::json::parse(skylut::bench::profiles_json(b));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][0]["profile"], "ground");
+  EXPECT_DOUBLE_EQ(j["rows"][0]["bytes_ratio_full_over_profile"].get<double>(), 4.1);
+  EXPECT_DOUBLE_EQ(j["rows"][0]["rel_err_median"].get<double>(), 0.0005);
+  EXPECT_FALSE(j["rows"][1].contains("ns_per_pixel"));  // no sky table: no sky cost or error
+  const std::string csv = skylut::bench::profiles_csv(b);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + 2 rows
+  const std::string md = skylut::bench::profiles_markdown(b);
+  EXPECT_NE(md.find("| `ground` |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(4.10x fewer)"), std::string::npos) << md;
+  EXPECT_NE(md.find("900 vs 1000 (0.90x)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `transmittance-only` | (no sky table)"), std::string::npos) << md;
+  const std::string doc = std::string("a\n") + skylut::bench::kProfilesBeginMarker + "\nOLD-SECTION-TEXT\n" +
+                          skylut::bench::kProfilesEndMarker + "\nb\n";
+  const std::string once = skylut::bench::replace_profiles_section(doc, md);
+  EXPECT_NE(once.find(md), std::string::npos);
+  EXPECT_EQ(once.find("OLD-SECTION-TEXT"), std::string::npos);
+  EXPECT_EQ(skylut::bench::replace_profiles_section(once, md), once);  // idempotent
+  EXPECT_THROW(skylut::bench::replace_profiles_section("no markers", md), std::invalid_argument);
 }
 
 }  // namespace
