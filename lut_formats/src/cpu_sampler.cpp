@@ -48,7 +48,9 @@ CpuSampler::CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transm
       transmittance_(std::move(transmittance)),
       scattering_(std::move(scattering)),
       filtering_(filtering),
-      transmittance_filter_(transmittance_filter) {}
+      transmittance_filter_(transmittance_filter) {
+  if (scattering_) sun_crop_ = scattering_sun_axis_bounds(scattering_->meta);  // "Domain"
+}
 
 CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering,
                             TransmittanceFilter transmittance_filter) {
@@ -124,14 +126,13 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
   const float h_lo = static_cast<float>(m.altitude_min_m), h_hi = static_cast<float>(m.altitude_top_m());
-  const auto sun_crop = scattering_sun_axis_bounds(m);  // "Domain": the crop of the sun axis
   h = std::clamp(h, h_lo, h_hi);
   const int nr = m.size_r, nmu = m.size_mu, nmus = m.size_mu_s, nnu = m.size_nu;
   const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_domain(R, h, h_lo, h_hi), float(nr));
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
   // Mapping version 2: the sun coordinate is relative to this altitude's horizon.
-  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop[0], sun_crop[1]), float(nmus));
+  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]), float(nmus));
   const float c_nu = sm::skylut_x_nu(mu, mu_s, nu) * float(nnu - 1);
   const int k = std::clamp(static_cast<int>(std::floor(c_nu)), 0, nnu - 2);
   const float f_nu = std::clamp(c_nu - float(k), 0.0f, 1.0f);

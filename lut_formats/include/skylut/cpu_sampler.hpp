@@ -86,6 +86,7 @@ class CpuSampler {
   std::optional<Table> transmittance_, scattering_;
   Filtering filtering_;
   TransmittanceFilter transmittance_filter_;
+  std::array<float, 2> sun_crop_{0.0f, 1.0f};  // the scattering table's sun-axis crop, once
 };
 
 }  // namespace skylut::lut
