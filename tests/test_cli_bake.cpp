@@ -33,9 +33,7 @@ const std::string kSmall =
 const std::string kGeometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 0";
 const std::set<std::string> kFullDirectory = {"scattering.exr", "skylut.json", "transmittance.exr"};
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
+using skylut::test::contains;
 
 bool opencl_available() {
   static const bool available = [] {

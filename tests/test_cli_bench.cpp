@@ -26,9 +26,7 @@ namespace fs = std::filesystem;
 using skylut::test::CmdResult;
 using skylut::test::slurp;
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
+using skylut::test::contains;
 
 std::set<std::string> outputs(const fs::path& dir) {
   std::set<std::string> names;

@@ -26,9 +26,7 @@ namespace fs = std::filesystem;
 using skylut::test::CmdResult;
 using skylut::test::slurp;
 
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
+using skylut::test::contains;
 
 std::string exe() { return std::string("'") + SKYLUT_EXE + "'"; }
 
