@@ -39,9 +39,9 @@ struct SkylutParams {
     float scattering_x_mu_s_lo;                 // the sun axis's crop of the full axis
     float scattering_x_mu_s_hi;                 // (skylut_sun_axis_lo / _hi; 0 and 1: full)
     float scattering_has_mie;                   // 1 or 0: the scattering table holds it
-    float reserved0;                            // 0 (pads to 160 bytes)
-    float reserved1;
-    float reserved2;
+    float scattering_rho_min_m;                 // skylut_rho(R, scattering_altitude_min_m)
+    float scattering_rho_max_m;                 // skylut_rho(R, scattering_altitude_max_m)
+    float reserved;                             // 0 (pads to 160 bytes)
 };
 
 #endif  // SKYLUT_PARAMS_GLSL

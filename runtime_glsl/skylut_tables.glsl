@@ -144,7 +144,7 @@ void skylut_scattering(SkylutParams p, sampler3D rayleigh_texture, sampler3D mie
 #ifdef SKYLUT_FIXED_ALTITUDE
     float w = 0.5;
 #else
-    float w = skylut_tc_from_unit(skylut_x_r_domain(R, h, p.scattering_altitude_min_m, p.scattering_altitude_max_m),
+    float w = skylut_tc_from_unit(skylut_x_r_from_rho_bounds(R, h, p.scattering_rho_min_m, p.scattering_rho_max_m),
                                   p.scattering_size_r);
 #endif
     float v = skylut_v_mu(skylut_view_x(p, h, mu, hits_ground), p.scattering_size_mu, hits_ground);

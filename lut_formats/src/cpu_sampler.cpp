@@ -49,7 +49,10 @@ CpuSampler::CpuSampler(const Atmosphere& atmosphere, std::optional<Table> transm
       scattering_(std::move(scattering)),
       filtering_(filtering),
       transmittance_filter_(transmittance_filter) {
-  if (scattering_) sun_crop_ = scattering_sun_axis_bounds(scattering_->meta);  // "Domain"
+  if (scattering_) {  // "Domain"
+    sun_crop_ = scattering_sun_axis_bounds(scattering_->meta);
+    rho_bounds_ = scattering_altitude_axis_bounds(scattering_->meta);
+  }
 }
 
 CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering,
@@ -128,7 +131,7 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   const float h_lo = static_cast<float>(m.altitude_min_m), h_hi = static_cast<float>(m.altitude_top_m());
   h = std::clamp(h, h_lo, h_hi);
   const int nr = m.size_r, nmu = m.size_mu, nmus = m.size_mu_s, nnu = m.size_nu;
-  const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_domain(R, h, h_lo, h_hi), float(nr));
+  const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_from_rho_bounds(R, h, rho_bounds_[0], rho_bounds_[1]), float(nr));
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
   // Mapping version 2: the sun coordinate is relative to this altitude's horizon.

@@ -36,6 +36,12 @@ std::array<float, 2> scattering_sun_axis_bounds(const TableMetadata& s) {
           sm::skylut_sun_axis_hi(R, H, f(s.altitude_top_m()), f(s.mu_s_hi()))};
 }
 
+std::array<float, 2> scattering_altitude_axis_bounds(const TableMetadata& s) {
+  namespace sm = shared_f32;
+  const float R = f(s.bottom_radius_m);
+  return {sm::skylut_rho(R, f(s.altitude_min_m)), sm::skylut_rho(R, f(s.altitude_top_m()))};
+}
+
 SkylutParamsBlock make_params_block(const Atmosphere& a, const TableMetadata* t,
                                     const TableMetadata* s, double sun_angular_radius_rad) {
   SkylutParamsBlock p{};
@@ -70,6 +76,9 @@ SkylutParamsBlock make_params_block(const Atmosphere& a, const TableMetadata* t,
     const auto crop = scattering_sun_axis_bounds(*s);
     p.scattering_x_mu_s_lo = crop[0];
     p.scattering_x_mu_s_hi = crop[1];
+    const auto rho = scattering_altitude_axis_bounds(*s);
+    p.scattering_rho_min_m = rho[0];
+    p.scattering_rho_max_m = rho[1];
   }
   return p;
 }

@@ -195,15 +195,24 @@ SKYLUT_FN skylut_real skylut_clamp_nu(skylut_real nu, skylut_real mu, skylut_rea
 // so the full domain (altitudes [0, H], sun cosines [-1, 1]) gives exactly the full axes. An
 // axis whose domain is one value has one texel (size 1: x is 0, the lookup is that slice).
 
-// Altitude axis over [h_min, h_max]: x = (rho(h) - rho(h_min)) / (rho(h_max) - rho(h_min)).
+// Altitude axis over [h_min, h_max]: x = (rho(h) - rho_min) / (rho_max - rho_min) with
+// rho_min = rho(h_min), rho_max = rho(h_max): per-table constants, so a sampler computes them
+// once (the GLSL parameter block carries them) and a lookup takes one square root.
+SKYLUT_FN skylut_real skylut_x_r_from_rho_bounds(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                                 skylut_real rho_min_m, skylut_real rho_max_m)
+{
+    skylut_real span = rho_max_m - rho_min_m;
+    return span > SKYLUT_R(0.0)
+               ? clamp((skylut_rho(bottom_radius_m, altitude_m) - rho_min_m) / span, SKYLUT_R(0.0), SKYLUT_R(1.0))
+               : SKYLUT_R(0.0);
+}
+
+// The same from the altitude bounds themselves.
 SKYLUT_FN skylut_real skylut_x_r_domain(skylut_real bottom_radius_m, skylut_real altitude_m,
                                         skylut_real altitude_min_m, skylut_real altitude_max_m)
 {
-    skylut_real rho_min = skylut_rho(bottom_radius_m, altitude_min_m);
-    skylut_real span = skylut_rho(bottom_radius_m, altitude_max_m) - rho_min;
-    return span > SKYLUT_R(0.0)
-               ? clamp((skylut_rho(bottom_radius_m, altitude_m) - rho_min) / span, SKYLUT_R(0.0), SKYLUT_R(1.0))
-               : SKYLUT_R(0.0);
+    return skylut_x_r_from_rho_bounds(bottom_radius_m, altitude_m, skylut_rho(bottom_radius_m, altitude_min_m),
+                                      skylut_rho(bottom_radius_m, altitude_max_m));
 }
 
 // Inverse: rho = rho(h_min) + x (rho(h_max) - rho(h_min)), h = skylut_altitude_from_rho(rho).

@@ -86,7 +86,9 @@ class CpuSampler {
   std::optional<Table> transmittance_, scattering_;
   Filtering filtering_;
   TransmittanceFilter transmittance_filter_;
-  std::array<float, 2> sun_crop_{0.0f, 1.0f};  // the scattering table's sun-axis crop, once
+  // The scattering table's axis bounds, computed once ("Domain").
+  std::array<float, 2> sun_crop_{0.0f, 1.0f};   // sun axis: crop of the full axis
+  std::array<float, 2> rho_bounds_{0.0f, 0.0f};  // altitude axis: rho(h_min), rho(h_max), m
 };
 
 }  // namespace skylut::lut

@@ -47,7 +47,9 @@ struct SkylutParamsBlock {
   float scattering_x_mu_s_lo;           // the sun axis's crop of the full axis
   float scattering_x_mu_s_hi;           // (scattering_sun_axis_bounds; 0 and 1: full)
   float scattering_has_mie;             // 1 if the scattering table holds Mie, else 0
-  float reserved[3];                    // 0; pads the block to a multiple of 16 bytes (std140)
+  float scattering_rho_min_m;           // skylut_rho(R, scattering_altitude_min_m)
+  float scattering_rho_max_m;           // skylut_rho(R, scattering_altitude_max_m)
+  float reserved;                       // 0; pads the block to a multiple of 16 bytes (std140)
 };
 static_assert(sizeof(SkylutParamsBlock) == 160, "must match runtime_glsl/skylut_params.glsl");
 
@@ -82,6 +84,9 @@ struct EngineTables {
 // The sun axis's crop [x_lo, x_hi] of the full axis (docs/lut_format.md "Domain"), computed
 // in float from the float-rounded bounds as every sampler must: skylut_sun_axis_lo / _hi.
 std::array<float, 2> scattering_sun_axis_bounds(const TableMetadata& scattering);
+// The altitude axis's bounds as horizon distances, rho(h_min) and rho(h_max), m, in float from
+// the float-rounded altitudes (skylut_x_r_from_rho_bounds takes them).
+std::array<float, 2> scattering_altitude_axis_bounds(const TableMetadata& scattering);
 
 // Values of the parameter block for an atmosphere and the table sizes (0 for absent tables).
 SkylutParamsBlock make_params_block(const Atmosphere& atmosphere, const TableMetadata* transmittance,
