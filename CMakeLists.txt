@@ -16,17 +16,13 @@ option(SKYLUT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(SKYLUT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; docs/testing.md)" OFF)
 option(SKYLUT_BUILD_VIEWER "Build `skylut view` (GLFW, Dear ImGui, OpenGL 3.3; off with a message if missing)" ON)
 
-# Every dependency comes from a Debian 12 package (scripts/install_deps.sh lists them).
-# The ones the current code does not link yet are still required here, so that a machine
-# that builds today also builds the generator (OpenCL, OpenEXR/OIIO) and the GLSL runtime
-# (glslang, Vulkan) without a second round of installs.
+# Every dependency comes from a Debian 12 package (scripts/install_deps.sh lists them); each
+# one found here is linked by some library below.
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)
-find_package(glm REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 find_package(OpenEXR 3.1 REQUIRED CONFIG)
 find_package(OpenSSL REQUIRED)
-find_package(OpenImageIO 2.4 REQUIRED CONFIG)
 find_package(OpenCL 1.2 REQUIRED)
 find_package(glslang REQUIRED CONFIG)
 find_package(Vulkan REQUIRED)
@@ -53,19 +49,22 @@ add_library(skylut_version INTERFACE)
 target_include_directories(skylut_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 skylut_install_library(skylut_version NAME version SET core HEADERS ${CMAKE_BINARY_DIR}/generated)
 
+# Libraries, lowest first (docs/README.md "Layout"), then the tools built on them.
 add_subdirectory(shared_math)
 add_subdirectory(runtime_glsl)
 add_subdirectory(atmosphere)
 add_subdirectory(reference)
 add_subdirectory(lut_formats)
+add_subdirectory(scene_profiles)
+add_subdirectory(runtime_cpp)
 add_subdirectory(generator)
-add_subdirectory(gpu_vulkan)
+add_subdirectory(vulkan)
 add_subdirectory(render)
-add_subdirectory(benchsuite)
+add_subdirectory(bench)
 if(SKYLUT_BUILD_VIEWER)
-  add_subdirectory(viewer)  # before cli/, which links skylut_viewer when it exists
+  add_subdirectory(tools/viewer)  # before tools/cli, which links skylut_viewer when it exists
 endif()
-add_subdirectory(cli)
+add_subdirectory(tools/cli)
 # After every library: the export sets, package config, pkg-config file and docs.
 include(cmake/SkylutPackage.cmake)
 
@@ -74,7 +73,7 @@ if(SKYLUT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(SKYLUT_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
+  add_subdirectory(tools/microbench)
 endif()
 if(SKYLUT_BUILD_FUZZERS)
   add_subdirectory(fuzz)

@@ -6,7 +6,7 @@ set(SKYLUT_PRESET_FILES
 
 # Embed the preset files verbatim (one source of truth: the .json files in presets/).
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp)
-skylut_embed_files(OUT ${_gen} HEADER embedded_presets.hpp NAMESPACE skylut::detail
+skylut_embed_files(OUT ${_gen} HEADER embedded_presets.hpp NAMESPACE skylut::atmosphere::detail
                    FUNCTION embedded_presets KEY stem FILES ${SKYLUT_PRESET_FILES})
 
 add_library(skylut_atmosphere

@@ -1,14 +1,13 @@
-find_package(benchmark REQUIRED CONFIG)
-# Speed is measured here, never in tests. Run: build/bench/skylut_bench_reference
-add_executable(skylut_bench_reference bench_reference.cpp)
-target_link_libraries(skylut_bench_reference PRIVATE
-  skylut_reference skylut_atmosphere benchmark::benchmark skylut_compile_options)
-
-add_executable(skylut_bench_bake bench_bake.cpp)
-target_link_libraries(skylut_bench_bake PRIVATE
-  skylut_generator skylut_reference skylut_atmosphere benchmark::benchmark skylut_compile_options)
-
-# GPU cost per pixel of the runtime's methods against their error (Vulkan; lavapipe here).
-add_executable(skylut_bench_gpu_sky bench_gpu_sky.cpp)
-target_link_libraries(skylut_bench_gpu_sky PRIVATE
-  skylut_render skylut_generator skylut_reference benchmark::benchmark skylut_compile_options)
+# The benchmark sweep behind `skylut bench` (include/skylut/bench_suite.hpp): configurations,
+# the measurement on the OpenCL and Vulkan devices, the analysis and the reports.
+add_library(skylut_bench
+  src/configs.cpp
+  src/sweep.cpp
+  src/analysis.cpp
+  src/report.cpp
+  src/profile_bench.cpp)
+target_include_directories(skylut_bench PUBLIC include)
+target_link_libraries(skylut_bench
+  PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_runtime_cpp
+  PRIVATE skylut_render skylut_vulkan skylut_version nlohmann_json::nlohmann_json OpenSSL::Crypto
+          skylut_compile_options)

@@ -9,10 +9,10 @@ set(SKYLUT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/skylut)
 
 # The table schema and mapping versions are versioned apart from the package
 # (docs/public_surface.md); read them from their one definition so the config cannot disagree.
-file(STRINGS ${PROJECT_SOURCE_DIR}/lut_formats/include/skylut/lut_file.hpp _schema
+file(STRINGS ${PROJECT_SOURCE_DIR}/lut_formats/include/skylut/lut_formats/lut_file.hpp _schema
      REGEX "kSchemaVersion = [0-9]+;")
 string(REGEX REPLACE ".*= ([0-9]+).*" "\\1" SKYLUT_TABLE_SCHEMA_VERSION "${_schema}")
-file(STRINGS ${PROJECT_SOURCE_DIR}/lut_formats/include/skylut/lut_file.hpp _mapping
+file(STRINGS ${PROJECT_SOURCE_DIR}/lut_formats/include/skylut/lut_formats/lut_file.hpp _mapping
      REGEX "kMappingVersion = [0-9]+;")
 string(REGEX REPLACE ".*= ([0-9]+).*" "\\1" SKYLUT_TABLE_MAPPING_VERSION "${_mapping}")
 if(NOT SKYLUT_TABLE_SCHEMA_VERSION MATCHES "^[0-9]+$" OR NOT SKYLUT_TABLE_MAPPING_VERSION MATCHES "^[0-9]+$")
@@ -42,7 +42,7 @@ install(FILES ${PROJECT_BINARY_DIR}/pkg/skylutConfig.cmake ${PROJECT_BINARY_DIR}
         DESTINATION ${SKYLUT_INSTALL_CMAKEDIR})
 
 # pkg-config, for build systems other than CMake: the format reader and engine-table loader
-# (skylut_lut_formats + skylut_atmosphere), whose dependencies all ship .pc files on Debian 12.
+# (skylut_runtime_cpp + skylut_scene_profiles + skylut_lut_formats + skylut_atmosphere), whose dependencies all ship .pc files on Debian 12.
 # prefix is found from the .pc file's own place (${pcfiledir}), not written in: relocatable.
 file(RELATIVE_PATH SKYLUT_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 string(REGEX REPLACE "/$" "" SKYLUT_PC_TO_PREFIX "${SKYLUT_PC_TO_PREFIX}")

@@ -25,6 +25,6 @@ target_link_libraries(skylut_fuzz_atmosphere_json PRIVATE skylut_atmosphere skyl
 target_link_options(skylut_fuzz_atmosphere_json PRIVATE -fsanitize=fuzzer)
 
 add_executable(skylut_fuzz_exr_table fuzz_exr_table.cpp)
-target_link_libraries(skylut_fuzz_exr_table PRIVATE skylut_lut_formats skylut_atmosphere
+target_link_libraries(skylut_fuzz_exr_table PRIVATE skylut_runtime_cpp skylut_atmosphere
   skylut_compile_options)
 target_link_options(skylut_fuzz_exr_table PRIVATE -fsanitize=fuzzer)

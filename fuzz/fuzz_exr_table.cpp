@@ -1,6 +1,6 @@
 // libFuzzer target: the EXR table reader (docs/lut_format.md, lut_formats/src/exr_table_io.cpp)
 // and what an engine does next with an accepted table. Any input must either be rejected with
-// skylut::lut::LutError (anything else escaping is a crash: the reader promises only that), or
+// skylut::lut_formats::LutError (anything else escaping is a crash: the reader promises only that), or
 // be accepted, and then the reader's promises must hold: sizes and channels agree with the
 // metadata, every texel is finite, the content hash is the pixels', the header-only reader
 // agrees, the embedded atmosphere parses with the table's radii; and the CPU sampler must
@@ -19,9 +19,9 @@
 #include <optional>
 #include <string>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 namespace {
 [[noreturn]] void fail(const char* what, const std::string& detail = {}) {
@@ -55,19 +55,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const MemFile file;
   file.write(data, size);
 
-  std::optional<lut::TableMetadata> header;
+  std::optional<lut_formats::TableMetadata> header;
   try {
-    header = lut::read_table_metadata(file.path);
-  } catch (const lut::LutError&) {
+    header = lut_formats::read_table_metadata(file.path);
+  } catch (const lut_formats::LutError&) {
   }
-  lut::Table table;
+  lut_formats::Table table;
   try {
-    table = lut::read_table(file.path);
-  } catch (const lut::LutError&) {
+    table = lut_formats::read_table(file.path);
+  } catch (const lut_formats::LutError&) {
     return 0;
   }
   // Accepted: the reader's promises.
-  const lut::TableMetadata& m = table.meta;
+  const lut_formats::TableMetadata& m = table.meta;
   if (!header) fail("read_table accepts what read_table_metadata rejects");
   if (header->content_hash != m.content_hash || header->size_r != m.size_r || header->size_mu != m.size_mu)
     fail("read_table and read_table_metadata disagree");
@@ -76,20 +76,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (table.pixels.size() != expected) fail("pixel count does not match the metadata");
   for (const float v : table.pixels)
     if (!std::isfinite(v)) fail("a non-finite texel was accepted");
-  if (lut::content_hash(table) != m.content_hash) fail("content hash does not match the pixels");
-  Atmosphere atmosphere;
+  if (lut_formats::content_hash(table) != m.content_hash) fail("content hash does not match the pixels");
+  atmosphere::Atmosphere atmosphere;
   try {
-    atmosphere = parse_atmosphere_json(m.atmosphere_json, "skylut:atmosphere");
-  } catch (const AtmosphereError& e) {
+    atmosphere = atmosphere::parse_atmosphere_json(m.atmosphere_json, "skylut:atmosphere");
+  } catch (const atmosphere::AtmosphereError& e) {
     fail("accepted table whose atmosphere does not parse", e.what());
   }
   if (atmosphere.bottom_radius_m != m.bottom_radius_m || atmosphere.top_radius_m != m.top_radius_m)
     fail("accepted table whose radii disagree with its atmosphere");
 
   // What an engine does next: sample it (no value checks; sanitizers watch the indexing).
-  const bool transmittance = m.kind == lut::TableKind::transmittance;
-  const lut::CpuSampler cpu(atmosphere, transmittance ? std::optional<lut::Table>(table) : std::nullopt,
-                            transmittance ? std::nullopt : std::optional<lut::Table>(table));
+  const bool transmittance = m.kind == lut_formats::TableKind::transmittance;
+  const runtime_cpp::CpuSampler cpu(atmosphere, transmittance ? std::optional<lut_formats::Table>(table) : std::nullopt,
+                            transmittance ? std::nullopt : std::optional<lut_formats::Table>(table));
   const double H = atmosphere.thickness_m();
   for (const double h : {-1.0, 0.0, 0.5 * H, H, 2.0 * H})
     for (const double vz : {0.0, 89.0, 90.0, 91.0, 180.0})

@@ -8,12 +8,11 @@ set(SKYLUT_KERNEL_FILES
   ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/density.glsl
   ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/mapping.glsl)
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp)
-skylut_embed_files(OUT ${_gen} HEADER kernel_source.hpp NAMESPACE skylut::detail
+skylut_embed_files(OUT ${_gen} HEADER kernel_source.hpp NAMESPACE skylut::generator::detail
                    FUNCTION embedded_kernel_files KEY name FILES ${SKYLUT_KERNEL_FILES})
 
 add_library(skylut_generator
   src/gauss_legendre.cpp
-  src/texel_geometry.cpp
   src/apply_profile.cpp
   src/kernel_source.cpp
   src/opencl_generator.cpp
@@ -23,7 +22,7 @@ target_include_directories(skylut_generator PUBLIC $<BUILD_INTERFACE:${CMAKE_CUR
 target_compile_definitions(skylut_generator PRIVATE
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 target_link_libraries(skylut_generator
-  PUBLIC skylut_atmosphere skylut_lut_formats
+  PUBLIC skylut_atmosphere skylut_lut_formats skylut_scene_profiles
   PRIVATE skylut_shared_math skylut_version OpenCL::OpenCL $<BUILD_INTERFACE:skylut_compile_options>)
 # The C++ bindings header trips -Wconversion/-Wshadow; it is a system header here.
 target_compile_options(skylut_generator PRIVATE -Wno-ignored-attributes)

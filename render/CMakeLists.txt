@@ -2,7 +2,7 @@
 # validation and the GPU cost benchmarks. The shader source is embedded: the build's
 # flattened 450 runtime file + shaders/sky_queries.comp, compiled with glslang at run time.
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_render_shaders.cpp)
-skylut_embed_files(OUT ${_gen} HEADER render_shaders.hpp NAMESPACE skylut::detail
+skylut_embed_files(OUT ${_gen} HEADER render_shaders.hpp NAMESPACE skylut::render::detail
                    FUNCTION embedded_render_shaders KEY name
                    FILES ${SKYLUT_GLSL_FLAT_450} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky_queries.comp)
 # zlib for the PNG encoder (image_output.cpp); OpenEXR is the project's EXR library.
@@ -17,7 +17,7 @@ add_library(skylut_render
 add_dependencies(skylut_render skylut_glsl)
 target_include_directories(skylut_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(skylut_render
-  PUBLIC skylut_lut_formats skylut_vulkan skylut_reference
+  PUBLIC skylut_runtime_cpp skylut_vulkan skylut_reference
   PRIVATE OpenEXR::OpenEXR ZLIB::ZLIB skylut_version $<BUILD_INTERFACE:skylut_compile_options>)
 # The package (cmake/SkylutInstall.cmake): skylut::render, headers into include/skylut/.
 skylut_install_library(skylut_render NAME render SET render HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

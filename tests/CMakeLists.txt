@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED CONFIG)
+# The tests read images back with OpenImageIO, a decoder independent of the writers (only the
+# tests use it).
+find_package(OpenImageIO 2.4 REQUIRED CONFIG)
 include(GoogleTest)
 
 # Labels: `unit` (fast, pure C++), `cli` (runs the skylut executable as a user would).
@@ -47,18 +50,18 @@ endforeach()
 
 # Scene profiles and the domain mappings (no device).
 add_executable(skylut_profile_tests test_scene_profile.cpp)
-target_link_libraries(skylut_profile_tests PRIVATE skylut_lut_formats skylut_atmosphere skylut_shared_math
+target_link_libraries(skylut_profile_tests PRIVATE skylut_runtime_cpp skylut_atmosphere skylut_shared_math
   skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_profile_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Table files and baked directories (lut_formats/): OpenEXR I/O, hashes, manifest, check.
 add_executable(skylut_lut_tests test_lut_file.cpp)
-target_link_libraries(skylut_lut_tests PRIVATE skylut_lut_formats skylut_atmosphere
+target_link_libraries(skylut_lut_tests PRIVATE skylut_runtime_cpp skylut_atmosphere
   OpenEXR::OpenEXR nlohmann_json::nlohmann_json skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_lut_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(skylut_sampler_tests test_cpu_sampler.cpp)
-target_link_libraries(skylut_sampler_tests PRIVATE skylut_lut_formats skylut_generator
+target_link_libraries(skylut_sampler_tests PRIVATE skylut_runtime_cpp skylut_generator
   skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_sampler_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -198,9 +201,9 @@ set_tests_properties(install.consumer_matches_render PROPERTIES LABELS "install;
 # `skylut bench` as users run it (test_cli_bench.cpp): --help, --list, rejected options, and
 # one small run over the full 10,000-geometry set that skips where `skylut bench` reports no
 # Vulkan or OpenCL device; plus the sweep's analysis and reports on made-up results (linked
-# from skylut_benchsuite, no device). Labels "cli;vulkan;opencl", set like the suites above.
+# from skylut_bench, no device). Labels "cli;vulkan;opencl", set like the suites above.
 add_executable(skylut_cli_bench_tests test_cli_bench.cpp)
-target_link_libraries(skylut_cli_bench_tests PRIVATE skylut_benchsuite skylut_compile_options
+target_link_libraries(skylut_cli_bench_tests PRIVATE skylut_bench skylut_compile_options
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(skylut_cli_bench_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
 add_dependencies(skylut_cli_bench_tests skylut)

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "skylut/exr_table_reader.hpp"
+#include "skylut/lut_formats/exr_table_reader.hpp"
 
 namespace {
 int check_peak_rss(int argc, char** argv, int status) {
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const auto t = skylut::exr_reader::read_table_file(argv[1]);
+    const auto t = skylut::lut_formats::exr_reader::read_table_file(argv[1]);
     std::printf("%s %d x %d, %zu channels, %zu floats\n", t.table.c_str(), t.width, t.height,
                 t.channels.size(), t.pixels.size());
     return check_peak_rss(argc, argv, 0);

@@ -15,22 +15,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "skylut/atmosphere.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
 
 namespace {
 
 using nlohmann::json;
-using skylut::Atmosphere;
-using skylut::AtmosphereError;
-using skylut::DensityType;
-using skylut::PhaseType;
+using skylut::atmosphere::Atmosphere;
+using skylut::atmosphere::AtmosphereError;
+using skylut::atmosphere::DensityType;
+using skylut::atmosphere::PhaseType;
 
 // Passes if parsing `text` throws AtmosphereError whose message contains every part.
 testing::AssertionResult Rejected(std::string_view text,
                                   std::initializer_list<std::string_view> parts,
                                   std::string_view source = "atm.json") {
   try {
-    skylut::parse_atmosphere_json(text, source);
+    skylut::atmosphere::parse_atmosphere_json(text, source);
   } catch (const AtmosphereError& e) {
     const std::string message = e.what();
     for (std::string_view part : parts) {
@@ -50,7 +50,7 @@ testing::AssertionResult RejectedDoc(const json& document,
 }
 
 // A valid document to break one field at a time: the earth preset as a DOM.
-json earth() { return json::parse(skylut::preset_json("earth")); }
+json earth() { return json::parse(skylut::atmosphere::preset_json("earth")); }
 
 // Message of an AtmosphereError thrown by `f`, or "" (and a test failure) if none.
 template <class F>
@@ -72,25 +72,25 @@ bool contains(const std::string& text, std::string_view part) {
 // Presets
 
 TEST(AtmospherePresets, NamesAreSorted) {
-  EXPECT_EQ(skylut::preset_names(), (std::vector<std::string>{"earth", "seed"}));
+  EXPECT_EQ(skylut::atmosphere::preset_names(), (std::vector<std::string>{"earth", "seed"}));
 }
 
 TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
-  const Atmosphere a = skylut::preset_atmosphere("earth");
+  const Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   EXPECT_EQ(a.name, "earth");
   EXPECT_TRUE(contains(a.description, "Hillaire 2020"));
   EXPECT_TRUE(contains(a.description, "Bruneton 2017"));
   EXPECT_EQ(a.bottom_radius_m, 6360000.0);
   EXPECT_EQ(a.top_radius_m, 6460000.0);
-  EXPECT_EQ(a.solar_irradiance, (skylut::Rgb{1, 1, 1}));
+  EXPECT_EQ(a.solar_irradiance, (skylut::atmosphere::Rgb{1, 1, 1}));
   ASSERT_TRUE(a.rayleigh.present);
-  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::Rgb{5.802e-6, 13.558e-6, 33.1e-6}));
+  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::atmosphere::Rgb{5.802e-6, 13.558e-6, 33.1e-6}));
   EXPECT_EQ(a.rayleigh.extinction_per_m, a.rayleigh.scattering_per_m);
   EXPECT_EQ(a.rayleigh.density.type, DensityType::exponential);
   EXPECT_EQ(a.rayleigh.density.scale_height_m, 8000.0);
   ASSERT_TRUE(a.mie.present);
-  EXPECT_EQ(a.mie.scattering_per_m, (skylut::Rgb{3.996e-6, 3.996e-6, 3.996e-6}));
-  EXPECT_EQ(a.mie.extinction_per_m, (skylut::Rgb{4.440e-6, 4.440e-6, 4.440e-6}));
+  EXPECT_EQ(a.mie.scattering_per_m, (skylut::atmosphere::Rgb{3.996e-6, 3.996e-6, 3.996e-6}));
+  EXPECT_EQ(a.mie.extinction_per_m, (skylut::atmosphere::Rgb{4.440e-6, 4.440e-6, 4.440e-6}));
   EXPECT_EQ(a.mie.density.type, DensityType::exponential);
   EXPECT_EQ(a.mie.density.scale_height_m, 1200.0);
   EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
@@ -98,22 +98,22 @@ TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
 }
 
 TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
-  const Atmosphere a = skylut::preset_atmosphere("seed");
+  const Atmosphere a = skylut::atmosphere::preset_atmosphere("seed");
   EXPECT_EQ(a.name, "seed");
   // The description explains why blue Rayleigh is not the seed document's 5.8e-6.
   EXPECT_TRUE(contains(a.description, "5.8e-6"));
   EXPECT_TRUE(contains(a.description, "33.1e-6"));
   EXPECT_EQ(a.bottom_radius_m, 6360000.0);
   EXPECT_EQ(a.top_radius_m, 6420000.0);
-  EXPECT_EQ(a.solar_irradiance, (skylut::Rgb{20, 20, 20}));
+  EXPECT_EQ(a.solar_irradiance, (skylut::atmosphere::Rgb{20, 20, 20}));
   ASSERT_TRUE(a.rayleigh.present);
-  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::Rgb{3.8e-6, 13.5e-6, 33.1e-6}));
+  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::atmosphere::Rgb{3.8e-6, 13.5e-6, 33.1e-6}));
   EXPECT_EQ(a.rayleigh.extinction_per_m, a.rayleigh.scattering_per_m);
   EXPECT_EQ(a.rayleigh.density.type, DensityType::exponential);
   EXPECT_EQ(a.rayleigh.density.scale_height_m, 7994.0);
   ASSERT_TRUE(a.mie.present);
-  EXPECT_EQ(a.mie.scattering_per_m, (skylut::Rgb{21e-6, 21e-6, 21e-6}));
-  EXPECT_EQ(a.mie.extinction_per_m, (skylut::Rgb{2.31e-5, 2.31e-5, 2.31e-5}));
+  EXPECT_EQ(a.mie.scattering_per_m, (skylut::atmosphere::Rgb{21e-6, 21e-6, 21e-6}));
+  EXPECT_EQ(a.mie.extinction_per_m, (skylut::atmosphere::Rgb{2.31e-5, 2.31e-5, 2.31e-5}));
   EXPECT_EQ(a.mie.density.type, DensityType::exponential);
   EXPECT_EQ(a.mie.density.scale_height_m, 1200.0);
   EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
@@ -123,19 +123,19 @@ TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
 TEST(AtmospherePresets, TextIsTheFileVerbatim) {
   // __FILE__ is absolute in CMake builds: tests/ -> the repository root.
   const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path();
-  for (const std::string& name : skylut::preset_names()) {
+  for (const std::string& name : skylut::atmosphere::preset_names()) {
     const std::filesystem::path file = root / "atmosphere" / "presets" / (name + ".json");
     std::ifstream in(file, std::ios::binary);
     if (!in) GTEST_SKIP() << "source tree not found at " << file;
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_EQ(skylut::preset_json(name), text) << name;
+    EXPECT_EQ(skylut::atmosphere::preset_json(name), text) << name;
   }
 }
 
 TEST(AtmospherePresets, UnknownPresetListsTheKnownOnes) {
   for (const std::string& message :
-       {error_of([] { skylut::preset_json("mars"); }),
-        error_of([] { skylut::preset_atmosphere("mars"); })}) {
+       {error_of([] { skylut::atmosphere::preset_json("mars"); }),
+        error_of([] { skylut::atmosphere::preset_atmosphere("mars"); })}) {
     EXPECT_TRUE(contains(message, "unknown preset 'mars'")) << message;
     EXPECT_TRUE(contains(message, "earth, seed")) << message;
   }
@@ -146,10 +146,10 @@ TEST(AtmospherePresets, UnknownPresetListsTheKnownOnes) {
 
 // parse(to_json(a)) == a, and serialising again gives the same bytes.
 void expect_round_trip(const Atmosphere& a) {
-  const std::string text = skylut::atmosphere_to_json(a);
-  const Atmosphere back = skylut::parse_atmosphere_json(text, "round trip");
+  const std::string text = skylut::atmosphere::atmosphere_to_json(a);
+  const Atmosphere back = skylut::atmosphere::parse_atmosphere_json(text, "round trip");
   EXPECT_TRUE(back == a) << text;
-  EXPECT_EQ(skylut::atmosphere_to_json(back), text);
+  EXPECT_EQ(skylut::atmosphere::atmosphere_to_json(back), text);
 }
 
 Atmosphere minimal() {
@@ -160,36 +160,36 @@ Atmosphere minimal() {
 }
 
 TEST(AtmosphereRoundTrip, Presets) {
-  for (const std::string& name : skylut::preset_names()) {
+  for (const std::string& name : skylut::atmosphere::preset_names()) {
     SCOPED_TRACE(name);
-    expect_round_trip(skylut::preset_atmosphere(name));
+    expect_round_trip(skylut::atmosphere::preset_atmosphere(name));
   }
 }
 
 TEST(AtmosphereRoundTrip, ConstantDensityAndHenyeyGreenstein) {
-  Atmosphere a = skylut::preset_atmosphere("earth");
+  Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   // A default-constructed profile: scale_height_m is not part of a constant density (the
   // format has no place for it), so only its default value survives the trip.
   a.rayleigh.density = {DensityType::constant};
   a.mie.density = {DensityType::constant};
   a.mie_phase = {PhaseType::henyey_greenstein, -0.3};
   expect_round_trip(a);
-  const std::string text = skylut::atmosphere_to_json(a);
+  const std::string text = skylut::atmosphere::atmosphere_to_json(a);
   EXPECT_TRUE(contains(text, "\"henyey-greenstein\"")) << text;
   EXPECT_FALSE(contains(text, "scale_height_m")) << text;  // not allowed for `constant`
 }
 
 TEST(AtmosphereRoundTrip, RayleighOnlyMieOnlyAndEmpty) {
-  Atmosphere rayleigh_only = skylut::preset_atmosphere("earth");
+  Atmosphere rayleigh_only = skylut::atmosphere::preset_atmosphere("earth");
   rayleigh_only.mie = {};
   rayleigh_only.mie_phase = {};
   expect_round_trip(rayleigh_only);
-  EXPECT_FALSE(contains(skylut::atmosphere_to_json(rayleigh_only), "mie"));
+  EXPECT_FALSE(contains(skylut::atmosphere::atmosphere_to_json(rayleigh_only), "mie"));
 
-  Atmosphere mie_only = skylut::preset_atmosphere("seed");
+  Atmosphere mie_only = skylut::atmosphere::preset_atmosphere("seed");
   mie_only.rayleigh = {};
   expect_round_trip(mie_only);
-  EXPECT_FALSE(contains(skylut::atmosphere_to_json(mie_only), "rayleigh"));
+  EXPECT_FALSE(contains(skylut::atmosphere::atmosphere_to_json(mie_only), "rayleigh"));
 
   expect_round_trip(minimal());  // no scatterers at all, no name
 }
@@ -208,7 +208,7 @@ TEST(AtmosphereRoundTrip, AwkwardDoublesKeepTheirBits) {
 }
 
 TEST(AtmosphereRoundTrip, CanonicalTextIsExplicit) {
-  const std::string text = skylut::atmosphere_to_json(skylut::parse_atmosphere_json(
+  const std::string text = skylut::atmosphere::atmosphere_to_json(skylut::atmosphere::parse_atmosphere_json(
       R"({"bottom_radius_m": 1, "top_radius_m": 2,
           "rayleigh": {"scattering_per_m": [5.802e-6, 0, 0], "density": {"type": "constant"}},
           "mie": {"scattering_per_m": [1, 1, 1], "density": {"type": "constant"},
@@ -261,9 +261,9 @@ TEST(AtmosphereRoundTrip, CanonicalTextIsExplicit) {
 }
 
 TEST(AtmosphereRoundTrip, ToJsonRefusesAnInvalidStruct) {
-  Atmosphere a = skylut::preset_atmosphere("earth");
+  Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   a.mie_phase.g = std::numeric_limits<double>::quiet_NaN();  // would be written as null
-  const std::string message = error_of([&] { skylut::atmosphere_to_json(a); });
+  const std::string message = error_of([&] { skylut::atmosphere::atmosphere_to_json(a); });
   EXPECT_TRUE(contains(message, "mie.phase.g = nan")) << message;
 }
 
@@ -271,7 +271,7 @@ TEST(AtmosphereRoundTrip, ToJsonRefusesAnInvalidStruct) {
 // Defaults and accepted forms
 
 TEST(AtmosphereParse, DefaultsApply) {
-  const Atmosphere a = skylut::parse_atmosphere_json(
+  const Atmosphere a = skylut::atmosphere::parse_atmosphere_json(
       R"({"bottom_radius_m": 6360000, "top_radius_m": 6.46e6,
           "mie": {"scattering_per_m": [1e-6, 2e-6, 3e-6],
                   "density": {"type": "exponential", "scale_height_m": 1200},
@@ -279,10 +279,10 @@ TEST(AtmosphereParse, DefaultsApply) {
       "t");
   EXPECT_TRUE(a.name.empty());
   EXPECT_TRUE(a.description.empty());
-  EXPECT_EQ(a.solar_irradiance, (skylut::Rgb{1, 1, 1}));
-  EXPECT_TRUE(a.rayleigh == skylut::ScatteringComponent{});  // absent: not present, zeros
+  EXPECT_EQ(a.solar_irradiance, (skylut::atmosphere::Rgb{1, 1, 1}));
+  EXPECT_TRUE(a.rayleigh == skylut::atmosphere::ScatteringComponent{});  // absent: not present, zeros
   EXPECT_FALSE(a.rayleigh.present);
-  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::Rgb{0, 0, 0}));
+  EXPECT_EQ(a.rayleigh.scattering_per_m, (skylut::atmosphere::Rgb{0, 0, 0}));
   EXPECT_EQ(a.mie.extinction_per_m, a.mie.scattering_per_m);  // no absorption
   EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
   EXPECT_EQ(a.mie_phase.g, 0.76);
@@ -295,10 +295,10 @@ TEST(AtmosphereParse, BoundaryValuesAreAccepted) {
   doc["mie"]["phase"]["g"] = -0.999999;
   doc["mie"]["extinction_per_m"] = doc["mie"]["scattering_per_m"];  // equal is fine
   doc["top_radius_m"] = std::nextafter(6360000.0, 1e7);
-  EXPECT_NO_THROW(skylut::parse_atmosphere_json(doc.dump(), "t"));
+  EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
   doc["mie"]["scattering_per_m"] = {0, 0, 0};
   doc["mie"]["extinction_per_m"] = {1e-5, 0, 0};  // pure absorber
-  EXPECT_NO_THROW(skylut::parse_atmosphere_json(doc.dump(), "t"));
+  EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -559,7 +559,7 @@ TEST(AtmosphereReject, NumberBeyondDouble) {
                        " \"solar_irradiance\": [1, -1e999, 1]}",
                        {"atm.json:2:26: solar_irradiance[1] = -1e999 is out of range"}));
   // Underflow is not an error: 1e-999 reads as 0, a valid (if odd) coefficient.
-  EXPECT_NO_THROW(skylut::parse_atmosphere_json(
+  EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(
       "{\"bottom_radius_m\": 1, \"top_radius_m\": 2, \"solar_irradiance\": [1e-999, 1, 1]}",
       "t"));
 }
@@ -568,11 +568,11 @@ TEST(AtmosphereReject, NumberBeyondDouble) {
 // validate_atmosphere on structs built in code
 
 TEST(AtmosphereValidate, AcceptsPresetsAndSkipsAbsentComponents) {
-  EXPECT_NO_THROW(skylut::validate_atmosphere(skylut::preset_atmosphere("earth"), "code"));
+  EXPECT_NO_THROW(skylut::atmosphere::validate_atmosphere(skylut::atmosphere::preset_atmosphere("earth"), "code"));
   Atmosphere a = minimal();
   a.mie.scattering_per_m = {-1, -1, -1};  // ignored: not present
   a.mie_phase.g = 5;
-  EXPECT_NO_THROW(skylut::validate_atmosphere(a, "code"));
+  EXPECT_NO_THROW(skylut::atmosphere::validate_atmosphere(a, "code"));
 }
 
 TEST(AtmosphereValidate, SameRulesAsTheParser) {
@@ -603,9 +603,9 @@ TEST(AtmosphereValidate, SameRulesAsTheParser) {
        "mie.phase.type = 9"},
   };
   for (const Case& c : cases) {
-    Atmosphere a = skylut::preset_atmosphere("earth");
+    Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
     c.edit(a, nan, inf);
-    const std::string message = error_of([&] { skylut::validate_atmosphere(a, "my code"); });
+    const std::string message = error_of([&] { skylut::atmosphere::validate_atmosphere(a, "my code"); });
     EXPECT_TRUE(contains(message, "my code: " + c.expected)) << message;
     EXPECT_TRUE(contains(message, "is out of range; allowed: ")) << message;
   }
@@ -635,32 +635,32 @@ class AtmosphereFile : public testing::Test {
 };
 
 TEST_F(AtmosphereFile, LoadsAPresetWrittenToDisk) {
-  const auto path = write("earth.json", skylut::preset_json("earth"));
-  EXPECT_TRUE(skylut::load_atmosphere_file(path) == skylut::preset_atmosphere("earth"));
+  const auto path = write("earth.json", skylut::atmosphere::preset_json("earth"));
+  EXPECT_TRUE(skylut::atmosphere::load_atmosphere_file(path) == skylut::atmosphere::preset_atmosphere("earth"));
 }
 
 TEST_F(AtmosphereFile, MissingFileNamesPathAndReason) {
   const auto path = dir_ / "nope.json";
-  const std::string message = error_of([&] { skylut::load_atmosphere_file(path); });
+  const std::string message = error_of([&] { skylut::atmosphere::load_atmosphere_file(path); });
   EXPECT_TRUE(contains(message, path.string() + ": ")) << message;
   EXPECT_TRUE(contains(message, "No such file or directory")) << message;
 }
 
 TEST_F(AtmosphereFile, DirectoryIsUnreadable) {
-  const std::string message = error_of([&] { skylut::load_atmosphere_file(dir_); });
+  const std::string message = error_of([&] { skylut::atmosphere::load_atmosphere_file(dir_); });
   EXPECT_TRUE(contains(message, dir_.string() + ": ")) << message;
   EXPECT_TRUE(contains(message, "Is a directory")) << message;
 }
 
 TEST_F(AtmosphereFile, ErrorsNameTheFile) {
   const auto bad = write("bad.json", "{\n  \"bottom_radius_m\": 6360000,\n  oops\n}\n");
-  std::string message = error_of([&] { skylut::load_atmosphere_file(bad); });
+  std::string message = error_of([&] { skylut::atmosphere::load_atmosphere_file(bad); });
   EXPECT_TRUE(contains(message, bad.string() + ":3:3: malformed JSON: ")) << message;
 
   json doc = earth();
   doc["mie"]["phase"]["g"] = 1.2;
   const auto out_of_range = write("g.json", doc.dump(2));
-  message = error_of([&] { skylut::load_atmosphere_file(out_of_range); });
+  message = error_of([&] { skylut::atmosphere::load_atmosphere_file(out_of_range); });
   EXPECT_EQ(message, out_of_range.string() +
                          ": mie.phase.g = 1.2 is out of range; allowed: -1 < g < 1");
 }

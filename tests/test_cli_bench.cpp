@@ -18,8 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_harness.hpp"
-#include "skylut/bench_suite.hpp"
-#include "skylut/profile_bench.hpp"
+#include "skylut/bench/bench_suite.hpp"
+#include "skylut/bench/profile_bench.hpp"
 
 namespace {
 namespace fs = std::filesystem;

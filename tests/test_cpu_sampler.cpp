@@ -9,18 +9,18 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/texel_geometry.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/lut_formats/texel_geometry.hpp"
 
 namespace {
 using namespace skylut;
-using lut::Table;
-using lut::TableKind;
+using lut_formats::Table;
+using lut_formats::TableKind;
 
-Atmosphere earth() { return preset_atmosphere("earth"); }
+atmosphere::Atmosphere earth() { return atmosphere::preset_atmosphere("earth"); }
 
-lut::TableMetadata meta(const Atmosphere& a, TableKind kind) {
-  lut::TableMetadata m;
+lut_formats::TableMetadata meta(const atmosphere::Atmosphere& a, TableKind kind) {
+  lut_formats::TableMetadata m;
   m.kind = kind;
   m.bottom_radius_m = a.bottom_radius_m;
   m.top_radius_m = a.top_radius_m;
@@ -28,7 +28,7 @@ lut::TableMetadata meta(const Atmosphere& a, TableKind kind) {
 }
 
 // Transmittance: tau = x + 1000 y + 0.25 c (x view texel, y altitude texel).
-Table transmittance(const Atmosphere& a, int size_mu, int size_r) {
+Table transmittance(const atmosphere::Atmosphere& a, int size_mu, int size_r) {
   Table t;
   t.meta = meta(a, TableKind::transmittance);
   t.meta.size_mu = size_mu;
@@ -40,10 +40,10 @@ Table transmittance(const Atmosphere& a, int size_mu, int size_r) {
 }
 
 TEST(CpuSampler, TransmittanceTexelCentresReturnTheirTexel) {
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   const int W = 16, Hh = 8;
-  const lut::CpuSampler s(a, transmittance(a, W, Hh), std::nullopt);
-  const auto texels = view_texels(a, Hh, W);
+  const runtime_cpp::CpuSampler s(a, transmittance(a, W, Hh), std::nullopt);
+  const auto texels = lut_formats::view_texels(a, Hh, W);
   for (int y = 0; y < Hh; ++y)
     for (int x = 0; x < W; ++x) {
       const auto& t = texels[y * W + x];
@@ -61,13 +61,13 @@ TEST(CpuSampler, TransmittanceTexelCentresReturnTheirTexel) {
 TEST(CpuSampler, TransmittanceHalvesNeverMix) {
   // tau = the view texel index x in every row: the sampled value is the filtered x. Just above
   // and below the horizon the lookup stays in its own half: sky x <= W/2 - 1, ground x >= W/2.
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   const int W = 16, Hh = 8;
   Table t = transmittance(a, W, Hh);
   for (int y = 0; y < Hh; ++y)
     for (int x = 0; x < W; ++x)
       for (int c = 0; c < 3; ++c) t.pixels[(std::size_t(y) * W + x) * 3 + c] = float(x);
-  const lut::CpuSampler s(a, t, std::nullopt);
+  const runtime_cpp::CpuSampler s(a, t, std::nullopt);
   for (float h : {500.0f, 5000.0f, 40000.0f}) {
     const double R = a.bottom_radius_m;
     const float mu_h = float(-std::sqrt(h * (2 * R + h)) / (R + h));
@@ -81,7 +81,7 @@ TEST(CpuSampler, TransmittanceHalvesNeverMix) {
 // The cubic transmittance filter (docs/lut_format.md "Transmittance filtering") on tables of
 // 32 x 12 texels (two view halves of 16), at texel-space positions s (texel i's centre at
 // s = i).
-Table transmittance_of(const Atmosphere& a, int size_mu, int size_r, double (*tau)(int x, int y, int c)) {
+Table transmittance_of(const atmosphere::Atmosphere& a, int size_mu, int size_r, double (*tau)(int x, int y, int c)) {
   Table t = transmittance(a, size_mu, size_r);
   for (int y = 0; y < size_r; ++y)
     for (int x = 0; x < size_mu; ++x)
@@ -103,9 +103,9 @@ TEST(CpuSampler, CubicTransmittanceReproducesCubics) {
   // stencils, so anywhere in either half (edges and seam included) the filter returns the
   // polynomial up to float rounding: values <= 10, weights and position in float, measured max
   // deviation 2.2e-6; bound 1e-5. Bilinear is not exact (3.4e-3 off at the mid-table ray below).
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   const Table t = transmittance_of(a, 32, 12, [](int x, int y, int c) { return cubic_tau(x, y, c); });
-  const lut::CpuSampler s(a, t, std::nullopt);
+  const runtime_cpp::CpuSampler s(a, t, std::nullopt);
   double worst = 0.0;
   for (int half = 0; half < 2; ++half)
     for (int i = 0; i <= 150; ++i)
@@ -124,7 +124,7 @@ TEST(CpuSampler, CubicTransmittanceReproducesCubics) {
   const double x_lin = (d - (H - h)) / (rho + rho_top - (H - h));
   const double s_mu = (1.0 - std::sqrt(1.0 - x_lin)) * 15.0, s_r = rho / rho_top * 11.0;
   EXPECT_NEAR(s.optical_depth(h, mu, false)[0], cubic_tau(s_mu, s_r, 0), 1e-5);
-  const lut::CpuSampler bilinear(a, t, std::nullopt, lut::Filtering::exact, lut::TransmittanceFilter::bilinear);
+  const runtime_cpp::CpuSampler bilinear(a, t, std::nullopt, runtime_cpp::Filtering::exact, runtime_cpp::TransmittanceFilter::bilinear);
   EXPECT_GT(std::abs(bilinear.optical_depth(h, mu, false)[0] - cubic_tau(s_mu, s_r, 0)), 1e-3);
 }
 
@@ -132,9 +132,9 @@ TEST(CpuSampler, CubicTransmittanceNeverCrossesTheSeam) {
   // A jump of 100 at the seam between the halves, each half a cubic: the filter reproduces
   // each half's cubic up to its own edge only if no stencil reaches across (one texel of the
   // other half would move the result by ~100 x a weight of >= 0.06).
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   auto jump = [](int x, int y, int c) { return cubic_tau(x, y, c) + (x >= 16 ? 100.0 : 0.0); };
-  const lut::CpuSampler s(a, transmittance_of(a, 32, 12, jump), std::nullopt);
+  const runtime_cpp::CpuSampler s(a, transmittance_of(a, 32, 12, jump), std::nullopt);
   double worst = 0.0;
   for (int half = 0; half < 2; ++half)
     for (float d : {0.0f, 0.01f, 0.3f, 0.5f, 0.99f, 1.0f, 1.5f, 2.0f, 2.7f})
@@ -163,12 +163,12 @@ TEST(CpuSampler, CubicTransmittanceNeverCrossesTheSeam) {
 TEST(CpuSampler, CubicTransmittanceEqualsTheTexelAtTexelCentres) {
   // At s = i one cubic weight is exactly 1 and the others exactly 0, whatever the stencil
   // (centred or one-sided): the texel itself, bit for bit, on an irregular table.
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   auto noise = [](int x, int y, int c) {
     return 5.0 + 4.0 * std::sin(12.9898 * x + 78.233 * y + 3.7 * c) * std::cos(0.37 * x * y);
   };
   const Table t = transmittance_of(a, 32, 12, noise);
-  const lut::CpuSampler s(a, t, std::nullopt);
+  const runtime_cpp::CpuSampler s(a, t, std::nullopt);
   for (int y = 0; y < 12; ++y)
     for (int x = 0; x < 32; ++x) {
       const auto tau = s.cubic_optical_depth(float(x), float(y), x >= 16);
@@ -177,7 +177,7 @@ TEST(CpuSampler, CubicTransmittanceEqualsTheTexelAtTexelCentres) {
 }
 
 // Scattering: ln texel = 1e-3 (x + 100 y) - 5 for both components, channels apart by 0.1.
-Table scattering(const Atmosphere& a, int nr, int nmu, int nmus, int nnu) {
+Table scattering(const atmosphere::Atmosphere& a, int nr, int nmu, int nmus, int nnu) {
   Table t;
   t.meta = meta(a, TableKind::scattering);
   t.meta.size_r = nr;
@@ -192,11 +192,11 @@ Table scattering(const Atmosphere& a, int nr, int nmu, int nmus, int nnu) {
 }
 
 TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   const int nr = 4, nmu = 16, nmus = 8, nnu = 4;
-  const lut::CpuSampler s(a, std::nullopt, scattering(a, nr, nmu, nmus, nnu));
-  const auto rows = view_texels(a, nr, nmu);
-  const auto mus = scattering_mu_s(a, nr, nmus);  // per altitude slice (mapping version 2)
+  const runtime_cpp::CpuSampler s(a, std::nullopt, scattering(a, nr, nmu, nmus, nnu));
+  const auto rows = lut_formats::view_texels(a, nr, nmu);
+  const auto mus = lut_formats::scattering_mu_s(a, nr, nmus);  // per altitude slice (mapping version 2)
   for (int i_r = 0; i_r < nr; ++i_r)
     for (int i_mu = 0; i_mu < nmu; ++i_mu)
       for (int i_mus = 0; i_mus < nmus; ++i_mus)
@@ -204,7 +204,7 @@ TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
           const auto& row = rows[i_r * nmu + i_mu];
           if (row.length_m <= 0.0) continue;  // decoded value times d = 0
           const double mu_s = mus[i_r * nmus + i_mus];
-          const double nu = scattering_nu(i_nu, nnu, row.mu, mu_s);
+          const double nu = lut_formats::scattering_nu(i_nu, nnu, row.mu, mu_s);
           std::array<float, 3> ray{}, mie{};
           s.scattering(float(row.altitude_m), float(row.mu), float(mu_s), float(nu),
                        row.hits_ground, ray, mie);
@@ -228,14 +228,14 @@ TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
 // transmittance table (docs/lut_format.md, "A sampler, step by step"); a ray wholly in the
 // shadow gets zero.
 TEST(CpuSampler, ViewRayScatteringStartsAtTheShadowExit) {
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   // Optical depth falling with altitude, as real ones do (the synthetic one above grows):
   // tau = 1e-3 x + 0.1 (size_r - 1 - y), so T(camera, x) < 1 for a point x above the camera.
   Table t = transmittance(a, 16, 8);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 16; ++x)
       for (int c = 0; c < 3; ++c) t.pixels[(y * 16 + x) * 3 + c] = 1e-3f * float(x) + 0.1f * float(7 - y);
-  const lut::CpuSampler s(a, t, scattering(a, 4, 16, 8, 4));
+  const runtime_cpp::CpuSampler s(a, t, scattering(a, 4, 16, 8, 4));
   auto run = [&](double h, double mu, double mu_s, double nu, bool view_ray) {
     std::array<float, 3> ray{}, mie{};
     if (view_ray)
@@ -290,11 +290,11 @@ TEST(CpuSampler, EightBitWeightsStayWithinHalfAStep) {
   // table that difference is 1e-3 along u (sun zenith), 0.1 along v (one view row) and 1.6
   // along w (one altitude slice = 16 rows); the view-sun lerp is computed in the shader and
   // not quantized. Bound: (1e-3 + 0.1 + 1.6) / 512.
-  const Atmosphere a = earth();
+  const atmosphere::Atmosphere a = earth();
   const int nr = 4, nmu = 16, nmus = 8, nnu = 4;
   const auto table = scattering(a, nr, nmu, nmus, nnu);
-  const lut::CpuSampler exact(a, std::nullopt, table, lut::Filtering::exact);
-  const lut::CpuSampler gpu(a, std::nullopt, table, lut::Filtering::gpu_8bit_weights);
+  const runtime_cpp::CpuSampler exact(a, std::nullopt, table, runtime_cpp::Filtering::exact);
+  const runtime_cpp::CpuSampler gpu(a, std::nullopt, table, runtime_cpp::Filtering::gpu_8bit_weights);
   double worst = 0.0;
   for (float h : {300.0f, 7000.0f, 60000.0f})
     for (float mu : {-0.7f, -0.1f, 0.05f, 0.6f})

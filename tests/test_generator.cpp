@@ -7,37 +7,37 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/generator.hpp"
-#include "skylut/reference.hpp"
-#include "skylut/texel_geometry.hpp"
+#include "skylut/generator/generator.hpp"
+#include "skylut/reference/reference.hpp"
+#include "skylut/lut_formats/texel_geometry.hpp"
 #include "skylut_math/shared_math.hpp"
 
 namespace {
 using namespace skylut;
-namespace d = skylut::shared_f64;
+namespace d = skylut::shared_math::f64;
 
-std::unique_ptr<OpenClGenerator> make_generator() {
-  if (list_opencl_devices().empty()) return nullptr;
-  return std::make_unique<OpenClGenerator>();
+std::unique_ptr<generator::OpenClGenerator> make_generator() {
+  if (generator::list_opencl_devices().empty()) return nullptr;
+  return std::make_unique<generator::OpenClGenerator>();
 }
 
 #define REQUIRE_OPENCL(gen)                                                              \
   auto gen = make_generator();                                                           \
   if (!gen) GTEST_SKIP() << "no OpenCL device (install pocl-opencl-icd); generator not tested"
 
-Geometry texel_geometry(double h, double mu, double mu_s, double nu) {
-  const TexelAngles t = texel_angles(h, mu, mu_s, nu);
+reference::Geometry texel_geometry(double h, double mu, double mu_s, double nu) {
+  const lut_formats::TexelAngles t = lut_formats::texel_angles(h, mu, mu_s, nu);
   return {t.altitude_m, t.view_zenith_deg, t.sun_zenith_deg, t.azimuth_deg};
 }
 
 // A small earth bake at the test's node count and what comparing it needs.
 struct SmallBake {
-  Atmosphere atm = preset_atmosphere("earth");
-  BakeOptions options;
-  BakedTables baked;
-  std::vector<ViewTexel> rows;
+  atmosphere::Atmosphere atm = atmosphere::preset_atmosphere("earth");
+  generator::BakeOptions options;
+  generator::BakedTables baked;
+  std::vector<lut_formats::ViewTexel> rows;
   std::vector<double> mu_s;
-  SmallBake(const OpenClGenerator& gen, int size_r, int size_mu, int size_mu_s, int size_nu,
+  SmallBake(const generator::OpenClGenerator& gen, int size_r, int size_mu, int size_mu_s, int size_nu,
             int samples) {
     options.scattering_size_r = size_r;  // default transmittance table
     options.scattering_size_mu = size_mu;
@@ -45,11 +45,11 @@ struct SmallBake {
     options.scattering_size_nu = size_nu;
     options.scattering_samples = samples;
     baked = gen.bake(atm, options);
-    rows = view_texels(atm, size_r, size_mu);
-    mu_s = scattering_mu_s(atm, size_r, size_mu_s);  // per (i_r, i_mu_s): mapping version 2
+    rows = lut_formats::view_texels(atm, size_r, size_mu);
+    mu_s = lut_formats::scattering_mu_s(atm, size_r, size_mu_s);  // per (i_r, i_mu_s): mapping version 2
   }
   // The texel as S H / d from the reference's Rayleigh radiance (phase removed).
-  double want_rayleigh(const SkySample& r, double nu, double length, int c) const {
+  double want_rayleigh(const reference::SkySample& r, double nu, double length, int c) const {
     const double phase = 3.0 / (16 * std::numbers::pi) * (1 + nu * nu);
     return r.rayleigh[c] / phase * atm.thickness_m() / length;
   }
@@ -70,9 +70,9 @@ INSTANTIATE_TEST_SUITE_P(Nodes, GeneratorSamples, ::testing::Values(16, 24, 64))
 TEST_P(GeneratorSamples, TexelsMatchReference) {
   REQUIRE_OPENCL(gen);
   const SmallBake b(*gen, 8, 32, 8, 4, GetParam());
-  const Atmosphere& atm = b.atm;
-  const BakeOptions& o = b.options;
-  const ReferenceIntegrator ref(atm, ReferenceOptions{1e-9});
+  const atmosphere::Atmosphere& atm = b.atm;
+  const generator::BakeOptions& o = b.options;
+  const reference::ReferenceIntegrator ref(atm, reference::ReferenceOptions{1e-9});
   const auto& rows = b.rows;
   const auto& mus = b.mu_s;
   std::vector<double> errors;
@@ -93,7 +93,7 @@ TEST_P(GeneratorSamples, TexelsMatchReference) {
               i_nu == o.scattering_size_nu - 1)
             continue;
           const double mu_s = mus[i_r * o.scattering_size_mu_s + i_mus];
-          const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mu_s);
+          const double nu = lut_formats::scattering_nu(i_nu, o.scattering_size_nu, row.mu, mu_s);
           const auto r = ref.evaluate(texel_geometry(row.altitude_m, row.mu, mu_s, nu));
           const int x = i_nu * o.scattering_size_mu_s + i_mus, y = i_r * o.scattering_size_mu + i_mu;
           for (int c = 0; c < 3; ++c) {
@@ -115,9 +115,9 @@ TEST_P(GeneratorSamples, TexelsMatchReference) {
 TEST_P(GeneratorSamples, RaysCutNearTheirStartKeepTheirFarEnd) {
   REQUIRE_OPENCL(gen);
   const SmallBake b(*gen, 6, 64, 4, 2, GetParam());
-  const Atmosphere& atm = b.atm;
-  const BakeOptions& o = b.options;
-  const ReferenceIntegrator ref(atm, ReferenceOptions{1e-9});
+  const atmosphere::Atmosphere& atm = b.atm;
+  const generator::BakeOptions& o = b.options;
+  const reference::ReferenceIntegrator ref(atm, reference::ReferenceOptions{1e-9});
   const auto& rows = b.rows;
   const auto& mus = b.mu_s;
   int checked = 0;
@@ -130,7 +130,7 @@ TEST_P(GeneratorSamples, RaysCutNearTheirStartKeepTheirFarEnd) {
     if (y % o.scattering_size_mu == o.scattering_size_mu / 2 - 1) continue;
     const int i_mus = 3, i_nu = 1;  // sun at the zenith: no shadow, the shared-node path
     const double mu_s = mus[(y / o.scattering_size_mu) * o.scattering_size_mu_s + i_mus];
-    const double nu = scattering_nu(i_nu, o.scattering_size_nu, row.mu, mu_s);
+    const double nu = lut_formats::scattering_nu(i_nu, o.scattering_size_nu, row.mu, mu_s);
     const auto r = ref.evaluate(texel_geometry(row.altitude_m, row.mu, mu_s, nu));
     const int x = i_nu * o.scattering_size_mu_s + i_mus;
     for (int c = 0; c < 3; ++c)
@@ -143,14 +143,14 @@ TEST_P(GeneratorSamples, RaysCutNearTheirStartKeepTheirFarEnd) {
 
 TEST(Generator, TransmittanceTexelsMatchReference) {
   REQUIRE_OPENCL(gen);
-  const Atmosphere atm = preset_atmosphere("earth");
-  BakeOptions o;
+  const atmosphere::Atmosphere atm = atmosphere::preset_atmosphere("earth");
+  generator::BakeOptions o;
   o.scattering = false;
   o.transmittance_size_mu = 64;
   o.transmittance_size_r = 16;
   const auto baked = gen->bake(atm, o);
-  const ReferenceIntegrator ref(atm, ReferenceOptions{1e-10});
-  const auto texels = view_texels(atm, o.transmittance_size_r, o.transmittance_size_mu);
+  const reference::ReferenceIntegrator ref(atm, reference::ReferenceOptions{1e-10});
+  const auto texels = lut_formats::view_texels(atm, o.transmittance_size_r, o.transmittance_size_mu);
   double worst = 0.0;
   for (int y = 0; y < o.transmittance_size_r; ++y)
     for (int x = 0; x < o.transmittance_size_mu; ++x) {

@@ -31,14 +31,14 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <nlohmann/json.hpp>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/exr_table_reader.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/exr_table_reader.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using namespace skylut::lut;
+using namespace skylut::lut_formats;
 using Json = nlohmann::ordered_json;
 
 // --- helpers ---------------------------------------------------------------------------------
@@ -67,12 +67,12 @@ float pattern(int x, int y, int c) {
 }
 
 const std::string& earth_json() {
-  static const std::string json = skylut::atmosphere_to_json(skylut::preset_atmosphere("earth"));
+  static const std::string json = skylut::atmosphere::atmosphere_to_json(skylut::atmosphere::preset_atmosphere("earth"));
   return json;
 }
 
 TableMetadata base_meta(TableKind kind) {
-  const skylut::Atmosphere a = skylut::preset_atmosphere("earth");
+  const skylut::atmosphere::Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   TableMetadata m;
   m.kind = kind;
   m.bottom_radius_m = a.bottom_radius_m;
@@ -989,8 +989,8 @@ TEST_F(LutFile, OiiotoolListsTheSkylutAttributes) {
 // The header-only reader (exr_table_reader.hpp, OpenEXR alone) reads what write_table writes,
 // texel for texel, and rejects what the versioning rule says a reader must reject.
 namespace header_only_reader {
-static_assert(skylut::exr_reader::kSchemaVersion == skylut::lut::kSchemaVersion);
-static_assert(skylut::exr_reader::kMappingVersion == skylut::lut::kMappingVersion);
+static_assert(skylut::lut_formats::exr_reader::kSchemaVersion == skylut::lut_formats::kSchemaVersion);
+static_assert(skylut::lut_formats::exr_reader::kMappingVersion == skylut::lut_formats::kMappingVersion);
 }  // namespace header_only_reader
 
 TEST_F(LutFile, HeaderOnlyReaderReadsWhatWriteTableWrites) {
@@ -1000,7 +1000,7 @@ TEST_F(LutFile, HeaderOnlyReaderReadsWhatWriteTableWrites) {
       const fs::path file = path(std::string(to_string(kind)) + to_string(precision) + ".exr");
       write_table(file, make_table(kind, precision));
       const Table want = read_table(file);
-      const skylut::exr_reader::TableFile got = skylut::exr_reader::read_table_file(file.string());
+      const skylut::lut_formats::exr_reader::TableFile got = skylut::lut_formats::exr_reader::read_table_file(file.string());
       EXPECT_EQ(got.table, to_string(kind));
       EXPECT_EQ(got.width, want.meta.width());
       EXPECT_EQ(got.height, want.meta.height());
@@ -1019,7 +1019,7 @@ TEST_F(LutFile, HeaderOnlyReaderReadsWhatWriteTableWrites) {
 TEST_F(LutFile, HeaderOnlyReaderRejectsWhatTheVersioningRuleRejects) {
   auto expect_error = [](const fs::path& file, const std::string& part) {
     try {
-      skylut::exr_reader::read_table_file(file.string());
+      skylut::lut_formats::exr_reader::read_table_file(file.string());
       ADD_FAILURE() << "expected an error containing " << part;
     } catch (const std::runtime_error& e) {
       const std::string msg = e.what();

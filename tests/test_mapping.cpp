@@ -8,8 +8,8 @@
 #include "skylut_math/shared_math.hpp"
 
 namespace {
-namespace d = skylut::shared_f64;
-namespace f = skylut::shared_f32;
+namespace d = skylut::shared_math::f64;
+namespace f = skylut::shared_math::f32;
 
 constexpr double kR = 6360e3, kH = 100e3;  // earth preset
 const double kAltitudes[] = {0.0, 1e-3, 1.0, 100.0, 1500.0, 12e3, 50e3, 99.9e3, kH};

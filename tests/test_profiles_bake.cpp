@@ -15,14 +15,14 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/engine_tables.hpp"
-#include "skylut/exr_table_reader.hpp"
-#include "skylut/generator.hpp"
-#include "skylut/geometry_set.hpp"
-#include "skylut/gpu_sky.hpp"
-#include "skylut/reference.hpp"
-#include "skylut/scene_profile.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut/lut_formats/exr_table_reader.hpp"
+#include "skylut/generator/generator.hpp"
+#include "skylut/reference/geometry_set.hpp"
+#include "skylut/render/gpu_sky.hpp"
+#include "skylut/reference/reference.hpp"
+#include "skylut/scene_profiles/scene_profile.hpp"
 
 namespace {
 using namespace skylut;
@@ -43,7 +43,7 @@ const std::map<std::string, Expected> kMeasured = {
 
 struct Baked {
   fs::path dir;
-  lut::SceneProfile profile;
+  scene_profiles::SceneProfile profile;
   std::string skip;
 };
 
@@ -58,12 +58,12 @@ const Baked& baked(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
   Baked b;
-  b.profile = lut::builtin_profile(name);
+  b.profile = scene_profiles::builtin_profile(name);
   b.dir = scratch() / name;
   try {
-    const Atmosphere earth = preset_atmosphere("earth");
-    bake_to_directory(earth, apply_profile(BakeOptions{}, b.profile, earth), b.dir);
-  } catch (const GeneratorError& e) {
+    const atmosphere::Atmosphere earth = atmosphere::preset_atmosphere("earth");
+    generator::bake_to_directory(earth, generator::apply_profile(generator::BakeOptions{}, b.profile, earth), b.dir);
+  } catch (const generator::GeneratorError& e) {
     b.skip = std::string("no OpenCL device: ") + e.what();
   }
   return cache[name] = b;
@@ -79,26 +79,26 @@ class Profiles : public ::testing::TestWithParam<std::string> {};
 TEST_P(Profiles, BakesValidatesAndSamplesInsideItsDomainWithinItsMeasuredError) {
   const Baked& b = baked(GetParam());
   if (!b.skip.empty()) GTEST_SKIP() << b.skip;
-  ASSERT_NO_THROW(lut::check_directory(b.dir));
-  const lut::CpuSampler sampler = lut::CpuSampler::load(b.dir);
-  const lut::TableMetadata& m = *sampler.scattering_metadata();
-  const Atmosphere& a = sampler.atmosphere();
+  ASSERT_NO_THROW(lut_formats::check_directory(b.dir));
+  const runtime_cpp::CpuSampler sampler = runtime_cpp::CpuSampler::load(b.dir);
+  const lut_formats::TableMetadata& m = *sampler.scattering_metadata();
+  const atmosphere::Atmosphere& a = sampler.atmosphere();
   // The domain is recorded in the tables and the manifest.
-  const lut::Range h = b.profile.altitudes(a);
+  const scene_profiles::Range h = b.profile.altitudes(a);
   EXPECT_EQ(m.altitude_min_m, h.min);
   EXPECT_EQ(m.altitude_top_m(), h.max);
   EXPECT_EQ(m.sun_zenith_min_deg, b.profile.sun_zenith_deg.min);
   EXPECT_EQ(m.sun_zenith_max_deg, b.profile.sun_zenith_deg.max);
-  EXPECT_TRUE(lut::compatible_profiles(lut::read_manifest(b.dir).profile_json, lut::profile_to_json(b.profile)));
+  EXPECT_TRUE(lut_formats::compatible_profiles(lut_formats::read_manifest(b.dir).profile_json, scene_profiles::profile_to_json(b.profile)));
 
-  const auto set = domain_geometry_set(a.bottom_radius_m, h.min, h.max, b.profile.sun_zenith_deg.min,
+  const auto set = reference::domain_geometry_set(a.bottom_radius_m, h.min, h.max, b.profile.sun_zenith_deg.min,
                                        std::min(b.profile.sun_zenith_deg.max, 90.0), 400);
-  const ReferenceIntegrator ref(a, ReferenceOptions{1e-6});  // estimate << the bounds below
-  const auto refs = evaluate_batch(ref, set);
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});  // estimate << the bounds below
+  const auto refs = reference::evaluate_batch(ref, set);
   std::vector<double> errors;
   for (std::size_t i = 0; i < set.size(); ++i) {
     const auto& g = set[i];
-    const lut::SampledSky s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    const runtime_cpp::SampledSky s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
     EXPECT_FALSE(s.altitude_outside_domain || s.sun_outside_domain) << g.altitude_m << " " << g.sun_zenith_deg;
     double e = 0.0;
     bool lit = false;
@@ -129,23 +129,23 @@ TEST(ProfileTables, DroppedAxesAndChannelsAreAbsentFromTheFiles) {
   const Baked& noon = baked("static-noon");
   if (!noon.skip.empty()) GTEST_SKIP() << noon.skip;
   // Read with the header-only reader, as an engine would: a 2D table over view directions.
-  const auto s = exr_reader::read_table_file((noon.dir / lut::kScatteringFile).string());
+  const auto s = lut_formats::exr_reader::read_table_file((noon.dir / lut_formats::kScatteringFile).string());
   EXPECT_EQ(s.size_r, 1);
   EXPECT_EQ(s.size_mu_s, 1);
   EXPECT_EQ(s.width, s.size_nu);
   EXPECT_EQ(s.height, s.size_mu);
   EXPECT_LT(s.pixels.size() * sizeof(float), std::size_t(1) << 20);  // under 1 MiB
   const Baked& no_mie = baked("no-mie");
-  const auto r = exr_reader::read_table_file((no_mie.dir / lut::kScatteringFile).string());
+  const auto r = lut_formats::exr_reader::read_table_file((no_mie.dir / lut_formats::kScatteringFile).string());
   EXPECT_EQ(r.channels, (std::vector<std::string>{"rayleigh.R", "rayleigh.G", "rayleigh.B"}));
   EXPECT_FALSE(r.mie);
-  const lut::EngineTables t = lut::load_engine_tables(no_mie.dir);
+  const runtime_cpp::EngineTables t = runtime_cpp::load_engine_tables(no_mie.dir);
   EXPECT_FALSE(t.scattering_mie.has_value());
   EXPECT_NE(std::find(t.glsl_defines.begin(), t.glsl_defines.end(), "SKYLUT_NO_MIE"), t.glsl_defines.end());
   const Baked& only_t = baked("transmittance-only");
-  EXPECT_TRUE(fs::exists(only_t.dir / lut::kTransmittanceFile));
-  EXPECT_FALSE(fs::exists(only_t.dir / lut::kScatteringFile));
-  const auto defines = lut::load_engine_tables(noon.dir).glsl_defines;
+  EXPECT_TRUE(fs::exists(only_t.dir / lut_formats::kTransmittanceFile));
+  EXPECT_FALSE(fs::exists(only_t.dir / lut_formats::kScatteringFile));
+  const auto defines = runtime_cpp::load_engine_tables(noon.dir).glsl_defines;
   for (const char* d : {"SKYLUT_FIXED_ALTITUDE", "SKYLUT_FIXED_SUN", "SKYLUT_CAMERA_INSIDE"})
     EXPECT_NE(std::find(defines.begin(), defines.end(), d), defines.end()) << d;
 }
@@ -153,7 +153,7 @@ TEST(ProfileTables, DroppedAxesAndChannelsAreAbsentFromTheFiles) {
 TEST(ProfileTables, QueriesOutsideTheDomainAreClampedAndFlagged) {
   const Baked& b = baked("ground");
   if (!b.skip.empty()) GTEST_SKIP() << b.skip;
-  const lut::CpuSampler sampler = lut::CpuSampler::load(b.dir);
+  const runtime_cpp::CpuSampler sampler = runtime_cpp::CpuSampler::load(b.dir);
   // A camera at 5 km gets the scattering of the domain's top (2 km) along the same direction
   // ("Domain": the altitude is clamped), and is flagged; the transmittance is its own.
   std::array<float, 3> r5{}, m5{}, r2{}, m2{};
@@ -162,44 +162,44 @@ TEST(ProfileTables, QueriesOutsideTheDomainAreClampedAndFlagged) {
   sampler.scattering(2000.0f, mu, mu_s, nu, false, r2, m2);
   EXPECT_EQ(r5, r2);
   EXPECT_EQ(m5, m2);
-  const lut::SampledSky above = sampler.sample(5000.0, 60.0, 40.0, 30.0);
+  const runtime_cpp::SampledSky above = sampler.sample(5000.0, 60.0, 40.0, 30.0);
   EXPECT_TRUE(above.altitude_outside_domain);
   EXPECT_FALSE(above.sun_outside_domain);
-  const lut::SampledSky inside = sampler.sample(1500.0, 60.0, 40.0, 30.0);
+  const runtime_cpp::SampledSky inside = sampler.sample(1500.0, 60.0, 40.0, 30.0);
   EXPECT_FALSE(inside.altitude_outside_domain);
-  const lut::SampledSky twilight = sampler.sample(100.0, 60.0, 95.0, 30.0);
+  const runtime_cpp::SampledSky twilight = sampler.sample(100.0, 60.0, 95.0, 30.0);
   EXPECT_TRUE(twilight.sun_outside_domain);
   for (double v : twilight.radiance) EXPECT_TRUE(std::isfinite(v) && v >= 0.0);
 }
 
 TEST(ProfileTables, GpuRuntimeWithTheProfileSwitchesEqualsTheCpuSampler) {
-  std::optional<vk::ComputeContext> context;
+  std::optional<vulkan::ComputeContext> context;
   try {
-    context.emplace(vk::ComputeContext::create());
-  } catch (const vk::VulkanUnavailable& e) {
+    context.emplace(vulkan::ComputeContext::create());
+  } catch (const vulkan::VulkanUnavailable& e) {
     GTEST_SKIP() << "no Vulkan device: " << e.what();
   }
   for (const char* name : {"ground", "static-noon", "no-mie"}) {
     const Baked& b = baked(name);
     if (!b.skip.empty()) GTEST_SKIP() << b.skip;
-    const lut::CpuSampler cpu = lut::CpuSampler::load(b.dir);
-    const lut::TableMetadata& m = *cpu.scattering_metadata();
-    gpu::GpuSky sky(*context, lut::load_engine_tables(b.dir));
-    const auto set = domain_geometry_set(cpu.atmosphere().bottom_radius_m, m.altitude_min_m, m.altitude_top_m(),
+    const runtime_cpp::CpuSampler cpu = runtime_cpp::CpuSampler::load(b.dir);
+    const lut_formats::TableMetadata& m = *cpu.scattering_metadata();
+    render::GpuSky sky(*context, runtime_cpp::load_engine_tables(b.dir));
+    const auto set = reference::domain_geometry_set(cpu.atmosphere().bottom_radius_m, m.altitude_min_m, m.altitude_top_m(),
                                          m.sun_zenith_min_deg, std::min(m.sun_zenith_max_deg, 90.0), 500);
-    std::vector<gpu::SkyQuery> q;
+    std::vector<render::SkyQuery> q;
     const double k = std::numbers::pi / 180.0;
     for (const auto& g : set) {
       const double vz = g.view_zenith_deg * k, sz = g.sun_zenith_deg * k, az = g.azimuth_deg * k;
       q.push_back({float(g.altitude_m), float(std::cos(vz)), float(std::cos(sz)),
                    float(std::clamp(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0, 1.0)),
-                   gpu::kWholeRay});
+                   render::kWholeRay});
     }
-    const auto run = sky.evaluate(q, gpu::QueryOptions{});
+    const auto run = sky.evaluate(q, render::QueryOptions{});
     double worst = 0.0;
     for (std::size_t i = 0; i < set.size(); ++i) {
       const auto& g = set[i];
-      const lut::SampledSky s = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+      const runtime_cpp::SampledSky s = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
       for (int c = 0; c < 3; ++c) {
         const double want = s.radiance[c], got = run.results[i].radiance[c];
         if (want > 1e-30) worst = std::max(worst, std::abs(got - want) / want);

@@ -3,12 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/quadrature.hpp"
+#include "skylut/reference/quadrature.hpp"
 
 namespace {
-using skylut::quadrature::integrate;
-using skylut::quadrature::Tolerance;
-using skylut::quadrature::Vec;
+using skylut::reference::quadrature::integrate;
+using skylut::reference::quadrature::Tolerance;
+using skylut::reference::quadrature::Vec;
 using Intervals = std::vector<std::pair<double, double>>;
 
 TEST(Quadrature, SmoothIntegrandIsExactToRoundoff) {

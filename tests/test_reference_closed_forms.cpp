@@ -6,15 +6,15 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/reference.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/reference/reference.hpp"
 
 namespace {
-using skylut::Atmosphere;
-using skylut::DensityType;
-using skylut::Geometry;
-using skylut::ReferenceIntegrator;
-using skylut::Rgb;
+using skylut::atmosphere::Atmosphere;
+using skylut::atmosphere::DensityType;
+using skylut::reference::Geometry;
+using skylut::reference::ReferenceIntegrator;
+using skylut::atmosphere::Rgb;
 
 constexpr double kRoundoff = 1e-15;
 
@@ -28,7 +28,7 @@ void expect_close_and_honest(const Rgb& got, const Rgb& want, double estimate, c
   }
 }
 
-Atmosphere earth() { return skylut::preset_atmosphere("earth"); }
+Atmosphere earth() { return skylut::atmosphere::preset_atmosphere("earth"); }
 
 // tau of an exponential column between altitudes h0 < h1 climbing vertically:
 // integral of exp(-h/H) dh = H (exp(-h0/H) - exp(-h1/H)).
@@ -75,7 +75,7 @@ TEST(ClosedForm, HorizontalTransmittanceInConstantDensity) {
 // L_i = E P_i(1) beta_s,i D_i(ground, top) T(ground, top).
 TEST(ClosedForm, ZenithSkyWithZenithSunFromTheGround) {
   for (const char* name : {"earth", "seed"}) {
-    const Atmosphere a = skylut::preset_atmosphere(name);
+    const Atmosphere a = skylut::atmosphere::preset_atmosphere(name);
     const ReferenceIntegrator ref(a);
     const double top = a.thickness_m();
     const double d_r = vertical_column(a.rayleigh.density.scale_height_m, 0.0, top);

@@ -5,14 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/geometry_set.hpp"
-#include "skylut/reference.hpp"
+#include "skylut/reference/geometry_set.hpp"
+#include "skylut/reference/reference.hpp"
 
 namespace {
-using skylut::Geometry;
-using skylut::ReferenceIntegrator;
-using skylut::ReferenceOptions;
-using skylut::SkySample;
+using skylut::reference::Geometry;
+using skylut::reference::ReferenceIntegrator;
+using skylut::reference::ReferenceOptions;
+using skylut::reference::SkySample;
 
 double max_rel_diff(const SkySample& a, const SkySample& b) {
   double e = 0.0;
@@ -27,14 +27,14 @@ double max_rel_diff(const SkySample& a, const SkySample& b) {
 }
 
 ReferenceIntegrator make(double tolerance) {
-  return ReferenceIntegrator(skylut::preset_atmosphere("earth"), ReferenceOptions{tolerance});
+  return ReferenceIntegrator(skylut::atmosphere::preset_atmosphere("earth"), ReferenceOptions{tolerance});
 }
 
 // Over a sample of the accuracy set, the estimate at 1e-6 bounds the difference to a 1e-11
 // evaluation (whose own error is <= 1e-11, hence the 1e-11 slack), and the tolerance is met.
 TEST(Reference, ErrorEstimateIsHonestOverTheAccuracySet) {
   const auto loose = make(1e-6), tight = make(1e-11);
-  auto set = skylut::accuracy_geometry_set(6360e3, 100e3, 300);
+  auto set = skylut::reference::accuracy_geometry_set(6360e3, 100e3, 300);
   for (const Geometry& g : set) {
     const auto a = loose.evaluate(g), b = tight.evaluate(g);
     EXPECT_LE(max_rel_diff(a, b), a.error_estimate + 1e-11)
@@ -72,14 +72,14 @@ TEST(Reference, ConvergesAsToleranceTightens) {
 // and the midpoint rule drops to O(1/N) across it: measured max 1.5e-5 at N = 20000 and 2.0e-6
 // at N = 80000 (the difference falls with N, so it is the brute force's error). Tolerance 5e-5.
 TEST(Reference, PlanetShadowMatchesBruteForce) {
-  const auto atm = skylut::preset_atmosphere("earth");
+  const auto atm = skylut::atmosphere::preset_atmosphere("earth");
   const ReferenceIntegrator ref(atm, ReferenceOptions{1e-8});
   const double R = atm.bottom_radius_m, H = atm.thickness_m();
   // Twilight rays that start in the shadow and leave it (sun 3-8 deg below the horizon).
   for (const Geometry& g : {Geometry{0.0, 80.0, 95.0, 0.0}, Geometry{0.0, 85.0, 98.0, 0.0},
                             Geometry{20e3, 85.0, 96.0, 0.0}, Geometry{5000.0, 70.0, 93.0, 90.0}}) {
     const double mu = std::cos(g.view_zenith_deg * M_PI / 180);
-    const double nu = skylut::view_sun_cosine(g);
+    const double nu = skylut::reference::view_sun_cosine(g);
     const double r0 = R + g.altitude_m, mus0 = std::cos(g.sun_zenith_deg * M_PI / 180);
     const double t_end = -r0 * mu + std::sqrt(r0 * r0 * mu * mu + (R + H) * (R + H) - r0 * r0);
     const int n = 20000;
@@ -170,8 +170,8 @@ TEST(Reference, RejectsBadGeometryAndTolerance) {
 
 TEST(Reference, BatchMatchesSingleEvaluation) {
   const auto ref = make(1e-6);
-  auto set = skylut::accuracy_geometry_set(6360e3, 100e3, 64);
-  const auto batch = skylut::evaluate_batch(ref, set, 2);
+  auto set = skylut::reference::accuracy_geometry_set(6360e3, 100e3, 64);
+  const auto batch = skylut::reference::evaluate_batch(ref, set, 2);
   for (std::size_t i = 0; i < set.size(); ++i)
     EXPECT_EQ(max_rel_diff(batch[i], ref.evaluate(set[i])), 0.0);
 }

@@ -11,24 +11,24 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/generator.hpp"
-#include "skylut/geometry_set.hpp"
-#include "skylut/gpu_sky.hpp"
-#include "skylut/reference.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/generator/generator.hpp"
+#include "skylut/reference/geometry_set.hpp"
+#include "skylut/render/gpu_sky.hpp"
+#include "skylut/reference/reference.hpp"
 
 namespace {
 using namespace skylut;
-using gpu::Method;
+using render::Method;
 
 struct Fixture {
-  Atmosphere atmosphere;
-  BakedTables baked;
-  std::vector<Geometry> set;
-  std::vector<gpu::SkyQuery> queries;
-  std::vector<SkySample> reference;
-  SkySample noon;
-  std::optional<vk::ComputeContext> context;
+  atmosphere::Atmosphere atmosphere;
+  generator::BakedTables baked;
+  std::vector<reference::Geometry> set;
+  std::vector<render::SkyQuery> queries;
+  std::vector<reference::SkySample> reference;
+  reference::SkySample noon;
+  std::optional<vulkan::ComputeContext> context;
   std::string skip;
 };
 
@@ -36,35 +36,35 @@ double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // The cosines exactly as CpuSampler::sample computes them (double, then rounded to float),
 // so both samplers see identical inputs.
-gpu::SkyQuery query_of(const Geometry& g) {
+render::SkyQuery query_of(const reference::Geometry& g) {
   const double vz = radians(g.view_zenith_deg), sz = radians(g.sun_zenith_deg), az = radians(g.azimuth_deg);
   return {static_cast<float>(g.altitude_m), static_cast<float>(std::cos(vz)), static_cast<float>(std::cos(sz)),
           static_cast<float>(std::clamp(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0, 1.0)),
-          gpu::kWholeRay};
+          render::kWholeRay};
 }
 
 Fixture& fixture() {
   static Fixture f = [] {
     Fixture x;
     try {
-      x.context.emplace(vk::ComputeContext::create());
-    } catch (const vk::VulkanUnavailable& e) {
+      x.context.emplace(vulkan::ComputeContext::create());
+    } catch (const vulkan::VulkanUnavailable& e) {
       x.skip = std::string("no Vulkan device: ") + e.what();
       return x;
     }
-    x.atmosphere = preset_atmosphere("earth");
+    x.atmosphere = atmosphere::preset_atmosphere("earth");
     try {
-      x.baked = OpenClGenerator().bake(x.atmosphere, BakeOptions{});
-    } catch (const GeneratorError& e) {
+      x.baked = generator::OpenClGenerator().bake(x.atmosphere, generator::BakeOptions{});
+    } catch (const generator::GeneratorError& e) {
       x.skip = std::string("no OpenCL device to bake the tables: ") + e.what();
       return x;
     }
-    x.set = accuracy_geometry_set(x.atmosphere.bottom_radius_m, x.atmosphere.thickness_m(), 10000);
+    x.set = reference::accuracy_geometry_set(x.atmosphere.bottom_radius_m, x.atmosphere.thickness_m(), 10000);
     for (const auto& g : x.set) x.queries.push_back(query_of(g));
     // Tolerance 1e-6: its error estimate is far below every table error compared here.
-    const ReferenceIntegrator ref(x.atmosphere, ReferenceOptions{1e-6});
-    x.reference = evaluate_batch(ref, x.set);
-    x.noon = ref.evaluate(Geometry{0, 0, 0, 0});
+    const reference::ReferenceIntegrator ref(x.atmosphere, reference::ReferenceOptions{1e-6});
+    x.reference = reference::evaluate_batch(ref, x.set);
+    x.noon = ref.evaluate(reference::Geometry{0, 0, 0, 0});
     return x;
   }();
   return f;
@@ -73,9 +73,9 @@ Fixture& fixture() {
 #define SKIP_IF_UNAVAILABLE()                        \
   if (!fixture().skip.empty()) GTEST_SKIP() << fixture().skip;
 
-gpu::GpuSky gpu_sky() {
+render::GpuSky gpu_sky() {
   Fixture& f = fixture();
-  return gpu::GpuSky(*f.context, lut::make_engine_tables(f.atmosphere, f.baked.transmittance, f.baked.scattering));
+  return render::GpuSky(*f.context, runtime_cpp::make_engine_tables(f.atmosphere, f.baked.transmittance, f.baked.scattering));
 }
 
 double rel(double got, double want, double floor) {
@@ -108,7 +108,7 @@ Accuracy accuracy(std::size_t n, GetT get_t, GetL get_l) {
   const Fixture& f = fixture();
   std::vector<double> et, ed, ea;
   for (std::size_t i = 0; i < n; ++i) {
-    const SkySample& r = f.reference[i];
+    const reference::SkySample& r = f.reference[i];
     double t = 0, d = 0, a = 0;
     for (int c = 0; c < 3; ++c) {
       t = std::max(t, rel(get_t(i, c), r.transmittance[c], 0.0));
@@ -134,13 +134,13 @@ void expect_matches_cpu_sampler(Method method) {
   Fixture& f = fixture();
   auto sky = gpu_sky();
   const auto run = sky.evaluate(f.queries, {.method = method});
-  const lut::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering);
+  const runtime_cpp::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering);
   std::vector<double> dt, dl;
   std::size_t flag_mismatch = 0;
   for (std::size_t i = 0; i < f.set.size(); ++i) {
     const auto& g = f.set[i];
-    const lut::SampledSky c = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
-    const gpu::SkyResult& r = run.results[i];
+    const runtime_cpp::SampledSky c = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    const render::SkyResult& r = run.results[i];
     if (c.hits_ground != r.hits_ground) ++flag_mismatch;
     double t = 0, l = 0;
     for (int ch = 0; ch < 3; ++ch) {
@@ -158,7 +158,7 @@ void expect_matches_cpu_sampler(Method method) {
   const Stats st = stats(dt), sl = stats(dl);
   std::printf("%s vs CPU sampler (%s): transmittance rel diff median %.2e p99 %.2e max %.2e; "
               "radiance median %.2e p99 %.2e max %.2e (geometry %zu); ground-flag mismatches %zu\n",
-              gpu::to_string(method), f.context->device_name().c_str(), st.median, st.p99, st.max,
+              render::to_string(method), f.context->device_name().c_str(), st.median, st.p99, st.max,
               sl.median, sl.p99, sl.max, sl.worst, flag_mismatch);
   // The ground flag is computed by the same shared-math function with `precise` (no
   // contraction) on both sides: it must agree exactly.
@@ -200,9 +200,9 @@ TEST(RuntimeVulkan, AccuracyAgainstReference) {
   const auto hw = sky.evaluate(f.queries, {.method = Method::lut});
   const auto manual = sky.evaluate(f.queries, {.method = Method::lut_manual});
   const auto n = f.set.size();
-  auto cpu_stats = [&](lut::Filtering filtering) {
-    const lut::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering, filtering);
-    std::vector<lut::SampledSky> s;
+  auto cpu_stats = [&](runtime_cpp::Filtering filtering) {
+    const runtime_cpp::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering, filtering);
+    std::vector<runtime_cpp::SampledSky> s;
     for (const auto& g : f.set) s.push_back(cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg));
     return accuracy(n, [&](std::size_t i, int c) { return s[i].transmittance[c]; },
                     [&](std::size_t i, int c) { return s[i].radiance[c]; });
@@ -211,8 +211,8 @@ TEST(RuntimeVulkan, AccuracyAgainstReference) {
                                  [&](std::size_t i, int c) { return hw.results[i].radiance[c]; });
   const Accuracy a_manual = accuracy(n, [&](std::size_t i, int c) { return manual.results[i].transmittance[c]; },
                                      [&](std::size_t i, int c) { return manual.results[i].radiance[c]; });
-  const Accuracy a_cpu = cpu_stats(lut::Filtering::exact);
-  const Accuracy a_8bit = cpu_stats(lut::Filtering::gpu_8bit_weights);
+  const Accuracy a_cpu = cpu_stats(runtime_cpp::Filtering::exact);
+  const Accuracy a_8bit = cpu_stats(runtime_cpp::Filtering::gpu_8bit_weights);
   print("GPU, hardware filtering", a_hw);
   print("GPU, manual filtering", a_manual);
   print("CPU sampler, exact weights", a_cpu);
@@ -246,7 +246,7 @@ TEST(RuntimeVulkan, RaymarchConvergesToReference) {
   Fixture& f = fixture();
   auto sky = gpu_sky();
   const std::size_t n = 2000;  // the ray-march is slow on lavapipe; the first 2,000 of the set
-  std::vector<gpu::SkyQuery> q(f.queries.begin(), f.queries.begin() + n);
+  std::vector<render::SkyQuery> q(f.queries.begin(), f.queries.begin() + n);
   double previous_p99 = 1e30;
   for (auto [view, light] : {std::pair{16, 8}, std::pair{64, 16}, std::pair{256, 64}}) {
     const auto run = sky.evaluate(q, {.method = Method::raymarch, .view_steps = view, .light_steps = light});
@@ -270,31 +270,31 @@ TEST(RuntimeVulkan, AerialPerspectiveAgainstReference) {
   SKIP_IF_UNAVAILABLE();
   Fixture& f = fixture();
   auto sky = gpu_sky();
-  const ReferenceIntegrator ref(f.atmosphere, ReferenceOptions{1e-6});
+  const reference::ReferenceIntegrator ref(f.atmosphere, reference::ReferenceOptions{1e-6});
   const double R = f.atmosphere.bottom_radius_m;
-  std::vector<gpu::SkyQuery> q;
-  std::vector<Geometry> cam, point;
+  std::vector<render::SkyQuery> q;
+  std::vector<reference::Geometry> cam, point;
   std::vector<double> dist;
   // Ground-level cameras with the sun up, looking over the ground at 1-50 km: the scenes
   // aerial perspective is for (sky rays that do not graze the horizon).
   for (std::size_t i = 0; i < f.set.size() && q.size() < 300; ++i) {
-    const Geometry& g = f.set[i];
+    const reference::Geometry& g = f.set[i];
     if (g.altitude_m > 2000 || g.sun_zenith_deg > 80 || g.view_zenith_deg < 30 || g.view_zenith_deg > 88) continue;
     const double t = 1000.0 + 49000.0 * double(q.size() % 50) / 49.0;
     const double mu = std::cos(radians(g.view_zenith_deg)), r = R + g.altitude_m;
     const double r_p = std::sqrt(r * r + t * (2 * r * mu + t));
     const double mu_p = (r * mu + t) / r_p;
-    const double mu_s = std::cos(radians(g.sun_zenith_deg)), nu = view_sun_cosine(g);
+    const double mu_s = std::cos(radians(g.sun_zenith_deg)), nu = reference::view_sun_cosine(g);
     const double mu_s_p = (r * mu_s + t * nu) / r_p;
     // The point's geometry: same nu; its azimuth from the spherical law of cosines.
     const double vz_p = std::acos(std::clamp(mu_p, -1.0, 1.0)), sz_p = std::acos(std::clamp(mu_s_p, -1.0, 1.0));
     const double cos_az = (nu - mu_p * mu_s_p) / std::max(std::sin(vz_p) * std::sin(sz_p), 1e-12);
-    Geometry p{r_p - R, vz_p * 180 / std::numbers::pi, sz_p * 180 / std::numbers::pi,
+    reference::Geometry p{r_p - R, vz_p * 180 / std::numbers::pi, sz_p * 180 / std::numbers::pi,
                std::acos(std::clamp(cos_az, -1.0, 1.0)) * 180 / std::numbers::pi};
     cam.push_back(g);
     point.push_back(p);
     dist.push_back(t);
-    gpu::SkyQuery sq = query_of(g);
+    render::SkyQuery sq = query_of(g);
     sq.distance_m = static_cast<float>(t);
     q.push_back(sq);
   }
@@ -302,8 +302,8 @@ TEST(RuntimeVulkan, AerialPerspectiveAgainstReference) {
   const auto run = sky.evaluate(q, {.method = Method::lut});
   std::vector<double> et, el;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    const SkySample a = ref.evaluate(cam[i]), b = ref.evaluate(point[i]);
-    const Rgb t = ref.transmittance(cam[i].altitude_m, std::cos(radians(cam[i].view_zenith_deg)), dist[i]);
+    const reference::SkySample a = ref.evaluate(cam[i]), b = ref.evaluate(point[i]);
+    const atmosphere::Rgb t = ref.transmittance(cam[i].altitude_m, std::cos(radians(cam[i].view_zenith_deg)), dist[i]);
     double e_t = 0, e_l = 0;
     for (int c = 0; c < 3; ++c) {
       const double want = a.radiance[c] - t[c] * b.radiance[c];
@@ -325,15 +325,15 @@ TEST(RuntimeVulkan, AerialPerspectiveAgainstReference) {
   EXPECT_LT(sl.p99, 0.1);
 
   // Limits: distance 0 sees nothing; beyond the end of the ray it is the sky.
-  std::vector<gpu::SkyQuery> limits;
+  std::vector<render::SkyQuery> limits;
   for (std::size_t i = 0; i < 50; ++i) {
-    gpu::SkyQuery a = q[i], b = q[i];
+    render::SkyQuery a = q[i], b = q[i];
     a.distance_m = 0.0f;
     b.distance_m = 1e9f;
     limits.push_back(a);
     limits.push_back(b);
     limits.push_back(q[i]);
-    limits.back().distance_m = gpu::kWholeRay;
+    limits.back().distance_m = render::kWholeRay;
   }
   const auto lim = sky.evaluate(limits, {.method = Method::lut});
   for (std::size_t i = 0; i < 50; ++i) {
@@ -361,11 +361,11 @@ TEST(RuntimeVulkan, CameraInSpace) {
   const double h = 10 * R;  // 10 planet radii away
   const double r = R + h;
   const double mu_edge = -std::sqrt(1 - std::pow((R + H) / r, 2));  // grazes the top sphere
-  std::vector<gpu::SkyQuery> q = {
-      {float(h), 1.0f, 0.5f, 0.5f, gpu::kWholeRay},                       // away from the planet
-      {float(h), float(mu_edge + 1e-3), 0.5f, 0.0f, gpu::kWholeRay},      // misses, just outside
-      {float(h), -1.0f, 0.5f, -0.5f, gpu::kWholeRay},                     // straight down
-      {float(H), -1.0f, 0.5f, -0.5f, gpu::kWholeRay},                     // the same ray at the top
+  std::vector<render::SkyQuery> q = {
+      {float(h), 1.0f, 0.5f, 0.5f, render::kWholeRay},                       // away from the planet
+      {float(h), float(mu_edge + 1e-3), 0.5f, 0.0f, render::kWholeRay},      // misses, just outside
+      {float(h), -1.0f, 0.5f, -0.5f, render::kWholeRay},                     // straight down
+      {float(H), -1.0f, 0.5f, -0.5f, render::kWholeRay},                     // the same ray at the top
   };
   const auto run = sky.evaluate(q, {.method = Method::lut});
   for (int k = 0; k < 2; ++k)

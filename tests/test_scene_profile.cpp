@@ -6,17 +6,18 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/scene_profile.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/scene_profiles/scene_profile.hpp"
 #include "skylut_math/shared_math.hpp"
 
 namespace {
 using namespace skylut;
-using namespace skylut::lut;
-namespace f64 = skylut::shared_f64;
+using namespace skylut::lut_formats;
+using namespace skylut::scene_profiles;
+namespace f64 = skylut::shared_math::f64;
 
-const Atmosphere& earth() {
-  static const Atmosphere a = preset_atmosphere("earth");
+const atmosphere::Atmosphere& earth() {
+  static const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
   return a;
 }
 
@@ -26,42 +27,42 @@ void expect_profile_error(F&& f, std::initializer_list<std::string> parts) {
   try {
     f();
     ADD_FAILURE() << "expected ProfileError containing \"" << *parts.begin() << "\"";
-  } catch (const ProfileError& e) {
+  } catch (const scene_profiles::ProfileError& e) {
     for (const auto& p : parts)
       EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "message: " << e.what() << "\nmissing: " << p;
   }
 }
 
 TEST(SceneProfile, EveryBuiltInValidatesAndRoundTripsThroughJson) {
-  for (const auto& name : builtin_profile_names()) {
-    const SceneProfile p = builtin_profile(name);
+  for (const auto& name : scene_profiles::builtin_profile_names()) {
+    const scene_profiles::SceneProfile p = scene_profiles::builtin_profile(name);
     EXPECT_EQ(p.name, name);
     EXPECT_FALSE(p.description.empty()) << name;
-    EXPECT_NO_THROW(validate_profile(p, earth())) << name;
-    const std::string json = profile_to_json(p);
-    const SceneProfile back = parse_profile_json(json, "round trip");
-    EXPECT_EQ(profile_to_json(back), json) << name;  // canonical: a fixed point
+    EXPECT_NO_THROW(scene_profiles::validate_profile(p, earth())) << name;
+    const std::string json = scene_profiles::profile_to_json(p);
+    const scene_profiles::SceneProfile back = scene_profiles::parse_profile_json(json, "round trip");
+    EXPECT_EQ(scene_profiles::profile_to_json(back), json) << name;  // canonical: a fixed point
   }
 }
 
 TEST(SceneProfile, BuiltInDomainsAreWhatTheDocsSay) {
-  const SceneProfile ground = builtin_profile("ground");
+  const scene_profiles::SceneProfile ground = scene_profiles::builtin_profile("ground");
   ASSERT_TRUE(ground.altitude_m);
   EXPECT_EQ(ground.altitude_m->min, 0.0);
   EXPECT_EQ(ground.altitude_m->max, 2000.0);
   EXPECT_EQ(ground.sun_zenith_deg.max, 90.0);
   EXPECT_FALSE(ground.camera_leaves_atmosphere);
-  const SceneProfile noon = builtin_profile("static-noon");
+  const scene_profiles::SceneProfile noon = scene_profiles::builtin_profile("static-noon");
   EXPECT_TRUE(noon.altitude_m->fixed());
   EXPECT_TRUE(noon.sun_zenith_deg.fixed());
-  EXPECT_TRUE(builtin_profile("space").full_domain(earth()));
-  EXPECT_TRUE(builtin_profile("full").full_domain(earth()));
-  EXPECT_FALSE(builtin_profile("no-mie").mie);
-  EXPECT_FALSE(builtin_profile("transmittance-only").scattering);
+  EXPECT_TRUE(scene_profiles::builtin_profile("space").full_domain(earth()));
+  EXPECT_TRUE(scene_profiles::builtin_profile("full").full_domain(earth()));
+  EXPECT_FALSE(scene_profiles::builtin_profile("no-mie").mie);
+  EXPECT_FALSE(scene_profiles::builtin_profile("transmittance-only").scattering);
 }
 
 TEST(SceneProfile, ParsesEveryFieldAndRejectsTyposAndBadTypes) {
-  const SceneProfile p = parse_profile_json(
+  const scene_profiles::SceneProfile p = scene_profiles::parse_profile_json(
       R"({"name":"mine","altitude_m":[100,3000],"sun_zenith_deg":45,"components":["rayleigh"],
           "tables":["scattering"],"precision":"half","camera_leaves_atmosphere":false,
           "sizes":{"scattering_r":6,"scattering_mu":64}})", "mine.json");
@@ -76,62 +77,62 @@ TEST(SceneProfile, ParsesEveryFieldAndRejectsTyposAndBadTypes) {
   EXPECT_EQ(p.scattering_precision, Precision::float16);
   EXPECT_EQ(p.scattering_size_r, 6);
   EXPECT_EQ(p.scattering_size_mu, 64);
-  expect_profile_error([] { parse_profile_json(R"({"altitude":[0,1]})", "f.json"); },
+  expect_profile_error([] { scene_profiles::parse_profile_json(R"({"altitude":[0,1]})", "f.json"); },
                        {"f.json", "unknown field \"altitude\""});
-  expect_profile_error([] { parse_profile_json(R"({"altitude_m":"low"})", "f.json"); },
+  expect_profile_error([] { scene_profiles::parse_profile_json(R"({"altitude_m":"low"})", "f.json"); },
                        {"altitude_m", "expected a number (one fixed value) or [min, max]"});
-  expect_profile_error([] { parse_profile_json(R"({"components":["ozone"]})", "f.json"); },
+  expect_profile_error([] { scene_profiles::parse_profile_json(R"({"components":["ozone"]})", "f.json"); },
                        {"components", "\"ozone\""});
-  expect_profile_error([] { parse_profile_json(R"({"sizes":{"scattering_r":0}})", "f.json"); },
+  expect_profile_error([] { scene_profiles::parse_profile_json(R"({"sizes":{"scattering_r":0}})", "f.json"); },
                        {"sizes.scattering_r", "[1, 4096]"});
-  expect_profile_error([] { parse_profile_json("{", "f.json"); }, {"f.json", "not valid JSON"});
-  expect_profile_error([] { load_profile("no-such-profile"); }, {"unknown profile", "ground", "static-noon"});
+  expect_profile_error([] { scene_profiles::parse_profile_json("{", "f.json"); }, {"f.json", "not valid JSON"});
+  expect_profile_error([] { scene_profiles::load_profile("no-such-profile"); }, {"unknown profile", "ground", "static-noon"});
 }
 
 TEST(SceneProfile, ContradictionsAreRejectedNamingFieldValueAndRange) {
   auto with = [](auto change) {
-    SceneProfile p = builtin_profile("ground");
+    scene_profiles::SceneProfile p = scene_profiles::builtin_profile("ground");
     change(p);
     return p;
   };
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.altitude_m = Range{500, 100}; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.altitude_m = Range{500, 100}; }), earth()); },
                        {"profile \"ground\"", "altitude_m [500, 100]", "empty range"});
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.altitude_m = Range{0, 200000}; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.altitude_m = Range{0, 200000}; }), earth()); },
                        {"altitude_m [0, 200000]", "outside the atmosphere [0, 100000]"});
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.sun_zenith_deg = {10, 200}; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.sun_zenith_deg = {10, 200}; }), earth()); },
                        {"sun_zenith_deg [10, 200]", "outside [0, 180]"});
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.camera_leaves_atmosphere = true; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.camera_leaves_atmosphere = true; }), earth()); },
                        {"camera_leaves_atmosphere", "stops below the top"});
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.rayleigh = p.mie = false; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.rayleigh = p.mie = false; }), earth()); },
                        {"components: empty"});
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.transmittance = p.scattering = false; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.transmittance = p.scattering = false; }), earth()); },
                        {"tables: empty"});
   // Twilight needs the shadow's exit, anywhere up to the top: refused below it.
-  expect_profile_error([&] { validate_profile(with([](SceneProfile& p) { p.sun_zenith_deg = {0, 100}; }), earth()); },
+  expect_profile_error([&] { scene_profiles::validate_profile(with([](scene_profiles::SceneProfile& p) { p.sun_zenith_deg = {0, 100}; }), earth()); },
                        {"sun_zenith_deg [0, 100]", "shadow's exit", "lower sun_zenith_deg to 90"});
   // A fixed axis has one texel.
   expect_profile_error([&] {
-    SceneProfile p = builtin_profile("static-noon");
+    scene_profiles::SceneProfile p = scene_profiles::builtin_profile("static-noon");
     p.scattering_size_r = 4;
-    validate_profile(p, earth());
+    scene_profiles::validate_profile(p, earth());
   }, {"sizes.scattering_r: 4", "fixed altitude has one texel"});
   // The full altitude range with twilight is fine.
-  SceneProfile twilight = builtin_profile("full");
+  scene_profiles::SceneProfile twilight = scene_profiles::builtin_profile("full");
   twilight.sun_zenith_deg = {60, 120};
-  EXPECT_NO_THROW(validate_profile(twilight, earth()));
+  EXPECT_NO_THROW(scene_profiles::validate_profile(twilight, earth()));
   // A camera above the ground with the sun just below the ground's horizon but above its own:
   // the lowest camera's horizon is the limit (90 + acos(R / (R + 1000)) = 91.01 deg).
-  SceneProfile high = with([](SceneProfile& p) { p.altitude_m = Range{1000, 2000}; p.sun_zenith_deg = {0, 91.0}; });
-  EXPECT_NO_THROW(validate_profile(high, earth()));
+  scene_profiles::SceneProfile high = with([](scene_profiles::SceneProfile& p) { p.altitude_m = Range{1000, 2000}; p.sun_zenith_deg = {0, 91.0}; });
+  EXPECT_NO_THROW(scene_profiles::validate_profile(high, earth()));
 }
 
 TEST(SceneProfile, CompatibleProfilesIgnoreOnlyTablesAndSizes) {
-  SceneProfile a = builtin_profile("ground"), b = a;
+  scene_profiles::SceneProfile a = scene_profiles::builtin_profile("ground"), b = a;
   b.transmittance = false;
   b.scattering_size_r = 12;
-  EXPECT_TRUE(compatible_profiles(profile_to_json(a), profile_to_json(b)));
+  EXPECT_TRUE(lut_formats::compatible_profiles(scene_profiles::profile_to_json(a), scene_profiles::profile_to_json(b)));
   b.sun_zenith_deg = {0, 80};
-  EXPECT_FALSE(compatible_profiles(profile_to_json(a), profile_to_json(b)));
+  EXPECT_FALSE(lut_formats::compatible_profiles(scene_profiles::profile_to_json(a), scene_profiles::profile_to_json(b)));
 }
 
 // --- mapping 3: domain axes, forward and inverse in pairs (double) --------------------------

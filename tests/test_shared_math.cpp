@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/quadrature.hpp"
+#include "skylut/reference/quadrature.hpp"
 #include "skylut_math/shared_math.hpp"
 
 namespace {
-namespace d = skylut::shared_f64;
-namespace f = skylut::shared_f32;
+namespace d = skylut::shared_math::f64;
+namespace f = skylut::shared_math::f32;
 
 constexpr double kR = 6360e3, kH = 100e3;  // Earth preset radii (m)
 
@@ -73,14 +73,14 @@ TEST(RaySphere, Float32DistanceToTopMatchesDouble) {
 }
 
 double sphere_integral(double (*phase)(double, double), double g) {
-  auto f = [&](double nu) { return skylut::quadrature::Vec<1>{2.0 * M_PI * phase(g, nu)}; };
+  auto f = [&](double nu) { return skylut::reference::quadrature::Vec<1>{2.0 * M_PI * phase(g, nu)}; };
   // The forward peak has width ~ (1 - g): split there so the adaptive rule finds it quickly.
   const double w = std::max(1.0 - std::abs(g), 1e-6);
   std::vector<std::pair<double, double>> iv{{-1.0, -1.0 + w}, {-1.0 + w, 1.0 - w}, {1.0 - w, 1.0}};
-  skylut::quadrature::Tolerance<1> tol;
+  skylut::reference::quadrature::Tolerance<1> tol;
   tol.relative = 1e-12;
   tol.max_intervals = 5000;
-  return skylut::quadrature::integrate<1>(f, iv, tol).value[0];
+  return skylut::reference::quadrature::integrate<1>(f, iv, tol).value[0];
 }
 
 // skylut_scattering_start: 0 for a lit camera, the shadow's exit for a camera in the shadow

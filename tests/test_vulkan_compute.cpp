@@ -16,16 +16,16 @@
 #include <string>
 #include <vector>
 
-#include "skylut/vulkan_compute.hpp"
+#include "skylut/vulkan/vulkan_compute.hpp"
 
 namespace {
 
-using skylut::vk::Buffer;
-using skylut::vk::BufferKind;
-using skylut::vk::ComputeContext;
-using skylut::vk::Texture;
-using skylut::vk::VulkanError;
-using skylut::vk::VulkanUnavailable;
+using skylut::vulkan::Buffer;
+using skylut::vulkan::BufferKind;
+using skylut::vulkan::ComputeContext;
+using skylut::vulkan::Texture;
+using skylut::vulkan::VulkanError;
+using skylut::vulkan::VulkanUnavailable;
 
 std::optional<ComputeContext> try_create(std::string& why) {
   try {
@@ -57,7 +57,7 @@ std::vector<T> from_bytes(const std::vector<std::byte>& b) {
 }
 
 std::vector<std::uint32_t> compile(const std::string& src, const std::string& name = "test.comp") {
-  return skylut::vk::compile_compute_shader(src, name, {});
+  return skylut::vulkan::compile_compute_shader(src, name, {});
 }
 
 Buffer storage(std::uint32_t binding, std::vector<std::byte> data, bool read_back) {
@@ -235,7 +235,7 @@ void main() { v[0] = outer_value(v[0]) + float(OFFSET); }
 TEST(VulkanCompile, IncludesResolveThroughDirectoriesAndTheIncluder) {
   TempDir dir;
   write_include_tree(dir);
-  const auto spirv = skylut::vk::compile_compute_shader(kIncluding, "including.comp",
+  const auto spirv = skylut::vulkan::compile_compute_shader(kIncluding, "including.comp",
                                                          {dir.path() / "nowhere", dir.path() / "inc"},
                                                          {"SCALE 3.0", "OFFSET=4"});
   EXPECT_EQ(spirv[0], 0x07230203u);
@@ -244,7 +244,7 @@ TEST(VulkanCompile, IncludesResolveThroughDirectoriesAndTheIncluder) {
 TEST(VulkanCompile, MissingIncludeNamesTheFile) {
   TempDir dir;
   try {
-    skylut::vk::compile_compute_shader("#version 450\n#include \"missing_file.glsl\"\n"
+    skylut::vulkan::compile_compute_shader("#version 450\n#include \"missing_file.glsl\"\n"
                                        "layout(local_size_x = 1) in;\nvoid main() {}\n",
                                        "needs_missing.comp", {dir.path()});
     FAIL() << "compiled with a missing include";
@@ -260,7 +260,7 @@ TEST(VulkanCompile, UndefinedMacroWithoutItsDefineFails) {
   TempDir dir;
   write_include_tree(dir);
   // No SCALE/OFFSET: proves the defines above really reached the shader.
-  EXPECT_THROW(skylut::vk::compile_compute_shader(kIncluding, "including.comp", {dir.path() / "inc"}),
+  EXPECT_THROW(skylut::vulkan::compile_compute_shader(kIncluding, "including.comp", {dir.path() / "inc"}),
                VulkanError);
 }
 
@@ -270,18 +270,18 @@ TEST(VulkanCompile, WarningsAreErrorsOnlyWhenAsked) {
       "#version 450\n#extension GL_EXT_skylut_no_such_extension : enable\n"
       "layout(local_size_x = 1) in;\nvoid main() {}\n";
   try {
-    skylut::vk::compile_compute_shader(src, "warns.comp", {}, {}, true);
+    skylut::vulkan::compile_compute_shader(src, "warns.comp", {}, {}, true);
     FAIL() << "a warning passed with warnings_as_errors";
   } catch (const VulkanError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("WARNING: warns.comp:2"), std::string::npos) << m;
     EXPECT_NE(m.find("GL_EXT_skylut_no_such_extension"), std::string::npos) << m;
   }
-  EXPECT_NO_THROW(skylut::vk::compile_compute_shader(src, "warns.comp", {}, {}, false));
+  EXPECT_NO_THROW(skylut::vulkan::compile_compute_shader(src, "warns.comp", {}, {}, false));
 }
 
 TEST(VulkanCompile, MultiLineDefineIsRejected) {
-  EXPECT_THROW(skylut::vk::compile_compute_shader(kTrivial, "t.comp", {}, {"A 1\n#define B 2"}),
+  EXPECT_THROW(skylut::vulkan::compile_compute_shader(kTrivial, "t.comp", {}, {"A 1\n#define B 2"}),
                VulkanError);
 }
 
@@ -350,7 +350,7 @@ TEST(VulkanRun, IncludedCodeAndDefinesRun) {
   SKYLUT_REQUIRE_VULKAN(ctx);
   TempDir dir;
   write_include_tree(dir);
-  const auto spirv = skylut::vk::compile_compute_shader(kIncluding, "including.comp", {dir.path() / "inc"},
+  const auto spirv = skylut::vulkan::compile_compute_shader(kIncluding, "including.comp", {dir.path() / "inc"},
                                                          {"SCALE 3.0", "OFFSET=4"});
   std::vector<Buffer> buffers{storage(0, to_bytes(std::vector<float>{2.5f}), true)};
   ctx->run(spirv, {}, buffers, 1);

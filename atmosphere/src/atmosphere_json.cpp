@@ -13,9 +13,9 @@
 
 #include "json_document.hpp"
 #include "messages.hpp"
-#include "skylut/atmosphere.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
 
-namespace skylut {
+namespace skylut::atmosphere {
 namespace {
 
 using nlohmann::json;
@@ -289,4 +289,4 @@ Atmosphere load_atmosphere_file(const std::filesystem::path& path) {
   return parse_atmosphere_json(text, source);
 }
 
-}  // namespace skylut
+}  // namespace skylut::atmosphere

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-namespace skylut::detail {
+namespace skylut::atmosphere::detail {
 
 // (name, JSON text) per atmosphere/presets/NAME.json, text byte for byte, sorted by name.
 const std::vector<std::pair<std::string, std::string>>& embedded_presets();
 
-}  // namespace skylut::detail
+}  // namespace skylut::atmosphere::detail

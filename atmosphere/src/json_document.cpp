@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "skylut/atmosphere.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
 
-namespace skylut::detail {
+namespace skylut::atmosphere::detail {
 
 std::string join_path(std::string_view parent, std::string_view key) {
   std::string path(parent);
@@ -196,4 +196,4 @@ json parse_json_document(std::string_view text, std::string_view source) {
   return std::move(builder.root());
 }
 
-}  // namespace skylut::detail
+}  // namespace skylut::atmosphere::detail

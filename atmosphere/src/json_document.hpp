@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace skylut::detail {
+namespace skylut::atmosphere::detail {
 
 // Parses `text` as one JSON document. Throws AtmosphereError naming `source`:
 //   "SOURCE:LINE:COLUMN: malformed JSON: ..."  (line and column 1-based, column in characters)
@@ -18,4 +18,4 @@ nlohmann::json parse_json_document(std::string_view text, std::string_view sourc
 // == "mie".
 std::string join_path(std::string_view parent, std::string_view key);
 
-}  // namespace skylut::detail
+}  // namespace skylut::atmosphere::detail

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "skylut/number_text.hpp"
+#include "skylut/atmosphere/number_text.hpp"
 
-namespace skylut::detail {
+namespace skylut::atmosphere::detail {
 
 // See skylut/number_text.hpp.
 inline std::string format_number(double value) { return number_text(value); }
@@ -15,4 +15,4 @@ inline std::string index_path(const std::string& path, std::size_t index) {
   return path + "[" + std::to_string(index) + "]";
 }
 
-}  // namespace skylut::detail
+}  // namespace skylut::atmosphere::detail

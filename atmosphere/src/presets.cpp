@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "embedded_presets.hpp"
-#include "skylut/atmosphere.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
 
-namespace skylut {
+namespace skylut::atmosphere {
 namespace {
 
 const std::string* find_preset(std::string_view name) {
@@ -41,4 +41,4 @@ Atmosphere preset_atmosphere(std::string_view name) {
   return parse_atmosphere_json(preset_json(name), "preset '" + std::string(name) + "'");
 }
 
-}  // namespace skylut
+}  // namespace skylut::atmosphere

@@ -6,9 +6,9 @@
 #include <string_view>
 
 #include "messages.hpp"
-#include "skylut/atmosphere.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
 
-namespace skylut {
+namespace skylut::atmosphere {
 namespace {
 
 using detail::format_number;
@@ -98,4 +98,4 @@ void validate_atmosphere(const Atmosphere& a, std::string_view source) {
   if (a.mie.present) check.phase(a.mie_phase);
 }
 
-}  // namespace skylut
+}  // namespace skylut::atmosphere

@@ -10,12 +10,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-# lut_formats: the tables and the parameter block (OpenEXR, no GPU code); vulkan: headless
+# runtime_cpp: the tables and the parameter block (OpenEXR, no GPU code); vulkan: headless
 # Vulkan compute with glslang. Asking for exactly these means the generator's OpenCL is never
 # looked for.
-find_package(skylut 0.1 CONFIG REQUIRED COMPONENTS lut_formats vulkan version)
+find_package(skylut 0.1 CONFIG REQUIRED COMPONENTS runtime_cpp vulkan version)
 # The image writer uses OpenEXR directly (skylut's config has already found it for
-# lut_formats; asking again states the consumer's own dependency).
+# runtime_cpp; asking again states the consumer's own dependency).
 find_package(OpenEXR 3.1 CONFIG REQUIRED)
 
 add_executable(skylut_consumer
@@ -25,7 +25,7 @@ add_executable(skylut_consumer
   src/sky_pass.cpp
   src/exr_image.cpp)
 target_link_libraries(skylut_consumer PRIVATE
-  skylut::lut_formats skylut::vulkan skylut::version OpenEXR::OpenEXR)
+  skylut::runtime_cpp skylut::vulkan skylut::version OpenEXR::OpenEXR)
 # Where the shaders are found at run time (both overridable on the command line): the installed
 # GLSL runtime, found through the package, and this example's own shader.
 target_compile_definitions(skylut_consumer PRIVATE

@@ -1,11 +1,11 @@
 // Scene profiles into bake options (docs/profiles.md).
-#include "skylut/generator.hpp"
+#include "skylut/generator/generator.hpp"
 
-namespace skylut {
+namespace skylut::generator {
 
-BakeOptions apply_profile(BakeOptions o, const lut::SceneProfile& p, const Atmosphere& atmosphere) {
-  lut::validate_profile(p, atmosphere);
-  const lut::Range h = p.altitudes(atmosphere);
+BakeOptions apply_profile(BakeOptions o, const scene_profiles::SceneProfile& p, const atmosphere::Atmosphere& atmosphere) {
+  scene_profiles::validate_profile(p, atmosphere);
+  const scene_profiles::Range h = p.altitudes(atmosphere);
   o.transmittance = p.transmittance;
   o.scattering = p.scattering;
   // An unrestricted altitude axis stays "to the top" (-1): the options then follow an
@@ -31,8 +31,8 @@ BakeOptions apply_profile(BakeOptions o, const lut::SceneProfile& p, const Atmos
   else if (o.scattering_size_r == 1) o.scattering_size_r = BakeOptions{}.scattering_size_r;
   if (p.sun_zenith_deg.fixed()) o.scattering_size_mu_s = 1;
   else if (o.scattering_size_mu_s == 1) o.scattering_size_mu_s = BakeOptions{}.scattering_size_mu_s;
-  o.profile_json = lut::profile_to_json(p);
+  o.profile_json = scene_profiles::profile_to_json(p);
   return o;
 }
 
-}  // namespace skylut
+}  // namespace skylut::generator

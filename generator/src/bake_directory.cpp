@@ -1,11 +1,11 @@
 // Baking into a directory without ever losing a good table: all tables are computed in
-// memory first, each file is then written atomically (lut::write_table), the manifest last.
+// memory first, each file is then written atomically (lut_formats::write_table), the manifest last.
 #include <system_error>
 
-#include "skylut/generator.hpp"
+#include "skylut/generator/generator.hpp"
 #include "skylut/version.hpp"
 
-namespace skylut {
+namespace skylut::generator {
 namespace fs = std::filesystem;
 
 namespace {
@@ -18,61 +18,61 @@ int kept_table_samples(const fs::path& dir, const char* file, const std::string&
   const fs::path p = dir / file;
   std::error_code ec;
   if (!fs::exists(p, ec)) return 0;
-  lut::TableMetadata meta;
+  lut_formats::TableMetadata meta;
   try {
-    meta = lut::read_table_metadata(p);
-  } catch (const lut::LutError& e) {
-    throw lut::LutError(p.string() + " is not a valid skylut table (" + e.what() +
+    meta = lut_formats::read_table_metadata(p);
+  } catch (const lut_formats::LutError& e) {
+    throw lut_formats::LutError(p.string() + " is not a valid skylut table (" + e.what() +
                         "); remove it or bake it too (--tables)");
   }
   const char* what = meta.atmosphere_json != atmosphere_json   ? "another atmosphere"
                      : meta.generator_version != kVersion       ? "another skylut version"
                      : meta.quadrature != quadrature            ? "another quadrature rule"
-                     : !lut::compatible_profiles(meta.profile_json, profile_json) ? "another scene profile"
+                     : !lut_formats::compatible_profiles(meta.profile_json, profile_json) ? "another scene profile"
                                                                 : nullptr;
   if (what)
-    throw lut::LutError(p.string() + " was baked for " + std::string(what) +
+    throw lut_formats::LutError(p.string() + " was baked for " + std::string(what) +
                         "; remove it or bake it too (--tables) so the directory stays consistent");
   return meta.samples;
 }
 }  // namespace
 
-BakeTiming bake_to_directory(const Atmosphere& atmosphere, const BakeOptions& options,
+BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
                              const fs::path& dir, const BakeProgress& progress) {
   validate_bake_options(options);
-  const std::string atmosphere_json = atmosphere_to_json(atmosphere);
+  const std::string atmosphere_json = atmosphere::atmosphere_to_json(atmosphere);
   const int kept_transmittance_samples =
-      options.transmittance ? 0 : kept_table_samples(dir, lut::kTransmittanceFile, atmosphere_json, kQuadratureRule, options.profile_json);
+      options.transmittance ? 0 : kept_table_samples(dir, lut_formats::kTransmittanceFile, atmosphere_json, kQuadratureRule, options.profile_json);
   const int kept_scattering_samples =
-      options.scattering ? 0 : kept_table_samples(dir, lut::kScatteringFile, atmosphere_json, kQuadratureRule, options.profile_json);
+      options.scattering ? 0 : kept_table_samples(dir, lut_formats::kScatteringFile, atmosphere_json, kQuadratureRule, options.profile_json);
 
   const OpenClGenerator generator(options.device);
   BakedTables baked = generator.bake(atmosphere, options, progress);
 
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw lut::LutError(dir.string() + ": cannot create the output directory: " + ec.message());
-  const lut::WriteOptions write{options.compression};
-  if (baked.transmittance) lut::write_table(dir / lut::kTransmittanceFile, *baked.transmittance, write);
-  if (baked.scattering) lut::write_table(dir / lut::kScatteringFile, *baked.scattering, write);
+  if (ec) throw lut_formats::LutError(dir.string() + ": cannot create the output directory: " + ec.message());
+  const lut_formats::WriteOptions write{options.compression};
+  if (baked.transmittance) lut_formats::write_table(dir / lut_formats::kTransmittanceFile, *baked.transmittance, write);
+  if (baked.scattering) lut_formats::write_table(dir / lut_formats::kScatteringFile, *baked.scattering, write);
 
-  lut::Manifest base;
+  lut_formats::Manifest base;
   base.generator_version = kVersion;
   base.atmosphere_json = atmosphere_json;
   base.quadrature = kQuadratureRule;
   // The profile, its tables being what the directory now holds (baked now or kept).
   base.profile_json = options.profile_json;
   if (!options.profile_json.empty()) {
-    lut::SceneProfile p = lut::parse_profile_json(options.profile_json, "the bake's profile");
+    scene_profiles::SceneProfile p = scene_profiles::parse_profile_json(options.profile_json, "the bake's profile");
     p.transmittance = options.transmittance || kept_transmittance_samples > 0;
     p.scattering = options.scattering || kept_scattering_samples > 0;
-    base.profile_json = lut::profile_to_json(p);
+    base.profile_json = scene_profiles::profile_to_json(p);
   }
   // A table kept from an earlier bake keeps its own sample count in the manifest.
   base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
   base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
-  lut::write_manifest(dir, base);
+  lut_formats::write_manifest(dir, base);
   return baked.timing;
 }
 
-}  // namespace skylut
+}  // namespace skylut::generator

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace skylut::detail {
+namespace skylut::generator::detail {
 namespace {
 // P_n(x) and P_n'(x) by the three-term recurrence.
 void legendre(int n, double x, double& p, double& dp) {
@@ -57,4 +57,4 @@ GaussLegendre gauss_legendre(int n) {
   return g;
 }
 
-}  // namespace skylut::detail
+}  // namespace skylut::generator::detail

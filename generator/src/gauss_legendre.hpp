@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace skylut::detail {
+namespace skylut::generator::detail {
 
 struct GaussLegendre {
   std::vector<double> nodes;    // on [-1, 1], ascending
@@ -16,4 +16,4 @@ struct GaussLegendre {
 
 GaussLegendre gauss_legendre(int n);
 
-}  // namespace skylut::detail
+}  // namespace skylut::generator::detail

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace skylut::detail {
+namespace skylut::generator::detail {
 
 std::string generator_program_source() {
   // The order the shared math needs: ray_sphere before mapping (mapping uses distances).
@@ -22,4 +22,4 @@ std::string generator_program_source() {
   return source;
 }
 
-}  // namespace skylut::detail
+}  // namespace skylut::generator::detail

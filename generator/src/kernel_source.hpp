@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace skylut::detail {
+namespace skylut::generator::detail {
 
 const std::vector<std::pair<std::string, std::string>>& embedded_kernel_files();
 
@@ -14,4 +14,4 @@ const std::vector<std::pair<std::string, std::string>>& embedded_kernel_files();
 // name the original file.
 std::string generator_program_source();
 
-}  // namespace skylut::detail
+}  // namespace skylut::generator::detail

@@ -1,6 +1,6 @@
 // OpenCL host side of the generator: device choice, program build, texel geometry upload,
 // kernel launches (one altitude slice of the scattering table per launch, so progress can be
-// reported), and conversion of the results into lut::Table objects.
+// reported), and conversion of the results into lut_formats::Table objects.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -14,12 +14,12 @@
 
 #include "gauss_legendre.hpp"
 #include "kernel_source.hpp"
-#include "skylut/generator.hpp"
-#include "skylut/texel_geometry.hpp"
+#include "skylut/generator/generator.hpp"
+#include "skylut/lut_formats/texel_geometry.hpp"
 #include "skylut/version.hpp"
 #include "skylut_math/shared_math.hpp"
 
-namespace skylut {
+namespace skylut::generator {
 namespace {
 
 constexpr int kNodesPerSegment = 8;
@@ -71,7 +71,7 @@ double event_seconds(const cl::Event& e) {
   return static_cast<double>(end - start) * 1e-9;
 }
 
-cl_float4 float4(const Rgb& v) {
+cl_float4 float4(const atmosphere::Rgb& v) {
   return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.0f}};
 }
 
@@ -137,7 +137,7 @@ void validate_bake_options(const BakeOptions& o) {
   }
 }
 
-std::vector<std::string> quadrature_warnings(const Atmosphere& a, const BakeOptions& o) {
+std::vector<std::string> quadrature_warnings(const atmosphere::Atmosphere& a, const BakeOptions& o) {
   std::vector<std::string> out;
   auto check = [&](int samples, const char* option) {
     // Shortest segment of a vertical ray from the ground (bake.cl: q^S = 64).
@@ -230,9 +230,9 @@ OpenClGenerator::~OpenClGenerator() = default;
 const std::string& OpenClGenerator::device_name() const { return impl_->entry.label; }
 double OpenClGenerator::build_seconds() const { return impl_->build_s; }
 
-BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOptions& o,
+BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, const BakeOptions& o,
                                   const BakeProgress& progress) const {
-  validate_atmosphere(atmosphere, atmosphere.name.empty() ? "atmosphere" : atmosphere.name);
+  atmosphere::validate_atmosphere(atmosphere, atmosphere.name.empty() ? "atmosphere" : atmosphere.name);
   validate_bake_options(o);
   const auto wall0 = std::chrono::steady_clock::now();
   BakedTables out;
@@ -240,7 +240,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   out.timing.build_s = impl_->build_s;
   out.timing.warnings = quadrature_warnings(atmosphere, o);
 
-  const std::string atmosphere_json = atmosphere_to_json(atmosphere);
+  const std::string atmosphere_json = atmosphere::atmosphere_to_json(atmosphere);
   // Mapping version 2: the sun axis of every altitude runs from its own horizon to the zenith,
   // so the lowest sun stored is the top's horizon (every sun below it leaves the whole
   // atmosphere in the planet's shadow as seen from the camera's zenith); o.max_sun_zenith_deg
@@ -248,11 +248,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   // With a scene profile (docs/profiles.md) the lowest sun is also bounded by the domain: the
   // horizon of its highest altitude, and its largest sun zenith.
   const double h_min = o.altitude_min_m, h_max = o.altitude_max_m < 0.0 ? atmosphere.thickness_m() : o.altitude_max_m;
-  const double mu_s_lo = lut::sun_cosine(o.sun_zenith_max_deg), mu_s_hi = lut::sun_cosine(o.sun_zenith_min_deg);
+  const double mu_s_lo = lut_formats::sun_cosine(o.sun_zenith_max_deg), mu_s_hi = lut_formats::sun_cosine(o.sun_zenith_min_deg);
   if (o.scattering && (h_min < 0.0 || h_max > atmosphere.thickness_m() || h_min > h_max))
     throw std::invalid_argument("scattering altitude domain [" + std::to_string(h_min) + ", " + std::to_string(h_max) +
                                 "] m: outside the atmosphere [0, " + std::to_string(atmosphere.thickness_m()) + "] m");
-  const double mu_s_min = std::max(shared_f64::skylut_horizon_mu(atmosphere.bottom_radius_m, h_max), mu_s_lo);
+  const double mu_s_min = std::max(shared_math::f64::skylut_horizon_mu(atmosphere.bottom_radius_m, h_max), mu_s_lo);
   const auto gl = detail::gauss_legendre(kNodesPerSegment);
   std::vector<cl_float> gl_data;
   for (double v : gl.nodes) gl_data.push_back(static_cast<cl_float>(v));
@@ -263,14 +263,14 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
                     static_cast<cl_float>(atmosphere.thickness_m()),
                     static_cast<cl_float>(atmosphere.rayleigh.density.inverse_scale_height_per_m()),
                     static_cast<cl_float>(atmosphere.mie.density.inverse_scale_height_per_m())};
-  const Rgb zero{0, 0, 0};
-  const Rgb& ext_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.extinction_per_m : zero;
-  const Rgb& ext_m = atmosphere.mie.present ? atmosphere.mie.extinction_per_m : zero;
-  const Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
-  const Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
+  const atmosphere::Rgb zero{0, 0, 0};
+  const atmosphere::Rgb& ext_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.extinction_per_m : zero;
+  const atmosphere::Rgb& ext_m = atmosphere.mie.present ? atmosphere.mie.extinction_per_m : zero;
+  const atmosphere::Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
+  const atmosphere::Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
 
-  auto metadata = [&](lut::TableKind kind) {
-    lut::TableMetadata m;
+  auto metadata = [&](lut_formats::TableKind kind) {
+    lut_formats::TableMetadata m;
     m.kind = kind;
     m.bottom_radius_m = atmosphere.bottom_radius_m;
     m.top_radius_m = atmosphere.top_radius_m;
@@ -292,7 +292,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     const int tw = o.transmittance_size_mu, th = o.transmittance_size_r;
     const std::size_t t_count = static_cast<std::size_t>(tw) * th;
     std::vector<cl_float4> t_geometry;
-    for (const auto& t : view_texels(atmosphere, th, tw))
+    for (const auto& t : lut_formats::view_texels(atmosphere, th, tw))
       t_geometry.push_back({{static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
                              static_cast<cl_float>(t.length_m), 0.0f}});
     cl::Buffer t_geom_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t_count * sizeof(cl_float4),
@@ -315,8 +315,8 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     if (progress) progress("transmittance", 1.0);
 
     if (o.transmittance) {
-      lut::Table table;
-      table.meta = metadata(lut::TableKind::transmittance);
+      lut_formats::Table table;
+      table.meta = metadata(lut_formats::TableKind::transmittance);
       table.meta.size_mu = tw;
       table.meta.size_r = th;
       table.meta.samples = o.transmittance_samples;
@@ -333,11 +333,11 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       const int width = nnu * nmus, height = nr * nmu;
       const std::size_t count = static_cast<std::size_t>(width) * height;
       std::vector<cl_float4> rows;
-      for (const auto& r : view_texels(atmosphere, nr, nmu, h_min, h_max))
+      for (const auto& r : lut_formats::view_texels(atmosphere, nr, nmu, h_min, h_max))
         rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
                          static_cast<cl_float>(r.length_m), 0.0f}});
       std::vector<cl_float> mu_s;
-      for (double v : scattering_mu_s(atmosphere, nr, nmus, h_min, h_max, mu_s_lo, mu_s_hi)) mu_s.push_back(static_cast<cl_float>(v));
+      for (double v : lut_formats::scattering_mu_s(atmosphere, nr, nmus, h_min, h_max, mu_s_lo, mu_s_hi)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
       // A component left out gets a one-texel placeholder (the kernel never writes it).
@@ -403,8 +403,8 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       if (o.rayleigh) q.enqueueReadBuffer(ray_buf, CL_TRUE, 0, count * sizeof(cl_float4), ray.data());
       if (o.mie) q.enqueueReadBuffer(mie_buf, CL_TRUE, 0, count * sizeof(cl_float4), mie.data());
 
-      lut::Table table;
-      table.meta = metadata(lut::TableKind::scattering);
+      lut_formats::Table table;
+      table.meta = metadata(lut_formats::TableKind::scattering);
       table.meta.size_r = nr;
       table.meta.size_mu = nmu;
       table.meta.size_mu_s = nmus;
@@ -421,7 +421,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       table.pixels.reserve(count * table.meta.channel_names().size());
       // Log-encoded: filtering ln S interpolates geometrically, exact for the exponential
       // fall-off with altitude and far better at the shadow's edge (docs/accuracy.md).
-      auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, lut::kScatteringFloor))); };
+      auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, lut_formats::kScatteringFloor))); };
       for (std::size_t i = 0; i < count; ++i) {
         if (o.rayleigh)
           for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
@@ -437,4 +437,4 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   return out;
 }
 
-}  // namespace skylut
+}  // namespace skylut::generator

@@ -10,7 +10,7 @@
 
 #include "lut_internal.hpp"
 
-namespace skylut::lut::detail {
+namespace skylut::lut_formats::detail {
 namespace {
 
 std::atomic<unsigned long> g_temp_counter{0};
@@ -65,4 +65,4 @@ void atomic_write(const std::filesystem::path& destination,
   }
 }
 
-}  // namespace skylut::lut::detail
+}  // namespace skylut::lut_formats::detail

@@ -3,7 +3,7 @@
 
 #include "lut_internal.hpp"
 
-namespace skylut::lut {
+namespace skylut::lut_formats {
 namespace {
 
 namespace fs = std::filesystem;
@@ -94,4 +94,4 @@ BakedDirectory load_directory(const fs::path& dir) {
   return out;
 }
 
-}  // namespace skylut::lut
+}  // namespace skylut::lut_formats

@@ -16,7 +16,7 @@
 
 #include "lut_internal.hpp"
 
-namespace skylut::lut {
+namespace skylut::lut_formats {
 namespace {
 
 struct MdCtxDeleter {
@@ -125,4 +125,4 @@ std::string file_sha256(const std::filesystem::path& path) {
   return sha.hex_digest();
 }
 
-}  // namespace skylut::lut
+}  // namespace skylut::lut_formats

@@ -6,7 +6,7 @@
 
 #include "lut_internal.hpp"
 
-namespace skylut::lut {
+namespace skylut::lut_formats {
 namespace {
 
 namespace fs = std::filesystem;
@@ -144,4 +144,4 @@ std::string describe_text(const fs::path& path) {
   return out.str();
 }
 
-}  // namespace skylut::lut
+}  // namespace skylut::lut_formats

@@ -19,9 +19,9 @@
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include "lut_internal.hpp"
-#include "skylut/exr_table_reader.hpp"
+#include "skylut/lut_formats/exr_table_reader.hpp"
 
-namespace skylut::lut {
+namespace skylut::lut_formats {
 namespace {
 
 using detail::fail;
@@ -350,4 +350,4 @@ Table read_table(const std::filesystem::path& path) {
   }
 }
 
-}  // namespace skylut::lut
+}  // namespace skylut::lut_formats

@@ -11,10 +11,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
-namespace skylut::lut::detail {
+namespace skylut::lut_formats::detail {
 
 // Throws LutError("<where>: <what>").
 [[noreturn]] void fail(const std::string& where, const std::string& what);
@@ -33,7 +33,7 @@ std::optional<Precision> parse_precision(std::string_view text);
 // Semantic checks shared by the writer and the reader: schema/mapping versions, sizes, radii,
 // the atmosphere JSON (parses; radii agree), quadrature, precision. Messages are prefixed with
 // `where` (the file) and name the `skylut:` attribute at fault. Returns the parsed atmosphere.
-Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where);
+atmosphere::Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where);
 
 // Number of floats a table of this metadata holds (width * height * channels); throws on
 // overflow.
@@ -73,4 +73,4 @@ void check_agrees_with_manifest(const Manifest& manifest, const TableMetadata& m
 // The table file name a manifest uses for a kind (transmittance.exr / scattering.exr).
 const char* table_file_name(TableKind kind);
 
-}  // namespace skylut::lut::detail
+}  // namespace skylut::lut_formats::detail

@@ -8,15 +8,15 @@
 #include <utility>
 
 #include "lut_internal.hpp"
-#include "skylut/scene_profile.hpp"
 
-namespace skylut::lut {
+namespace skylut::lut_formats {
 namespace {
 
 namespace fs = std::filesystem;
 using detail::fail;
 using detail::quote;
 using Json = nlohmann::ordered_json;
+
 
 constexpr TableKind kKinds[] = {TableKind::transmittance, TableKind::scattering};
 
@@ -203,7 +203,7 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
 
   // The fields the manifest holds once for all tables.
   meta.atmosphere_json = m.atmosphere_json;
-  const Atmosphere atmosphere = parse_atmosphere_json(m.atmosphere_json, where);
+  const atmosphere::Atmosphere atmosphere = atmosphere::parse_atmosphere_json(m.atmosphere_json, where);
   meta.bottom_radius_m = atmosphere.bottom_radius_m;
   meta.top_radius_m = atmosphere.top_radius_m;
   meta.generator_version = m.generator_version;
@@ -302,8 +302,8 @@ Manifest write_manifest(const fs::path& dir, const Manifest& base) {
     if (samples == 0) samples = e.meta.samples;
   }
   try {
-    (void)parse_atmosphere_json(m.atmosphere_json, "manifest atmosphere");
-  } catch (const AtmosphereError& e) {
+    (void)atmosphere::parse_atmosphere_json(m.atmosphere_json, "manifest atmosphere");
+  } catch (const atmosphere::AtmosphereError& e) {
     fail(dir / kManifestFile, std::string("atmosphere: does not parse (") + e.what() +
                                   "); expected an atmosphere JSON");
   }
@@ -338,8 +338,8 @@ Manifest read_manifest(const fs::path& dir) {
   const Fields atmosphere = top.object("atmosphere");
   try {
     m.atmosphere_json =
-        atmosphere_to_json(parse_atmosphere_json(atmosphere.json().dump(), "atmosphere"));
-  } catch (const AtmosphereError& e) {
+        atmosphere::atmosphere_to_json(atmosphere::parse_atmosphere_json(atmosphere.json().dump(), "atmosphere"));
+  } catch (const atmosphere::AtmosphereError& e) {
     fail(where, std::string("atmosphere: does not parse (") + e.what() +
                     "); expected an atmosphere (docs/atmosphere_format.md)");
   }
@@ -365,4 +365,18 @@ Manifest read_manifest(const fs::path& dir) {
   return m;
 }
 
-}  // namespace skylut::lut
+bool compatible_profiles(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  try {
+    Json ja = Json::parse(a), jb = Json::parse(b);
+    for (const char* key : {"tables", "sizes"}) {
+      ja.erase(key);
+      jb.erase(key);
+    }
+    return ja == jb;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace skylut::lut_formats

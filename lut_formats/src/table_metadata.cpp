@@ -10,9 +10,9 @@
 #include <Imath/half.h>
 
 #include "lut_internal.hpp"
-#include "skylut/number_text.hpp"
+#include "skylut/atmosphere/number_text.hpp"
 
-namespace skylut::lut {
+namespace skylut::lut_formats {
 
 const char* to_string(TableKind kind) {
   switch (kind) {
@@ -74,7 +74,7 @@ void fail(const std::string& where, const std::string& what) {
   throw LutError(where.empty() ? what : where + ": " + what);
 }
 
-std::string format_number(double value) { return number_text(value); }
+std::string format_number(double value) { return atmosphere::number_text(value); }
 
 std::string quote(std::string_view text) {
   std::string out = "\"";
@@ -117,7 +117,7 @@ void check_positive_size(const char* name, int value, const std::string& where) 
 
 }  // namespace
 
-Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where) {
+atmosphere::Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where) {
   if (meta.schema_version != kSchemaVersion)
     fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) +
                     "; expected " + std::to_string(kSchemaVersion) +
@@ -152,10 +152,10 @@ Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where
     fail(where, "skylut:top_radius_m: " + format_number(meta.top_radius_m) +
                     "; expected a finite value > skylut:bottom_radius_m (" +
                     format_number(meta.bottom_radius_m) + ")");
-  Atmosphere atmosphere;
+  atmosphere::Atmosphere atmosphere;
   try {
-    atmosphere = parse_atmosphere_json(meta.atmosphere_json, "skylut:atmosphere");
-  } catch (const AtmosphereError& e) {
+    atmosphere = atmosphere::parse_atmosphere_json(meta.atmosphere_json, "skylut:atmosphere");
+  } catch (const atmosphere::AtmosphereError& e) {
     fail(where, std::string("skylut:atmosphere: does not parse (") + e.what() +
                     "); expected an atmosphere JSON (docs/atmosphere_format.md)");
   }
@@ -239,11 +239,11 @@ void check_finite(const TableMetadata& meta, const float* pixels, const std::str
 
 bool same_atmosphere(const std::string& json_a, const std::string& json_b) {
   try {
-    return parse_atmosphere_json(json_a, "a") == parse_atmosphere_json(json_b, "b");
-  } catch (const AtmosphereError&) {
+    return atmosphere::parse_atmosphere_json(json_a, "a") == atmosphere::parse_atmosphere_json(json_b, "b");
+  } catch (const atmosphere::AtmosphereError&) {
     return false;
   }
 }
 
 }  // namespace detail
-}  // namespace skylut::lut
+}  // namespace skylut::lut_formats

@@ -6,9 +6,9 @@
 #include <mutex>
 #include <thread>
 
-#include "skylut/reference.hpp"
+#include "skylut/reference/reference.hpp"
 
-namespace skylut {
+namespace skylut::reference {
 
 std::vector<SkySample> evaluate_batch(
     const ReferenceIntegrator& integrator, std::span<const Geometry> geometries, unsigned threads,
@@ -57,4 +57,4 @@ std::vector<SkySample> evaluate_batch(
   return out;
 }
 
-}  // namespace skylut
+}  // namespace skylut::reference

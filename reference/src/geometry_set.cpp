@@ -1,10 +1,10 @@
-#include "skylut/geometry_set.hpp"
+#include "skylut/reference/geometry_set.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace skylut {
+namespace skylut::reference {
 namespace {
 // SplitMix64 (Steele, Lea & Flood 2014): tiny, fully specified, good enough for sampling.
 struct SplitMix64 {
@@ -52,4 +52,4 @@ std::vector<Geometry> domain_geometry_set(double bottom_radius_m, double altitud
   return out;
 }
 
-}  // namespace skylut
+}  // namespace skylut::reference

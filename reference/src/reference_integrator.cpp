@@ -13,14 +13,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "skylut/quadrature.hpp"
-#include "skylut/reference.hpp"
+#include "skylut/reference/quadrature.hpp"
+#include "skylut/reference/reference.hpp"
 #include "skylut_math/shared_math.hpp"
 
-namespace skylut {
+namespace skylut::reference {
 namespace {
 
-namespace sm = shared_f64;
+namespace sm = shared_math::f64;
 using quadrature::Vec;
 
 // Share of the requested tolerance given to each inner column-density integral (absolute error
@@ -37,7 +37,7 @@ constexpr int kMaxInnerIntervals = 1000;
 
 double radians(double deg) { return deg * (std::numbers::pi / 180.0); }
 
-double max_component(const Rgb& v) { return std::max({v[0], v[1], v[2]}); }
+double max_component(const atmosphere::Rgb& v) { return std::max({v[0], v[1], v[2]}); }
 
 // Relative error bound of a value with absolute error `err` (0 / 0 is 0: an exact zero).
 double relative(double err, double value) {
@@ -75,14 +75,14 @@ double view_sun_cosine(const Geometry& g) {
   return std::clamp(nu, -1.0, 1.0);
 }
 
-ReferenceIntegrator::ReferenceIntegrator(const Atmosphere& atmosphere, ReferenceOptions options)
+ReferenceIntegrator::ReferenceIntegrator(const atmosphere::Atmosphere& atmosphere, ReferenceOptions options)
     : atmosphere_(atmosphere), options_(options) {
-  validate_atmosphere(atmosphere_, atmosphere_.name.empty() ? "atmosphere" : atmosphere_.name);
+  atmosphere::validate_atmosphere(atmosphere_, atmosphere_.name.empty() ? "atmosphere" : atmosphere_.name);
   require_range("tolerance", options_.tolerance, 1e-12, 0.1);
   inv_scale_height_rayleigh_ = atmosphere_.rayleigh.density.inverse_scale_height_per_m();
   inv_scale_height_mie_ = atmosphere_.mie.density.inverse_scale_height_per_m();
   // |delta tau| = beta_e * |delta D| <= kInnerShare * tolerance for the largest channel.
-  auto budget = [&](const ScatteringComponent& c) {
+  auto budget = [&](const atmosphere::ScatteringComponent& c) {
     const double beta = c.present ? max_component(c.extinction_per_m) : 0.0;
     return beta > 0.0 ? kInnerShare * options_.tolerance / beta
                       : std::numeric_limits<double>::infinity();
@@ -129,11 +129,11 @@ ColumnDensity ReferenceIntegrator::column_density(double altitude_m, double mu, 
 namespace {
 // Optical depth per channel and its absolute error bound.
 struct OpticalDepth {
-  Rgb tau{};
+  atmosphere::Rgb tau{};
   double abs_error = 0.0;  // max over channels
 };
 
-OpticalDepth optical_depth(const Atmosphere& a, const ColumnDensity& d) {
+OpticalDepth optical_depth(const atmosphere::Atmosphere& a, const ColumnDensity& d) {
   OpticalDepth od;
   for (int c = 0; c < 3; ++c) {
     const double br = a.rayleigh.present ? a.rayleigh.extinction_per_m[c] : 0.0;
@@ -145,14 +145,14 @@ OpticalDepth optical_depth(const Atmosphere& a, const ColumnDensity& d) {
 }
 }  // namespace
 
-Rgb ReferenceIntegrator::transmittance(double altitude_m, double mu, double length_m) const {
+atmosphere::Rgb ReferenceIntegrator::transmittance(double altitude_m, double mu, double length_m) const {
   const OpticalDepth od = optical_depth(atmosphere_, column_density(altitude_m, mu, length_m));
   return {std::exp(-od.tau[0]), std::exp(-od.tau[1]), std::exp(-od.tau[2])};
 }
 
 SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   validate_geometry(g);
-  const Atmosphere& atm = atmosphere_;
+  const atmosphere::Atmosphere& atm = atmosphere_;
   const double R = atm.bottom_radius_m;
   const double H = atm.thickness_m();
   SkySample out;
@@ -246,7 +246,7 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   out.evaluations = res.evaluations + inner_evaluations + od_view_evaluations;
 
   const double phase_r = sm::skylut_rayleigh_phase(nu);
-  const double phase_m = atm.mie_phase.type == PhaseType::cornette_shanks
+  const double phase_m = atm.mie_phase.type == atmosphere::PhaseType::cornette_shanks
                              ? sm::skylut_cornette_shanks_phase(atm.mie_phase.g, nu)
                              : sm::skylut_henyey_greenstein_phase(atm.mie_phase.g, nu);
   double outer_error = 0.0;
@@ -264,4 +264,4 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   return out;
 }
 
-}  // namespace skylut
+}  // namespace skylut::reference

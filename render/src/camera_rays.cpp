@@ -1,5 +1,5 @@
 // Pixel -> view direction for the perspective and fisheye cameras, all in double.
-#include "skylut/camera_rays.hpp"
+#include "skylut/render/camera_rays.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -133,21 +133,21 @@ std::vector<PixelRay> camera_rays(const Camera& c) {
 
 Vec3 sun_direction(const Sun& sun) { return spherical(radians(sun.zenith_deg), radians(sun.azimuth_deg)); }
 
-gpu::SkyQuery sky_query(const Camera& camera, const Sun& sun, const PixelRay& ray) {
+render::SkyQuery sky_query(const Camera& camera, const Sun& sun, const PixelRay& ray) {
   const Vec3 s = sun_direction(sun);
   const Vec3& d = ray.direction;
   const double nu = std::clamp(d[0] * s[0] + d[1] * s[1] + d[2] * s[2], -1.0, 1.0);
-  gpu::SkyQuery q;
+  render::SkyQuery q;
   q.altitude_m = static_cast<float>(camera.altitude_m);
   q.mu = static_cast<float>(d[2]);
   q.mu_s = static_cast<float>(s[2]);
   q.nu = static_cast<float>(nu);
-  q.distance_m = gpu::kWholeRay;
+  q.distance_m = render::kWholeRay;
   return q;
 }
 
-Geometry reference_geometry(const Camera& camera, const Sun& sun, const PixelRay& ray) {
-  return Geometry{camera.altitude_m, ray.view_zenith_deg, sun.zenith_deg,
+reference::Geometry reference_geometry(const Camera& camera, const Sun& sun, const PixelRay& ray) {
+  return reference::Geometry{camera.altitude_m, ray.view_zenith_deg, sun.zenith_deg,
                   wrap_deg(ray.view_azimuth_deg - sun.azimuth_deg)};
 }
 

@@ -1,6 +1,6 @@
 // GpuSky: the embedded flattened GLSL runtime + sky_queries.comp, compiled per method with
-// glslang, run through skylut::vk::ComputeContext.
-#include "skylut/gpu_sky.hpp"
+// glslang, run through skylut::vulkan::ComputeContext.
+#include "skylut/render/gpu_sky.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -8,7 +8,7 @@
 
 #include "render_shaders.hpp"
 
-namespace skylut::gpu {
+namespace skylut::render {
 namespace {
 
 std::string embedded(const std::string& key) {
@@ -19,8 +19,8 @@ std::string embedded(const std::string& key) {
 
 // A 2D or 3D texture for the shader's sampler at `binding`; an absent table becomes a 2^n
 // texture of zeros so the descriptor layout stays the same (the ray-march never reads it).
-vk::Texture texture(std::uint32_t binding, const std::optional<lut::EngineTexture>& t, bool is_3d) {
-  vk::Texture out;
+vulkan::Texture texture(std::uint32_t binding, const std::optional<runtime_cpp::EngineTexture>& t, bool is_3d) {
+  vulkan::Texture out;
   out.binding = binding;
   out.is_3d = is_3d;
   if (t) {
@@ -54,7 +54,7 @@ const char* to_string(Method method) {
   return "?";
 }
 
-GpuSky::GpuSky(vk::ComputeContext& context, lut::EngineTables tables)
+GpuSky::GpuSky(vulkan::ComputeContext& context, runtime_cpp::EngineTables tables)
     : context_(context), tables_(std::move(tables)) {
   textures_.push_back(texture(1, tables_.transmittance, false));
   textures_.push_back(texture(2, tables_.scattering_rayleigh, true));
@@ -73,7 +73,7 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method) {
   // The runtime's flattened 450 file after #version, then the query shader.
   const std::string source = "#version 450\n" + embedded("skylut_glsl450.glsl") + "\n" +
                              embedded("sky_queries.comp");
-  return programs_[method] = vk::compile_compute_shader(
+  return programs_[method] = vulkan::compile_compute_shader(
              source, std::string("sky_queries.comp (") + to_string(method) + ")", {}, defines);
 }
 
@@ -95,11 +95,11 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
   const int flags = (options.sun_disc ? 1 : 0) | (options.radiance_only ? 2 : 0);
   const std::int32_t job[4] = {static_cast<std::int32_t>(n), options.view_steps, options.light_steps, flags};
   const std::size_t out_vec4 = options.radiance_only ? 1 : 4;
-  std::vector<vk::Buffer> buffers(4);
-  buffers[0] = {0, vk::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
-  buffers[1] = {4, vk::BufferKind::uniform, bytes_of(job, 4), false};
-  buffers[2] = {5, vk::BufferKind::storage, bytes_of(packed.data(), packed.size()), false};
-  buffers[3] = {6, vk::BufferKind::storage, std::vector<std::byte>(n * out_vec4 * 16), true};
+  std::vector<vulkan::Buffer> buffers(4);
+  buffers[0] = {0, vulkan::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
+  buffers[1] = {4, vulkan::BufferKind::uniform, bytes_of(job, 4), false};
+  buffers[2] = {5, vulkan::BufferKind::storage, bytes_of(packed.data(), packed.size()), false};
+  buffers[3] = {6, vulkan::BufferKind::storage, std::vector<std::byte>(n * out_vec4 * 16), true};
   QueryRun run;
   const auto groups = static_cast<std::uint32_t>((n + 63) / 64);
   run.timing = context_.run(program(options.method), textures_, buffers, groups, 1, 1,
@@ -122,4 +122,4 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
   return run;
 }
 
-}  // namespace skylut::gpu
+}  // namespace skylut::render

@@ -2,7 +2,7 @@
 // minimal encoder: IHDR, sRGB, tEXt, IDAT, IEND), EXR through OpenEXR as lut_formats writes
 // its tables. Not OpenImageIO: on Debian 12 it drags ~250 shared libraries into the `skylut`
 // executable and adds ~0.25 s to the start of every command.
-#include "skylut/image_output.hpp"
+#include "skylut/render/image_output.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-namespace skylut::detail {
+namespace skylut::render::detail {
 
 const std::vector<std::pair<std::string, std::string>>& embedded_render_shaders();
 
-}  // namespace skylut::detail
+}  // namespace skylut::render::detail

@@ -1,5 +1,5 @@
 // The GPU image of a camera and its comparison with the reference, ray for ray.
-#include "skylut/render_sky.hpp"
+#include "skylut/render/render_sky.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,15 +18,15 @@ struct Timing {
 };
 
 // Evaluates the rays chunk by chunk into `image` (RGBA, alpha 1 at each ray's pixel).
-Timing evaluate_into(gpu::GpuSky& sky, const Camera& camera, const Sun& sun, const std::vector<PixelRay>& rays,
-                     const gpu::QueryOptions& options, FloatImage& image) {
+Timing evaluate_into(render::GpuSky& sky, const Camera& camera, const Sun& sun, const std::vector<PixelRay>& rays,
+                     const render::QueryOptions& options, FloatImage& image) {
   Timing t;
-  std::vector<gpu::SkyQuery> chunk;
+  std::vector<render::SkyQuery> chunk;
   for (std::size_t begin = 0; begin < rays.size(); begin += kChunkQueries) {
     const std::size_t end = std::min(rays.size(), begin + kChunkQueries);
     chunk.clear();
     for (std::size_t i = begin; i < end; ++i) chunk.push_back(sky_query(camera, sun, rays[i]));
-    const gpu::QueryRun run = sky.evaluate(chunk, options);
+    const render::QueryRun run = sky.evaluate(chunk, options);
     for (std::size_t i = begin; i < end; ++i) {
       const auto& l = run.results[i - begin].radiance;
       float* p = image.at(rays[i].x_px, rays[i].y_px);
@@ -46,13 +46,13 @@ double rank(const std::vector<double>& sorted, double q) {
 
 }  // namespace
 
-RenderedSky render_sky(gpu::GpuSky& sky, const Camera& camera, const Sun& sun,
-                       const gpu::QueryOptions& options, bool want_sky) {
+RenderedSky render_sky(render::GpuSky& sky, const Camera& camera, const Sun& sun,
+                       const render::QueryOptions& options, bool want_sky) {
   validate_camera(camera);
   validate_sun(sun);
   RenderedSky out;
   out.rays = camera_rays(camera);
-  gpu::QueryOptions o = options;
+  render::QueryOptions o = options;
   o.radiance_only = true;
   out.image = FloatImage(camera.width_px, camera.height_px, 4);
   const Timing t = evaluate_into(sky, camera, sun, out.rays, o, out.image);
@@ -68,29 +68,29 @@ RenderedSky render_sky(gpu::GpuSky& sky, const Camera& camera, const Sun& sun,
   return out;
 }
 
-Comparison compare_with_reference(const ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
+Comparison compare_with_reference(const reference::ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
                                   const RenderedSky& rendered, unsigned threads,
                                   const std::function<void(std::size_t, std::size_t)>& progress,
                                   bool rayleigh, bool mie) {
   Comparison c;
   c.error = FloatImage(camera.width_px, camera.height_px, 2);
-  const SkySample noon = reference.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});
+  const reference::SkySample noon = reference.evaluate(reference::Geometry{0.0, 0.0, 0.0, 0.0});
   c.noon_radiance = noon.radiance;
   // In chunks of kChunkQueries rays, so that the reference's results (~130 bytes each) never
   // all live at once.
   const FloatImage& sky_image = rendered.sky();
   const std::size_t total = rendered.rays.size();
   std::vector<double> errors(total);
-  std::vector<Geometry> geometries;
+  std::vector<reference::Geometry> geometries;
   for (std::size_t begin = 0; begin < total; begin += kChunkQueries) {
     const std::size_t end = std::min(total, begin + kChunkQueries);
     geometries.clear();
     for (std::size_t i = begin; i < end; ++i) geometries.push_back(reference_geometry(camera, sun, rendered.rays[i]));
     std::function<void(std::size_t, std::size_t)> chunk_progress;
     if (progress) chunk_progress = [&](std::size_t done, std::size_t) { progress(begin + done, total); };
-    const std::vector<SkySample> refs = evaluate_batch(reference, geometries, threads, chunk_progress);
+    const std::vector<reference::SkySample> refs = reference::evaluate_batch(reference, geometries, threads, chunk_progress);
     for (std::size_t i = begin; i < end; ++i) {
-      const SkySample& ref = refs[i - begin];
+      const reference::SkySample& ref = refs[i - begin];
       const PixelRay& ray = rendered.rays[i];
       const float* got = sky_image.at(ray.x_px, ray.y_px);
       double e = 0.0;

@@ -1,6 +1,6 @@
 // C++ entry point to the shared math (skylut_math.glsl), compiled twice: in
-// skylut::shared_f64 with skylut_real = double (the reference integral) and in
-// skylut::shared_f32 with skylut_real = float (what the OpenCL and GLSL code computes, so the
+// skylut::shared_math::f64 with skylut_real = double (the reference integral) and in
+// skylut::shared_math::f32 with skylut_real = float (what the OpenCL and GLSL code computes, so the
 // CPU can reproduce and test the float32 paths bit for bit).
 #pragma once
 
@@ -13,7 +13,7 @@
 #define SKYLUT_PRECISE
 #define SKYLUT_FN inline
 
-namespace skylut::shared_f64 {
+namespace skylut::shared_math::f64 {
 using skylut_real = double;
 using std::clamp;
 using std::exp;
@@ -22,11 +22,11 @@ using std::min;
 using std::pow;
 using std::sqrt;
 #include "skylut_math.glsl"
-}  // namespace skylut::shared_f64
+}  // namespace skylut::shared_math::f64
 
 #undef SKYLUT_MATH_GLSL
 
-namespace skylut::shared_f32 {
+namespace skylut::shared_math::f32 {
 using skylut_real = float;
 using std::clamp;
 using std::exp;
@@ -35,7 +35,7 @@ using std::min;
 using std::pow;
 using std::sqrt;
 #include "skylut_math.glsl"
-}  // namespace skylut::shared_f32
+}  // namespace skylut::shared_math::f32
 
 #undef SKYLUT_R
 #undef SKYLUT_PI

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "skylut/engine_tables.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -14,11 +14,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const skylut::lut::EngineTables t = skylut::lut::load_engine_tables(argv[1]);
+    const skylut::runtime_cpp::EngineTables t = skylut::runtime_cpp::load_engine_tables(argv[1]);
     if (!t.transmittance || !t.scattering_rayleigh) throw std::runtime_error("tables missing");
     std::printf("transmittance %dx%d scattering %dx%dx%d params %zu schema %d\n", t.transmittance->width,
                 t.transmittance->height, t.scattering_rayleigh->width, t.scattering_rayleigh->height,
-                t.scattering_rayleigh->depth, sizeof t.params, skylut::lut::kSchemaVersion);
+                t.scattering_rayleigh->depth, sizeof t.params, skylut::lut_formats::kSchemaVersion);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pkgconfig_reader: %s\n", e.what());
     return 1;

@@ -32,14 +32,14 @@ step "install into a staging prefix, then move it"
 cmake --install "$build" --prefix "$work/staged" >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install"; }
 mv "$work/staged" "$work/prefix"
 prefix=$work/prefix
-for f in bin/skylut include/skylut/engine_tables.hpp include/skylut/version.hpp include/skylut_math/shared_math.hpp \
+for f in bin/skylut include/skylut/runtime_cpp/engine_tables.hpp include/skylut/version.hpp include/skylut_math/shared_math.hpp \
          include/skylut_math/mapping.glsl share/skylut/glsl/skylut.glsl share/skylut/glsl/skylut_math/skylut_math.glsl \
          share/skylut/glsl/skylut_glsl330.glsl share/skylut/glsl/skylut_glsl300es.glsl share/skylut/glsl/skylut_glsl450.glsl \
          share/doc/skylut/README.md share/doc/skylut/CHANGELOG.md share/doc/skylut/docs/integrating.md; do
   [[ -f $prefix/$f ]] || fail "not installed: $f"
 done
 libdir=$(dirname "$(find "$prefix" -name skylutConfig.cmake -print -quit)")/../..
-[[ -f $libdir/libskylut_lut_formats.a ]] || fail "no libskylut_lut_formats.a next to the package config"
+[[ -f $libdir/libskylut_runtime_cpp.a ]] || fail "no libskylut_runtime_cpp.a next to the package config"
 # Text files only: archives and the executable may carry paths in their debug info.
 leaks=$(grep -rlF -e "$work/staged" -e "$build" -e "$source_dir" "$prefix" \
           --include='*.cmake' --include='*.pc' --include='*.hpp' --include='*.glsl' || true)

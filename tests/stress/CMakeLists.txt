@@ -30,7 +30,7 @@ gtest_discover_tests(skylut_stress_shared_math_tests PROPERTIES LABELS stress DI
 
 # The tables and the CPU sampler: bakes in-process (labels stress;opencl).
 add_executable(skylut_stress_tables_tests test_stress_tables.cpp)
-target_link_libraries(skylut_stress_tables_tests PRIVATE skylut_lut_formats skylut_generator
+target_link_libraries(skylut_stress_tables_tests PRIVATE skylut_runtime_cpp skylut_generator
   skylut_reference skylut_shared_math skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_stress_tables_tests PROPERTIES DISCOVERY_TIMEOUT 60)
 skylut_stress_labels(skylut_stress_tables_tests "stress;opencl")
@@ -38,7 +38,7 @@ skylut_stress_labels(skylut_stress_tables_tests "stress;opencl")
 # The GLSL runtime on Vulkan against the CPU sampler (labels stress;vulkan;opencl).
 add_executable(skylut_stress_runtime_tests test_stress_runtime.cpp)
 target_link_libraries(skylut_stress_runtime_tests PRIVATE skylut_render skylut_generator
-  skylut_lut_formats skylut_shared_math skylut_compile_options GTest::gtest_main)
+  skylut_runtime_cpp skylut_shared_math skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_stress_runtime_tests PROPERTIES DISCOVERY_TIMEOUT 60)
 if(SKYLUT_SANITIZE)
   # Mesa 22.3 leaks inside the Vulkan driver (see skylut_vulkan_tests in tests/CMakeLists.txt):
@@ -55,7 +55,7 @@ endif()
 set(_fuzz ${PROJECT_SOURCE_DIR}/fuzz)
 foreach(_target atmosphere_json exr_table)
   add_executable(skylut_fuzz_replay_${_target} ${_fuzz}/fuzz_${_target}.cpp ${_fuzz}/replay_main.cpp)
-  target_link_libraries(skylut_fuzz_replay_${_target} PRIVATE skylut_lut_formats skylut_atmosphere
+  target_link_libraries(skylut_fuzz_replay_${_target} PRIVATE skylut_runtime_cpp skylut_atmosphere
     skylut_compile_options)
   add_test(NAME fuzz.replay_${_target}
            COMMAND skylut_fuzz_replay_${_target} ${_fuzz}/corpus/${_target} ${_fuzz}/regressions/${_target})
@@ -63,12 +63,12 @@ foreach(_target atmosphere_json exr_table)
 endforeach()
 # The tool that wrote fuzz/corpus/exr_table/ (not a test).
 add_executable(skylut_make_exr_corpus make_exr_corpus.cpp)
-target_link_libraries(skylut_make_exr_corpus PRIVATE skylut_lut_formats skylut_atmosphere
+target_link_libraries(skylut_make_exr_corpus PRIVATE skylut_runtime_cpp skylut_atmosphere
   skylut_compile_options)
 
 # The table reader's regressions found by fuzzing, as named tests (labels "unit;fuzz").
 add_executable(skylut_fuzz_regression_tests test_stress_exr_regressions.cpp)
-target_link_libraries(skylut_fuzz_regression_tests PRIVATE skylut_lut_formats skylut_atmosphere
+target_link_libraries(skylut_fuzz_regression_tests PRIVATE skylut_runtime_cpp skylut_atmosphere
   skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_fuzz_regression_tests DISCOVERY_TIMEOUT 60)
 skylut_stress_labels(skylut_fuzz_regression_tests "unit;fuzz")

@@ -10,23 +10,23 @@
 #include <string>
 #include <vector>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 namespace {
 using namespace skylut;
-using namespace skylut::lut;
+using namespace skylut::lut_formats;
 
 // The earth's numbers without its long description: the header stays small.
-Atmosphere small_atmosphere() {
-  Atmosphere a = preset_atmosphere("earth");
+atmosphere::Atmosphere small_atmosphere() {
+  atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
   a.name = "seed";
   a.description.clear();
   return a;
 }
 
 Table table(TableKind kind, Precision precision) {
-  const Atmosphere a = small_atmosphere();
+  const atmosphere::Atmosphere a = small_atmosphere();
   Table t;
   t.meta.kind = kind;
   t.meta.size_r = 2;
@@ -38,7 +38,7 @@ Table table(TableKind kind, Precision precision) {
   }
   t.meta.bottom_radius_m = a.bottom_radius_m;
   t.meta.top_radius_m = a.top_radius_m;
-  t.meta.atmosphere_json = atmosphere_to_json(a);
+  t.meta.atmosphere_json = atmosphere::atmosphere_to_json(a);
   t.meta.generator_version = "0.1.0";
   t.meta.quadrature = "gauss-legendre-8-geometric";
   t.meta.samples = 8;

@@ -7,15 +7,15 @@
 #include <optional>
 #include <string>
 
-#include "skylut/generator.hpp"
+#include "skylut/generator/generator.hpp"
 #include "stress_cases.hpp"
 
 namespace skylut::stress {
 
 // The small tables: big enough to have both halves of the view axis, several altitude slices,
 // sun texels above and at each horizon and more than two view-sun slices.
-inline BakeOptions small_bake_options() {
-  BakeOptions o;
+inline generator::BakeOptions small_bake_options() {
+  generator::BakeOptions o;
   o.transmittance_size_mu = 64;
   o.transmittance_size_r = 16;
   o.scattering_size_r = 8;
@@ -27,19 +27,19 @@ inline BakeOptions small_bake_options() {
 
 // The process's generator, or the reason there is none (then the test skips).
 struct GeneratorHandle {
-  std::unique_ptr<OpenClGenerator> generator;
+  std::unique_ptr<generator::OpenClGenerator> generator;
   std::string skip;
 };
-inline GeneratorHandle& generator() {
+inline GeneratorHandle& stress_generator() {
   static GeneratorHandle g = [] {
     GeneratorHandle h;
-    if (list_opencl_devices().empty()) {
+    if (generator::list_opencl_devices().empty()) {
       h.skip = "no OpenCL device (install pocl-opencl-icd): tables not baked";
       return h;
     }
     try {
-      h.generator = std::make_unique<OpenClGenerator>();
-    } catch (const GeneratorError& e) {
+      h.generator = std::make_unique<generator::OpenClGenerator>();
+    } catch (const generator::GeneratorError& e) {
       h.skip = std::string("no usable OpenCL device: ") + e.what();
     }
     return h;

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/reference.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/reference/reference.hpp"
 
 namespace skylut::stress {
 
@@ -24,11 +24,11 @@ inline double radians(double deg) { return deg * kPi / 180.0; }
 // checks are the invariants only (finite, ranges, monotonicity); the tests read the warnings.
 struct ParameterSet {
   std::string name;
-  Atmosphere atmosphere;
+  atmosphere::Atmosphere atmosphere;
 };
 
-inline Atmosphere scaled_coefficients(Atmosphere a, double factor) {
-  for (ScatteringComponent* c : {&a.rayleigh, &a.mie})
+inline atmosphere::Atmosphere scaled_coefficients(atmosphere::Atmosphere a, double factor) {
+  for (atmosphere::ScatteringComponent* c : {&a.rayleigh, &a.mie})
     for (int i = 0; i < 3; ++i) {
       c->scattering_per_m[i] *= factor;
       c->extinction_per_m[i] *= factor;
@@ -38,39 +38,39 @@ inline Atmosphere scaled_coefficients(Atmosphere a, double factor) {
 
 // The issue's parameter extremes, each a change of the `earth` preset.
 inline std::vector<ParameterSet> parameter_sets() {
-  const Atmosphere earth = preset_atmosphere("earth");
+  const atmosphere::Atmosphere earth = atmosphere::preset_atmosphere("earth");
   std::vector<ParameterSet> out;
-  auto add = [&](std::string name, Atmosphere a) {
+  auto add = [&](std::string name, atmosphere::Atmosphere a) {
     a.name = name;
-    validate_atmosphere(a, name);
+    atmosphere::validate_atmosphere(a, name);
     out.push_back({std::move(name), std::move(a)});
   };
   add("earth", earth);
   for (auto [name, g] : {std::pair{"g_0", 0.0}, std::pair{"g_0_99", 0.99}, std::pair{"g_0_999", 0.999},
                          std::pair{"g_minus_0_9", -0.9}}) {
-    Atmosphere a = earth;
+    atmosphere::Atmosphere a = earth;
     a.mie_phase.g = g;
     add(name, a);
   }
   {
-    Atmosphere a = earth;  // Henyey-Greenstein at the sharpest g as well (the other phase model)
-    a.mie_phase = {PhaseType::henyey_greenstein, 0.999};
+    atmosphere::Atmosphere a = earth;  // Henyey-Greenstein at the sharpest g as well (the other phase model)
+    a.mie_phase = {atmosphere::PhaseType::henyey_greenstein, 0.999};
     add("hg_g_0_999", a);
   }
   add("coefficients_x0_001", scaled_coefficients(earth, 1e-3));
   add("coefficients_x1000", scaled_coefficients(earth, 1e3));  // optically thick: invariants only
   {
-    Atmosphere a = earth;
+    atmosphere::Atmosphere a = earth;
     a.mie = {};
     add("no_mie", a);
   }
   {
-    Atmosphere a = earth;
+    atmosphere::Atmosphere a = earth;
     a.rayleigh = {};
     add("no_rayleigh", a);
   }
   {
-    Atmosphere a = earth;  // a vacuum shell: valid, no extinction and no scattering at all
+    atmosphere::Atmosphere a = earth;  // a vacuum shell: valid, no extinction and no scattering at all
     a.rayleigh = {};
     a.mie = {};
     add("vacuum", a);
@@ -78,7 +78,7 @@ inline std::vector<ParameterSet> parameter_sets() {
   {
     // Radius 1 km, atmosphere 100 m: the earth's profile shrunk 1000 times in height (scale
     // heights 8 m and 1.2 m), the earth's coefficients.
-    Atmosphere a = earth;
+    atmosphere::Atmosphere a = earth;
     a.bottom_radius_m = 1000.0;
     a.top_radius_m = 1100.0;
     a.rayleigh.density.scale_height_m = 8.0;
@@ -86,7 +86,7 @@ inline std::vector<ParameterSet> parameter_sets() {
     add("tiny_planet", a);
   }
   {
-    Atmosphere a = earth;  // 70,000 km (Jupiter-sized) with the earth's 100 km of air
+    atmosphere::Atmosphere a = earth;  // 70,000 km (Jupiter-sized) with the earth's 100 km of air
     a.bottom_radius_m = 7.0e7;
     a.top_radius_m = 7.0e7 + 1.0e5;
     add("giant_planet", a);
@@ -95,7 +95,7 @@ inline std::vector<ParameterSet> parameter_sets() {
     // An atmosphere thicker than the planet's radius: R = 1000 km, 1500 km of air, scale heights
     // 300 km / 50 km so that the air fills the shell, coefficients 1/20 of the earth's (vertical
     // optical depth ~0.5 in blue).
-    Atmosphere a = scaled_coefficients(earth, 0.05);
+    atmosphere::Atmosphere a = scaled_coefficients(earth, 0.05);
     a.bottom_radius_m = 1.0e6;
     a.top_radius_m = 2.5e6;
     a.rayleigh.density.scale_height_m = 3.0e5;
@@ -125,11 +125,11 @@ inline double horizon_mu(double R, double h) {
 
 // One geometry of the grid and what it is (for messages).
 struct Case {
-  Geometry geometry;  // degrees: what the reference and CpuSampler::sample take
+  reference::Geometry geometry;  // degrees: what the reference and CpuSampler::sample take
   std::string what;   // "h=1mm view=horizon-1e-6 sun=-6deg az=90"
   double mu() const { return std::cos(radians(geometry.view_zenith_deg)); }
   double mu_s() const { return std::cos(radians(geometry.sun_zenith_deg)); }
-  double nu() const { return std::clamp(view_sun_cosine(geometry), -1.0, 1.0); }
+  double nu() const { return std::clamp(reference::view_sun_cosine(geometry), -1.0, 1.0); }
 };
 
 struct NamedValue {
@@ -139,7 +139,7 @@ struct NamedValue {
 
 // The camera altitudes of the issue: below the ground, exactly on it, 1 mm above, the middle of
 // the shell, exactly at the top, 1 m above it, 10 planet radii away.
-inline std::vector<NamedValue> stress_altitudes(const Atmosphere& a) {
+inline std::vector<NamedValue> stress_altitudes(const atmosphere::Atmosphere& a) {
   const double H = a.thickness_m(), R = a.bottom_radius_m;
   return {{"-100m", -100.0}, {"0", 0.0},         {"1mm", 1e-3},          {"H/2", 0.5 * H},
           {"H", H},          {"H+1m", H + 1.0}, {"10R", 10.0 * R}};
@@ -148,7 +148,7 @@ inline std::vector<NamedValue> stress_altitudes(const Atmosphere& a) {
 // View zenith angles (radians) at an altitude: straight up and down, two generic ones, the
 // geometric horizon and +-1e-3, +-1e-6 rad around it; from outside the shell also the limb of
 // the top sphere (the ray tangent to it) and +-1e-3, +-1e-6 rad around it.
-inline std::vector<NamedValue> stress_views(const Atmosphere& a, double h) {
+inline std::vector<NamedValue> stress_views(const atmosphere::Atmosphere& a, double h) {
   const double R = a.bottom_radius_m, Rt = a.top_radius_m;
   const double horizon = std::acos(horizon_mu(R, h));
   std::vector<NamedValue> out = {{"up", 0.0},       {"down", kPi},
@@ -180,7 +180,7 @@ inline std::vector<NamedValue> stress_views(const Atmosphere& a, double h) {
 // 30 deg up, the horizon (of the ground and of the camera's altitude), 1, 6, 12, 18 and 30 deg
 // below it, each at azimuths 0, 90 and 180 deg from the view, plus the sun along and against
 // the view direction.
-inline std::vector<Case> stress_grid(const Atmosphere& a) {
+inline std::vector<Case> stress_grid(const atmosphere::Atmosphere& a) {
   std::vector<Case> out;
   const double R = a.bottom_radius_m;
   for (const NamedValue& alt : stress_altitudes(a)) {
@@ -206,7 +206,7 @@ inline std::vector<Case> stress_grid(const Atmosphere& a) {
   return out;
 }
 
-inline bool finite3(const Rgb& v) {
+inline bool finite3(const atmosphere::Rgb& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 

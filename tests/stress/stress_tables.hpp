@@ -8,9 +8,9 @@
 #include <cmath>
 #include <vector>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 #include "skylut_math/shared_math.hpp"
 #include "stress_cases.hpp"
 
@@ -25,8 +25,8 @@ struct FloatRay {
   bool ground = false;
   float length = 0;
 };
-inline FloatRay float_ray(const Atmosphere& a, double altitude_m, double view_zenith_deg) {
-  namespace f = shared_f32;
+inline FloatRay float_ray(const atmosphere::Atmosphere& a, double altitude_m, double view_zenith_deg) {
+  namespace f = shared_math::f32;
   const float R = float(a.bottom_radius_m), H = float(a.thickness_m());
   FloatRay out;
   float h = std::max(float(altitude_m), 0.0f);
@@ -54,9 +54,9 @@ inline FloatRay float_ray(const Atmosphere& a, double altitude_m, double view_ze
 // of the cell of |second difference| along mu (inside the half) + along r) / 8. The sampler may
 // filter with a cubic stencil instead, whose error on the same data is smaller where the data
 // are smooth; callers take twice this as their slack.
-inline std::array<double, 3> interpolation_error(const lut::Table& t, const Atmosphere& a, float h, float mu,
+inline std::array<double, 3> interpolation_error(const lut_formats::Table& t, const atmosphere::Atmosphere& a, float h, float mu,
                                                  bool ground) {
-  namespace f = shared_f32;
+  namespace f = shared_math::f32;
   const float R = float(a.bottom_radius_m), H = float(a.thickness_m());
   const int w = t.meta.size_mu, nr = t.meta.size_r, n = w / 2;
   const float x_mu = ground ? f::skylut_x_mu_ground(R, h, mu) : f::skylut_x_mu_sky(R, H, h, mu);
@@ -87,9 +87,9 @@ struct AlongRay {
   std::vector<std::array<float, 3>> tau;      // camera -> t_k, k = 1..8
   std::vector<std::array<double, 3>> error;   // interpolation error of the lookups, k = 0..8
 };
-inline AlongRay optical_depth_along(const lut::CpuSampler& cpu, const lut::Table& table, const Atmosphere& a,
+inline AlongRay optical_depth_along(const runtime_cpp::CpuSampler& cpu, const lut_formats::Table& table, const atmosphere::Atmosphere& a,
                                     const FloatRay& ray) {
-  namespace f = shared_f32;
+  namespace f = shared_math::f32;
   const float R = float(a.bottom_radius_m), H = float(a.thickness_m());
   AlongRay out;
   out.tau0 = cpu.optical_depth(ray.h, ray.mu, ray.ground);

@@ -20,12 +20,12 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 namespace {
 using namespace skylut;
-using namespace skylut::lut;
+using namespace skylut::lut_formats;
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
@@ -38,14 +38,14 @@ fs::path temp_dir() {
 
 // A small valid transmittance table file (ZIP or uncompressed), as bytes.
 std::vector<char> valid_table(const fs::path& dir, Compression compression) {
-  const Atmosphere a = preset_atmosphere("earth");
+  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
   Table t;
   t.meta.kind = TableKind::transmittance;
   t.meta.size_r = 4;
   t.meta.size_mu = 8;
   t.meta.bottom_radius_m = a.bottom_radius_m;
   t.meta.top_radius_m = a.top_radius_m;
-  t.meta.atmosphere_json = atmosphere_to_json(a);
+  t.meta.atmosphere_json = atmosphere::atmosphere_to_json(a);
   t.meta.generator_version = "0.1.0";
   t.meta.quadrature = "gauss-legendre-8-geometric";
   t.meta.samples = 8;

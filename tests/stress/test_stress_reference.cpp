@@ -13,7 +13,7 @@
 namespace {
 using namespace skylut;
 using namespace skylut::stress;
-namespace d = skylut::shared_f64;
+namespace d = skylut::shared_math::f64;
 
 // The invariants need no accuracy, so the grid runs at 1e-5 (every bound below is in units of
 // the integrator's own error estimate, which bounds its true error: docs/reference.md).
@@ -21,7 +21,7 @@ constexpr double kTolerance = 1e-5;
 
 class StressReference : public ::testing::TestWithParam<std::string> {};
 
-double max_rel_diff(const SkySample& a, const SkySample& b) {
+double max_rel_diff(const reference::SkySample& a, const reference::SkySample& b) {
   double e = 0.0;
   for (int c = 0; c < 3; ++c)
     for (auto [x, y] : {std::pair{a.radiance[c], b.radiance[c]}, std::pair{a.transmittance[c], b.transmittance[c]}}) {
@@ -40,7 +40,7 @@ struct RayInShell {
   bool enters = true;
   double altitude_m = 0, mu = 0, length_m = 0;
 };
-RayInShell ray_in_shell(const Atmosphere& a, double h, double mu, bool hits_ground) {
+RayInShell ray_in_shell(const atmosphere::Atmosphere& a, double h, double mu, bool hits_ground) {
   const double R = a.bottom_radius_m, H = a.thickness_m();
   RayInShell out;
   h = std::max(h, 0.0);
@@ -62,19 +62,19 @@ RayInShell ray_in_shell(const Atmosphere& a, double h, double mu, bool hits_grou
 
 TEST_P(StressReference, InvariantsAtGeometryExtremes) {
   const ParameterSet set = parameter_set(GetParam());
-  const Atmosphere& a = set.atmosphere;
-  const ReferenceIntegrator ref(a, ReferenceOptions{kTolerance});
+  const atmosphere::Atmosphere& a = set.atmosphere;
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{kTolerance});
   const std::vector<Case> grid = stress_grid(a);
-  std::vector<Geometry> geometries;
+  std::vector<reference::Geometry> geometries;
   for (const Case& c : grid) geometries.push_back(c.geometry);
-  const std::vector<SkySample> samples = evaluate_batch(ref, geometries);
+  const std::vector<reference::SkySample> samples = reference::evaluate_batch(ref, geometries);
 
   std::size_t checks = 0, along_ray = 0, not_converged = 0;
   double worst_increase = 0.0, worst_end = 0.0;
-  std::map<std::string, const SkySample*> by_what;
+  std::map<std::string, const reference::SkySample*> by_what;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const Case& c = grid[i];
-    const SkySample& s = samples[i];
+    const reference::SkySample& s = samples[i];
     by_what[c.what] = &s;
     SCOPED_TRACE(set.name + ": " + c.what);
     // Finite everywhere, T in [0, 1], radiance >= 0: exact (no tolerance: these hold for
@@ -115,9 +115,9 @@ TEST_P(StressReference, InvariantsAtGeometryExtremes) {
     const RayInShell ray = ray_in_shell(a, c.geometry.altitude_m, c.mu(), s.hits_ground);
     EXPECT_EQ(!ray.enters, s.misses_atmosphere);
     if (!ray.enters || ray.length_m <= 0.0) continue;
-    Rgb previous{1, 1, 1};
+    atmosphere::Rgb previous{1, 1, 1};
     for (int k = 1; k <= 8; ++k) {
-      const Rgb t = ref.transmittance(ray.altitude_m, ray.mu, ray.length_m * k / 8.0);
+      const atmosphere::Rgb t = ref.transmittance(ray.altitude_m, ray.mu, ray.length_m * k / 8.0);
       for (int ch = 0; ch < 3; ++ch) {
         ASSERT_TRUE(std::isfinite(t[ch]));
         EXPECT_GE(t[ch], 0.0);
@@ -151,7 +151,7 @@ TEST_P(StressReference, InvariantsAtGeometryExtremes) {
     if (what.rfind("h=10R view=down ", 0) != 0 || what.find("local-horizon") != std::string::npos) continue;
     const std::string at_top = "h=H" + what.substr(5);
     ASSERT_TRUE(by_what.count(at_top)) << at_top;
-    const SkySample& top = *by_what[at_top];
+    const reference::SkySample& top = *by_what[at_top];
     EXPECT_LE(max_rel_diff(*s, top), s->error_estimate + top.error_estimate + 1e-12) << what;
     ++checks;
   }

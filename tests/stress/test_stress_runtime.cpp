@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/gpu_sky.hpp"
-#include "skylut/texel_geometry.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/render/gpu_sky.hpp"
+#include "skylut/lut_formats/texel_geometry.hpp"
 #include "skylut_math/shared_math.hpp"
 #include "stress_bake.hpp"
 #include "stress_tables.hpp"
@@ -20,20 +20,20 @@
 namespace {
 using namespace skylut;
 using namespace skylut::stress;
-using gpu::Method;
+using render::Method;
 
 constexpr double u = 0x1p-24;  // float32 unit roundoff
 
 struct Device {
-  std::optional<vk::ComputeContext> context;
+  std::optional<vulkan::ComputeContext> context;
   std::string skip;
 };
 Device& device() {
   static Device d = [] {
     Device x;
     try {
-      x.context.emplace(vk::ComputeContext::create());
-    } catch (const vk::VulkanUnavailable& e) {
+      x.context.emplace(vulkan::ComputeContext::create());
+    } catch (const vulkan::VulkanUnavailable& e) {
       x.skip = std::string("no Vulkan device: ") + e.what();
     }
     return x;
@@ -43,11 +43,11 @@ Device& device() {
 
 #define REQUIRE_DEVICES()                                                      \
   if (!device().context) GTEST_SKIP() << device().skip;                        \
-  if (!generator().generator) GTEST_SKIP() << generator().skip
+  if (!stress_generator().generator) GTEST_SKIP() << stress_generator().skip
 
 // The cosines exactly as CpuSampler::sample computes them (double, rounded to float), so both
 // samplers see identical inputs (as tests/test_runtime_vulkan.cpp).
-gpu::SkyQuery query_of(const Geometry& g, float distance = gpu::kWholeRay) {
+render::SkyQuery query_of(const reference::Geometry& g, float distance = render::kWholeRay) {
   const double vz = radians(g.view_zenith_deg), sz = radians(g.sun_zenith_deg), az = radians(g.azimuth_deg);
   return {float(g.altitude_m), float(std::cos(vz)), float(std::cos(sz)),
           float(std::clamp(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0, 1.0)),
@@ -58,7 +58,7 @@ double rel(double got, double want, double floor) { return std::abs(got - want) 
 
 // Whether the ground decision of (h, mu) is a matter of rounding: |D| within the float rounding
 // band of the discriminant (tests/stress/test_stress_shared_math.cpp derives 8u (b^2 + c)).
-bool decision_in_rounding_band(const Atmosphere& a, float h, float mu) {
+bool decision_in_rounding_band(const atmosphere::Atmosphere& a, float h, float mu) {
   const double R = float(a.bottom_radius_m), hh = std::max(double(h), 0.0), b = (R + hh) * mu, c = hh * (2 * R + hh);
   return std::abs(b * b - c) <= 8 * u * (b * b + c);
 }
@@ -68,21 +68,21 @@ class StressRuntime : public ::testing::TestWithParam<std::string> {};
 TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
   REQUIRE_DEVICES();
   const ParameterSet set = parameter_set(GetParam());
-  const Atmosphere& a = set.atmosphere;
-  const BakedTables b = generator().generator->bake(a, small_bake_options());
-  const lut::CpuSampler cpu(a, b.transmittance, b.scattering);
-  gpu::GpuSky sky(*device().context, lut::make_engine_tables(a, b.transmittance, b.scattering));
+  const atmosphere::Atmosphere& a = set.atmosphere;
+  const generator::BakedTables b = stress_generator().generator->bake(a, small_bake_options());
+  const runtime_cpp::CpuSampler cpu(a, b.transmittance, b.scattering);
+  render::GpuSky sky(*device().context, runtime_cpp::make_engine_tables(a, b.transmittance, b.scattering));
   const std::vector<Case> grid = stress_grid(a);
 
   // The seam queries of the CPU test as well: altitude-slice centres of the transmittance
   // table, 1e-6 rad above and below the horizon, sun at 60 deg and 96 deg.
-  std::vector<Geometry> geometries;
+  std::vector<reference::Geometry> geometries;
   std::vector<std::string> what;
   for (const Case& c : grid) {
     geometries.push_back(c.geometry);
     what.push_back(c.what);
   }
-  const auto rows = view_texels(a, b.transmittance->meta.size_r, b.transmittance->meta.size_mu);
+  const auto rows = lut_formats::view_texels(a, b.transmittance->meta.size_r, b.transmittance->meta.size_mu);
   for (int ir = 0; ir < b.transmittance->meta.size_r; ++ir) {
     const double h = rows[std::size_t(ir) * b.transmittance->meta.size_mu].altitude_m;
     const double vz = degrees(std::acos(horizon_mu(a.bottom_radius_m, h)));
@@ -92,12 +92,12 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
         what.push_back("seam slice " + std::to_string(ir) + (dz > 0 ? " ground" : " sky") + " sun " + std::to_string(sz));
       }
   }
-  std::vector<gpu::SkyQuery> queries;
-  for (const Geometry& g : geometries) queries.push_back(query_of(g));
-  std::vector<lut::SampledSky> want;
-  for (const Geometry& g : geometries)
+  std::vector<render::SkyQuery> queries;
+  for (const reference::Geometry& g : geometries) queries.push_back(query_of(g));
+  std::vector<runtime_cpp::SampledSky> want;
+  for (const reference::Geometry& g : geometries)
     want.push_back(cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg));
-  const lut::SampledSky noon = cpu.sample(0, 0, 0, 0);
+  const runtime_cpp::SampledSky noon = cpu.sample(0, 0, 0, 0);
 
   std::size_t checks = 0;
   for (Method method : {Method::lut, Method::lut_manual}) {
@@ -105,9 +105,9 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
     double worst_t = 0, worst_l = 0;
     std::size_t worst_i = 0, band = 0;
     for (std::size_t i = 0; i < queries.size(); ++i) {
-      SCOPED_TRACE(set.name + " " + gpu::to_string(method) + ": " + what[i]);
-      const gpu::SkyResult& r = run.results[i];
-      const lut::SampledSky& c = want[i];
+      SCOPED_TRACE(set.name + " " + render::to_string(method) + ": " + what[i]);
+      const render::SkyResult& r = run.results[i];
+      const runtime_cpp::SampledSky& c = want[i];
       for (int ch = 0; ch < 3; ++ch) {
         ASSERT_TRUE(std::isfinite(r.transmittance[ch]) && std::isfinite(r.radiance[ch]) &&
                     std::isfinite(r.rayleigh[ch]) && std::isfinite(r.mie[ch]));
@@ -151,7 +151,7 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
     }
     std::printf("%s %s: %zu queries; vs CPU sampler: transmittance max %.2e, radiance max %.2e (%s); %zu ground "
                 "decisions inside the rounding band\n",
-                set.name.c_str(), gpu::to_string(method), queries.size(), worst_t, worst_l, what[worst_i].c_str(), band);
+                set.name.c_str(), render::to_string(method), queries.size(), worst_t, worst_l, what[worst_i].c_str(), band);
   }
 
   // Aerial perspective: for every camera in the shell (the runtime's aerial perspective is for
@@ -159,10 +159,10 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
   // non-increasing in t up to the table's own interpolation error at the two points (the CPU
   // sampler test's slack, from the same table: along_ray_slack, stress_tables.hpp) and the
   // per-ray GPU/CPU bound of 1e-4 relative on each of the two values.
-  std::vector<gpu::SkyQuery> ap;
+  std::vector<render::SkyQuery> ap;
   std::vector<AlongRay> along;
   for (const Case& c : grid) {
-    const Geometry& g = c.geometry;
+    const reference::Geometry& g = c.geometry;
     if (g.altitude_m > a.thickness_m()) continue;
     const FloatRay ray = float_ray(a, g.altitude_m, g.view_zenith_deg);
     along.push_back(optical_depth_along(cpu, *b.transmittance, a, ray));
@@ -173,7 +173,7 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
   for (std::size_t i = 0; i < ap.size(); i += 8) {
     const AlongRay& ar = along[i / 8];
     for (std::size_t k = 0; k < 8; ++k) {
-      const gpu::SkyResult& r = run.results[i + k];
+      const render::SkyResult& r = run.results[i + k];
       for (int ch = 0; ch < 3; ++ch) {
         ASSERT_TRUE(std::isfinite(r.transmittance[ch]) && std::isfinite(r.radiance[ch])) << i;
         EXPECT_GE(r.transmittance[ch], 0.0f);
@@ -193,7 +193,7 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
   const auto march = sky.evaluate(queries, {.method = Method::raymarch});
   for (std::size_t i = 0; i < queries.size(); ++i)
     for (int ch = 0; ch < 3; ++ch) {
-      const gpu::SkyResult& r = march.results[i];
+      const render::SkyResult& r = march.results[i];
       ASSERT_TRUE(std::isfinite(r.transmittance[ch]) && std::isfinite(r.radiance[ch])) << what[i];
       EXPECT_GE(r.transmittance[ch], 0.0f) << what[i];
       EXPECT_LE(r.transmittance[ch], 1.0f) << what[i];

@@ -1,6 +1,6 @@
-// Stress suite, part 2: the float32 shared math (skylut::shared_f32, what the OpenCL kernels,
+// Stress suite, part 2: the float32 shared math (skylut::shared_math::f32, what the OpenCL kernels,
 // the GLSL runtime and the CPU sampler compute) against the same functions in double
-// (skylut::shared_f64, what the reference uses) at the geometry extremes of every planet of the
+// (skylut::shared_math::f64, what the reference uses) at the geometry extremes of every planet of the
 // parameter sets (docs/testing.md). Both are evaluated at the same inputs (the float inputs,
 // widened), so what is compared is float32 rounding alone, and every bound is a rounding-error
 // bound derived from the formula (u = 2^-24, the unit roundoff of float; each rounding adds at
@@ -19,8 +19,8 @@
 namespace {
 using namespace skylut;
 using namespace skylut::stress;
-namespace f = skylut::shared_f32;
-namespace d = skylut::shared_f64;
+namespace f = skylut::shared_math::f32;
+namespace d = skylut::shared_math::f64;
 
 constexpr double u = 0x1p-24;  // unit roundoff of float32 (round to nearest)
 
@@ -34,7 +34,7 @@ std::vector<Planet> planets() {
   std::vector<Planet> out;
   std::set<std::pair<double, double>> seen;
   for (const ParameterSet& p : parameter_sets()) {
-    const Atmosphere& a = p.atmosphere;
+    const atmosphere::Atmosphere& a = p.atmosphere;
     if (!seen.insert({a.bottom_radius_m, a.thickness_m()}).second) continue;
     out.push_back({p.name, float(a.bottom_radius_m), float(a.thickness_m())});
   }
@@ -43,7 +43,7 @@ std::vector<Planet> planets() {
 
 // Altitudes: the extremes plus 1 m, 1 km (inside the shell) and 1 mm below the top.
 std::vector<float> altitudes(const Planet& p) {
-  Atmosphere a;
+  atmosphere::Atmosphere a;
   a.bottom_radius_m = p.R;
   a.top_radius_m = double(p.R) + double(p.H);
   std::vector<float> out;
@@ -57,7 +57,7 @@ std::vector<float> altitudes(const Planet& p) {
 // limb from outside) plus 33 cosines evenly over [-1, 1], each rounded to float as a float view
 // vector gives it.
 std::vector<float> view_cosines(const Planet& p, float h) {
-  Atmosphere a;
+  atmosphere::Atmosphere a;
   a.bottom_radius_m = p.R;
   a.top_radius_m = double(p.R) + double(p.H);
   std::vector<float> out;

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "skylut/cpu_sampler.hpp"
-#include "skylut/texel_geometry.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/lut_formats/texel_geometry.hpp"
 #include "skylut_math/shared_math.hpp"
 #include "stress_bake.hpp"
 #include "stress_tables.hpp"
@@ -19,13 +19,13 @@
 namespace {
 using namespace skylut;
 using namespace skylut::stress;
-namespace f = skylut::shared_f32;
-namespace d = skylut::shared_f64;
+namespace f = skylut::shared_math::f32;
+namespace d = skylut::shared_math::f64;
 
 constexpr double u = 0x1p-24;  // float32 unit roundoff
 
 #define REQUIRE_GENERATOR() \
-  if (!generator().generator) GTEST_SKIP() << generator().skip
+  if (!stress_generator().generator) GTEST_SKIP() << stress_generator().skip
 
 class StressTables : public ::testing::TestWithParam<std::string> {};
 
@@ -36,13 +36,13 @@ std::string param_name(const ::testing::TestParamInfo<std::string>& p) { return 
 TEST_P(StressTables, TexelsFiniteInRangeAndMonotone) {
   REQUIRE_GENERATOR();
   const ParameterSet set = parameter_set(GetParam());
-  const Atmosphere& a = set.atmosphere;
-  const BakeOptions o = small_bake_options();
-  const BakedTables b = generator().generator->bake(a, o);
+  const atmosphere::Atmosphere& a = set.atmosphere;
+  const generator::BakeOptions o = small_bake_options();
+  const generator::BakedTables b = stress_generator().generator->bake(a, o);
   ASSERT_TRUE(b.transmittance && b.scattering);
   for (const std::string& w : b.timing.warnings) std::printf("%s: generator warning: %s\n", set.name.c_str(), w.c_str());
-  const lut::Table& T = *b.transmittance;
-  const lut::Table& S = *b.scattering;
+  const lut_formats::Table& T = *b.transmittance;
+  const lut_formats::Table& S = *b.scattering;
   const bool vacuum = !a.rayleigh.present && !a.mie.present;
   std::size_t checks = 0;
 
@@ -92,7 +92,7 @@ TEST_P(StressTables, TexelsFiniteInRangeAndMonotone) {
   // the quadrature's weights sum to the ray's length), so every texel lies in
   // [ln 1e-30, ln(beta_s H)]; an absent component holds the floor. Slack 1e-4 (the float log and
   // the float sum of 16 positive nodes: ~1e-6 relative, i.e. 1e-6 in the log; margin 100x).
-  const double floor_log = std::log(double(lut::kScatteringFloor));
+  const double floor_log = std::log(double(lut_formats::kScatteringFloor));
   const double H = a.thickness_m();
   double worst_above = -INFINITY;
   for (int y = 0; y < S.meta.height(); ++y)
@@ -101,7 +101,7 @@ TEST_P(StressTables, TexelsFiniteInRangeAndMonotone) {
         const float v = S.at(x, y, c);
         ASSERT_TRUE(std::isfinite(v)) << x << "," << y << " channel " << c;
         EXPECT_GE(v, floor_log - 1e-4) << x << "," << y << " channel " << c;
-        const ScatteringComponent& comp = c < 3 ? a.rayleigh : a.mie;
+        const atmosphere::ScatteringComponent& comp = c < 3 ? a.rayleigh : a.mie;
         const double beta = comp.present ? comp.scattering_per_m[c % 3] : 0.0;
         const double upper = beta > 0 ? std::log(beta * H) : floor_log;
         worst_above = std::max(worst_above, double(v) - upper);
@@ -120,16 +120,16 @@ TEST_P(StressTables, TexelsFiniteInRangeAndMonotone) {
 TEST_P(StressTables, CpuSamplerInvariantsAtGeometryExtremes) {
   REQUIRE_GENERATOR();
   const ParameterSet set = parameter_set(GetParam());
-  const Atmosphere& a = set.atmosphere;
-  const BakedTables b = generator().generator->bake(a, small_bake_options());
-  const lut::CpuSampler cpu(a, b.transmittance, b.scattering);
+  const atmosphere::Atmosphere& a = set.atmosphere;
+  const generator::BakedTables b = stress_generator().generator->bake(a, small_bake_options());
+  const runtime_cpp::CpuSampler cpu(a, b.transmittance, b.scattering);
   const std::vector<Case> grid = stress_grid(a);
   std::size_t checks = 0, rays = 0;
   double worst_fall = 0.0;
   for (const Case& c : grid) {
     SCOPED_TRACE(set.name + ": " + c.what);
-    const Geometry& g = c.geometry;
-    const lut::SampledSky s = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    const reference::Geometry& g = c.geometry;
+    const runtime_cpp::SampledSky s = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
     // Exact invariants: T = exp(-tau) with tau >= 0 (the table's, and the shadow-exit step
     // clamps differences at 0), radiance = E P exp(.) (d / H) >= 0.
     for (int ch = 0; ch < 3; ++ch) {
@@ -208,12 +208,12 @@ double allowance(std::initializer_list<AxisOffset> axes, double largest) {
 TEST_P(StressTables, HorizonSeamHasNoJumpBeyondTheTablesError) {
   REQUIRE_GENERATOR();
   const ParameterSet set = parameter_set(GetParam());
-  const Atmosphere& a = set.atmosphere;
-  const BakeOptions o = small_bake_options();
-  const BakedTables b = generator().generator->bake(a, o);
+  const atmosphere::Atmosphere& a = set.atmosphere;
+  const generator::BakeOptions o = small_bake_options();
+  const generator::BakedTables b = stress_generator().generator->bake(a, o);
   const bool resolved = b.timing.warnings.empty();
-  const lut::CpuSampler cpu(a, b.transmittance, b.scattering);
-  const ReferenceIntegrator ref(a, ReferenceOptions{1e-8});
+  const runtime_cpp::CpuSampler cpu(a, b.transmittance, b.scattering);
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-8});
   const double R = a.bottom_radius_m, H = a.thickness_m();
   const float Rf = float(R), Hf = float(H);
   constexpr double kDelta = 1e-6;  // rad from the horizon
@@ -221,16 +221,16 @@ TEST_P(StressTables, HorizonSeamHasNoJumpBeyondTheTablesError) {
   double worst_ratio = 0.0, worst_texel_error = 0.0, worst_jump_ratio = 0.0;
 
   auto tau_ref = [&](double h, double mu, double length, int c) {
-    const ColumnDensity col = ref.column_density(h, mu, length);
+    const reference::ColumnDensity col = ref.column_density(h, mu, length);
     return (a.rayleigh.present ? a.rayleigh.extinction_per_m[c] * col.rayleigh_m : 0.0) +
            (a.mie.present ? a.mie.extinction_per_m[c] * col.mie_m : 0.0);
   };
 
   // --- transmittance ---
   {
-    const lut::Table& T = *b.transmittance;
+    const lut_formats::Table& T = *b.transmittance;
     const int nmu = T.meta.size_mu, nr = T.meta.size_r, n = nmu / 2;
-    const auto rows = view_texels(a, nr, nmu);
+    const auto rows = lut_formats::view_texels(a, nr, nmu);
     for (int ir = 0; ir < nr; ++ir) {
       const double h = rows[std::size_t(ir) * nmu].altitude_m;
       const float hf = float(h);
@@ -247,7 +247,7 @@ TEST_P(StressTables, HorizonSeamHasNoJumpBeyondTheTablesError) {
         const double t_mu = (ground ? double(x_mu) : 1.0 - double(x_mu)) * (n - 1) + 4 * n * u;
         const double t_r = std::abs(double(f::skylut_x_r(Rf, Hf, hf)) * (nr - 1) - ir) + 4 * nr * u;
         const auto lut = cpu.optical_depth(hf, muf, ground);
-        const ViewTexel& tx = rows[std::size_t(ir) * nmu + seam];
+        const lut_formats::ViewTexel& tx = rows[std::size_t(ir) * nmu + seam];
         const double length_q = ground ? d::skylut_distance_to_ground(R, h, double(muf))
                                        : d::skylut_distance_to_top(R, H, h, double(muf));
         for (int c = 0; c < 3; ++c) {
@@ -302,11 +302,11 @@ TEST_P(StressTables, HorizonSeamHasNoJumpBeyondTheTablesError) {
 
   // --- scattering --- (ln values; decoded zeros compared as the floor of a decoded value)
   {
-    const lut::Table& S = *b.scattering;
+    const lut_formats::Table& S = *b.scattering;
     const int nr = S.meta.size_r, nmu = S.meta.size_mu, nms = S.meta.size_mu_s, nnu = S.meta.size_nu;
     const int n = nmu / 2, width = nms * nnu;
-    const auto rows = view_texels(a, nr, nmu);
-    const auto mus = scattering_mu_s(a, nr, nms);
+    const auto rows = lut_formats::view_texels(a, nr, nmu);
+    const auto mus = lut_formats::scattering_mu_s(a, nr, nms);
     for (int ir = 0; ir < nr; ++ir) {
       const double h = rows[std::size_t(ir) * nmu].altitude_m;
       const float hf = float(h);
@@ -358,7 +358,7 @@ TEST_P(StressTables, HorizonSeamHasNoJumpBeyondTheTablesError) {
                   allowance({{t_mu, d_mu}, {t_r, d_r}, {t_ms, d_ms}, {t_nu, d_nu}}, largest) + 4 * u;
               const float value = c < 3 ? ray[c] : mie[c - 3];
               if (value == 0.0f) {  // decoded below 1e-25: the filtered log was below ln 1e-25
-                EXPECT_LE(v, std::log(lut::kScatteringZero) + allow) << "component channel " << c;
+                EXPECT_LE(v, std::log(lut_formats::kScatteringZero) + allow) << "component channel " << c;
               } else {
                 const double log_lut = std::log(double(value) / double(scale));
                 const double diff = std::abs(log_lut - v);
@@ -405,22 +405,22 @@ constexpr double kDocAllSunsMax = 0.40;          // all suns, relative to max(re
 
 TEST(StressTablesEarth, DefaultTablesWithinDocumentedErrorAtGeometryExtremes) {
   REQUIRE_GENERATOR();
-  const Atmosphere a = preset_atmosphere("earth");
-  const BakedTables b = generator().generator->bake(a, BakeOptions{});
-  const lut::CpuSampler cpu(a, b.transmittance, b.scattering);
-  const ReferenceIntegrator ref(a, ReferenceOptions{1e-6});
+  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
+  const generator::BakedTables b = stress_generator().generator->bake(a, generator::BakeOptions{});
+  const runtime_cpp::CpuSampler cpu(a, b.transmittance, b.scattering);
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});
   const float R = float(a.bottom_radius_m), H = float(a.thickness_m());
   const std::vector<Case> grid = stress_grid(a);
   // The sampler's float inputs per case (CpuSampler::sample's steps), as reference geometries:
   // the case itself, then mu and mu_s moved by +-8u, then the sun one sun texel above the
   // lookup altitude's horizon (when higher than the case's sun).
-  std::vector<Geometry> geometries;
+  std::vector<reference::Geometry> geometries;
   std::vector<std::size_t> first;  // index of each case's 6 geometries, or npos: misses
   std::vector<bool> near_terminator;
   const int n_mu_s = b.scattering->meta.size_mu_s;
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   for (const Case& c : grid) {
-    const Geometry& g = c.geometry;
+    const reference::Geometry& g = c.geometry;
     float h = std::max(float(g.altitude_m), 0.0f), mu = float(c.mu()), mu_s = float(c.mu_s());
     const float nu = float(c.nu());
     if (h > H) {
@@ -438,35 +438,35 @@ TEST(StressTablesEarth, DefaultTablesWithinDocumentedErrorAtGeometryExtremes) {
     first.push_back(geometries.size());
     for (auto [dm, ds] : {std::pair{0.0, 0.0}, {8 * u, 0.0}, {-8 * u, 0.0}, {0.0, 8 * u}, {0.0, -8 * u}}) {
       const double m = std::clamp(double(mu) + dm, -1.0, 1.0), ms = std::clamp(double(mu_s) + ds, -1.0, 1.0);
-      const TexelAngles t = texel_angles(h, m, ms, std::clamp(double(nu), -1.0, 1.0));
+      const lut_formats::TexelAngles t = lut_formats::texel_angles(h, m, ms, std::clamp(double(nu), -1.0, 1.0));
       geometries.push_back({t.altitude_m, t.view_zenith_deg, t.sun_zenith_deg, t.azimuth_deg});
     }
     const double mu_h = d::skylut_horizon_mu(R, h);
     const double mu_s1 = d::skylut_mu_s_from_x(R, H, h, 1.0 / (n_mu_s - 1));
     near_terminator.push_back(std::abs(double(mu_s) - mu_h) < mu_s1 - mu_h);
-    Geometry up = geometries[first.back()];
+    reference::Geometry up = geometries[first.back()];
     up.sun_zenith_deg = std::min(up.sun_zenith_deg, degrees(std::acos(mu_s1)));
     geometries.push_back(up);
   }
-  const std::vector<SkySample> want = evaluate_batch(ref, geometries);
-  const SkySample noon = ref.evaluate(Geometry{0, 0, 0, 0});
+  const std::vector<reference::SkySample> want = reference::evaluate_batch(ref, geometries);
+  const reference::SkySample noon = ref.evaluate(reference::Geometry{0, 0, 0, 0});
   std::vector<double> et, ea;
   double worst_t = 0, worst_day = 0, worst_all = 0, worst_terminator = 0;
   std::string at_t, at_day, at_all;
   std::size_t excluded_by_spread = 0, terminator_cases = 0, corner_cases = 0;
   double worst_corner = 0;
-  const double first_slice_m = view_texels(a, b.scattering->meta.size_r, b.scattering->meta.size_mu)
+  const double first_slice_m = lut_formats::view_texels(a, b.scattering->meta.size_r, b.scattering->meta.size_mu)
                                    [std::size_t(b.scattering->meta.size_mu)].altitude_m;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const Case& c = grid[i];
     SCOPED_TRACE(c.what);
-    const Geometry& g = c.geometry;
-    const lut::SampledSky s = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    const reference::Geometry& g = c.geometry;
+    const runtime_cpp::SampledSky s = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
     if (first[i] == kNone) {
       EXPECT_TRUE(s.misses_atmosphere);
       continue;
     }
-    const SkySample& r = want[first[i]];
+    const reference::SkySample& r = want[first[i]];
     double e_t = 0, e_l = 0, spread_t = 0, spread_l = 0, above = -INFINITY;
     for (int ch = 0; ch < 3; ++ch) {
       // Terminator: 0 <= L <= (1 + sun-up error) max(L over the rounding neighbourhood and one
@@ -479,7 +479,7 @@ TEST(StressTablesEarth, DefaultTablesWithinDocumentedErrorAtGeometryExtremes) {
       if (r.transmittance[ch] > 0) e_t = std::max(e_t, std::abs(s.transmittance[ch] - r.transmittance[ch]) / r.transmittance[ch]);
       e_l = std::max(e_l, std::abs(s.radiance[ch] - r.radiance[ch]) / std::max(r.radiance[ch], floor_l));
       for (std::size_t k = 1; k < 5; ++k) {
-        const SkySample& p = want[first[i] + k];
+        const reference::SkySample& p = want[first[i] + k];
         if (r.transmittance[ch] > 0)
           spread_t = std::max(spread_t, std::abs(p.transmittance[ch] - r.transmittance[ch]) / r.transmittance[ch]);
         spread_l = std::max(spread_l, std::abs(p.radiance[ch] - r.radiance[ch]) / std::max(r.radiance[ch], floor_l));
@@ -544,14 +544,14 @@ TEST(StressTablesEarth, DefaultTablesWithinDocumentedErrorAtGeometryExtremes) {
 // is printed, not asserted.
 TEST(StressTablesEarth, GroundTangentCornerIsNotLit) {
   REQUIRE_GENERATOR();
-  const Atmosphere a = preset_atmosphere("earth");
-  const BakedTables b = generator().generator->bake(a, BakeOptions{});
-  const lut::CpuSampler cpu(a, b.transmittance, b.scattering);
-  const ReferenceIntegrator ref(a, ReferenceOptions{1e-8});
+  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
+  const generator::BakedTables b = stress_generator().generator->bake(a, generator::BakeOptions{});
+  const runtime_cpp::CpuSampler cpu(a, b.transmittance, b.scattering);
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-8});
   const double h = 1e-3, vz = degrees(std::acos(horizon_mu(a.bottom_radius_m, h))) - degrees(1e-6);
-  const SkySample r = ref.evaluate(Geometry{h, vz, 90.0, 180.0});
-  const lut::SampledSky s = cpu.sample(h, vz, 90.0, 180.0);
-  const SkySample noon = ref.evaluate(Geometry{0, 0, 0, 0});
+  const reference::SkySample r = ref.evaluate(reference::Geometry{h, vz, 90.0, 180.0});
+  const runtime_cpp::SampledSky s = cpu.sample(h, vz, 90.0, 180.0);
+  const reference::SkySample noon = ref.evaluate(reference::Geometry{0, 0, 0, 0});
   for (int c = 0; c < 3; ++c) {
     const double floor = 1e-4 * noon.radiance[c];
     EXPECT_GE(s.radiance[c], 0.0) << "channel " << c;

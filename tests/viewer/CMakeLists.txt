@@ -21,7 +21,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_viewer_tests_labels.cmake")
 
 add_executable(skylut_viewer_display_tests test_viewer_display.cpp)
-target_link_libraries(skylut_viewer_display_tests PRIVATE skylut_atmosphere skylut_lut_formats
+target_link_libraries(skylut_viewer_display_tests PRIVATE skylut_atmosphere skylut_runtime_cpp
   skylut_compile_options OpenImageIO::OpenImageIO GTest::gtest_main)
 target_compile_definitions(skylut_viewer_display_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
 add_dependencies(skylut_viewer_display_tests skylut)

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <set>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/viewer.hpp"
-#include "skylut/viewer_camera.hpp"
-#include "skylut/viewer_params.hpp"
-#include "skylut/viewer_script.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/viewer/viewer.hpp"
+#include "skylut/viewer/viewer_camera.hpp"
+#include "skylut/viewer/viewer_params.hpp"
+#include "skylut/viewer/viewer_script.hpp"
 
 namespace sv = skylut::viewer;
 
@@ -207,7 +207,7 @@ TEST(ViewerCamera, SunAnimationRunsFromSunriseToSunsetAndAgain) {
 // ---- parameters --------------------------------------------------------------------------
 
 TEST(ViewerParams, EveryParameterHasHelpRangeAndARoundTrip) {
-  const skylut::Atmosphere earth = skylut::preset_atmosphere("earth");
+  const skylut::atmosphere::Atmosphere earth = skylut::atmosphere::preset_atmosphere("earth");
   std::set<std::string> ids, groups;
   for (const auto& p : sv::atmosphere_parameters()) {
     EXPECT_TRUE(ids.insert(p.id).second) << "duplicate " << p.id;
@@ -218,7 +218,7 @@ TEST(ViewerParams, EveryParameterHasHelpRangeAndARoundTrip) {
     const double v = p.get(earth);
     EXPECT_GE(v, p.slider_min) << p.id;
     EXPECT_LE(v, p.slider_max) << p.id;
-    skylut::Atmosphere a = earth;
+    skylut::atmosphere::Atmosphere a = earth;
     p.set(a, v);
     EXPECT_EQ(a, earth) << p.id;
   }
@@ -233,7 +233,7 @@ TEST(ViewerParams, EveryParameterHasHelpRangeAndARoundTrip) {
 }
 
 TEST(ViewerParams, AcceptedEditsSayWhetherToRebake) {
-  skylut::Atmosphere a = skylut::preset_atmosphere("earth");
+  skylut::atmosphere::Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   auto r = sv::apply_parameter(a, "rayleigh.scale_height_m", 6000.0);
   EXPECT_TRUE(r.accepted);
   EXPECT_TRUE(r.rebake);
@@ -248,15 +248,15 @@ TEST(ViewerParams, AcceptedEditsSayWhetherToRebake) {
 }
 
 TEST(ViewerParams, RayleighEditKeepsTheAbsorption) {
-  skylut::Atmosphere a = skylut::preset_atmosphere("earth");
+  skylut::atmosphere::Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   a.rayleigh.extinction_per_m[2] = a.rayleigh.scattering_per_m[2] + 1e-6;
   ASSERT_TRUE(sv::apply_parameter(a, "rayleigh.scattering_per_m.b", 20e-6).accepted);
   EXPECT_DOUBLE_EQ(a.rayleigh.extinction_per_m[2], 21e-6);
 }
 
 TEST(ViewerParams, InvalidValuesAreRefusedWithTheValidatorsMessage) {
-  const skylut::Atmosphere earth = skylut::preset_atmosphere("earth");
-  skylut::Atmosphere a = earth;
+  const skylut::atmosphere::Atmosphere earth = skylut::atmosphere::preset_atmosphere("earth");
+  skylut::atmosphere::Atmosphere a = earth;
   auto r = sv::apply_parameter(a, "top_radius_m", 6000000.0);  // below the ground
   EXPECT_FALSE(r.accepted);
   EXPECT_NE(r.message.find("top_radius_m = 6000000 is out of range; allowed: top_radius_m > bottom_radius_m"),
@@ -279,7 +279,7 @@ TEST(ViewerParams, InvalidValuesAreRefusedWithTheValidatorsMessage) {
 }
 
 TEST(ViewerParams, AMissingComponentIsNotInvented) {
-  skylut::Atmosphere a = skylut::preset_atmosphere("earth");
+  skylut::atmosphere::Atmosphere a = skylut::atmosphere::preset_atmosphere("earth");
   a.mie = {};
   const auto r = sv::apply_parameter(a, "mie.scale_height_m", 1000.0);
   EXPECT_FALSE(r.accepted);
@@ -287,8 +287,8 @@ TEST(ViewerParams, AMissingComponentIsNotInvented) {
 }
 
 TEST(ViewerParams, DefaultsRestoreOneGroup) {
-  const skylut::Atmosphere earth = skylut::preset_atmosphere("earth");
-  skylut::Atmosphere a = earth;
+  const skylut::atmosphere::Atmosphere earth = skylut::atmosphere::preset_atmosphere("earth");
+  skylut::atmosphere::Atmosphere a = earth;
   ASSERT_TRUE(sv::apply_parameter(a, "rayleigh.scale_height_m", 5000.0).accepted);
   ASSERT_TRUE(sv::apply_parameter(a, "mie.scale_height_m", 2000.0).accepted);
   const auto r = sv::reset_group(a, earth, "rayleigh");

@@ -20,8 +20,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "skylut/atmosphere.hpp"
-#include "skylut/lut_file.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -325,13 +325,13 @@ TEST_F(ViewerDisplay, SavesTheAtmosphereAndBakesADirectory) {
   const ViewRun r = view("--frames 2 --script s.json" + kSmall, x.display());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   REQUIRE_BAKES(r);
-  const skylut::Atmosphere saved = skylut::load_atmosphere_file(dir_ / "edited.json");
-  skylut::Atmosphere expected = skylut::preset_atmosphere("earth");
+  const skylut::atmosphere::Atmosphere saved = skylut::atmosphere::load_atmosphere_file(dir_ / "edited.json");
+  skylut::atmosphere::Atmosphere expected = skylut::atmosphere::preset_atmosphere("earth");
   expected.mie_phase.g = 0.7;
   EXPECT_EQ(saved, expected);
-  EXPECT_NO_THROW(skylut::lut::check_directory(dir_ / "baked"));
-  const skylut::lut::Manifest m = skylut::lut::read_manifest(dir_ / "baked");
-  EXPECT_EQ(skylut::parse_atmosphere_json(m.atmosphere_json, "manifest"), expected);
+  EXPECT_NO_THROW(skylut::lut_formats::check_directory(dir_ / "baked"));
+  const skylut::lut_formats::Manifest m = skylut::lut_formats::read_manifest(dir_ / "baked");
+  EXPECT_EQ(skylut::atmosphere::parse_atmosphere_json(m.atmosphere_json, "manifest"), expected);
   // No temporaries left behind by the atomic writes.
   for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
 }

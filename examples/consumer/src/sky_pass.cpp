@@ -8,16 +8,16 @@
 namespace consumer {
 namespace {
 
-namespace vk = skylut::vk;
+namespace vulkan = skylut::vulkan;
 
 // The shader's bindings (sky.comp).
 constexpr std::uint32_t kParamsBinding = 0, kTransmittanceBinding = 1, kRayleighBinding = 2,
                         kMieBinding = 3, kViewBinding = 4, kRaysBinding = 5, kImageBinding = 6;
 constexpr std::uint32_t kGroupSize = 8;  // local_size_x and _y
 
-vk::Texture texture(std::uint32_t binding, const std::optional<skylut::lut::EngineTexture>& t) {
+vulkan::Texture texture(std::uint32_t binding, const std::optional<skylut::runtime_cpp::EngineTexture>& t) {
   if (!t) throw std::runtime_error("the baked directory lacks a table the sky needs");
-  vk::Texture out;
+  vulkan::Texture out;
   out.binding = binding;
   out.is_3d = t->dimensions == 3;
   out.width = static_cast<std::uint32_t>(t->width);
@@ -45,15 +45,15 @@ std::string read_text(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::vector<float> render_sky(vk::ComputeContext& context, const skylut::lut::EngineTables& tables,
+std::vector<float> render_sky(vulkan::ComputeContext& context, const skylut::runtime_cpp::EngineTables& tables,
                               const ShaderFiles& files, const Camera& camera, const Sun& sun) {
   if (!std::filesystem::exists(files.glsl_dir / "skylut.glsl"))
     throw std::runtime_error("no skylut.glsl in " + files.glsl_dir.string() + " (pass --glsl-dir)");
   // `#include "skylut.glsl"` resolves in the installed include tree.
   const std::vector<std::uint32_t> spirv =
-      vk::compile_compute_shader(read_text(files.shader), files.shader.string(), {files.glsl_dir});
+      vulkan::compile_compute_shader(read_text(files.shader), files.shader.string(), {files.glsl_dir});
 
-  const std::vector<vk::Texture> textures = {texture(kTransmittanceBinding, tables.transmittance),
+  const std::vector<vulkan::Texture> textures = {texture(kTransmittanceBinding, tables.transmittance),
                                              texture(kRayleighBinding, tables.scattering_rayleigh),
                                              texture(kMieBinding, tables.scattering_mie)};
 
@@ -73,12 +73,12 @@ std::vector<float> render_sky(vk::ComputeContext& context, const skylut::lut::En
   } view{{camera.width_px, camera.height_px, 0, 0}, {static_cast<float>(camera.altitude_m), 0, 0, 0}};
   static_assert(sizeof(View) == 32);
 
-  std::vector<vk::Buffer> buffers(4);
+  std::vector<vulkan::Buffer> buffers(4);
   // The parameter block: its 160 bytes are the std140 layout of SkylutParams as they are.
-  buffers[0] = {kParamsBinding, vk::BufferKind::uniform, bytes_of(&tables.params, 1), false};
-  buffers[1] = {kViewBinding, vk::BufferKind::uniform, bytes_of(&view, 1), false};
-  buffers[2] = {kRaysBinding, vk::BufferKind::storage, bytes_of(rays.data(), rays.size()), false};
-  buffers[3] = {kImageBinding, vk::BufferKind::storage, std::vector<std::byte>(n * 4 * sizeof(float)), true};
+  buffers[0] = {kParamsBinding, vulkan::BufferKind::uniform, bytes_of(&tables.params, 1), false};
+  buffers[1] = {kViewBinding, vulkan::BufferKind::uniform, bytes_of(&view, 1), false};
+  buffers[2] = {kRaysBinding, vulkan::BufferKind::storage, bytes_of(rays.data(), rays.size()), false};
+  buffers[3] = {kImageBinding, vulkan::BufferKind::storage, std::vector<std::byte>(n * 4 * sizeof(float)), true};
 
   const auto groups = [](int px) { return (static_cast<std::uint32_t>(px) + kGroupSize - 1) / kGroupSize; };
   context.run(spirv, textures, buffers, groups(camera.width_px), groups(camera.height_px));

@@ -1,6 +1,6 @@
 // The consumer's GPU side: the baked tables as the runtime samples them (docs/glsl_api.md
 // "What the engine uploads"), its own compute shader compiled against the installed GLSL
-// runtime, one dispatch, the image read back. skylut::vk stands in for the engine's own
+// runtime, one dispatch, the image read back. skylut::vulkan stands in for the engine's own
 // Vulkan code: the textures, samplers and uniform block it creates are the ones an engine
 // creates (RGBA32F, linear, clamp to edge, no mipmaps; the 160-byte block as it is).
 #pragma once
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "camera.hpp"
-#include "skylut/engine_tables.hpp"
-#include "skylut/vulkan_compute.hpp"
+#include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut/vulkan/vulkan_compute.hpp"
 
 namespace consumer {
 
@@ -20,7 +20,7 @@ struct ShaderFiles {
 };
 
 // RGBA radiance (E/sr) per pixel, row 0 at the top; alpha 1 where a pixel has a ray.
-std::vector<float> render_sky(skylut::vk::ComputeContext& context, const skylut::lut::EngineTables& tables,
+std::vector<float> render_sky(skylut::vulkan::ComputeContext& context, const skylut::runtime_cpp::EngineTables& tables,
                               const ShaderFiles& files, const Camera& camera, const Sun& sun);
 
 }  // namespace consumer

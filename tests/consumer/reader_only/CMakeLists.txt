@@ -13,7 +13,7 @@ endfunction()
 
 find_package(skylut 0.1 CONFIG REQUIRED COMPONENTS lut_formats)
 expect(skylut_lut_formats_FOUND "skylut_lut_formats_FOUND")
-foreach(_t skylut::lut_formats skylut::atmosphere skylut::shared_math skylut::version)
+foreach(_t skylut::lut_formats skylut::atmosphere skylut::version)
   if(NOT TARGET ${_t})
     message(FATAL_ERROR "reader_only: expected the target ${_t}")
   endif()

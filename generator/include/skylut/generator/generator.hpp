@@ -1,0 +1,122 @@
+// The table generator: bakes the transmittance and single-scattering tables of an atmosphere
+// (docs/lut_format.md) with OpenCL kernels built at run time for any OpenCL 1.2 device
+// (PoCL on the CPU here), and writes a baked directory.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
+#include "skylut/scene_profiles/scene_profile.hpp"
+
+namespace skylut::generator {
+
+// Name of the quadrature rule the kernels use (skylut:quadrature, docs/lut_format.md).
+inline constexpr const char* kQuadratureRule = "gauss-legendre-8-geometric";
+
+// No OpenCL platform/device, a kernel that fails to build (the message holds the build log),
+// or an OpenCL call that fails.
+class GeneratorError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct BakeOptions {
+  bool transmittance = true;                 // write transmittance.exr
+  bool scattering = true;                    // write scattering.exr
+  int transmittance_size_mu = 512;           // view zenith texels (two halves)
+  int transmittance_size_r = 128;            // altitude texels
+  int scattering_size_r = 32;
+  int scattering_size_mu = 80;               // even: two halves split at the horizon
+  int scattering_size_mu_s = 40;             // sizes from the sweep in docs/accuracy.md
+  int scattering_size_nu = 13;
+  // Not used since mapping version 2 (every altitude's sun axis runs from its own horizon to
+  // the zenith, and skylut:mu_s_min is the top's horizon); still validated for the CLI.
+  double max_sun_zenith_deg = 120.0;
+  int transmittance_samples = 64;            // quadrature nodes per ray, multiple of 8
+  int scattering_samples = 16;               // quadrature nodes per view ray, multiple of 8
+  lut_formats::Precision scattering_precision = lut_formats::Precision::float32;
+  lut_formats::Compression compression = lut_formats::Compression::zip;
+  std::string device;                        // "" default; an index from list_devices() or a
+                                             // case-insensitive substring of the device name
+  // The scattering table's domain and components (docs/profiles.md; set by apply_profile).
+  // A one-value range has one texel on its axis (its size must be 1).
+  double altitude_min_m = 0.0;
+  double altitude_max_m = -1.0;              // < 0: the top of the atmosphere
+  double sun_zenith_min_deg = 0.0;
+  double sun_zenith_max_deg = 180.0;
+  bool rayleigh = true;                      // components of the scattering table
+  bool mie = true;
+  std::string profile_json;                  // recorded in the tables and the manifest
+};
+
+// `base` with a scene profile applied: validates the profile against the atmosphere
+// (scene_profiles::validate_profile, throws scene_profiles::ProfileError) and sets the tables, domain, components,
+// precision and the sizes the profile names (a fixed axis gets size 1).
+BakeOptions apply_profile(BakeOptions base, const scene_profiles::SceneProfile& profile, const atmosphere::Atmosphere& atmosphere);
+
+// Throws std::invalid_argument naming the option (as the CLI spells it), value and range.
+void validate_bake_options(const BakeOptions& options);
+
+struct BakeTiming {
+  std::string device;                // "platform / device"
+  double build_s = 0.0;              // program build (PoCL caches compiled kernels)
+  double transmittance_kernel_s = 0; // device time from OpenCL profiling events
+  double scattering_kernel_s = 0;
+  double wall_s = 0.0;               // whole bake() call
+  std::vector<std::string> warnings; // conditions under which the tables are known to be poor
+};
+
+// Warnings for an atmosphere the quadrature cannot resolve with these options: the shortest
+// segment of a vertical ray must stay optically thin (optical depth <= 0.5 in every channel),
+// or the scattering integral loses its accuracy (measured: coefficients x1000 give median
+// errors of 69 % at the default 24 nodes). Empty when the bake is within the rule's range.
+std::vector<std::string> quadrature_warnings(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options);
+
+struct BakedTables {
+  std::optional<lut_formats::Table> transmittance;
+  std::optional<lut_formats::Table> scattering;
+  BakeTiming timing;
+};
+
+// stage ("transmittance", "scattering"), fraction done in [0, 1].
+using BakeProgress = std::function<void(const std::string& stage, double fraction)>;
+
+// "index: platform / device (type)" for every OpenCL device found (empty if none).
+std::vector<std::string> list_opencl_devices();
+
+class OpenClGenerator {
+ public:
+  // Picks the device (see BakeOptions::device; default: the first GPU, else the first device)
+  // and builds the kernels. Throws GeneratorError.
+  explicit OpenClGenerator(const std::string& device_selector = "");
+  ~OpenClGenerator();
+  OpenClGenerator(const OpenClGenerator&) = delete;
+  OpenClGenerator& operator=(const OpenClGenerator&) = delete;
+
+  const std::string& device_name() const;
+  double build_seconds() const;
+
+  // Validates the atmosphere and options, then bakes the requested tables in memory.
+  BakedTables bake(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
+                   const BakeProgress& progress = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Bakes and writes DIR/{transmittance,scattering}.exr and DIR/skylut.json. Everything is
+// computed before the first file is written; each file is written atomically, the manifest
+// last, so a failed or interrupted bake never leaves a partial file or replaces a good table
+// with a bad one. Creates DIR if needed.
+BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
+                             const std::filesystem::path& dir, const BakeProgress& progress = {});
+
+}  // namespace skylut::generator

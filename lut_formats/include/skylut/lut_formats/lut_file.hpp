@@ -1,0 +1,174 @@
+// Reading, writing and validating skylut table files (docs/lut_format.md, schema 1) and the
+// manifest of a baked directory. OpenEXR only: engines that read tables need no OpenCL, OIIO
+// or GPU code.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace skylut::lut_formats {
+
+inline constexpr int kSchemaVersion = 1;
+inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
+// Version 3: the scattering table's altitude and sun axes cover a scene profile's domain
+// (docs/lut_format.md "Domain"); the full domain is version 2's mapping.
+inline constexpr int kMappingVersion = 3;
+inline constexpr const char* kRowOrder = "first-scanline-is-row-0";
+inline constexpr const char* kTransmittanceFile = "transmittance.exr";
+inline constexpr const char* kScatteringFile = "scattering.exr";
+inline constexpr const char* kManifestFile = "skylut.json";
+
+// Scattering texels are ln(max(S H / d, kScatteringFloor)) (docs/lut_format.md); decoded
+// values below kScatteringZero are exact zeros (fully shadowed rays).
+inline constexpr double kScatteringFloor = 1e-30;
+inline constexpr double kScatteringZero = 1e-25;
+
+// cos of a sun zenith angle in degrees, exact at 0, 90 and 180 (the domain's bounds as the
+// generator and every sampler compute them, docs/lut_format.md "Domain").
+double sun_cosine(double zenith_deg);
+
+// Every problem with a table file or directory: the message names the file and the attribute,
+// channel, size or texel at fault.
+class LutError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class TableKind { transmittance, scattering };
+const char* to_string(TableKind kind);  // "transmittance" / "scattering"
+
+enum class Precision { float32, float16 };  // "float" / "half"; half only for scattering
+const char* to_string(Precision p);
+
+struct TableMetadata {
+  int schema_version = kSchemaVersion;
+  TableKind kind = TableKind::transmittance;
+  int size_r = 0;
+  int size_mu = 0;
+  int size_mu_s = 0;            // scattering only
+  int size_nu = 0;              // scattering only
+  double mu_s_min = -0.5;       // scattering only
+  // Scattering only: the domain of the altitude and sun axes (docs/lut_format.md "Domain") and
+  // the components stored. An altitude_max_m below 0 means the top of the atmosphere (what
+  // write_table writes); read tables always hold the value. min == max: one texel on that axis.
+  double altitude_min_m = 0.0;
+  double altitude_max_m = -1.0;
+  double sun_zenith_min_deg = 0.0;
+  double sun_zenith_max_deg = 180.0;
+  bool rayleigh = true;
+  bool mie = true;
+  // Both tables: the scene profile that baked them (docs/profiles.md), as JSON; "" for none.
+  std::string profile_json;
+  double bottom_radius_m = 0.0;
+  double top_radius_m = 0.0;
+  std::string atmosphere_json;  // canonical atmosphere JSON
+  std::string mapping = kMappingId;
+  int mapping_version = kMappingVersion;
+  std::string generator_version;
+  std::string quadrature;
+  int samples = 0;
+  Precision precision = Precision::float32;
+  std::string content_hash;     // "sha256:<hex>"; filled in by write_table / read_table
+
+  int width() const;   // transmittance: size_mu;  scattering: size_nu * size_mu_s
+  int height() const;  // transmittance: size_r;   scattering: size_r * size_mu
+  std::vector<std::string> channel_names() const;  // in spec order
+  double altitude_top_m() const;  // altitude_max_m, or the thickness when it is below 0
+  std::string components() const;  // "rayleigh,mie", "rayleigh" or "mie" (skylut:components)
+  double mu_s_lo() const { return sun_cosine(sun_zenith_max_deg); }  // sun cosines of the domain
+  double mu_s_hi() const { return sun_cosine(sun_zenith_min_deg); }
+};
+
+// A table in memory: `pixels` holds width * height * channels floats, row-major, row 0 first
+// (= first scanline in the file), channels interleaved in channel_names() order. For a
+// float16 table the values are those after rounding to half (what a reader gets back).
+struct Table {
+  TableMetadata meta;
+  std::vector<float> pixels;
+
+  int channels() const { return static_cast<int>(meta.channel_names().size()); }
+  float at(int x, int y, int channel) const {
+    return pixels[(static_cast<std::size_t>(y) * meta.width() + x) * channels() + channel];
+  }
+};
+
+enum class Compression { zip, none };
+
+struct WriteOptions {
+  Compression compression = Compression::zip;
+};
+
+// Writes atomically: to a temporary file in the same directory, then rename(). On any error
+// (invalid table, NaN/Inf texel, disk full, unwritable directory) the destination is left as
+// it was and the temporary file is removed. Byte-reproducible: identical tables give identical
+// files. Validates the table first (sizes, channel count, finiteness). Returns the content
+// hash written. A float16 table's pixels are rounded to half when written.
+std::string write_table(const std::filesystem::path& path, const Table& table,
+                        const WriteOptions& options = {});
+
+// Reads and validates (docs/lut_format.md "Versioning rule"): rejects non-EXR or truncated
+// files, unknown schema/table/mapping, missing attributes or channels, sizes that disagree,
+// NaN/Inf texels, and a content hash that does not match the pixels.
+Table read_table(const std::filesystem::path& path);
+
+// Header only (no pixel read): what `skylut info` prints. Same attribute validation.
+TableMetadata read_table_metadata(const std::filesystem::path& path);
+
+// SHA-256 of the pixel data as defined in docs/lut_format.md ("sha256:" + hex).
+std::string content_hash(const Table& table);
+// SHA-256 of a whole file (as sha256sum prints it, hex only).
+std::string file_sha256(const std::filesystem::path& path);
+
+// --- baked directories ---------------------------------------------------------------------
+
+struct ManifestEntry {
+  TableKind kind;
+  std::string file;       // relative to the directory
+  TableMetadata meta;     // as in the file
+  std::uintmax_t bytes = 0;
+  std::string sha256;     // whole file
+};
+
+struct Manifest {
+  int manifest_version = 1;
+  std::string generator_version;
+  std::string atmosphere_json;
+  std::vector<ManifestEntry> tables;
+  std::string quadrature;
+  int transmittance_samples = 0;
+  int scattering_samples = 0;
+  std::string profile_json;  // the scene profile (docs/profiles.md); "" when none is recorded
+};
+
+// Builds the manifest from the table files present in `dir` (reads their headers, hashes
+// them) and writes DIR/skylut.json atomically.
+// Whether two profile JSON texts agree on everything but which tables a bake wrote and their
+// sizes (the "tables" and "sizes" fields; each table's metadata holds its own sizes): what the
+// tables of one directory and its manifest must agree on. Texts that do not parse compare as text.
+bool compatible_profiles(const std::string& json_a, const std::string& json_b);
+Manifest write_manifest(const std::filesystem::path& dir, const Manifest& base);
+Manifest read_manifest(const std::filesystem::path& dir);  // parses and validates skylut.json
+
+// `skylut check DIR`: the manifest parses, every listed file exists with the listed size and
+// sha256, every table reads and validates (read_table), all tables share one atmosphere and
+// generator version, and the manifest agrees with the files' metadata. Throws LutError with
+// the first problem found.
+void check_directory(const std::filesystem::path& dir);
+
+// The same validation, keeping what it read: each table is read (and hashed) once.
+struct BakedDirectory {
+  Manifest manifest;
+  std::optional<Table> transmittance, scattering;
+};
+BakedDirectory load_directory(const std::filesystem::path& dir);
+
+// JSON text describing a table file or a directory (for `skylut info PATH --json`), and a
+// human-readable version.
+std::string describe_json(const std::filesystem::path& path);
+std::string describe_text(const std::filesystem::path& path);
+
+}  // namespace skylut::lut_formats

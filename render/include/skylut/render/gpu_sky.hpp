@@ -1,0 +1,72 @@
+// The GLSL runtime (runtime_glsl/) evaluated on a Vulkan device (lavapipe here; any Vulkan
+// 1.1 device): the view rays of `skylut render`, the lavapipe validation and the GPU cost
+// benchmarks all go through this one compute shader (render/shaders/sky_queries.comp).
+#pragma once
+
+#include <array>
+#include <map>
+#include <vector>
+
+#include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut/vulkan/vulkan_compute.hpp"
+
+namespace skylut::render {
+
+enum class Method {
+  lut,         // the tables, hardware filtering (8-bit weights on real GPUs, exact on lavapipe)
+  lut_manual,  // the tables, SKYLUT_MANUAL_FILTERING (texelFetch + mix: exact weights anywhere)
+  raymarch,    // skylut_raymarch_radiance, view_steps x light_steps
+};
+const char* to_string(Method method);  // "lut", "lut-manual", "raymarch"
+
+// A distance this large means the whole view ray (sky); smaller: aerial perspective.
+inline constexpr float kWholeRay = 1e30f;
+
+struct SkyQuery {
+  float altitude_m = 0;  // camera altitude above the ground
+  float mu = 1;          // cosine of the view zenith angle
+  float mu_s = 1;        // cosine of the sun zenith angle
+  float nu = 1;          // cosine of the view-sun angle
+  float distance_m = kWholeRay;
+};
+
+struct SkyResult {
+  std::array<float, 3> transmittance{};  // camera to the end of the ray (or to the point)
+  std::array<float, 3> radiance{};       // rayleigh + mie (+ the sun disc if asked)
+  std::array<float, 3> rayleigh{}, mie{};  // sky rays with the tables only; else 0
+  bool hits_ground = false;              // sky rays with the tables only
+};
+
+struct QueryOptions {
+  Method method = Method::lut;
+  int view_steps = 16, light_steps = 8;  // ray-march only (the seed's 16 x 8)
+  bool sun_disc = false;                 // add skylut_sun_disc_radiance to sky rays
+  bool radiance_only = false;            // write only the radiance (what a renderer needs)
+  int repetitions = 1;                   // timed dispatches (GPU cost benchmarks)
+};
+
+struct QueryRun {
+  std::vector<SkyResult> results;
+  vulkan::DispatchResult timing;  // of the evaluation shader alone
+};
+
+class GpuSky {
+ public:
+  // The textures are uploaded on each run (ComputeContext has no persistent resources); an
+  // EngineTables without tables still serves the ray-march.
+  GpuSky(vulkan::ComputeContext& context, runtime_cpp::EngineTables tables);
+
+  QueryRun evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options);
+
+  const runtime_cpp::EngineTables& tables() const { return tables_; }
+  vulkan::ComputeContext& context() { return context_; }
+
+ private:
+  const std::vector<std::uint32_t>& program(Method method);
+  vulkan::ComputeContext& context_;
+  runtime_cpp::EngineTables tables_;
+  std::vector<vulkan::Texture> textures_;
+  std::map<Method, std::vector<std::uint32_t>> programs_;
+};
+
+}  // namespace skylut::render

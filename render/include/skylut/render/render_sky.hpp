@@ -1,0 +1,68 @@
+// `skylut render`'s two computations: the image of a camera's view rays evaluated by the GLSL
+// runtime on Vulkan (GpuSky), and the same rays evaluated by the double reference, with the
+// relative error per pixel and its statistics.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "skylut/render/camera_rays.hpp"
+#include "skylut/render/gpu_sky.hpp"
+#include "skylut/render/image_output.hpp"
+#include "skylut/reference/reference.hpp"
+
+namespace skylut::render {
+
+struct RenderedSky {
+  std::vector<PixelRay> rays;  // every pixel that has a ray, row by row
+  // width x height, RGBA: the radiance as rendered (E/sr, E the atmosphere's solar
+  // irradiance), alpha 1 where a ray exists, 0 (and black) where not.
+  FloatImage image;
+  // The same without the sun disc (what the reference computes): only when the disc was drawn
+  // and the sky was asked for; otherwise `image` is the sky.
+  std::optional<FloatImage> sky_image;
+  const FloatImage& sky() const { return sky_image ? *sky_image : image; }
+  // GPU time of the evaluation shader, summed over the chunks a large image is cut into (each
+  // chunk's median over the repetitions); has_gpu_time false when the device has none.
+  double gpu_ms = 0.0;
+  bool has_gpu_time = false;
+  double wall_ms = 0.0;  // host wall time of the dispatches (submit to fence)
+};
+
+// Evaluates every pixel's ray: radiance_only is forced on; with want_sky and options.sun_disc
+// the rays are evaluated a second time without the disc (for compare_with_reference).
+RenderedSky render_sky(render::GpuSky& sky, const Camera& camera, const Sun& sun,
+                       const render::QueryOptions& options, bool want_sky = false);
+
+struct ErrorAt {
+  int x_px = 0, y_px = 0;
+  reference::Geometry geometry;
+  std::array<double, 3> rendered{}, reference{};
+};
+
+struct Comparison {
+  // width x height, 2 channels: (relative error, 1) where a ray exists, (0, 0) where not.
+  FloatImage error;
+  std::size_t count = 0;            // pixels compared
+  double median = 0, p99 = 0, max = 0;  // rank min(n - 1, floor(q n)) of the sorted errors
+  ErrorAt max_at;
+  std::array<double, 3> noon_radiance{};  // floor = 1e-4 x this, per channel
+  double reference_max_error_estimate = 0.0;
+};
+
+// The floor of the relative error, as a fraction of the reference's noon zenith radiance
+// (ground, view and sun at the zenith): the rule of docs/accuracy.md.
+inline constexpr double kErrorFloorOfNoon = 1e-4;
+
+// Per pixel: max over channels of |rendered - reference| / max(reference, 1e-4 x noon), on
+// the sky radiance (no sun disc). `progress(done, total)` as evaluate_batch calls it. The
+// reference holds the components the image shows (`rayleigh`, `mie`: a scene profile's tables
+// may leave one out, docs/profiles.md).
+Comparison compare_with_reference(const reference::ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
+                                  const RenderedSky& rendered, unsigned threads = 0,
+                                  const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                  bool rayleigh = true, bool mie = true);
+
+}  // namespace skylut::render

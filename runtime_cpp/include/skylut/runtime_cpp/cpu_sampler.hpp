@@ -1,0 +1,94 @@
+// CPU sampler of baked tables, written from docs/lut_format.md alone and computing what the
+// GLSL runtime computes: float32 arithmetic, the shared mapping (skylut::shared_math::f32), cubic
+// filtering of the transmittance table (4 x 4 texels, never across the horizon seam; or
+// bilinear), trilinear filtering with clamp-to-edge of the scattering table, and the manual
+// interpolation across the view-sun axis. `skylut eval --lut` reports its values next to the reference.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
+
+namespace skylut::runtime_cpp {
+
+enum class Filtering {
+  exact,             // float weights (what lavapipe and this sampler's default do)
+  gpu_8bit_weights,  // weights rounded to 1/256, as real GPUs filter (field notes section 4)
+};
+
+// How optical depth is interpolated in the transmittance table (docs/lut_format.md
+// "Transmittance filtering"). cubic: separable cubic Lagrange from 4 x 4 texels, stencils
+// kept inside the ray's half of the view axis and the table (the GLSL runtime's default);
+// bilinear: GL_LINEAR (the runtime's SKYLUT_BILINEAR_TRANSMITTANCE; `Filtering` applies).
+enum class TransmittanceFilter { cubic, bilinear };
+
+struct SampledSky {
+  bool hits_ground = false;
+  bool misses_atmosphere = false;
+  bool altitude_clamped = false;
+  bool sun_below_table = false;       // sun below skylut:mu_s_min (the top's horizon, mapping 2):
+                                      // the camera is in the shadow, answered by the shadow-exit
+                                      // step, not by a clamped lookup
+  // Outside the scattering table's domain (a scene profile's ranges, docs/lut_format.md
+  // "Domain"): the lookup was clamped to the nearest altitude / sun zenith of the domain.
+  bool altitude_outside_domain = false;
+  bool sun_outside_domain = false;
+  bool shadow_exit_outside_domain = false;  // the twilight step's lookup at the shadow's exit
+  atmosphere::Rgb transmittance{1, 1, 1};         // camera to the ray's end (needs the transmittance table)
+  atmosphere::Rgb rayleigh{}, mie{}, radiance{};  // phase and solar irradiance applied (needs scattering)
+};
+
+class CpuSampler {
+ public:
+  // Either table may be absent; sample() fills only what the present tables give.
+  CpuSampler(const atmosphere::Atmosphere& atmosphere, std::optional<lut_formats::Table> transmittance,
+             std::optional<lut_formats::Table> scattering, Filtering filtering = Filtering::exact,
+             TransmittanceFilter transmittance_filter = TransmittanceFilter::cubic);
+
+  // Validates the directory (check_directory) and loads what it holds.
+  static CpuSampler load(const std::filesystem::path& dir, Filtering filtering = Filtering::exact,
+                         TransmittanceFilter transmittance_filter = TransmittanceFilter::cubic);
+
+  SampledSky sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
+                    double azimuth_deg) const;
+
+  // Optical depth from altitude h along mu to the ray's end: the top for a sky ray, the
+  // ground for a ground ray (`hits_ground`, decided once per ray), filtered in the table as
+  // the TransmittanceFilter says (cubic by default; the 8-bit weights of `Filtering` apply to
+  // bilinear only: the cubic weights are computed in the shader, exact on every GPU).
+  std::array<float, 3> optical_depth(float altitude_m, float mu, bool hits_ground) const;
+  // The cubic filter alone (docs/lut_format.md "Transmittance filtering") at texel-space
+  // position (s_mu, s_r): texel i's centre is s = i (s = u * size - 0.5), s_mu over the whole
+  // width, clamped into the ray's half [0, size_mu/2 - 1] (sky) or [size_mu/2, size_mu - 1]
+  // (ground). Needs size_mu/2 >= 4 and size_r >= 4.
+  std::array<float, 3> cubic_optical_depth(float s_mu, float s_r, bool hits_ground) const;
+  // Scattering without phase (S_rayleigh, S_mie) per docs/lut_format.md.
+  void scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+                  std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
+  // Scattering of the whole view ray (what sample() uses): scattering() at the camera, or,
+  // for a camera in the planet's shadow, scattering() at the shadow's exit point times the
+  // transmittance from the camera to it (docs/lut_format.md, "A sampler, step by step";
+  // skylut_scattering_start). Without a transmittance table it is scattering().
+  // Returns false if the shadow's exit lies outside the table's domain (clamped lookup).
+  bool view_ray_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+                           std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
+
+  bool has_transmittance() const { return transmittance_.has_value(); }
+  bool has_scattering() const { return scattering_.has_value(); }
+  const lut_formats::TableMetadata* scattering_metadata() const { return scattering_ ? &scattering_->meta : nullptr; }
+  const atmosphere::Atmosphere& atmosphere() const { return atmosphere_; }
+
+ private:
+  atmosphere::Atmosphere atmosphere_;
+  std::optional<lut_formats::Table> transmittance_, scattering_;
+  Filtering filtering_;
+  TransmittanceFilter transmittance_filter_;
+  // The scattering table's axis bounds, computed once ("Domain").
+  std::array<float, 2> sun_crop_{0.0f, 1.0f};   // sun axis: crop of the full axis
+  std::array<float, 2> rho_bounds_{0.0f, 0.0f};  // altitude axis: rho(h_min), rho(h_max), m
+};
+
+}  // namespace skylut::runtime_cpp

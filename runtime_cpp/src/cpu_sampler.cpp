@@ -1,0 +1,275 @@
+// Written from docs/lut_format.md; every step names the section it implements.
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut_math/shared_math.hpp"
+
+namespace skylut::runtime_cpp {
+using namespace lut_formats;  // the table files and their metadata
+namespace sm = shared_math::f32;
+
+namespace {
+double radians(double deg) { return deg * std::numbers::pi / 180.0; }
+
+// Texel-space position of texture coordinate u on an axis of n texels, as GL_LINEAR with
+// GL_CLAMP_TO_EDGE finds it: index i0 in [0, n-2] and the weight of texel i0 + 1, rounded to
+// 1/256 when emulating real GPUs' 8-bit filtering weights.
+// An axis of one texel (a scene profile's fixed altitude or sun) gives i0 = 0, f = 0.
+void locate(float u, int n, Filtering filtering, int& i0, float& f) {
+  float x = std::clamp(u * static_cast<float>(n) - 0.5f, 0.0f, static_cast<float>(n - 1));
+  i0 = std::max(std::min(static_cast<int>(x), n - 2), 0);
+  f = n > 1 ? x - static_cast<float>(i0) : 0.0f;
+  if (filtering == Filtering::gpu_8bit_weights) f = std::round(f * 256.0f) / 256.0f;
+}
+
+// Cubic Lagrange weights of the four stencil texels at offset t in [0, 3] from the first
+// (docs/lut_format.md "Transmittance filtering"); written as skylut_cubic_weights
+// (runtime_glsl/skylut_tables.glsl) computes them. At t = 0, 1, 2, 3 one weight is exactly 1.
+std::array<float, 4> cubic_weights(float t) {
+  const float a = t - 1.0f, b = t - 2.0f, c = t - 3.0f;
+  return {-(a * b * c) / 6.0f, (t * b * c) / 2.0f, -(t * a * c) / 2.0f, (t * a * b) / 6.0f};
+}
+
+// First texel of the 4-texel stencil around texel-space position s on texels lo .. lo + m - 1
+// (m >= 4): centred (floor(s) - 1) inside, shifted inwards (one-sided) at either end, so the
+// stencil never leaves [lo, lo + m - 1].
+int stencil_start(float s, int lo, int m) {
+  return std::clamp(static_cast<int>(std::floor(s)) - 1, lo, lo + m - 4);
+}
+}  // namespace
+
+CpuSampler::CpuSampler(const atmosphere::Atmosphere& atmosphere, std::optional<Table> transmittance,
+                       std::optional<Table> scattering, Filtering filtering,
+                       TransmittanceFilter transmittance_filter)
+    : atmosphere_(atmosphere),
+      transmittance_(std::move(transmittance)),
+      scattering_(std::move(scattering)),
+      filtering_(filtering),
+      transmittance_filter_(transmittance_filter) {
+  if (scattering_) {  // "Domain"
+    sun_crop_ = scattering_sun_axis_bounds(scattering_->meta);
+    rho_bounds_ = scattering_altitude_axis_bounds(scattering_->meta);
+  }
+}
+
+CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filtering,
+                            TransmittanceFilter transmittance_filter) {
+  BakedDirectory baked = load_directory(dir);  // validates, reading each table once
+  return CpuSampler(atmosphere::parse_atmosphere_json(baked.manifest.atmosphere_json, (dir / kManifestFile).string()),
+                    std::move(baked.transmittance), std::move(baked.scattering), filtering,
+                    transmittance_filter);
+}
+
+// "Transmittance table": optical depth to the top (sky half) or the ground (ground half);
+// "A sampler, step by step" / "Transmittance filtering": cubic from 4 x 4 texels by default,
+// or bilinear at u = v_mu(x_mu, size_mu, ground), v = tc(x_r, size_r) (hardware filtering).
+std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) const {
+  const Table& t = *transmittance_;
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const int w = t.meta.size_mu, hgt = t.meta.size_r, n = w / 2;
+  const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
+  const float x_r = sm::skylut_x_r(R, H, h);
+  std::array<float, 3> out{};
+  if (transmittance_filter_ == TransmittanceFilter::cubic && n >= 4 && hgt >= 4) {
+    // "Transmittance filtering": texel-space positions straight from the unit coordinates,
+    // x (m - 1) inside the half (offset by the half's first texel) and along the altitude axis.
+    const float s_mu = float(ground ? n : 0) + std::clamp(x_mu, 0.0f, 1.0f) * float(n - 1);
+    const float s_r = std::clamp(x_r, 0.0f, 1.0f) * float(hgt - 1);
+    return cubic_optical_depth(s_mu, s_r, ground);
+  }
+  const float u = sm::skylut_v_mu(x_mu, float(w), ground);
+  const float v = sm::skylut_tc_from_unit(x_r, float(hgt));
+  int x0, y0;
+  float fx, fy;
+  locate(u, w, filtering_, x0, fx);
+  locate(v, hgt, filtering_, y0, fy);
+  for (int c = 0; c < 3; ++c) {
+    const float a = (1 - fx) * t.at(x0, y0, c) + fx * t.at(x0 + 1, y0, c);
+    const float b = (1 - fx) * t.at(x0, y0 + 1, c) + fx * t.at(x0 + 1, y0 + 1, c);
+    out[c] = (1 - fy) * a + fy * b;
+  }
+  return out;
+}
+
+// "Transmittance filtering": 4 x 4 texels, the view stencil inside the ray's half, separable
+// cubic Lagrange weights (rows along the view axis first, then along altitude, in this order
+// as skylut_optical_depth sums them), optical depth clamped at 0.
+std::array<float, 3> CpuSampler::cubic_optical_depth(float s_mu, float s_r, bool ground) const {
+  const Table& t = *transmittance_;
+  const int n = t.meta.size_mu / 2, hgt = t.meta.size_r, lo = ground ? n : 0;
+  s_mu = std::clamp(s_mu, float(lo), float(lo + n - 1));
+  s_r = std::clamp(s_r, 0.0f, float(hgt - 1));
+  const int i0 = stencil_start(s_mu, lo, n), j0 = stencil_start(s_r, 0, hgt);
+  const auto wx = cubic_weights(s_mu - float(i0)), wy = cubic_weights(s_r - float(j0));
+  std::array<float, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    float sum = 0.0f;
+    for (int dy = 0; dy < 4; ++dy) {
+      const int y = j0 + dy;
+      const float row = wx[0] * t.at(i0, y, c) + wx[1] * t.at(i0 + 1, y, c) + wx[2] * t.at(i0 + 2, y, c) +
+                        wx[3] * t.at(i0 + 3, y, c);
+      sum += wy[dy] * row;
+    }
+    out[c] = std::max(sum, 0.0f);
+  }
+  return out;
+}
+
+// "Scattering table" / "Axes": 3D texture (size_nu * size_mu_s, size_mu, size_r), trilinear
+// inside one nu slice, nu interpolated by hand between slices k and k + 1; "Domain": the
+// altitude and sun axes over the table's domain, a camera outside it clamped to it.
+void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground,
+                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  const Table& s = *scattering_;
+  const TableMetadata& m = s.meta;
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const float h_lo = static_cast<float>(m.altitude_min_m), h_hi = static_cast<float>(m.altitude_top_m());
+  h = std::clamp(h, h_lo, h_hi);
+  const int nr = m.size_r, nmu = m.size_mu, nmus = m.size_mu_s, nnu = m.size_nu;
+  const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_from_rho_bounds(R, h, rho_bounds_[0], rho_bounds_[1]), float(nr));
+  const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
+  const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
+  // Mapping version 2: the sun coordinate is relative to this altitude's horizon.
+  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]), float(nmus));
+  const float c_nu = sm::skylut_x_nu(mu, mu_s, nu) * float(nnu - 1);
+  const int k = std::clamp(static_cast<int>(std::floor(c_nu)), 0, nnu - 2);
+  const float f_nu = std::clamp(c_nu - float(k), 0.0f, 1.0f);
+
+  int y0, z0;
+  float fy, fz;
+  locate(v_mu, nmu, filtering_, y0, fy);
+  locate(w_r, nr, filtering_, z0, fz);
+  const int z1 = std::min(z0 + 1, nr - 1);
+  const int width = nnu * nmus;
+  auto fetch3 = [&](float u, int channel) {
+    int x0;
+    float fx;
+    locate(u, width, filtering_, x0, fx);
+    auto texel = [&](int x, int y, int z) { return s.at(x, z * nmu + y, channel); };
+    float sum = 0.0f;
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy) {
+        const float wyz = (dz ? fz : 1 - fz) * (dy ? fy : 1 - fy);
+        const int z = dz ? z1 : z0;
+        sum += wyz * ((1 - fx) * texel(x0, y0 + dy, z) + fx * texel(x0 + 1, y0 + dy, z));
+      }
+    return sum;
+  };
+  const float u0 = (float(k) + u_mus) / float(nnu), u1 = (float(k + 1) + u_mus) / float(nnu);
+  // Texels are ln(S H / d), filtered in the log domain; below 1e-25 is an exact zero.
+  auto decode = [](float log_value) {
+    const float v = std::exp(log_value);
+    return v < static_cast<float>(kScatteringZero) ? 0.0f : v;
+  };
+  // Texels hold S H / d (scattering scaled to a ray as long as the atmosphere is thick):
+  // multiply by this ray's length d over H.
+  const float d = (ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu)) / H;
+  // "Channels": a component the profile left out is absent (its scattering is 0 here).
+  const int ray_channel = 0, mie_channel = m.rayleigh ? 3 : 0;
+  for (int c = 0; c < 3; ++c) {
+    rayleigh[c] = m.rayleigh ? d * decode((1 - f_nu) * fetch3(u0, ray_channel + c) + f_nu * fetch3(u1, ray_channel + c)) : 0.0f;
+    mie[c] = m.mie ? d * decode((1 - f_nu) * fetch3(u0, mie_channel + c) + f_nu * fetch3(u1, mie_channel + c)) : 0.0f;
+  }
+}
+
+// "A sampler, step by step": a camera in the planet's shadow sees no single scattering
+// before the shadow's exit x, so S(camera -> end) = T(camera, x) S(x -> end), with S(x -> end)
+// looked up at x's altitude, zenith cosine and sun cosine (same nu, same half of the view
+// axis) and T from the optical depths of the camera and of x along the same ray.
+bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bool ground,
+                                     std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const float d = ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu);
+  const float t0 = sm::skylut_scattering_start(R, h, mu, mu_s, nu, d);
+  if (!(t0 > 0.0f) || !transmittance_) {
+    scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
+    return true;
+  }
+  if (t0 >= d) {  // the whole ray is in the shadow
+    rayleigh = {};
+    mie = {};
+    return true;
+  }
+  const float r = R + h;
+  const float r_x = sm::skylut_radius_along_ray(R, h, mu, t0);
+  const float h_x = std::clamp(sm::skylut_altitude_along_ray(R, h, mu, t0), 0.0f, H);
+  const float mu_x = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0f, t0, r_x);
+  const float mu_s_x = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t0, r_x);
+  scattering(h_x, mu_x, mu_s_x, nu, ground, rayleigh, mie);
+  const auto tau = optical_depth(h, mu, ground), tau_x = optical_depth(h_x, mu_x, ground);
+  for (int c = 0; c < 3; ++c) {
+    const float t = std::exp(-std::max(tau[c] - tau_x[c], 0.0f));
+    rayleigh[c] *= t;
+    mie[c] *= t;
+  }
+  const TableMetadata& m = scattering_->meta;
+  // Slack 1e-5 on the cosine: the exit point's float geometry (a few ulps of terms ~1).
+  return h_x >= float(m.altitude_min_m) && h_x <= float(m.altitude_top_m()) &&
+         mu_s_x >= float(m.mu_s_lo()) - 1e-5f && mu_s_x <= float(m.mu_s_hi()) + 1e-5f;
+}
+
+SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
+                              double azimuth_deg) const {
+  SampledSky out;
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  // The cosines an engine gets from float32 direction vectors: correctly rounded to float.
+  // (Rounding the angles to float first would add their error, ~1e-7 rad, which a float
+  // view vector does not have.)
+  const double vz = radians(view_zenith_deg), sz = radians(sun_zenith_deg), az = radians(azimuth_deg);
+  float mu = static_cast<float>(std::cos(vz)), mu_s = static_cast<float>(std::cos(sz));
+  const float nu = static_cast<float>(std::clamp(
+      std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az), -1.0, 1.0));
+  float h = static_cast<float>(altitude_m);
+  if (h < 0.0f) {  // "Cameras outside the table's domain": below the ground, use h = 0
+    h = 0.0f;
+    out.altitude_clamped = true;
+  }
+  if (h > H) {  // above the top: enter at the top sphere, or see nothing
+    const float t_in = sm::skylut_distance_to_top_from_outside(R, H, h, mu);
+    if (t_in < 0.0f) {
+      out.misses_atmosphere = true;
+      return out;
+    }
+    const float r = R + h, r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
+    mu_s = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
+    mu = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0f, t_in, r_in);
+    h = H;
+  }
+  out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);
+  if (transmittance_) {
+    const auto tau = optical_depth(h, mu, out.hits_ground);
+    for (int c = 0; c < 3; ++c) out.transmittance[c] = std::exp(-tau[c]);
+  }
+  if (scattering_) {
+    out.sun_below_table = mu_s < static_cast<float>(scattering_->meta.mu_s_min);
+    // "Domain": report a lookup outside the table's ranges (clamped). Sun cosines compare with
+    // 4e-7 of slack: a few float ulps of cos, so a float cosine of a bound is inside.
+    const TableMetadata& m = scattering_->meta;
+    out.altitude_outside_domain = h < float(m.altitude_min_m) || h > float(m.altitude_top_m());
+    out.sun_outside_domain = mu_s < float(m.mu_s_lo()) - 4e-7f || mu_s > float(m.mu_s_hi()) + 4e-7f;
+    std::array<float, 3> ray{}, mie{};
+    out.shadow_exit_outside_domain = !view_ray_scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
+    const float p_r = sm::skylut_rayleigh_phase(nu);
+    const float g = static_cast<float>(atmosphere_.mie_phase.g);
+    const float p_m = atmosphere_.mie_phase.type == atmosphere::PhaseType::cornette_shanks
+                          ? sm::skylut_cornette_shanks_phase(g, nu)
+                          : sm::skylut_henyey_greenstein_phase(g, nu);
+    for (int c = 0; c < 3; ++c) {
+      const float e = static_cast<float>(atmosphere_.solar_irradiance[c]);
+      out.rayleigh[c] = e * p_r * ray[c];
+      out.mie[c] = e * p_m * mie[c];
+      out.radiance[c] = out.rayleigh[c] + out.mie[c];
+    }
+  }
+  return out;
+}
+
+}  // namespace skylut::runtime_cpp

@@ -1,0 +1,168 @@
+// The library behind the `skylut` command line. main.cpp only parses arguments into these
+// option structs and calls one function per subcommand; everything a command does lives here
+// so tests and other tools can call it directly.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/reference/reference.hpp"
+#include "skylut/scene_profiles/scene_profile.hpp"
+
+namespace skylut::cli {
+
+// Bad user input (file, field, value, allowed range in the message); exit code kExitInvalidInput.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;       // the work itself failed
+inline constexpr int kExitInvalidInput = 2;  // an argument, file or field was rejected
+
+// Where the atmosphere comes from: exactly one of the two.
+struct AtmosphereSource {
+  std::string preset;                  // --preset NAME
+  std::filesystem::path file;          // --atmosphere FILE
+};
+atmosphere::Atmosphere load_atmosphere(const AtmosphereSource& source);
+
+// Reads a geometry CSV with the header `altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg`
+// (extra whitespace and a trailing newline allowed; '#' comment lines skipped). Every row is
+// validated before anything is returned; errors name the file, line, column and value.
+std::vector<reference::Geometry> read_geometry_csv(const std::filesystem::path& path);
+
+struct EvalOptions {
+  AtmosphereSource atmosphere;
+  std::optional<reference::Geometry> geometry;    // single geometry from flags, or
+  std::filesystem::path input_csv;     // many from --input
+  double tolerance = 1e-6;
+  unsigned threads = 0;                // 0: all cores
+  bool quiet = false;                  // no progress on stderr
+  std::filesystem::path lut_dir;       // --lut DIR: add the table-sampled values (lut_*)
+};
+// Writes one JSON object per line per geometry to `out`, progress to `err`. Nothing is
+// written to `out` unless every input is valid and every geometry was evaluated.
+void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err);
+// The atmosphere eval uses: the flags, or with --lut alone the tables' own.
+atmosphere::Atmosphere eval_atmosphere(const EvalOptions& options);
+
+struct GeometrySetOptions {
+  AtmosphereSource atmosphere;         // supplies the radius (horizon) and the thickness
+  std::size_t count = 10000;
+  double max_sun_zenith_deg = 120.0;
+  std::uint64_t seed = 20261213;
+};
+// Writes the fixed accuracy geometry set (skylut::reference::accuracy_geometry_set) as an eval CSV.
+void run_geometry_set(const GeometrySetOptions& options, std::ostream& out);
+
+struct BakeCommand {
+  AtmosphereSource atmosphere;
+  std::filesystem::path out_dir;
+  std::string tables;                               // --tables ("": the profile's)
+  std::string profile = "full";                     // --profile NAME|FILE (docs/profiles.md)
+  std::optional<double> altitude_m;                 // --altitude: one fixed camera altitude
+  std::string altitude_range;                       // --altitude-range MIN,MAX (m)
+  std::optional<double> sun_zenith_deg;             // --sun-zenith: one fixed sun
+  std::string sun_zenith_range;                     // --sun-zenith-range MIN,MAX (deg)
+  std::string components;                           // --components rayleigh,mie ("": the profile's)
+  bool camera_inside = false;                       // --camera-inside: never above the top
+  std::string size_transmittance;                   // --size-transmittance MUxR
+  std::string size_scattering;                      // --size-scattering RxMUxMU_SxNU
+  std::optional<int> samples;                       // --samples (absent: default)
+  std::optional<int> transmittance_samples;         // --transmittance-samples
+  std::optional<double> max_sun_zenith_deg;         // --max-sun-zenith
+  bool half = false;                                // --half: half-float scattering
+  bool no_compression = false;
+  std::string device;
+  bool json = false;                                // timing summary as JSON on stdout
+  bool quiet = false;
+};
+void run_bake(const BakeCommand& command, std::ostream& out, std::ostream& err);
+void run_list_devices(std::ostream& out);
+// The profile a bake command asks for: --profile with the flags that change it applied.
+scene_profiles::SceneProfile bake_profile(const BakeCommand& command);
+void run_profiles(std::ostream& out);                          // `skylut profiles`
+void run_profile(const std::string& name, std::ostream& out);  // `skylut profile NAME|FILE`
+
+void run_info(const std::filesystem::path& path, bool json, std::ostream& out);
+// Prints "DIR: valid ..." and returns normally, or throws lut_formats::LutError with the reason.
+void run_check(const std::filesystem::path& dir, std::ostream& out);
+
+struct AccuracyCommand {
+  std::filesystem::path lut_dir;
+  std::size_t count = 10000;
+  double tolerance = 1e-8;   // of the reference: far below the tables' error
+  unsigned threads = 0;
+  bool json = false;
+  bool quiet = false;
+  std::size_t worst = 0;     // --worst: list this many worst geometries per statistic
+  // The geometry set's domain, "MIN,MAX": default the scattering table's (suns capped at 120
+  // deg), e.g. to measure the full table inside a profile's domain.
+  std::string altitude_range;  // --altitude-range, m
+  std::string sun_zenith_range;  // --sun-zenith-range, deg
+};
+void run_accuracy(const AccuracyCommand& command, std::ostream& out, std::ostream& err);
+
+// `skylut render` (docs/cli.md): options as given; run_render validates all of them first.
+struct RenderOptions {
+  AtmosphereSource atmosphere;               // --preset / --atmosphere, or
+  std::filesystem::path lut_dir;             // --lut DIR: exactly one of the three
+  std::filesystem::path out;                 // --out FILE.png | FILE.exr
+  int width = 0, height = 0;                 // --width, --height, pixels
+  std::string projection;                    // --projection perspective | fisheye
+  std::optional<double> camera_altitude_m;   // --camera-altitude, m
+  std::optional<double> view_zenith_deg;     // default: 90 perspective, 0 fisheye
+  std::optional<double> view_azimuth_deg;    // default 0
+  std::optional<double> fov_deg;             // default: 90 perspective, 180 fisheye
+  std::optional<double> sun_zenith_deg;      // --sun-zenith
+  double sun_azimuth_deg = 0.0;              // --sun-azimuth
+  std::string method = "lut";                // --method lut | raymarch
+  std::optional<std::string> filtering;      // --filtering hardware | manual (lut only)
+  std::optional<std::string> steps;          // --steps VIEWxLIGHT (raymarch only; 16x8)
+  double exposure_ev = 0.0;                  // --exposure, EV (PNG only)
+  std::string channel = "all";               // --channel r | g | b | all
+  bool no_sun_disc = false;                  // --no-sun-disc
+  bool compare = false;                      // --compare: reference + error images
+  double tolerance = 1e-4;                   // --tolerance of the reference (--compare)
+  unsigned threads = 0;                      // --threads of the reference, 0: all cores
+  int repeat = 1;                            // --repeat: timed dispatches (median)
+  bool json = false;                         // --json summary on stdout
+  bool quiet = false;                        // --quiet: no progress on stderr
+};
+void run_render(const RenderOptions& options, std::ostream& out, std::ostream& err);
+
+// `skylut bench` (docs/cli.md, docs/benchmarks.md): the sweep of table sizes, quadrature
+// nodes, ray-march steps and runtime methods; bake time, bytes, GPU cost and error per
+// configuration. run_bench validates every option before any work.
+struct BenchOptions {
+  AtmosphereSource atmosphere;          // default: --preset earth
+  std::filesystem::path out_dir;        // --out DIR: results.json, results.csv, summary.json, ...
+  bool quick = false;                   // --quick: the small subset, fewer repetitions
+  std::string configs;                  // --configs ID,ID,...: only these (of the full sweep)
+  bool list = false;                    // --list: print the configurations and exit
+  std::optional<int> repetitions;       // --repetitions: timing rounds (default 9, quick 3)
+  std::optional<int> bake_runs;         // --bake-runs: bakes per table (default 3, quick 1)
+  std::string device;                   // --device: OpenCL device (as `skylut bake`)
+  double tolerance = 1e-8;              // --tolerance of the reference
+  unsigned threads = 0;                 // --threads of the reference, 0: all cores
+  bool no_cache = false;                // --no-cache: neither read nor write DIR/reference-*.cache
+  std::filesystem::path plot_dir;       // --plot-dir: where the SVG plots go (default --out)
+  std::filesystem::path docs;           // --docs FILE: rewrite its generated section
+  bool json = false;                    // --json: the summary on stdout
+  bool quiet = false;                   // --quiet: no progress on stderr
+  bool profiles = false;                // --profiles: the scene-profile benchmark instead
+};
+void run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
+
+void run_presets(std::ostream& out);                          // one name per line
+void run_preset(const std::string& name, std::ostream& out);  // the preset's JSON
+
+}  // namespace skylut::cli

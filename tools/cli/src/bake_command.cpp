@@ -1,0 +1,190 @@
+// `skylut bake`, `skylut info`, `skylut check`: thin wrappers over the generator and
+// lut_formats libraries (option parsing of sizes and table lists lives here).
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "skylut/cli/cli_commands.hpp"
+#include "skylut/generator/generator.hpp"
+
+namespace skylut::cli {
+namespace {
+
+// "256x64" -> {256, 64}; the count of numbers must be `n`.
+std::vector<int> parse_size(const std::string& flag, const std::string& text, std::size_t n,
+                            const char* shape) {
+  std::vector<int> out;
+  if (text.empty() || text.back() == 'x' || text.front() == 'x')
+    throw InputError(flag + " = '" + text + "'; expected " + shape);
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, 'x')) {
+    try {
+      std::size_t used = 0;
+      const int v = std::stoi(part, &used);
+      if (used != part.size()) throw std::invalid_argument(part);
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw InputError(flag + " = '" + text + "': '" + part + "' is not an integer; expected " + shape);
+    }
+  }
+  if (out.size() != n) throw InputError(flag + " = '" + text + "'; expected " + shape);
+  return out;
+}
+
+}  // namespace
+
+namespace {
+// "MIN,MAX" of a range flag.
+scene_profiles::Range parse_range(const std::string& flag, const std::string& text) {
+  const auto comma = text.find(',');
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used_a = 0, used_b = 0;
+    const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
+    const double lo = std::stod(a, &used_a), hi = std::stod(b, &used_b);
+    if (used_a != a.size() || used_b != b.size()) throw std::invalid_argument(text);
+    return {lo, hi};
+  } catch (const std::logic_error&) {
+    throw InputError(flag + " = '" + text + "'; expected MIN,MAX, e.g. 0,2000");
+  }
+}
+}  // namespace
+
+scene_profiles::SceneProfile bake_profile(const BakeCommand& c) {
+  scene_profiles::SceneProfile p;
+  try {
+    p = scene_profiles::load_profile(c.profile);
+  } catch (const scene_profiles::ProfileError& e) {
+    throw InputError(std::string("--profile: ") + e.what());
+  }
+  if (c.altitude_m) p.altitude_m = scene_profiles::Range{*c.altitude_m, *c.altitude_m};
+  if (!c.altitude_range.empty()) p.altitude_m = parse_range("--altitude-range", c.altitude_range);
+  if (c.sun_zenith_deg) p.sun_zenith_deg = {*c.sun_zenith_deg, *c.sun_zenith_deg};
+  if (!c.sun_zenith_range.empty()) p.sun_zenith_deg = parse_range("--sun-zenith-range", c.sun_zenith_range);
+  if (!c.components.empty()) {
+    p.rayleigh = p.mie = false;
+    std::stringstream list(c.components);
+    for (std::string t; std::getline(list, t, ',');) {
+      if (t == "rayleigh") p.rayleigh = true;
+      else if (t == "mie") p.mie = true;
+      else throw InputError("--components: unknown component '" + t + "'; allowed: rayleigh, mie");
+    }
+  }
+  if (!c.tables.empty()) {
+    p.transmittance = p.scattering = false;
+    std::stringstream list(c.tables);
+    for (std::string t; std::getline(list, t, ',');) {
+      if (t == "transmittance") p.transmittance = true;
+      else if (t == "scattering") p.scattering = true;
+      else throw InputError("--tables: unknown table '" + t + "'; allowed: transmittance, scattering");
+    }
+  }
+  if (c.camera_inside) p.camera_leaves_atmosphere = false;
+  if (c.half) p.scattering_precision = lut_formats::Precision::float16;
+  if (!c.size_transmittance.empty()) {
+    const auto v = parse_size("--size-transmittance", c.size_transmittance, 2, "MUxR, e.g. 256x64");
+    p.transmittance_size_mu = v[0];
+    p.transmittance_size_r = v[1];
+  }
+  if (!c.size_scattering.empty()) {
+    const auto v = parse_size("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU, e.g. 32x128x32x8");
+    p.scattering_size_r = v[0];
+    p.scattering_size_mu = v[1];
+    p.scattering_size_mu_s = v[2];
+    p.scattering_size_nu = v[3];
+  }
+  return p;
+}
+
+void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
+  if (c.out_dir.empty()) throw InputError("--out DIR is required");
+  const atmosphere::Atmosphere atmosphere = load_atmosphere(c.atmosphere);
+  const scene_profiles::SceneProfile profile = bake_profile(c);
+  generator::BakeOptions o;
+  try {
+    o = generator::apply_profile(o, profile, atmosphere);
+  } catch (const scene_profiles::ProfileError& e) {
+    throw InputError(e.what());
+  }
+  if (c.samples) o.scattering_samples = *c.samples;
+  if (c.transmittance_samples) o.transmittance_samples = *c.transmittance_samples;
+  if (c.max_sun_zenith_deg) {
+    o.max_sun_zenith_deg = *c.max_sun_zenith_deg;  // still validated, as before
+    err << "bake: warning: --max-sun-zenith has no effect since table mapping 2 (docs/lut_format.md): "
+           "every altitude's sun axis runs from its own horizon to the zenith\n";
+  }
+  if (c.no_compression) o.compression = lut_formats::Compression::none;
+  o.device = c.device;
+  try {
+    generator::validate_bake_options(o);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+
+  generator::BakeProgress progress;
+  if (!c.quiet) {
+    progress = [&err](const std::string& stage, double fraction) {
+      char line[96];
+      std::snprintf(line, sizeof line, "bake: %s %3.0f %%\n", stage.c_str(), 100.0 * fraction);
+      err << line << std::flush;
+    };
+  }
+  const generator::BakeTiming t = generator::bake_to_directory(atmosphere, o, c.out_dir, progress);
+  for (const auto& w : t.warnings) err << "skylut: warning: " << w << '\n';  // even with -q
+  if (!c.quiet) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "bake: wrote %s on %s (build %.2f s, kernels %.3f + %.3f s, wall %.2f s)\n",
+                  c.out_dir.string().c_str(), t.device.c_str(), t.build_s,
+                  t.transmittance_kernel_s, t.scattering_kernel_s, t.wall_s);
+    err << line;
+  }
+  if (c.json) {
+    nlohmann::ordered_json j;
+    j["out"] = c.out_dir.string();
+    j["device"] = t.device;
+    j["build_s"] = t.build_s;
+    j["transmittance_kernel_s"] = t.transmittance_kernel_s;
+    j["scattering_kernel_s"] = t.scattering_kernel_s;
+    j["bake_kernel_s"] = t.transmittance_kernel_s + t.scattering_kernel_s;
+    j["wall_s"] = t.wall_s;
+    j["warnings"] = t.warnings;
+    j["profile"] = nlohmann::ordered_json::parse(o.profile_json);
+    out << j.dump() << '\n';
+  }
+}
+
+void run_profiles(std::ostream& out) {
+  for (const auto& name : scene_profiles::builtin_profile_names())
+    out << name << "\t" << scene_profiles::builtin_profile(name).description << '\n';
+}
+
+void run_profile(const std::string& name, std::ostream& out) {
+  try {
+    out << nlohmann::ordered_json::parse(scene_profiles::profile_to_json(scene_profiles::load_profile(name))).dump(2) << '\n';
+  } catch (const scene_profiles::ProfileError& e) {
+    throw InputError(e.what());
+  }
+}
+
+void run_list_devices(std::ostream& out) {
+  const auto devices = generator::list_opencl_devices();
+  if (devices.empty()) throw generator::GeneratorError("no OpenCL device found (try `clinfo -l`)");
+  for (const auto& d : devices) out << d << '\n';
+}
+
+void run_info(const std::filesystem::path& path, bool json, std::ostream& out) {
+  out << (json ? lut_formats::describe_json(path) : lut_formats::describe_text(path));
+}
+
+void run_check(const std::filesystem::path& dir, std::ostream& out) {
+  lut_formats::check_directory(dir);
+  const auto m = lut_formats::read_manifest(dir);
+  out << dir.string() << ": valid (" << m.tables.size() << (m.tables.size() == 1 ? " table" : " tables")
+      << ")\n";
+}
+
+}  // namespace skylut::cli

@@ -1,0 +1,166 @@
+// `skylut eval`: reference values as JSON lines (one object per geometry). The field names are
+// a public contract (docs/cli.md); add fields, never rename.
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "skylut/cli/cli_commands.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut/atmosphere/number_text.hpp"
+
+namespace skylut::cli {
+namespace {
+
+nlohmann::ordered_json rgb(const atmosphere::Rgb& v) { return {v[0], v[1], v[2]}; }
+
+nlohmann::ordered_json to_json(const reference::Geometry& g, const reference::SkySample& s) {
+  nlohmann::ordered_json j;
+  j["altitude_m"] = g.altitude_m;
+  j["view_zenith_deg"] = g.view_zenith_deg;
+  j["sun_zenith_deg"] = g.sun_zenith_deg;
+  j["azimuth_deg"] = g.azimuth_deg;
+  j["hits_ground"] = s.hits_ground;
+  j["transmittance"] = rgb(s.transmittance);
+  j["rayleigh"] = rgb(s.rayleigh);
+  j["mie"] = rgb(s.mie);
+  j["radiance"] = rgb(s.radiance);
+  j["error_estimate"] = s.error_estimate;
+  j["misses_atmosphere"] = s.misses_atmosphere;
+  j["altitude_clamped"] = s.altitude_clamped;
+  j["converged"] = s.converged;
+  j["evaluations"] = s.evaluations;
+  return j;
+}
+
+// Largest relative difference over channels; a channel whose reference is 0 counts 0 if the
+// table agrees and 1 (100 %) if it does not.
+double max_rel_error(const atmosphere::Rgb& got, const atmosphere::Rgb& want) {
+  double e = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    if (want[c] != 0.0) e = std::max(e, std::abs(got[c] - want[c]) / std::abs(want[c]));
+    else if (got[c] != 0.0) e = std::max(e, 1.0);
+  }
+  return e;
+}
+
+void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, const runtime_cpp::SampledSky& s,
+                    const runtime_cpp::CpuSampler& sampler) {
+  if (sampler.has_transmittance()) {
+    j["lut_transmittance"] = rgb(s.transmittance);
+    j["lut_transmittance_rel_error"] = max_rel_error(s.transmittance, ref.transmittance);
+  }
+  if (sampler.has_scattering()) {
+    j["lut_rayleigh"] = rgb(s.rayleigh);
+    j["lut_mie"] = rgb(s.mie);
+    j["lut_radiance"] = rgb(s.radiance);
+    // Against the components the table holds (a profile may leave one out, docs/profiles.md).
+    const lut_formats::TableMetadata& m = *sampler.scattering_metadata();
+    atmosphere::Rgb want{};
+    for (int c = 0; c < 3; ++c) want[c] = (m.rayleigh ? ref.rayleigh[c] : 0.0) + (m.mie ? ref.mie[c] : 0.0);
+    j["lut_rel_error"] = max_rel_error(s.radiance, want);
+    std::vector<std::string> notes;
+    if (s.altitude_outside_domain)
+      notes.push_back("altitude outside the table's domain [" + atmosphere::number_text(m.altitude_min_m) + ", " +
+                      atmosphere::number_text(m.altitude_top_m()) + "] m: clamped");
+    if (s.sun_outside_domain)
+      notes.push_back("sun zenith outside the table's domain [" + atmosphere::number_text(m.sun_zenith_min_deg) +
+                      ", " + atmosphere::number_text(m.sun_zenith_max_deg) + "] deg: clamped");
+    if (s.shadow_exit_outside_domain)
+      notes.push_back("the shadow's exit lies outside the table's domain: clamped");
+    if (s.sun_below_table)
+      notes.push_back("sun below skylut:mu_s_min (the top's horizon): camera in the planet's shadow, shadow-exit lookup");
+    if (!m.rayleigh || !m.mie)
+      notes.push_back(std::string("table holds ") + m.components() + " only: lut_rel_error against that component");
+    if (!notes.empty()) {
+      std::string text;
+      for (const auto& n : notes) text += (text.empty() ? "" : "; ") + n;
+      j["lut_note"] = text;
+    }
+  }
+}
+
+}  // namespace
+
+atmosphere::Atmosphere eval_atmosphere(const EvalOptions& options) {
+  if (options.lut_dir.empty() || !options.atmosphere.preset.empty() ||
+      !options.atmosphere.file.empty())
+    return load_atmosphere(options.atmosphere);
+  const auto m = lut_formats::read_manifest(options.lut_dir);
+  return atmosphere::parse_atmosphere_json(m.atmosphere_json, (options.lut_dir / lut_formats::kManifestFile).string());
+}
+
+void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
+  // With --lut and no atmosphere flag, the tables' own atmosphere is the one evaluated.
+  const atmosphere::Atmosphere atmosphere = eval_atmosphere(options);
+  std::optional<runtime_cpp::CpuSampler> sampler;
+  if (!options.lut_dir.empty()) {
+    sampler = runtime_cpp::CpuSampler::load(options.lut_dir);
+    if (atmosphere::atmosphere_to_json(sampler->atmosphere()) != atmosphere::atmosphere_to_json(atmosphere))
+      throw InputError(options.lut_dir.string() + " was baked for another atmosphere than the "
+                       "one given; drop --preset/--atmosphere to use the tables' own");
+  }
+  std::vector<reference::Geometry> geometries;
+  if (!options.input_csv.empty()) {
+    if (options.geometry) throw InputError("give either --input or the geometry flags, not both");
+    geometries = read_geometry_csv(options.input_csv);
+  } else if (options.geometry) {
+    try {
+      reference::validate_geometry(*options.geometry);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    geometries.push_back(*options.geometry);
+  } else {
+    throw InputError("no geometry given: use --altitude, --view-zenith, --sun-zenith, "
+                     "--azimuth, or --input FILE.csv");
+  }
+  reference::ReferenceOptions ref_options;
+  ref_options.tolerance = options.tolerance;
+  std::unique_ptr<reference::ReferenceIntegrator> integrator;
+  try {
+    integrator = std::make_unique<reference::ReferenceIntegrator>(atmosphere, ref_options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+
+  std::function<void(std::size_t, std::size_t)> progress;
+  if (!options.quiet && geometries.size() > 1) {
+    progress = [&err](std::size_t done, std::size_t total) {
+      err << "eval: " << done << "/" << total << " geometries (" << (100 * done / total)
+          << " %)\n"
+          << std::flush;
+    };
+  }
+  const auto samples = reference::evaluate_batch(*integrator, geometries, options.threads, progress);
+  // All work is done before the first byte goes out: a failure leaves no partial output.
+  std::string text;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    auto j = to_json(geometries[i], samples[i]);
+    if (sampler) {
+      const reference::Geometry& g = geometries[i];
+      add_lut_fields(j, samples[i],
+                     sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg),
+                     *sampler);
+    }
+    text += j.dump();
+    text += '\n';
+  }
+  out << text << std::flush;
+}
+
+void run_presets(std::ostream& out) {
+  for (const auto& name : atmosphere::preset_names()) out << name << '\n';
+}
+
+void run_preset(const std::string& name, std::ostream& out) {
+  const std::string& text = atmosphere::preset_json(name);
+  out << text;
+  if (!text.empty() && text.back() != '\n') out << '\n';
+}
+
+}  // namespace skylut::cli
