@@ -212,3 +212,10 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake")
+
+# The docs against the code's table versions and against references a reader cannot follow
+# (scripts/check_docs.sh), and the check's own behaviour on made-up repositories.
+add_test(NAME docs.check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_docs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.check PROPERTIES LABELS unit)
+add_test(NAME docs.check_selftest COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs_check_selftest.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.check_selftest PROPERTIES LABELS unit)
