@@ -1,0 +1,14 @@
+#include "skylut/accuracy/median.hpp"
+
+#include <algorithm>
+
+namespace skylut::accuracy {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace skylut::accuracy
