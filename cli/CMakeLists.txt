@@ -12,7 +12,7 @@ target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
   PUBLIC skylut_reference skylut_atmosphere skylut_lut_formats skylut_generator skylut_version
          skylut_render
-  PRIVATE nlohmann_json::nlohmann_json skylut_compile_options skylut_benchsuite)
+  PRIVATE skylut_accuracy nlohmann_json::nlohmann_json skylut_compile_options skylut_benchsuite)
 
 # The one executable: argument parsing only.
 add_executable(skylut src/main.cpp)

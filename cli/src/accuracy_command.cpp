@@ -6,9 +6,14 @@
 #include <numbers>
 #include <optional>
 #include <ostream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "skylut/accuracy/error_statistics.hpp"
+#include "skylut/accuracy/relative_error.hpp"
+#include "skylut/accuracy/splits.hpp"
+#include "skylut/accuracy/statistics_json.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/cpu_sampler.hpp"
 #include "skylut/geometry_set.hpp"
@@ -16,42 +21,15 @@
 namespace skylut::cli {
 namespace {
 
-struct Stat {
-  std::vector<double> errors;
-  std::vector<std::pair<double, std::size_t>> ranked;  // (error, geometry index), for --worst
-  double max = -1.0;
-  Geometry where{};
-  void add(double e, const Geometry& g, std::size_t index) {
-    errors.push_back(e);
-    ranked.emplace_back(e, index);
-    if (e > max) {
-      max = e;
-      where = g;
-    }
-  }
-  double quantile(double q) {
-    if (errors.empty()) return 0.0;
-    const double n = static_cast<double>(errors.size());
-    const auto k = static_cast<std::size_t>(std::min(n - 1.0, q * n));
-    std::nth_element(errors.begin(), errors.begin() + k, errors.end());
-    return errors[k];
-  }
-  nlohmann::ordered_json json() {
-    nlohmann::ordered_json j;
-    j["count"] = errors.size();
-    j["median"] = quantile(0.5);
-    j["p99"] = quantile(0.99);
-    j["max"] = std::max(max, 0.0);
-    j["max_at"] = {{"altitude_m", where.altitude_m}, {"view_zenith_deg", where.view_zenith_deg},
-                   {"sun_zenith_deg", where.sun_zenith_deg}, {"azimuth_deg", where.azimuth_deg}};
-    return j;
-  }
+// Thrown after the report is printed when some sampled or reference value was NaN or Inf:
+// main turns it into "skylut: failed: ..." and exit 1 (kExitFailure, docs/cli.md).
+class NonFiniteValues : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
-double rel(double got, double want, double floor) {
-  const double scale = std::max(std::abs(want), floor);
-  if (scale == 0.0) return got == 0.0 ? 0.0 : 1.0;
-  return std::abs(got - want) / scale;
+bool finite(const Rgb& v) {
+  return accuracy::is_finite(v[0]) && accuracy::is_finite(v[1]) && accuracy::is_finite(v[2]);
 }
 
 }  // namespace
@@ -122,38 +100,41 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   }
   const auto float_refs = sampler.has_transmittance() ? evaluate_batch(ref, float_set, c.threads)
                                                       : std::vector<SkySample>{};
-  Stat transmittance, transmittance_float, day, all;
+  // Radiance against the components the table holds, the floor from the full noon sky.
+  accuracy::SkyErrorSplits sky(noon.radiance);
+  accuracy::ErrorAccumulator transmittance_float;
   std::vector<lut::SampledSky> samples(set.size());
   double ref_error = 0.0;
+  std::size_t non_finite = 0;  // geometries with a NaN or Inf among the values compared
+  std::optional<std::size_t> first_non_finite;
   for (std::size_t i = 0; i < set.size(); ++i) {
     const Geometry& g = set[i];
     const SkySample& r = refs[i];
     ref_error = std::max(ref_error, r.error_estimate);
     const auto s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
     samples[i] = s;
+    bool finite_here = true;
     if (sampler.has_transmittance()) {
-      double e = 0.0;
-      for (int ch = 0; ch < 3; ++ch) e = std::max(e, rel(s.transmittance[ch], r.transmittance[ch], 0.0));
-      transmittance.add(e, g, i);
-      double e_f = 0.0;
-      for (int ch = 0; ch < 3; ++ch) e_f = std::max(e_f, rel(s.transmittance[ch], float_refs[i].transmittance[ch], 0.0));
-      transmittance_float.add(e_f, g, i);
+      sky.add_transmittance(g, i, s.transmittance, r.transmittance);
+      transmittance_float.add(accuracy::transmittance_error(s.transmittance, float_refs[i].transmittance), g, i);
+      finite_here = finite_here && finite(s.transmittance) && finite(r.transmittance) &&
+                    finite(float_refs[i].transmittance);
     }
     if (sampler.has_scattering()) {
-      double e_day = 0.0, e_all = 0.0;
-      bool lit = false;
-      for (int ch = 0; ch < 3; ++ch) {
-        const double want = held(r, ch);
-        if (want > 0.0) {
-          lit = true;
-          e_day = std::max(e_day, rel(s.radiance[ch], want, 0.0));
-        }
-        e_all = std::max(e_all, rel(s.radiance[ch], want, 1e-4 * noon.radiance[ch]));
-      }
-      if (g.sun_zenith_deg <= 90.0 && lit) day.add(e_day, g, i);
-      all.add(e_all, g, i);
+      const Rgb want{held(r, 0), held(r, 1), held(r, 2)};
+      sky.add_radiance(g, i, s.radiance, want);
+      finite_here = finite_here && finite(s.radiance) && finite(want);
+    }
+    if (!finite_here) {
+      ++non_finite;
+      if (!first_non_finite) first_non_finite = i;
     }
   }
+  const accuracy::ErrorStatistics transmittance = sky.transmittance().statistics();
+  const accuracy::ErrorStatistics transmittance_at_float = transmittance_float.statistics();
+  const accuracy::ErrorStatistics day = sky.sun_up().statistics();
+  const accuracy::ErrorStatistics all = sky.all_suns().statistics();
+  const accuracy::ErrorStatistics twilight = sky.twilight().statistics();
 
   nlohmann::ordered_json j;
   j["lut"] = c.lut_dir.string();
@@ -162,53 +143,71 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   j["reference_tolerance"] = c.tolerance;
   j["reference_max_error_estimate"] = ref_error;
   if (sampler.has_transmittance()) {
-    j["transmittance"] = transmittance.json();
-    j["transmittance_at_float_inputs"] = transmittance_float.json();
+    j["transmittance"] = accuracy::statistics_json(transmittance);
+    j["transmittance_at_float_inputs"] = accuracy::statistics_json(transmittance_at_float);
   }
   if (sampler.has_scattering()) {
-    j["radiance_sun_above_horizon"] = day.json();
-    j["radiance_all_suns_floor_1e-4_noon"] = all.json();
+    j["radiance_sun_above_horizon"] = accuracy::statistics_json(day);
+    j["radiance_all_suns_floor_1e-4_noon"] = accuracy::statistics_json(all);
+    j["radiance_twilight_sun_zenith_85_100_floor_1e-4_noon"] = accuracy::statistics_json(twilight);
   }
+  j["non_finite"] = non_finite;
+  // After the report (stdout complete, JSON or text): the command fails when any value was
+  // NaN or Inf, naming the first such geometry.
+  auto fail_if_non_finite = [&] {
+    if (!first_non_finite) return;
+    const Geometry& g = set[*first_non_finite];
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%zu of %zu geometries have a NaN or Inf sampled or reference value (counted as infinite "
+                  "errors), the first geometry %zu (%.1f m, view zenith %.4f deg, sun zenith %.2f deg, azimuth "
+                  "%.1f deg)",
+                  non_finite, set.size(), *first_non_finite, g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg,
+                  g.azimuth_deg);
+    throw NonFiniteValues(c.lut_dir.string() + ": " + buf);
+  };
   if (c.json) {
     out << j.dump(2) << '\n';
+    fail_if_non_finite();
     return;
   }
-  auto line = [&](const char* name, const nlohmann::ordered_json& s) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%-40s n=%-6zu median %.3e  p99 %.3e  max %.3e at (%.1f m, %.4f, %.2f, %.1f)\n",
-                  name, s["count"].get<std::size_t>(), s["median"].get<double>(), s["p99"].get<double>(),
-                  s["max"].get<double>(), s["max_at"]["altitude_m"].get<double>(),
-                  s["max_at"]["view_zenith_deg"].get<double>(), s["max_at"]["sun_zenith_deg"].get<double>(),
-                  s["max_at"]["azimuth_deg"].get<double>());
+  auto line = [&](const char* name, const accuracy::ErrorStatistics& s) {
+    char buf[320];
+    const Geometry& g = s.max_at;
+    std::snprintf(buf, sizeof buf, "%-40s n=%-6zu median %.3e  p99 %.3e  max %.3e at (%.1f m, %.4f, %.2f, %.1f)",
+                  name, s.count, s.median, s.p99, s.max, g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg,
+                  g.azimuth_deg);
     out << buf;
+    if (s.non_finite > 0) out << "  non-finite " << s.non_finite;
+    out << '\n';
   };
   out << "relative error of " << c.lut_dir.string() << " against the reference (tolerance "
       << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries, altitudes ["
       << h0 << ", " << h1 << "] m, sun zeniths [" << s0 << ", " << s1 << "] deg:\n";
   if (sampler.has_transmittance()) {
-    line("transmittance", j["transmittance"]);
-    line("transmittance, reference at float inputs", j["transmittance_at_float_inputs"]);
+    line("transmittance", transmittance);
+    line("transmittance, reference at float inputs", transmittance_at_float);
   }
   if (sampler.has_scattering()) {
-    line("radiance, sun above the horizon", j["radiance_sun_above_horizon"]);
-    line("radiance, all suns, floor 1e-4 x noon", j["radiance_all_suns_floor_1e-4_noon"]);
+    line("radiance, sun above the horizon", day);
+    line("radiance, all suns, floor 1e-4 x noon", all);
+    line("radiance, twilight (sun 85-100 deg), floor", twilight);
   }
   // --worst N: the geometries behind each maximum, with the sampled and reference values
   // in the channel with the largest error.
-  auto worst = [&](const char* name, Stat& stat, bool radiance) {
+  auto worst = [&](const char* name, const accuracy::ErrorAccumulator& stat, bool radiance) {
     if (c.worst == 0) return;
-    const std::size_t n = std::min(c.worst, stat.ranked.size());
-    std::partial_sort(stat.ranked.begin(), stat.ranked.begin() + static_cast<std::ptrdiff_t>(n),
-                      stat.ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    out << "worst " << n << ", " << name << ": error  altitude_m  view_zenith  sun_zenith  azimuth  sampled  reference  channel\n";
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto [e, i] = stat.ranked[k];
+    const std::vector<accuracy::RankedError> ranked = stat.worst(c.worst);
+    out << "worst " << ranked.size() << ", " << name
+        << ": error  altitude_m  view_zenith  sun_zenith  azimuth  sampled  reference  channel\n";
+    for (const accuracy::RankedError& worst_one : ranked) {
+      const std::size_t i = worst_one.index;
       const Geometry& g = set[i];
       int ch = 0;  // the channel with the largest error
       double e_ch = -1.0;
       for (int k3 = 0; k3 < 3; ++k3) {
-        const double e_k = radiance ? rel(samples[i].radiance[k3], held(refs[i], k3), 1e-4 * noon.radiance[k3])
-                                    : rel(samples[i].transmittance[k3], refs[i].transmittance[k3], 0.0);
+        const double e_k = radiance ? accuracy::relative_error(samples[i].radiance[k3], held(refs[i], k3), sky.floor()[k3])
+                                    : accuracy::relative_error(samples[i].transmittance[k3], refs[i].transmittance[k3], 0.0);
         if (e_k > e_ch) {
           e_ch = e_k;
           ch = k3;
@@ -217,13 +216,14 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
       const double got = radiance ? samples[i].radiance[ch] : samples[i].transmittance[ch];
       const double want = radiance ? held(refs[i], ch) : refs[i].transmittance[ch];
       char buf[256];
-      std::snprintf(buf, sizeof buf, "  %.3e  %9.1f  %9.4f  %7.3f  %6.1f  %.4e  %.4e  %d\n", e, g.altitude_m,
-                    g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg, got, want, ch);
+      std::snprintf(buf, sizeof buf, "  %.3e  %9.1f  %9.4f  %7.3f  %6.1f  %.4e  %.4e  %d\n", worst_one.error,
+                    g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg, got, want, ch);
       out << buf;
     }
   };
-  if (sampler.has_transmittance()) worst("transmittance", transmittance, false);
-  if (sampler.has_scattering()) worst("radiance, all suns", all, true);
+  if (sampler.has_transmittance()) worst("transmittance", sky.transmittance(), false);
+  if (sampler.has_scattering()) worst("radiance, all suns", sky.all_suns(), true);
+  fail_if_non_finite();
 }
 
 }  // namespace skylut::cli
