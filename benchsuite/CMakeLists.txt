@@ -8,6 +8,6 @@ add_library(skylut_benchsuite
   src/profile_bench.cpp)
 target_include_directories(skylut_benchsuite PUBLIC include)
 target_link_libraries(skylut_benchsuite
-  PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_lut_formats
+  PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_lut_formats skylut_accuracy
   PRIVATE skylut_render skylut_vulkan skylut_version nlohmann_json::nlohmann_json OpenSSL::Crypto
           skylut_compile_options)

@@ -6,46 +6,12 @@
 #include <limits>
 #include <map>
 
+#include "skylut/accuracy/error_statistics.hpp"
+#include "skylut/accuracy/splits.hpp"
 #include "skylut/bench_suite.hpp"
 
 namespace skylut::bench {
 namespace {
-
-struct Collect {
-  std::vector<double> errors;
-  double max = -1;
-  Geometry where{};
-  void add(double e, const Geometry& g) {
-    errors.push_back(e);
-    if (e > max) {
-      max = e;
-      where = g;
-    }
-  }
-  double quantile(double q) {
-    if (errors.empty()) return 0.0;
-    const double n = static_cast<double>(errors.size());
-    const auto k = static_cast<std::size_t>(std::min(n - 1.0, std::floor(q * n)));
-    std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(k), errors.end());
-    return errors[k];
-  }
-  ErrorStats stats() {
-    ErrorStats s;
-    s.count = errors.size();
-    s.median = quantile(0.5);
-    s.p99 = quantile(0.99);
-    s.max = std::max(max, 0.0);
-    s.max_at = where;
-    return s;
-  }
-};
-
-// |got - want| / max(|want|, floor); a zero scale counts 0 if got is 0 too, else 1 (docs/cli.md).
-double rel(double got, double want, double floor) {
-  const double scale = std::max(std::abs(want), floor);
-  if (scale == 0.0) return got == 0.0 ? 0.0 : 1.0;
-  return std::abs(got - want) / scale;
-}
 
 bool is_table(const Result& r) { return r.config.tables; }
 
@@ -112,7 +78,7 @@ GrowthFit fit_growth(const std::vector<GrowthPoint>& pts) {
   std::sort(per_unit.begin(), per_unit.end());
   f.ns_per_unit_min = per_unit.front();
   f.ns_per_unit_max = per_unit.back();
-  f.ns_per_unit_median = per_unit[per_unit.size() / 2];
+  f.ns_per_unit_median = accuracy::quantile(per_unit, 0.5);  // rank floor(n / 2), as the error medians
   std::array<double, 3> c{};
   double r2 = 0;
   std::vector<std::array<double, 2>> work;
@@ -197,27 +163,19 @@ Knee find_knee(std::vector<std::pair<double, double>> xy, std::vector<std::strin
 
 SkyErrors sky_errors(const std::vector<Geometry>& set, const std::vector<SkySample>& reference, const SkySample& noon,
                      const std::vector<RuntimeValue>& values) {
-  Collect day, all, transmittance;
+  accuracy::SkyErrorSplits splits(noon.radiance);
   for (std::size_t i = 0; i < set.size() && i < values.size(); ++i) {
-    const Geometry& g = set[i];
-    const SkySample& r = reference[i];
-    const RuntimeValue& v = values[i];
-    double e_day = 0, e_all = 0, e_t = 0;
-    bool lit = false;
-    for (std::size_t c = 0; c < 3; ++c) {
-      const int ch = static_cast<int>(c);
-      if (r.radiance[ch] > 0.0) {
-        lit = true;
-        e_day = std::max(e_day, rel(v.radiance[c], r.radiance[ch], 0.0));
-      }
-      e_all = std::max(e_all, rel(v.radiance[c], r.radiance[ch], 1e-4 * noon.radiance[ch]));
-      e_t = std::max(e_t, rel(v.transmittance[c], r.transmittance[ch], 0.0));
-    }
-    if (g.sun_zenith_deg <= 90.0 && lit) day.add(e_day, g);
-    all.add(e_all, g);
-    transmittance.add(e_t, g);
+    splits.add_radiance(set[i], i, values[i].radiance, reference[i].radiance);
+    splits.add_transmittance(set[i], i, values[i].transmittance, reference[i].transmittance);
   }
-  return {day.stats(), all.stats(), transmittance.stats()};
+  return {splits.sun_up().statistics(), splits.all_suns().statistics(), splits.transmittance().statistics()};
+}
+
+std::string non_finite_note(const SkyErrors& errors) {
+  const std::size_t radiance = errors.all_suns.non_finite, transmittance = errors.transmittance.non_finite;
+  if (radiance == 0 && transmittance == 0) return "";
+  return "NaN or Inf in " + std::to_string(radiance) + " radiance and " + std::to_string(transmittance) +
+         " transmittance values (infinite errors)";
 }
 
 Analysis analyse(const std::vector<Result>& results) {

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "skylut/accuracy/median.hpp"
+#include "skylut/accuracy/statistics_json.hpp"
 #include "skylut/engine_tables.hpp"
 #include "skylut/geometry_set.hpp"
 #include "skylut/gpu_sky.hpp"
@@ -32,12 +34,6 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // A timed dispatch of at least this many rays (the set repeated), so that fixed per-dispatch
 // costs do not count as per-pixel costs (as run_sweep: ~200,000 rays, a 640 x 320 frame).
 constexpr std::size_t kTimedRays = 200000;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::uint64_t table_bytes(const BakedTables& b) {
   std::uint64_t bytes = 0;
@@ -86,12 +82,6 @@ std::vector<SkySample> held(const std::vector<SkySample>& ref, bool rayleigh, bo
   for (SkySample& s : out)
     for (int c = 0; c < 3; ++c) s.radiance[c] = (rayleigh ? s.rayleigh[c] : 0.0) + (mie ? s.mie[c] : 0.0);
   return out;
-}
-
-Json stats_json(const ErrorStats& s) {
-  return Json{{"count", s.count}, {"median", s.median}, {"p99", s.p99}, {"max", s.max},
-              {"max_at", {{"altitude_m", s.max_at.altitude_m}, {"view_zenith_deg", s.max_at.view_zenith_deg},
-                          {"sun_zenith_deg", s.max_at.sun_zenith_deg}, {"azimuth_deg", s.max_at.azimuth_deg}}}};
 }
 
 std::string pct(double v) {
@@ -272,8 +262,8 @@ ProfileBench run_profile_bench(const Atmosphere& atmosphere, const SweepOptions&
   }
   for (const Timed& t : timed) {
     const double rays = static_cast<double>(t.ref->timed.size());
-    out.rows[t.row].ns_per_pixel = median(t.ms) * 1e6 / rays;
-    out.rows[t.row].full_ns_per_pixel = median(t.full_ms) * 1e6 / rays;
+    out.rows[t.row].ns_per_pixel = accuracy::median(t.ms) * 1e6 / rays;
+    out.rows[t.row].full_ns_per_pixel = accuracy::median(t.full_ms) * 1e6 / rays;
   }
   info.reference_s = ref_s;
   info.wall_s = seconds_since(t0);
@@ -299,13 +289,13 @@ std::string profiles_json(const ProfileBench& b) {
       j["rel_err_median"] = r.sun_up.median;
       j["rel_err_p99"] = r.sun_up.p99;
       j["rel_err_max"] = r.sun_up.max;
-      j["sun_up"] = stats_json(r.sun_up);
-      j["all_suns_floor_1e-4_noon"] = stats_json(r.all_suns);
-      j["transmittance"] = stats_json(r.transmittance);
+      j["sun_up"] = accuracy::statistics_json(r.sun_up);
+      j["all_suns_floor_1e-4_noon"] = accuracy::statistics_json(r.all_suns);
+      j["transmittance"] = accuracy::statistics_json(r.transmittance);
     }
-    j["full_sun_up"] = stats_json(r.full_sun_up);
-    j["full_all_suns_floor_1e-4_noon"] = stats_json(r.full_all_suns);
-    j["full_transmittance"] = stats_json(r.full_transmittance);
+    j["full_sun_up"] = accuracy::statistics_json(r.full_sun_up);
+    j["full_all_suns_floor_1e-4_noon"] = accuracy::statistics_json(r.full_all_suns);
+    j["full_transmittance"] = accuracy::statistics_json(r.full_transmittance);
     rows.push_back(j);
   }
   Json j;

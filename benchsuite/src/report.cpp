@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "skylut/accuracy/error_statistics.hpp"
+#include "skylut/accuracy/statistics_json.hpp"
 #include "skylut/bench_suite.hpp"
 
 namespace skylut::bench {
@@ -117,20 +119,25 @@ Json row_json(const Result& r, const Analysis& a) {
   j["rays_per_dispatch"] = r.rays_per_dispatch;
   j["dispatches"] = r.dispatches;
   j["cost_clock"] = r.cost_clock;
+  // An infinite error (a NaN or Inf value) is null in JSON, an empty cell in the CSV; the
+  // *_non_finite counts say how many geometries made it so.
   const ErrorStats& d = r.errors.sun_up;
   j["rel_err_count"] = d.count;
-  j["rel_err_median"] = d.median;
-  j["rel_err_p99"] = d.p99;
-  j["rel_err_max"] = d.max;
+  j["rel_err_median"] = accuracy::number_or_null(d.median);
+  j["rel_err_p99"] = accuracy::number_or_null(d.p99);
+  j["rel_err_max"] = accuracy::number_or_null(d.max);
   j["rel_err_max_at"] = geometry_json(d.max_at);
-  j["all_suns_median"] = r.errors.all_suns.median;
-  j["all_suns_p99"] = r.errors.all_suns.p99;
-  j["all_suns_max"] = r.errors.all_suns.max;
+  j["all_suns_median"] = accuracy::number_or_null(r.errors.all_suns.median);
+  j["all_suns_p99"] = accuracy::number_or_null(r.errors.all_suns.p99);
+  j["all_suns_max"] = accuracy::number_or_null(r.errors.all_suns.max);
   j["all_suns_max_at"] = geometry_json(r.errors.all_suns.max_at);
-  j["transmittance_median"] = r.errors.transmittance.median;
-  j["transmittance_p99"] = r.errors.transmittance.p99;
-  j["transmittance_max"] = r.errors.transmittance.max;
+  j["transmittance_median"] = accuracy::number_or_null(r.errors.transmittance.median);
+  j["transmittance_p99"] = accuracy::number_or_null(r.errors.transmittance.p99);
+  j["transmittance_max"] = accuracy::number_or_null(r.errors.transmittance.max);
   j["transmittance_max_at"] = geometry_json(r.errors.transmittance.max_at);
+  j["rel_err_non_finite"] = d.non_finite;
+  j["all_suns_non_finite"] = r.errors.all_suns.non_finite;
+  j["transmittance_non_finite"] = r.errors.transmittance.non_finite;
   j["pareto"] = std::find(a.pareto.begin(), a.pareto.end(), r.key()) != a.pareto.end();
   if (!c.tables) {
     Json dom = nullptr;
@@ -408,8 +415,7 @@ double median_spread(const std::vector<Result>& results) {
   for (const Result& r : results)
     if (r.ns_per_pixel_min > 0) v.push_back(r.ns_per_pixel_max / r.ns_per_pixel_min);
   if (v.empty()) return 1.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  return accuracy::quantile(v, 0.5);  // rank floor(n / 2), as the error medians
 }
 
 std::string run_subtitle(const RunInfo& info) {
@@ -440,6 +446,9 @@ std::string results_csv(const std::vector<Result>& results, const Analysis& anal
   for (const char* c : {"rel_err_max_altitude_m", "rel_err_max_view_zenith_deg", "rel_err_max_sun_zenith_deg",
                         "rel_err_max_azimuth_deg"})
     out += std::string(",") + c;
+  // Last, so that the columns before keep their places.
+  const char* non_finite_columns[] = {"rel_err_non_finite", "all_suns_non_finite", "transmittance_non_finite"};
+  for (const char* c : non_finite_columns) out += std::string(",") + c;
   out += "\n";
   for (const Result& r : results) {
     const Json j = row_json(r, analysis);
@@ -460,6 +469,7 @@ std::string results_csv(const std::vector<Result>& results, const Analysis& anal
     }
     const Geometry& g = r.errors.sun_up.max_at;
     for (double v : {g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg}) line += "," + Json(v).dump();
+    for (const char* c : non_finite_columns) line += "," + j[c].dump();
     out += line + "\n";
   }
   return out;
@@ -743,7 +753,9 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
     const bool on_front = std::find(a.pareto.begin(), a.pareto.end(), r.key()) != a.pareto.end();
     const bool is_def = r.config.id == "default";
     const std::string b = is_def ? "**" : "";
-    m << "| " << r.method << " | " << b << "`" << r.config.id << "`" << b << " " << r.config.label << " | "
+    const std::string note = non_finite_note(r.errors);
+    m << "| " << r.method << " | " << b << "`" << r.config.id << "`" << b << " " << r.config.label
+      << (note.empty() ? "" : " **" + note + "**") << " | "
       << (r.config.tables ? mib(r.table_bytes) : "—") << " | "
       << (r.config.tables ? fmt("%.3f", r.bake_kernel_s) : "—") << " | "
       << (r.config.tables ? fmt("%.3f", r.bake_wall_s) : "—") << " | " << thousands(r.ns_per_pixel) << " | "

@@ -16,6 +16,7 @@
 
 #include <openssl/evp.h>
 
+#include "skylut/accuracy/median.hpp"
 #include "skylut/bench_suite.hpp"
 #include "skylut/engine_tables.hpp"
 #include "skylut/geometry_set.hpp"
@@ -237,20 +238,14 @@ struct Job {
   std::vector<double> ms;  // one per round
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::string result_line(const std::string& where, const Result& r, bool with_cost) {
   char line[320];
   std::snprintf(line, sizeof line, "%s %s: %s%ssun-up median %s p99 %s max %s", where.c_str(), r.method.c_str(),
                 with_cost ? std::to_string(static_cast<long long>(std::llround(r.ns_per_pixel))).c_str() : "",
                 with_cost ? " ns/pixel, " : "", percent(r.errors.sun_up.median).c_str(),
                 percent(r.errors.sun_up.p99).c_str(), percent(r.errors.sun_up.max).c_str());
-  return line;
+  const std::string note = non_finite_note(r.errors);
+  return note.empty() ? std::string(line) : std::string(line) + ", " + note;
 }
 
 }  // namespace
@@ -428,7 +423,7 @@ Sweep run_sweep(const Atmosphere& atmosphere, const SweepOptions& o) {
     const Job& j = jobs[n];
     Result& r = sweep.results[j.row];
     const double rays = static_cast<double>(repeated[j.copies].size());
-    r.ns_per_pixel = median(j.ms) * 1e6 / rays;
+    r.ns_per_pixel = accuracy::median(j.ms) * 1e6 / rays;
     r.ns_per_pixel_min = *std::min_element(j.ms.begin(), j.ms.end()) * 1e6 / rays;
     r.ns_per_pixel_max = *std::max_element(j.ms.begin(), j.ms.end()) * 1e6 / rays;
     r.rays_per_dispatch = repeated[j.copies].size();

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "skylut/accuracy/error_statistics.hpp"
 #include "skylut/atmosphere.hpp"
 #include "skylut/generator.hpp"
 #include "skylut/reference.hpp"
@@ -56,16 +57,15 @@ std::vector<Config> select_configs(const std::string& ids);
 
 // --- results -------------------------------------------------------------------------------
 
-struct ErrorStats {
-  std::size_t count = 0;
-  double median = 0, p99 = 0, max = 0;  // rank min(n - 1, floor(q n)) of the sorted errors
-  Geometry max_at{};
-};
+// count, median, p99, max (rank min(n - 1, floor(q n)) of the sorted errors), max_at and
+// non_finite (geometries with a NaN or Inf value, each an infinite error): skylut::accuracy's.
+using ErrorStats = accuracy::ErrorStatistics;
 
 // Sky radiance (sun up, all suns with the floor) and transmittance errors of `values` (the
 // runtime's radiance and transmittance per geometry) against `reference`, by the rules of
-// docs/accuracy.md: max over channels; sun up: sun zenith <= 90 deg and some channel lit;
-// all suns: relative to max(reference, 1e-4 x noon).
+// docs/accuracy.md (skylut/accuracy/splits.hpp): max over channels; sun up: sun zenith <= 90
+// deg and some channel lit; all suns: relative to max(reference, 1e-4 x noon); a NaN or Inf
+// counts as an infinite error.
 struct SkyErrors {
   ErrorStats sun_up, all_suns, transmittance;
 };
@@ -74,6 +74,10 @@ struct RuntimeValue {
 };
 SkyErrors sky_errors(const std::vector<Geometry>& set, const std::vector<SkySample>& reference,
                      const SkySample& noon, const std::vector<RuntimeValue>& values);
+// "" when every value was finite, else what marks the row in the progress line and the
+// Markdown table: "NaN or Inf in 3 radiance and 1 transmittance values (infinite errors)",
+// counting geometries (all suns: every geometry's radiance).
+std::string non_finite_note(const SkyErrors& errors);
 
 struct Result {
   std::string method;  // "lut", "lut-manual", "raymarch"
