@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include "skylut/accuracy/error_statistics.hpp"
+#include "skylut/accuracy/relative_error.hpp"
+#include "skylut/accuracy/splits.hpp"
 
 namespace skylut::render {
 namespace {
@@ -37,11 +40,6 @@ Timing evaluate_into(gpu::GpuSky& sky, const Camera& camera, const Sun& sun, con
     if (run.timing.gpu_ms.empty()) t.has_gpu_time = false;
   }
   return t;
-}
-
-double rank(const std::vector<double>& sorted, double q) {
-  const auto n = sorted.size();
-  return sorted[std::min(n - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(n))))];
 }
 
 }  // namespace
@@ -80,7 +78,15 @@ Comparison compare_with_reference(const ReferenceIntegrator& reference, const Ca
   // all live at once.
   const FloatImage& sky_image = rendered.sky();
   const std::size_t total = rendered.rays.size();
-  std::vector<double> errors(total);
+  // The floor kErrorFloorOfNoon x noon per channel (skylut/accuracy/splits.hpp's).
+  const Rgb floor = accuracy::noon_floor(c.noon_radiance);
+  auto held = [&](const SkySample& r) -> Rgb {
+    return {(rayleigh ? r.rayleigh[0] : 0.0) + (mie ? r.mie[0] : 0.0),
+            (rayleigh ? r.rayleigh[1] : 0.0) + (mie ? r.mie[1] : 0.0),
+            (rayleigh ? r.rayleigh[2] : 0.0) + (mie ? r.mie[2] : 0.0)};
+  };
+  accuracy::ErrorAccumulator errors;
+  errors.reserve(total);
   std::vector<Geometry> geometries;
   for (std::size_t begin = 0; begin < total; begin += kChunkQueries) {
     const std::size_t end = std::min(total, begin + kChunkQueries);
@@ -93,34 +99,27 @@ Comparison compare_with_reference(const ReferenceIntegrator& reference, const Ca
       const SkySample& ref = refs[i - begin];
       const PixelRay& ray = rendered.rays[i];
       const float* got = sky_image.at(ray.x_px, ray.y_px);
-      double e = 0.0;
-      for (int ch = 0; ch < 3; ++ch) {
-        const double want = (rayleigh ? ref.rayleigh[ch] : 0.0) + (mie ? ref.mie[ch] : 0.0);
-        const double floor = kErrorFloorOfNoon * c.noon_radiance[ch];
-        // A NaN from the GPU must show as the worst error, not vanish in std::max.
-        const double e_ch = std::isfinite(got[ch]) ? std::abs(got[ch] - want) / std::max(std::abs(want), floor)
-                                                   : std::numeric_limits<double>::infinity();
-        e = std::max(e, e_ch);
-      }
-      errors[i] = e;
+      // A NaN or Inf from the GPU (or the reference) is an infinite error: the worst pixel.
+      const accuracy::GeometryError e = accuracy::floored_error({got[0], got[1], got[2]}, held(ref), floor);
+      errors.add(e, geometries[i - begin], i);
       c.reference_max_error_estimate = std::max(c.reference_max_error_estimate, ref.error_estimate);
       float* p = c.error.at(ray.x_px, ray.y_px);
-      p[0] = static_cast<float>(e);
+      p[0] = static_cast<float>(e.error);
       p[1] = 1.0f;
-      if (i == 0 || e > c.max) {
-        c.max = e;
-        c.max_at = {ray.x_px, ray.y_px, geometries[i - begin], {got[0], got[1], got[2]},
-                    {(rayleigh ? ref.rayleigh[0] : 0.0) + (mie ? ref.mie[0] : 0.0),
-                     (rayleigh ? ref.rayleigh[1] : 0.0) + (mie ? ref.mie[1] : 0.0),
-                     (rayleigh ? ref.rayleigh[2] : 0.0) + (mie ? ref.mie[2] : 0.0)}};
-      }
     }
   }
-  c.count = errors.size();
-  if (!errors.empty()) {
-    std::sort(errors.begin(), errors.end());
-    c.median = rank(errors, 0.5);
-    c.p99 = rank(errors, 0.99);
+  const accuracy::ErrorStatistics s = errors.statistics();
+  c.count = s.count;
+  c.median = s.median;
+  c.p99 = s.p99;
+  c.max = s.max;
+  c.non_finite = s.non_finite;
+  if (s.count > 0) {
+    // The worst ray's values: the rendered pixel, and the reference evaluated there again
+    // (deterministic: the same value evaluate_batch gave).
+    const PixelRay& ray = rendered.rays[s.max_index];
+    const float* got = sky_image.at(ray.x_px, ray.y_px);
+    c.max_at = {ray.x_px, ray.y_px, s.max_at, {got[0], got[1], got[2]}, held(reference.evaluate(s.max_at))};
   }
   return c;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "skylut/accuracy/splits.hpp"
 #include "skylut/camera_rays.hpp"
 #include "skylut/gpu_sky.hpp"
 #include "skylut/image_output.hpp"
@@ -47,6 +48,9 @@ struct Comparison {
   FloatImage error;
   std::size_t count = 0;            // pixels compared
   double median = 0, p99 = 0, max = 0;  // rank min(n - 1, floor(q n)) of the sorted errors
+  // Pixels whose rendered or reference value is NaN or Inf: each an infinite error (so max is
+  // +inf and max_at the first of them).
+  std::size_t non_finite = 0;
   ErrorAt max_at;
   std::array<double, 3> noon_radiance{};  // floor = 1e-4 x this, per channel
   double reference_max_error_estimate = 0.0;
@@ -54,10 +58,10 @@ struct Comparison {
 
 // The floor of the relative error, as a fraction of the reference's noon zenith radiance
 // (ground, view and sun at the zenith): the rule of docs/accuracy.md.
-inline constexpr double kErrorFloorOfNoon = 1e-4;
+inline constexpr double kErrorFloorOfNoon = accuracy::kFloorOfNoon;
 
 // Per pixel: max over channels of |rendered - reference| / max(reference, 1e-4 x noon), on
-// the sky radiance (no sun disc). `progress(done, total)` as evaluate_batch calls it. The
+// the sky radiance (no sun disc), by skylut::accuracy's rules (a NaN or Inf is +inf). `progress(done, total)` as evaluate_batch calls it. The
 // reference holds the components the image shows (`rayleigh`, `mie`: a scene profile's tables
 // may leave one out, docs/profiles.md).
 Comparison compare_with_reference(const ReferenceIntegrator& reference, const Camera& camera, const Sun& sun,
