@@ -15,9 +15,11 @@ target_link_libraries(skylut_unit_tests PRIVATE
   GTest::gtest_main)
 gtest_discover_tests(skylut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# The error statistics behind every accuracy figure (accuracy/): pure C++, no device.
+# The error statistics behind every accuracy figure (accuracy/), and skylut bench's reports of
+# them on made-up results: pure C++, no device.
 add_executable(skylut_accuracy_tests test_accuracy_statistics.cpp)
-target_link_libraries(skylut_accuracy_tests PRIVATE skylut_accuracy skylut_compile_options GTest::gtest_main)
+target_link_libraries(skylut_accuracy_tests PRIVATE skylut_accuracy skylut_benchsuite skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(skylut_accuracy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(skylut_cli_tests test_cli.cpp)

@@ -18,6 +18,7 @@
 #include "skylut/accuracy/relative_error.hpp"
 #include "skylut/accuracy/splits.hpp"
 #include "skylut/accuracy/statistics_json.hpp"
+#include "skylut/bench_suite.hpp"
 
 namespace {
 
@@ -392,6 +393,57 @@ TEST(AccuracyJson, InfiniteValuesAreNullAndCounted) {
   const nlohmann::json back = nlohmann::json::parse(j.dump());
   EXPECT_TRUE(back["max"].is_null());
   EXPECT_EQ(j.dump().find("inf"), std::string::npos);
+}
+
+// --- in skylut bench's reports ------------------------------------------------------------
+
+TEST(AccuracyInBench, ARowWithANaNIsMarkedInEveryReport) {
+  using namespace skylut::bench;
+  const std::vector<Geometry> set = {at_sun(30), at_sun(95, 1.0), at_sun(110, 2.0)};
+  std::vector<SkySample> reference(3);
+  std::vector<RuntimeValue> values(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    reference[i].radiance = {1.0, 1.0, 1.0};
+    reference[i].transmittance = {0.5, 0.5, 0.5};
+    values[i].radiance = {1.5, 1.0, 1.0};  // error 0.5
+    values[i].transmittance = {0.5, 0.5, 0.5};
+  }
+  values[1].radiance[0] = kNaN;  // sun zenith 95 deg: all suns only
+  SkySample noon;
+  noon.radiance = {1.0, 1.0, 1.0};
+  Result r;
+  r.method = "lut";
+  r.config.id = "default";
+  r.config.family = kFamilyDefault;
+  r.errors = sky_errors(set, reference, noon, values);
+  EXPECT_EQ(r.errors.all_suns.non_finite, 1u);
+  EXPECT_EQ(r.errors.all_suns.max, kInf);
+  EXPECT_EQ(r.errors.all_suns.max_at.altitude_m, 1.0);
+  EXPECT_EQ(r.errors.sun_up.non_finite, 0u);
+  EXPECT_EQ(r.errors.sun_up.max, 0.5);
+  EXPECT_EQ(r.errors.transmittance.non_finite, 0u);
+
+  const Analysis a = analyse({r});
+  const nlohmann::json rows = nlohmann::json::parse(results_json({r}, a));
+  EXPECT_EQ(rows[0]["all_suns_non_finite"], 1);
+  EXPECT_EQ(rows[0]["rel_err_non_finite"], 0);
+  EXPECT_EQ(rows[0]["transmittance_non_finite"], 0);
+  EXPECT_TRUE(rows[0]["all_suns_max"].is_null());
+  EXPECT_EQ(rows[0]["rel_err_max"], 0.5);
+
+  // CSV: the counts are the last three columns; an infinite error is an empty cell.
+  const std::string csv = results_csv({r}, a);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  const std::string line = csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
+  EXPECT_TRUE(header.ends_with(",rel_err_non_finite,all_suns_non_finite,transmittance_non_finite")) << header;
+  EXPECT_TRUE(line.ends_with(",0,1,0")) << line;
+  EXPECT_EQ(line.find("null"), std::string::npos) << line;
+
+  const std::string note = non_finite_note(r.errors);
+  EXPECT_EQ(note, "NaN or Inf in 1 radiance and 0 transmittance values (infinite errors)");
+  EXPECT_NE(markdown_section(RunInfo{}, {r}, a, ReportLinks{}).find(note), std::string::npos);
+  r.errors.all_suns.non_finite = 0;
+  EXPECT_EQ(non_finite_note(r.errors), "");
 }
 
 // --- timing median -------------------------------------------------------------------------
