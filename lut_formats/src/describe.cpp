@@ -89,12 +89,20 @@ void indent_lines(std::ostringstream& out, const std::string& text, const std::s
   while (std::getline(in, line)) out << pad << line << "\n";
 }
 
-void table_text(std::ostringstream& out, const Json& t, const std::string& pad) {
+// `directory_atmosphere`: the atmosphere a directory listing printed already; a table whose
+// own agrees (read_manifest checks that every table's does) names it instead of repeating it.
+void table_text(std::ostringstream& out, const Json& t, const std::string& pad,
+                const Json* directory_atmosphere = nullptr) {
   out << pad << t["path"].get<std::string>() << ": skylut " << t["table"].get<std::string>()
       << " table, schema " << t["schema_version"].dump() << "\n";
   for (auto it = t.begin(); it != t.end(); ++it) {
     if (it.key() == "path" || it.key() == "kind") continue;
     if (it.key() == "atmosphere") {
+      if (directory_atmosphere &&
+          detail::same_atmosphere(it.value().dump(), directory_atmosphere->dump())) {
+        out << pad << "  atmosphere         the directory's, above (skylut:atmosphere agrees)\n";
+        continue;
+      }
       out << pad << "  atmosphere:\n";
       indent_lines(out, it.value().dump(2), pad + "    ");
       continue;
@@ -139,7 +147,7 @@ std::string describe_text(const fs::path& path) {
   indent_lines(out, m["atmosphere"].dump(2), "    ");
   for (auto it = d["tables"].begin(); it != d["tables"].end(); ++it) {
     out << "\n";
-    table_text(out, it.value(), "");
+    table_text(out, it.value(), "", &m["atmosphere"]);
   }
   return out.str();
 }
