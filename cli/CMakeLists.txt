@@ -7,7 +7,10 @@ add_library(skylut_cli
   src/bake_command.cpp
   src/accuracy_command.cpp
   src/render_command.cpp
-  src/bench_command.cpp)
+  src/bench_command.cpp
+  src/did_you_mean.cpp
+  src/progress_reporter.cpp
+  src/bake_progress.cpp)
 target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
   PUBLIC skylut_reference skylut_atmosphere skylut_lut_formats skylut_generator skylut_version
@@ -15,7 +18,7 @@ target_link_libraries(skylut_cli
   PRIVATE nlohmann_json::nlohmann_json skylut_compile_options skylut_benchsuite)
 
 # The one executable: argument parsing only.
-add_executable(skylut src/main.cpp)
+add_executable(skylut src/main.cpp src/usage_error.cpp)
 # build/bin/skylut: the path the README and scripts use.
 set_target_properties(skylut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(skylut PRIVATE skylut_cli CLI11::CLI11 skylut_compile_options)

@@ -212,3 +212,9 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake")
+
+# The command line's helpers (suggestions, progress, size and range text) without the
+# executable: label unit.
+add_executable(skylut_cli_helper_tests test_cli_helpers.cpp)
+target_link_libraries(skylut_cli_helper_tests PRIVATE skylut_cli skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_cli_helper_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

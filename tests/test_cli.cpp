@@ -180,11 +180,11 @@ TEST_F(Cli, RejectsMalformedJsonWithLineAndColumn) {
 
 TEST_F(Cli, RejectsBadGeometryAndTolerance) {
   for (const auto& [args, needle] :
-       {std::pair{"--altitude 0 --view-zenith 181 --sun-zenith 0 --azimuth 0", "view_zenith_deg"},
-        std::pair{"--altitude 0 --view-zenith 0 --sun-zenith -5 --azimuth 0", "sun_zenith_deg"},
-        std::pair{"--altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 400", "azimuth_deg"},
+       {std::pair{"--altitude 0 --view-zenith 181 --sun-zenith 0 --azimuth 0", "--view-zenith 181: must be in [0, 180]"},
+        std::pair{"--altitude 0 --view-zenith 0 --sun-zenith -5 --azimuth 0", "--sun-zenith -5: must be in [0, 180]"},
+        std::pair{"--altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 400", "--azimuth 400: must be in [-360, 360]"},
         std::pair{"--altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0 --tolerance 1",
-                  "tolerance"}}) {
+                  "--tolerance 1: must be in [1e-12, 0.1]"}}) {
     const CmdResult r = run(std::string("eval --preset earth ") + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_TRUE(r.out.empty());
@@ -205,7 +205,7 @@ TEST_F(Cli, RejectsBadCsvWithoutPartialOutput) {
   const fs::path bad_range = write("r.csv", header + "0,0,0,0\n0,0,0,0\n0,0,190,0\n");
   for (const auto& [p, needle] : {std::pair{bad_header, std::string("h.csv:1")},
                                   std::pair{bad_value, std::string("v.csv:3")},
-                                  std::pair{bad_range, std::string("r.csv:4")}}) {
+                                  std::pair{bad_range, std::string("r.csv:4: column 3 (sun_zenith_deg) 190: must be in [0, 180]")}}) {
     const CmdResult r = run("eval --preset earth --input '" + p.string() + "'");
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
@@ -214,6 +214,108 @@ TEST_F(Cli, RejectsBadCsvWithoutPartialOutput) {
   const CmdResult missing = run("eval --preset earth --input '" + (dir_ / "nope.csv").string() + "'");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nope.csv"), std::string::npos);
+}
+
+// --- usage errors: exit 2, the word as typed, the closest valid one, where --help is ----------
+TEST_F(Cli, UnknownCommandSuggestsTheClosest) {
+  const CmdResult r = run("rendr --preset earth");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(skylut::test::contains(r.err, "skylut: unknown command 'rendr'; did you mean 'render'?")) << r.err;
+  EXPECT_TRUE(skylut::test::contains(r.err, "skylut --help")) << r.err;
+  // Nothing close: no suggestion, still the word as typed.
+  const CmdResult far = run("xyzzy");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_TRUE(skylut::test::contains(far.err, "skylut: unknown command 'xyzzy'\n")) << far.err;
+  const CmdResult none = run("");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_TRUE(skylut::test::contains(none.err, "a command is required")) << none.err;
+}
+
+TEST_F(Cli, UnknownOptionIsNamedBeforeTheRulesItBreaks) {
+  // --view-zenit leaves --altitude without its partner: the typo is what gets reported.
+  const CmdResult r = run("eval --preset earth --altitude 0 --view-zenit 10 --sun-zenith 0 --azimuth 0");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(skylut::test::contains(
+      r.err, "skylut eval: unknown option '--view-zenit'; did you mean '--view-zenith'?"))
+      << r.err;
+  EXPECT_TRUE(skylut::test::contains(r.err, "skylut eval --help")) << r.err;
+  EXPECT_FALSE(skylut::test::contains(r.err, "requires")) << r.err;
+  // A swap of two letters, with its value, or joined by '='.
+  for (const char* args : {"bake --preset earth --out x --sampels 16", "bake --preset earth --out x --sampels=16"}) {
+    const CmdResult b = run(args);
+    EXPECT_EQ(b.exit_code, 2) << args;
+    EXPECT_TRUE(skylut::test::contains(b.err, "skylut bake: unknown option '--sampels'; did you mean '--samples'?"))
+        << args << ": " << b.err;
+  }
+  const CmdResult top = run("--verison");
+  EXPECT_EQ(top.exit_code, 2);
+  EXPECT_TRUE(skylut::test::contains(top.err, "skylut: unknown option '--verison'; did you mean '--version'?"))
+      << top.err;
+}
+
+TEST_F(Cli, MissingValueRequiredOptionWrongTypeAndStrayWordExit2) {
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"bake --preset earth --out", "skylut bake: option '--out' needs a value"},
+           {"accuracy", "skylut accuracy: --lut is required"},
+           {"render --preset earth --out x.png --width abc --height 4 --projection fisheye --camera-altitude 0 "
+            "--sun-zenith 0",
+            "skylut render: --width abc: not an integer"},
+           {"eval --preset earth --altitude 0 --view-zenith north --sun-zenith 0 --azimuth 0",
+            "skylut eval: --view-zenith north: not a number"},
+           {"eval --preset earth --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0 extra",
+            "skylut eval: unexpected argument 'extra'"},
+           {"eval --preset earth --preset seed --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0",
+            "skylut eval: option '--preset' given 2 times; give it once"}}) {
+    const CmdResult r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
+    EXPECT_TRUE(skylut::test::contains(r.err, c.message)) << c.args << ": " << r.err;
+    EXPECT_TRUE(skylut::test::contains(r.err, "--help")) << c.args << ": " << r.err;
+  }
+}
+
+TEST_F(Cli, CorrectCommandsParseAsBefore) {
+  // Help and version still exit 0 on stdout; the same geometry through flags and a CSV agrees.
+  const CmdResult version = run("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_TRUE(skylut::test::contains(version.out, "skylut ")) << version.out;
+  const CmdResult help = run("render --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_TRUE(skylut::test::contains(help.out, "--view-zenith")) << help.out;
+  const CmdResult flags = run("eval --preset seed -q --altitude 10 --view-zenith 80 --sun-zenith 30 --azimuth 5");
+  const fs::path csv = write("g.csv", "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n10,80,30,5\n");
+  const CmdResult batch = run("eval --preset seed -q --input '" + csv.string() + "'");
+  ASSERT_EQ(flags.exit_code, 0) << flags.err;
+  EXPECT_EQ(flags.out, batch.out);
+}
+
+// Range errors in every command: the flag as typed, the value, the interval.
+TEST_F(Cli, RangeErrorsNameTheFlagAsTyped) {
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"eval --preset earth --altitude 0 --view-zenith 200 --sun-zenith 0 --azimuth 0",
+            "skylut: error: --view-zenith 200: must be in [0, 180]"},
+           {"render --preset earth --out '" + (dir_ / "x.png").string() +
+                "' --width 4 --height 4 --projection fisheye --camera-altitude 0 --sun-zenith 0 --view-zenith 200",
+            "skylut: error: --view-zenith 200: must be in [0, 180]"},
+           {"geometry-set --preset earth --max-sun-zenith 200", "skylut: error: --max-sun-zenith 200: must be in [0, 180]"},
+           {"bake --preset earth --out '" + (dir_ / "never").string() + "' --sun-zenith 200",
+            "skylut: error: --sun-zenith 200: must be in [0, 180]"},
+           {"bake --preset earth --out '" + (dir_ / "never").string() + "' --altitude-range 0,1e9",
+            "skylut: error: --altitude-range 0,1e9: must lie within [0, 100000] m"}}) {
+    const CmdResult r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+    EXPECT_TRUE(skylut::test::contains(r.err, c.message)) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
 }
 
 }  // namespace

@@ -681,7 +681,7 @@ TEST_F(CliBake, ContradictoryProfilesAreRejectedWithExit2AndNothingWritten) {
   const fs::path file = write("bad_profile.json", R"({"name":"mine","altitude_m":[0,5e5]})");
   for (const Case& c : std::vector<Case>{
            {"--profile ground --sun-zenith-range 0,110", "need lookups at the shadow's exit"},
-           {"--altitude-range 3000,1000", "empty range"},
+           {"--altitude-range 3000,1000", "--altitude-range = '3000,1000': MIN > MAX"},
            {"--profile '" + file.string() + "'", "outside the atmosphere [0, 100000]"},
            {"--profile ground --size-scattering 1x80x36x13", "sizes.scattering_r: 1"},
            {"--components ozone", "unknown component 'ozone'"},
@@ -691,6 +691,65 @@ TEST_F(CliBake, ContradictoryProfilesAreRejectedWithExit2AndNothingWritten) {
     EXPECT_TRUE(contains(r.err, c.message)) << c.args << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
   }
+}
+
+// `info DIR` prints the atmosphere once: the manifest's; each table says its own agrees.
+TEST_F(CliBake, InfoPrintsTheAtmosphereOnce) {
+  REQUIRE_OPENCL();
+  const fs::path out = bake("a");
+  const CmdResult r = run("info '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t n = 0;
+  for (std::size_t at = r.out.find("\"bottom_radius_m\""); at != std::string::npos;
+       at = r.out.find("\"bottom_radius_m\"", at + 1))
+    ++n;
+  EXPECT_EQ(n, 1u) << r.out;  // was 3: the manifest's and each table's copy
+  std::size_t agree = 0;
+  for (std::size_t at = r.out.find("the directory's, above"); at != std::string::npos;
+       at = r.out.find("the directory's, above", at + 1))
+    ++agree;
+  EXPECT_EQ(agree, 2u) << r.out;  // transmittance and scattering
+  // A single table still prints its own.
+  const CmdResult table = run("info '" + (out / "scattering.exr").string() + "'");
+  EXPECT_TRUE(contains(table.out, "\"bottom_radius_m\"")) << table.out;
+}
+
+// Progress into a log (not a terminal): at most one line per tenth of the bake. 32 altitude
+// slices report 33 fractions; stderr holds at most 10 progress lines and the summary.
+TEST_F(CliBake, ProgressIntoALogIsAtMostOneLinePerTenth) {
+  REQUIRE_OPENCL();
+  const CmdResult r = run("bake --preset earth --out '" + (dir_ / "a").string() +
+                          "' --size-transmittance 64x16 --size-scattering 32x16x8x4 --samples 16 "
+                          "--transmittance-samples 32");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.err);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  EXPECT_LE(lines.size(), 11u) << r.err;
+  EXPECT_GE(lines.size(), 3u) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_TRUE(contains(lines.back(), "bake: wrote")) << r.err;
+  EXPECT_TRUE(contains(r.err, "bake: scattering 100 %\n")) << r.err;  // the end is always reported
+}
+
+// On a terminal (a pseudo-terminal from script(1)): one line rewritten with carriage returns.
+TEST_F(CliBake, ProgressOnATerminalIsOneSelfUpdatingLine) {
+  REQUIRE_OPENCL();
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) not found (bsdutils)";
+  const std::string bake = std::string("'") + SKYLUT_EXE + "' bake --preset earth --out '" + (dir_ / "a").string() +
+                           "' --size-transmittance 64x16 --size-scattering 32x16x8x4 --samples 16 "
+                           "--transmittance-samples 32 >/dev/null";
+  // script runs the command on a pseudo-terminal and copies what it printed to stdout.
+  const CmdResult r = run_shell("script -qec \"" + bake + "\" /dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::size_t rewrites = 0;
+  for (std::size_t at = r.out.find("\rbake: scattering"); at != std::string::npos;
+       at = r.out.find("\rbake: scattering", at + 1))
+    ++rewrites;
+  EXPECT_EQ(rewrites, 32u) << r.out;  // every slice, on the same line
+  std::size_t newlines = 0;
+  for (char c : r.out) newlines += c == '\n' ? 1 : 0;
+  EXPECT_EQ(newlines, 2u) << r.out;  // the progress line ended, the summary
 }
 
 }  // namespace

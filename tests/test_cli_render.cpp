@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -352,33 +353,33 @@ TEST_F(CliRender, BadInputExits2NamingTheOptionAndWritesNothing) {
     std::string args, expected;
   };
   const std::vector<Case> cases = {
-      {base + " --projection perspective --width 0 --height 48" + out, "--width = 0"},
-      {base + " --projection perspective --width 64 --height -3" + out, "--height = -3"},
-      {base + " --projection perspective --width 8193 --height 48" + out, "--width = 8193"},
-      {persp + " --fov 180" + out, "--fov = 180"},
-      {persp + " --fov 0" + out, "--fov = 0"},
-      {fish + " --fov 361" + out, "--fov = 361"},
-      {persp + " --view-zenith 181" + out, "--view-zenith = 181"},
-      {persp + " --view-zenith -1" + out, "--view-zenith = -1"},
-      {persp + " --view-azimuth 400" + out, "--view-azimuth = 400"},
+      {base + " --projection perspective --width 0 --height 48" + out, "--width 0: must be in [1, 8192]"},
+      {base + " --projection perspective --width 64 --height -3" + out, "--height -3: must be in [1, 8192]"},
+      {base + " --projection perspective --width 8193 --height 48" + out, "--width 8193: must be in [1, 8192]"},
+      {persp + " --fov 180" + out, "--fov 180: must be in (0, 180)"},
+      {persp + " --fov 0" + out, "--fov 0: must be in (0, 180)"},
+      {fish + " --fov 361" + out, "--fov 361: must be in (0, 360]"},
+      {persp + " --view-zenith 181" + out, "--view-zenith 181: must be in [0, 180]"},
+      {persp + " --view-zenith -1" + out, "--view-zenith -1: must be in [0, 180]"},
+      {persp + " --view-azimuth 400" + out, "--view-azimuth 400: must be in [-360, 360]"},
       {sky + " --camera-altitude 0 --sun-zenith 190 --projection perspective --width 64 --height 48" + out,
-       "--sun-zenith = 190"},
+       "--sun-zenith 190: must be in [0, 180]"},
       {sky + " --camera-altitude -5 --sun-zenith 30 --projection perspective --width 64 --height 48" + out,
-       "--camera-altitude = -5"},
+       "--camera-altitude -5: must be in [0, 1000000000]"},
       {persp + " --out '" + (dir_ / "x.jpg").string() + "'", "--out"},
       {persp + " --out '" + (dir_ / "noext").string() + "'", "--out"},
       {persp + " --out '" + (dir_ / "missing" / "x.png").string() + "'", "does not exist"},
       {persp + " --method path" + out, "--method = 'path'"},
       {base + " --projection cube --width 64 --height 48" + out, "--projection = 'cube'"},
-      {persp + " --method raymarch --steps 0x8" + out, "--steps = '0x8'"},
+      {persp + " --method raymarch --steps 0x8" + out, "--steps 0x8: VIEW 0 must be in [1, 4096]"},
       {persp + " --method raymarch --steps 16" + out, "--steps = '16'"},
       {persp + " --steps 16x8" + out, "--steps applies to --method raymarch"},
       {persp + " --method raymarch --filtering manual" + out, "--filtering applies to --method lut"},
       {persp + " --filtering bilinear" + out, "--filtering = 'bilinear'"},
       {persp + " --channel y" + out, "--channel = 'y'"},
-      {persp + " --exposure 100" + out, "--exposure = 100"},
-      {persp + " --repeat 0" + out, "--repeat = 0"},
-      {persp + " --compare --tolerance 1" + out, "--tolerance = 1"},
+      {persp + " --exposure 100" + out, "--exposure 100: must be in [-64, 64]"},
+      {persp + " --repeat 0" + out, "--repeat 0: must be in [1, 1000]"},
+      {persp + " --compare --tolerance 1" + out, "--tolerance 1: must be in [1e-12, 0.1]"},
       {" --camera-altitude 0 --sun-zenith 30 --projection perspective --width 64 --height 48" + out, "no sky given"},
       {" --lut '" + (dir_ / "nowhere").string() + "' --camera-altitude 0 --sun-zenith 30 --projection perspective "
        "--width 64 --height 48" + out, "nowhere"},
@@ -439,6 +440,44 @@ TEST_F(CliRender, ExistingOutputIsNotReplacedOnFailure) {
     EXPECT_EQ(read_image(png).width, 64);
     EXPECT_EQ(read_image(err_png).height, 48 + 32);
   }
+}
+
+// Outside a scene profile's domain the tables clamp: render says so on stderr, one line per
+// parameter (even with -q), as `eval --lut` does in lut_note; inside it, nothing. The warning
+// comes before the Vulkan device is opened, so a missing device changes only the exit code.
+TEST_F(CliRender, WarnsWhenTheCameraOrTheSunLeavesTheTablesDomain) {
+  REQUIRE_OPENCL();
+  const fs::path lut = dir_ / "ground";
+  const CmdResult baked = run("bake -q --preset earth --profile ground --out '" + lut.string() +
+                              "' --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 "
+                              "--transmittance-samples 32");
+  ASSERT_EQ(baked.exit_code, 0) << baked.err;
+  const std::string view = " --lut '" + lut.string() + "' --projection fisheye --width 8 --height 8";
+  auto warnings = [](const std::string& err) {
+    std::vector<std::string> w;
+    std::istringstream in(err);
+    for (std::string l; std::getline(in, l);)
+      if (contains(l, "warning:")) w.push_back(l);
+    return w;
+  };
+  const CmdResult outside = render("out.png", view + " --camera-altitude 3000 --sun-zenith 100");
+  if (outside.exit_code != 0) {
+    EXPECT_TRUE(contains(outside.err, "no Vulkan device")) << outside.err;
+  }
+  const auto w = warnings(outside.err);
+  ASSERT_EQ(w.size(), 2u) << outside.err;
+  EXPECT_EQ(w[0], "skylut: warning: --camera-altitude 3000 lies outside the scattering table's domain [0, 2000] m: "
+                  "the tables clamp the altitude there");
+  EXPECT_EQ(w[1], "skylut: warning: --sun-zenith 100 lies outside the scattering table's domain [0, 90] deg: "
+                  "the tables clamp the sun there");
+  const CmdResult inside = render("in.png", view + " --camera-altitude 100 --sun-zenith 40");
+  if (inside.exit_code != 0) {
+    EXPECT_TRUE(contains(inside.err, "no Vulkan device")) << inside.err;
+  }
+  EXPECT_TRUE(warnings(inside.err).empty()) << inside.err;
+  // The ray-march reads no table: nothing to warn about.
+  const CmdResult raymarch = render("rm.png", view + " --method raymarch --steps 4x2 --camera-altitude 3000 --sun-zenith 100");
+  EXPECT_TRUE(warnings(raymarch.err).empty()) << raymarch.err;
 }
 
 }  // namespace

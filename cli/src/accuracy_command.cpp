@@ -5,13 +5,18 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <tuple>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
 
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/cpu_sampler.hpp"
 #include "skylut/geometry_set.hpp"
+#include "skylut/number_text.hpp"
+#include "skylut/option_text.hpp"
+#include "skylut/progress_reporter.hpp"
 
 namespace skylut::cli {
 namespace {
@@ -77,24 +82,18 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
     s1 = std::min(m->sun_zenith_max_deg, 120.0);
     s0 = std::min(s0, s1);
   }
-  auto range = [](const std::string& flag, const std::string& text, double& lo, double& hi) {
+  auto range = [](const std::string& flag, const std::string& text, double& lo, double& hi, double top,
+                  const char* unit) {
     if (text.empty()) return;
-    const auto comma = text.find(',');
     try {
-      if (comma == std::string::npos) throw std::invalid_argument(text);
-      lo = std::stod(text.substr(0, comma));
-      hi = std::stod(text.substr(comma + 1));
-    } catch (const std::logic_error&) {
-      throw InputError(flag + " = '" + text + "'; expected MIN,MAX");
+      std::tie(lo, hi) = parse_range(flag, text, "0,2000");
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
     }
-    if (!(lo <= hi)) throw InputError(flag + " = '" + text + "'; expected MIN <= MAX");
+    if (!(lo >= 0.0 && hi <= top)) reject_value(flag, text, "must lie within [0, " + number_text(top) + "] " + unit);
   };
-  range("--altitude-range", c.altitude_range, h0, h1);
-  range("--sun-zenith-range", c.sun_zenith_range, s0, s1);
-  if (h0 < 0.0 || h1 > atm.thickness_m())
-    throw InputError("--altitude-range: [" + std::to_string(h0) + ", " + std::to_string(h1) +
-                     "] m; allowed: within [0, " + std::to_string(atm.thickness_m()) + "]");
-  if (s0 < 0.0 || s1 > 180.0) throw InputError("--sun-zenith-range: allowed: within [0, 180] deg");
+  range("--altitude-range", c.altitude_range, h0, h1, atm.thickness_m(), "m");
+  range("--sun-zenith-range", c.sun_zenith_range, s0, s1, 180.0, "deg");
   const auto set = domain_geometry_set(atm.bottom_radius_m, h0, h1, s0, s1, c.count);
   // Radiance against the components the table holds (a profile may leave one out).
   const bool with_rayleigh = !sampler.scattering_metadata() || sampler.scattering_metadata()->rayleigh;
@@ -102,12 +101,12 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   auto held = [&](const SkySample& r, int ch) {
     return (with_rayleigh ? r.rayleigh[ch] : 0.0) + (with_mie ? r.mie[ch] : 0.0);
   };
+  ProgressReporter reporter(err, "accuracy: ", !c.quiet);
   std::function<void(std::size_t, std::size_t)> progress;
   if (!c.quiet)
-    progress = [&err](std::size_t done, std::size_t total) {
-      err << "accuracy: reference " << done << "/" << total << "\n" << std::flush;
-    };
+    progress = [&reporter](std::size_t done, std::size_t total) { reporter.items(done, total, "reference"); };
   const auto refs = evaluate_batch(ref, set, c.threads, progress);
+  reporter.finish();
   const SkySample noon = ref.evaluate(Geometry{0.0, 0.0, 0.0, 0.0});  // the floor: full sky
 
   // The transmittance of the geometry the sampler actually sees: altitude and view cosine

@@ -6,51 +6,51 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bake_progress.hpp"
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/generator.hpp"
+#include "skylut/number_text.hpp"
+#include "skylut/option_text.hpp"
 
 namespace skylut::cli {
 namespace {
 
-// "256x64" -> {256, 64}; the count of numbers must be `n`.
-std::vector<int> parse_size(const std::string& flag, const std::string& text, std::size_t n,
-                            const char* shape) {
-  std::vector<int> out;
-  if (text.empty() || text.back() == 'x' || text.front() == 'x')
-    throw InputError(flag + " = '" + text + "'; expected " + shape);
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, 'x')) {
-    try {
-      std::size_t used = 0;
-      const int v = std::stoi(part, &used);
-      if (used != part.size()) throw std::invalid_argument(part);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError(flag + " = '" + text + "': '" + part + "' is not an integer; expected " + shape);
-    }
-  }
-  if (out.size() != n) throw InputError(flag + " = '" + text + "'; expected " + shape);
-  return out;
-}
-
-}  // namespace
-
-namespace {
-// "MIN,MAX" of a range flag.
-lut::Range parse_range(const std::string& flag, const std::string& text) {
-  const auto comma = text.find(',');
+// skylut::parse_size / parse_range (option_text.hpp, shared with `skylut view`) as InputError.
+std::vector<int> size_option(const std::string& flag, const std::string& text, std::size_t n, const char* shape) {
   try {
-    if (comma == std::string::npos) throw std::invalid_argument(text);
-    std::size_t used_a = 0, used_b = 0;
-    const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
-    const double lo = std::stod(a, &used_a), hi = std::stod(b, &used_b);
-    if (used_a != a.size() || used_b != b.size()) throw std::invalid_argument(text);
-    return {lo, hi};
-  } catch (const std::logic_error&) {
-    throw InputError(flag + " = '" + text + "'; expected MIN,MAX, e.g. 0,2000");
+    return parse_size(flag, text, n, shape);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
   }
 }
+
+lut::Range range_option(const std::string& flag, const std::string& text) {
+  try {
+    const auto [lo, hi] = parse_range(flag, text, "0,2000");
+    return {lo, hi};
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+// The scattering table's domain as the flags give it, against the atmosphere: the flag as
+// typed names a value outside it (the profile's own checks name its JSON fields).
+void check_domain_flags(const BakeCommand& c, const Atmosphere& atmosphere) {
+  const double top_m = atmosphere.thickness_m();
+  if (c.altitude_m) require_in("--altitude", *c.altitude_m, 0.0, top_m);
+  if (c.sun_zenith_deg) require_in("--sun-zenith", *c.sun_zenith_deg, 0.0, 180.0);
+  if (!c.altitude_range.empty()) {
+    const lut::Range r = range_option("--altitude-range", c.altitude_range);
+    if (!(r.min >= 0.0 && r.max <= top_m))
+      reject_value("--altitude-range", c.altitude_range, "must lie within [0, " + number_text(top_m) + "] m");
+  }
+  if (!c.sun_zenith_range.empty()) {
+    const lut::Range r = range_option("--sun-zenith-range", c.sun_zenith_range);
+    if (!(r.min >= 0.0 && r.max <= 180.0)) reject_value("--sun-zenith-range", c.sun_zenith_range, "must lie within [0, 180] deg");
+  }
+}
+
 }  // namespace
 
 lut::SceneProfile bake_profile(const BakeCommand& c) {
@@ -61,9 +61,9 @@ lut::SceneProfile bake_profile(const BakeCommand& c) {
     throw InputError(std::string("--profile: ") + e.what());
   }
   if (c.altitude_m) p.altitude_m = lut::Range{*c.altitude_m, *c.altitude_m};
-  if (!c.altitude_range.empty()) p.altitude_m = parse_range("--altitude-range", c.altitude_range);
+  if (!c.altitude_range.empty()) p.altitude_m = range_option("--altitude-range", c.altitude_range);
   if (c.sun_zenith_deg) p.sun_zenith_deg = {*c.sun_zenith_deg, *c.sun_zenith_deg};
-  if (!c.sun_zenith_range.empty()) p.sun_zenith_deg = parse_range("--sun-zenith-range", c.sun_zenith_range);
+  if (!c.sun_zenith_range.empty()) p.sun_zenith_deg = range_option("--sun-zenith-range", c.sun_zenith_range);
   if (!c.components.empty()) {
     p.rayleigh = p.mie = false;
     std::stringstream list(c.components);
@@ -85,12 +85,12 @@ lut::SceneProfile bake_profile(const BakeCommand& c) {
   if (c.camera_inside) p.camera_leaves_atmosphere = false;
   if (c.half) p.scattering_precision = lut::Precision::float16;
   if (!c.size_transmittance.empty()) {
-    const auto v = parse_size("--size-transmittance", c.size_transmittance, 2, "MUxR, e.g. 256x64");
+    const auto v = size_option("--size-transmittance", c.size_transmittance, 2, "MUxR (integers joined by 'x', e.g. 256x64)");
     p.transmittance_size_mu = v[0];
     p.transmittance_size_r = v[1];
   }
   if (!c.size_scattering.empty()) {
-    const auto v = parse_size("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU, e.g. 32x128x32x8");
+    const auto v = size_option("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
     p.scattering_size_r = v[0];
     p.scattering_size_mu = v[1];
     p.scattering_size_mu_s = v[2];
@@ -102,6 +102,7 @@ lut::SceneProfile bake_profile(const BakeCommand& c) {
 void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   if (c.out_dir.empty()) throw InputError("--out DIR is required");
   const Atmosphere atmosphere = load_atmosphere(c.atmosphere);
+  check_domain_flags(c, atmosphere);
   const lut::SceneProfile profile = bake_profile(c);
   BakeOptions o;
   try {
@@ -124,15 +125,9 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     throw InputError(e.what());
   }
 
-  BakeProgress progress;
-  if (!c.quiet) {
-    progress = [&err](const std::string& stage, double fraction) {
-      char line[96];
-      std::snprintf(line, sizeof line, "bake: %s %3.0f %%\n", stage.c_str(), 100.0 * fraction);
-      err << line << std::flush;
-    };
-  }
-  const BakeTiming t = bake_to_directory(atmosphere, o, c.out_dir, progress);
+  ProgressReporter reporter(err, "bake: ", !c.quiet);
+  const BakeTiming t = bake_to_directory(atmosphere, o, c.out_dir, bake_progress(reporter, o));
+  reporter.finish();
   for (const auto& w : t.warnings) err << "skylut: warning: " << w << '\n';  // even with -q
   if (!c.quiet) {
     char line[256];

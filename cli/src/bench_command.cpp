@@ -9,8 +9,10 @@
 
 #include "skylut/bench_suite.hpp"
 #include "skylut/profile_bench.hpp"
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/image_output.hpp"
+#include "skylut/progress_reporter.hpp"
 #include "skylut/vulkan_compute.hpp"
 
 namespace skylut::cli {
@@ -83,7 +85,10 @@ void run_profiles_bench(const BenchOptions& o, const Atmosphere& atmosphere, int
   so.opencl_device = o.device;
   so.tolerance = o.tolerance;
   so.threads = o.threads;
-  if (!o.quiet) so.progress = [&err](const std::string& line) { err << "bench: " << line << '\n' << std::flush; };
+  ProgressReporter reporter(err, "bench: ", !o.quiet);
+  // The benchmark's own lines: each a finished step (its reference progress already comes
+  // every tenth, benchsuite/src/sweep.cpp).
+  if (!o.quiet) so.progress = [&reporter](const std::string& line) { reporter.line(line); };
   bench::ProfileBench b;
   try {
     b = bench::run_profile_bench(atmosphere, so);
@@ -130,18 +135,10 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   if (source.preset.empty() && source.file.empty()) source.preset = "earth";
   const Atmosphere atmosphere = load_atmosphere(source);
   const int repetitions = o.repetitions.value_or(o.quick ? 3 : 9);
-  if (repetitions < 1 || repetitions > kMaxRepetitions)
-    throw InputError("--repetitions = " + std::to_string(repetitions) + " is out of range; allowed: 1 to " +
-                     std::to_string(kMaxRepetitions));
+  require_in("--repetitions", repetitions, 1, kMaxRepetitions);
   const int bake_runs = o.bake_runs.value_or(o.quick ? 1 : 3);
-  if (bake_runs < 1 || bake_runs > kMaxBakeRuns)
-    throw InputError("--bake-runs = " + std::to_string(bake_runs) + " is out of range; allowed: 1 to " +
-                     std::to_string(kMaxBakeRuns));
-  if (!(o.tolerance >= 1e-12 && o.tolerance <= 0.1)) {
-    std::ostringstream msg;
-    msg << "--tolerance = " << o.tolerance << " is out of range; allowed: [1e-12, 0.1]";
-    throw InputError(msg.str());
-  }
+  require_in("--bake-runs", bake_runs, 1, kMaxBakeRuns);
+  require_in("--tolerance", o.tolerance, kMinTolerance, kMaxTolerance);
   if (o.out_dir.empty()) throw InputError("--out DIR is required (where results.json, results.csv and the plots go)");
   if (o.profiles) {
     run_profiles_bench(o, atmosphere, repetitions, bake_runs, out, err);
@@ -194,11 +191,13 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   so.tolerance = o.tolerance;
   so.threads = o.threads;
   if (!o.no_cache) so.cache_dir = o.out_dir;
-  if (!o.quiet) so.progress = [&err](const std::string& line) { err << "bench: " << line << '\n' << std::flush; };
-  if (!o.quiet)
-    err << "bench: " << configs.size() << " configurations" << (o.quick ? " (--quick)" : "") << ", " << repetitions
-        << " timed dispatches each, " << bake_runs << " bake(s) per table\n"
-        << std::flush;
+  ProgressReporter reporter(err, "bench: ", !o.quiet);
+  // The sweep's own lines: each a finished step (its reference progress already comes every
+  // tenth, benchsuite/src/sweep.cpp).
+  if (!o.quiet) so.progress = [&reporter](const std::string& line) { reporter.line(line); };
+  reporter.line(std::to_string(configs.size()) + " configurations" + (o.quick ? " (--quick)" : "") + ", " +
+                std::to_string(repetitions) + " timed dispatches each, " + std::to_string(bake_runs) +
+                " bake(s) per table");
   bench::Sweep sweep;
   try {
     sweep = bench::run_sweep(atmosphere, so);
@@ -257,8 +256,8 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
     std::string list;
     for (const fs::path& f : files) list += (list.empty() ? "" : ", ") + f.string();
     char line[96];
-    std::snprintf(line, sizeof line, "bench: done in %.0f s; wrote ", sweep.info.wall_s);
-    err << line << list << '\n' << std::flush;
+    std::snprintf(line, sizeof line, "done in %.0f s; wrote ", sweep.info.wall_s);
+    reporter.line(line + list);
   }
 
   // stdout only once every file is in place.

@@ -9,8 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/cpu_sampler.hpp"
+#include "skylut/progress_reporter.hpp"
 #include "skylut/number_text.hpp"
 
 namespace skylut::cli {
@@ -109,6 +111,7 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     if (options.geometry) throw InputError("give either --input or the geometry flags, not both");
     geometries = read_geometry_csv(options.input_csv);
   } else if (options.geometry) {
+    require_geometry(*options.geometry, {"--altitude", "--view-zenith", "--sun-zenith", "--azimuth"});
     try {
       validate_geometry(*options.geometry);
     } catch (const std::invalid_argument& e) {
@@ -119,6 +122,7 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     throw InputError("no geometry given: use --altitude, --view-zenith, --sun-zenith, "
                      "--azimuth, or --input FILE.csv");
   }
+  require_in("--tolerance", options.tolerance, kMinTolerance, kMaxTolerance);
   ReferenceOptions ref_options;
   ref_options.tolerance = options.tolerance;
   std::unique_ptr<ReferenceIntegrator> integrator;
@@ -128,15 +132,12 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     throw InputError(std::string("--") + e.what());
   }
 
+  ProgressReporter reporter(err, "eval: ", !options.quiet && geometries.size() > 1);
   std::function<void(std::size_t, std::size_t)> progress;
-  if (!options.quiet && geometries.size() > 1) {
-    progress = [&err](std::size_t done, std::size_t total) {
-      err << "eval: " << done << "/" << total << " geometries (" << (100 * done / total)
-          << " %)\n"
-          << std::flush;
-    };
-  }
+  if (reporter.enabled())
+    progress = [&reporter](std::size_t done, std::size_t total) { reporter.items(done, total, "geometries"); };
   const auto samples = evaluate_batch(*integrator, geometries, options.threads, progress);
+  reporter.finish();
   // All work is done before the first byte goes out: a failure leaves no partial output.
   std::string text;
   for (std::size_t i = 0; i < samples.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 
 namespace skylut::cli {
@@ -84,6 +85,10 @@ std::vector<Geometry> read_geometry_csv(const std::filesystem::path& path) {
       }
     }
     Geometry g{v[0], v[1], v[2], v[3]};
+    std::string names[4];
+    for (std::size_t i = 0; i < kColumns.size(); ++i)
+      names[i] = where + ": column " + std::to_string(i + 1) + " (" + kColumns[i] + ")";
+    require_geometry(g, names);
     try {
       validate_geometry(g);
     } catch (const std::invalid_argument& e) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ostream>
 
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/geometry_set.hpp"
 
@@ -10,10 +11,8 @@ namespace skylut::cli {
 
 void run_geometry_set(const GeometrySetOptions& options, std::ostream& out) {
   const Atmosphere atmosphere = load_atmosphere(options.atmosphere);
-  if (options.count == 0) throw InputError("--count = 0; allowed: >= 1");
-  if (!(options.max_sun_zenith_deg >= 0.0 && options.max_sun_zenith_deg <= 180.0))
-    throw InputError("--max-sun-zenith = " + std::to_string(options.max_sun_zenith_deg) +
-                     " is out of range; allowed: 0 <= value <= 180");
+  if (options.count == 0) reject_value("--count", "0", "must be at least 1");
+  require_in("--max-sun-zenith", options.max_sun_zenith_deg, 0.0, 180.0);
   const auto set = accuracy_geometry_set(atmosphere.bottom_radius_m, atmosphere.thickness_m(),
                                          options.count, options.max_sun_zenith_deg,
                                          options.seed);

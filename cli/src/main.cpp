@@ -6,6 +6,7 @@
 
 #include "skylut/cli_commands.hpp"
 #include "skylut/generator.hpp"
+#include "usage_error.hpp"
 #include "skylut/lut_file.hpp"
 #include "skylut/version.hpp"
 #ifdef SKYLUT_HAVE_VIEWER
@@ -278,7 +279,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return report_parse_error(app, e, argc, argv, std::cout, std::cerr);  // usage errors: exit 2
   }
 
 #ifdef SKYLUT_HAVE_VIEWER

@@ -14,11 +14,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bake_progress.hpp"
+#include "option_range.hpp"
 #include "skylut/cli_commands.hpp"
 #include "skylut/engine_tables.hpp"
 #include "skylut/generator.hpp"
 #include "skylut/gpu_sky.hpp"
 #include "skylut/image_output.hpp"
+#include "skylut/number_text.hpp"
+#include "skylut/option_text.hpp"
+#include "skylut/progress_reporter.hpp"
 #include "skylut/render_sky.hpp"
 #include "skylut/version.hpp"
 #include "skylut/vulkan_compute.hpp"
@@ -30,6 +35,9 @@ namespace fs = std::filesystem;
 using render::Projection;
 
 constexpr int kMaxSteps = 4096;     // per ray-march axis: beyond this lavapipe takes minutes
+// render::validate_camera's largest camera altitude (camera_rays.cpp), checked here first so
+// the message reads like every other range error; validate_camera still has the last word.
+constexpr double kMaxCameraAltitudeM = 1e9;
 constexpr double kMaxExposureEv = 64.0;
 constexpr int kMaxRepeat = 1000;
 
@@ -40,26 +48,19 @@ std::string lower(std::string s) {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// "16x8" -> {16, 8}, each in [1, kMaxSteps].
+// "16x8" -> {16, 8}, each in [1, kMaxSteps] (skylut::parse_size, as bake's table sizes).
 std::pair<int, int> parse_steps(const std::string& text) {
-  const std::string expected = "; expected VIEWxLIGHT, two integers from 1 to " + std::to_string(kMaxSteps) +
-                               " joined by 'x', e.g. 16x8";
-  const auto x = text.find('x');
-  if (x == std::string::npos || text.find('x', x + 1) != std::string::npos)
-    throw InputError("--steps = " + quoted(text) + expected);
-  int v[2];
-  const std::string parts[2] = {text.substr(0, x), text.substr(x + 1)};
-  for (int k = 0; k < 2; ++k) {
-    try {
-      std::size_t used = 0;
-      v[k] = std::stoi(parts[k], &used);
-      if (used != parts[k].size() || parts[k].empty()) throw std::invalid_argument(parts[k]);
-    } catch (const std::exception&) {
-      throw InputError("--steps = " + quoted(text) + ": " + quoted(parts[k]) + " is not an integer" + expected);
-    }
-    if (v[k] < 1 || v[k] > kMaxSteps)
-      throw InputError("--steps = " + quoted(text) + ": " + std::to_string(v[k]) + " is out of range" + expected);
+  const std::string shape = "VIEWxLIGHT (two integers from 1 to " + std::to_string(kMaxSteps) + " joined by 'x', e.g. 16x8)";
+  std::vector<int> v;
+  try {
+    v = parse_size("--steps", text, 2, shape);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
   }
+  for (int k = 0; k < 2; ++k)
+    if (v[k] < 1 || v[k] > kMaxSteps)
+      reject_value("--steps", text, std::string(k == 0 ? "VIEW " : "LIGHT ") + std::to_string(v[k]) +
+                                        " must be in [1, " + std::to_string(kMaxSteps) + "]");
   return {v[0], v[1]};
 }
 
@@ -110,6 +111,16 @@ Plan plan_of(const RenderOptions& o) {
   if (!o.sun_zenith_deg) throw InputError("--sun-zenith DEG is required");
   p.sun.zenith_deg = *o.sun_zenith_deg;
   p.sun.azimuth_deg = o.sun_azimuth_deg;
+  require_in("--width", o.width, 1, render::kMaxImageSizePx);
+  require_in("--height", o.height, 1, render::kMaxImageSizePx);
+  require_in("--camera-altitude", p.camera.altitude_m, 0.0, kMaxCameraAltitudeM);
+  require_in("--view-zenith", p.camera.view_zenith_deg, 0.0, 180.0);
+  require_in("--view-azimuth", p.camera.view_azimuth_deg, -360.0, 360.0);
+  // 180 deg of perspective would put the image edges at infinity on the image plane.
+  if (fisheye) require_in_open("--fov", p.camera.fov_deg, 0.0, 360.0, true);
+  else require_in_open("--fov", p.camera.fov_deg, 0.0, 180.0);
+  require_in("--sun-zenith", p.sun.zenith_deg, 0.0, 180.0);
+  require_in("--sun-azimuth", p.sun.azimuth_deg, -360.0, 360.0);
   try {
     render::validate_camera(p.camera);
     render::validate_sun(p.sun);
@@ -134,27 +145,16 @@ Plan plan_of(const RenderOptions& o) {
   }
   p.gpu.sun_disc = !o.no_sun_disc;
   p.gpu.radiance_only = true;
-  if (o.repeat < 1 || o.repeat > kMaxRepeat)
-    throw InputError("--repeat = " + std::to_string(o.repeat) + " is out of range; allowed: 1 to " +
-                     std::to_string(kMaxRepeat));
+  require_in("--repeat", o.repeat, 1, kMaxRepeat);
   p.gpu.repetitions = o.repeat;
 
-  if (!(std::abs(o.exposure_ev) <= kMaxExposureEv)) {
-    std::ostringstream msg;
-    msg << "--exposure = " << o.exposure_ev << " is out of range; allowed: [-" << kMaxExposureEv << ", "
-        << kMaxExposureEv << "] EV";
-    throw InputError(msg.str());
-  }
+  require_in("--exposure", o.exposure_ev, -kMaxExposureEv, kMaxExposureEv);
   if (o.channel == "r") p.channel = 0;
   else if (o.channel == "g") p.channel = 1;
   else if (o.channel == "b") p.channel = 2;
   else if (o.channel != "all") throw InputError("--channel = " + quoted(o.channel) + "; allowed: r, g, b, all");
   p.channel_name = o.channel;
-  if (!(o.tolerance >= 1e-12 && o.tolerance <= 0.1)) {
-    std::ostringstream msg;
-    msg << "--tolerance = " << o.tolerance << " is out of range; allowed: [1e-12, 0.1]";
-    throw InputError(msg.str());
-  }
+  require_in("--tolerance", o.tolerance, kMinTolerance, kMaxTolerance);
   if (o.compare) {
     const fs::path stem = o.out.parent_path() / o.out.stem();
     p.error_png = stem.string() + "_error.png";
@@ -169,6 +169,28 @@ Plan plan_of(const RenderOptions& o) {
                          "another --out");
   }
   return p;
+}
+
+// The tables clamp a camera altitude or a sun outside the scattering table's domain (a scene
+// profile's ranges, docs/profiles.md): one warning line each, as `eval --lut` notes in
+// lut_note. A camera above the atmosphere is looked up where its rays enter the top (the
+// sampler's "outside the table" rule), so its altitude counts as the top's and its sun,
+// which differs per ray there, is not checked.
+void warn_outside_domain(const Plan& p, const lut::Manifest& m, double thickness_m, std::ostream& err) {
+  for (const lut::ManifestEntry& e : m.tables) {
+    if (e.kind != lut::TableKind::scattering) continue;
+    const lut::TableMetadata& t = e.meta;
+    const double h = std::min(p.camera.altitude_m, thickness_m);
+    if (h < t.altitude_min_m || h > t.altitude_top_m())
+      err << "skylut: warning: --camera-altitude " << number_text(p.camera.altitude_m)
+          << " lies outside the scattering table's domain [" << number_text(t.altitude_min_m) << ", "
+          << number_text(t.altitude_top_m()) << "] m: the tables clamp the altitude there\n";
+    if (p.camera.altitude_m <= thickness_m &&
+        (p.sun.zenith_deg < t.sun_zenith_min_deg || p.sun.zenith_deg > t.sun_zenith_max_deg))
+      err << "skylut: warning: --sun-zenith " << number_text(p.sun.zenith_deg)
+          << " lies outside the scattering table's domain [" << number_text(t.sun_zenith_min_deg) << ", "
+          << number_text(t.sun_zenith_max_deg) << "] deg: the tables clamp the sun there\n";
+  }
 }
 
 // Camera, sun and method as EXR header attributes (docs/cli.md).
@@ -209,9 +231,8 @@ nlohmann::ordered_json rgb(const std::array<double, 3>& v) { return {v[0], v[1],
 
 void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   const Plan p = plan_of(o);
-  auto say = [&](const std::string& line) {
-    if (!o.quiet) err << "render: " << line << '\n' << std::flush;
-  };
+  ProgressReporter reporter(err, "render: ", !o.quiet);
+  auto say = [&](const std::string& line) { reporter.line(line); };
 
   // The atmosphere (and the tables) are input: read and validate them before any device.
   const bool from_dir = !o.lut_dir.empty();
@@ -225,6 +246,7 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       throw InputError("--lut = " + quoted(o.lut_dir.string()) +
                        ": --method lut needs the transmittance and scattering tables; this directory lacks one "
                        "(bake both, or use --method raymarch)");
+    if (p.gpu.method != gpu::Method::raymarch) warn_outside_domain(p, m, atmosphere.thickness_m(), err);
   } else {
     atmosphere = load_atmosphere(o.atmosphere);
   }
@@ -244,15 +266,9 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       tables = lut::make_engine_tables(atmosphere, std::nullopt, std::nullopt);
     } else {
       say("baking the tables in memory (OpenCL, default sizes)");
-      BakeProgress progress;
-      if (!o.quiet)
-        progress = [&err](const std::string& stage, double fraction) {
-          char line[96];
-          std::snprintf(line, sizeof line, "render: bake %s %3.0f %%\n", stage.c_str(), 100.0 * fraction);
-          err << line << std::flush;
-        };
       const OpenClGenerator generator;
-      const BakedTables baked = generator.bake(atmosphere, BakeOptions{}, progress);
+      const BakedTables baked = generator.bake(atmosphere, BakeOptions{}, bake_progress(reporter, BakeOptions{}, "bake "));
+      reporter.restart();
       for (const auto& w : baked.timing.warnings) err << "skylut: warning: " << w << '\n';
       bake_s = baked.timing.wall_s;
       tables = lut::make_engine_tables(atmosphere, baked.transmittance, baked.scattering);
@@ -282,9 +298,7 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     const ReferenceIntegrator reference(atmosphere, ReferenceOptions{o.tolerance});
     std::function<void(std::size_t, std::size_t)> progress;
     if (!o.quiet)
-      progress = [&err](std::size_t done, std::size_t total) {
-        err << "render: reference " << done << "/" << total << '\n' << std::flush;
-      };
+      progress = [&reporter](std::size_t done, std::size_t total) { reporter.items(done, total, "reference"); };
     const auto t0 = std::chrono::steady_clock::now();
     // Against the components the tables hold (a profile may leave one out; the ray-march has both).
     const bool tables_used = p.gpu.method != gpu::Method::raymarch;
@@ -293,6 +307,7 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     comparison = render::compare_with_reference(reference, p.camera, p.sun, rendered, o.threads, progress,
                                                 with_rayleigh, with_mie);
     reference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    reporter.finish();
     char line[256];
     const Geometry& g = comparison->max_at.geometry;
     std::snprintf(line, sizeof line,

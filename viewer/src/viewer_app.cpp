@@ -29,6 +29,7 @@
 #include "skylut/generator.hpp"
 #include "skylut/image_output.hpp"
 #include "skylut/lut_file.hpp"
+#include "skylut/option_text.hpp"
 #include "skylut/scene_profile.hpp"
 #include "skylut/viewer.hpp"
 #include "skylut/viewer_camera.hpp"
@@ -96,26 +97,14 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Parses "AxB" / "AxBxCxD" as `skylut bake` takes them.
+// Parses "AxB" / "AxBxCxD" as `skylut bake` takes them (skylut::parse_size, option_text.hpp).
 std::vector<int> parse_size(const std::string& text, std::size_t parts, const std::string& option) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, 'x')) {
-    try {
-      std::size_t used = 0;
-      const int v = std::stoi(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      out.clear();
-      break;
-    }
+  try {
+    return skylut::parse_size(option, text, parts, parts == 2 ? "MUxR (integers joined by 'x', e.g. 256x64)"
+                                                              : "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
+  } catch (const std::invalid_argument& e) {
+    throw ViewerInputError(e.what());
   }
-  if (out.size() != parts)
-    throw ViewerInputError(option + " = '" + text + "' is not " + (parts == 2 ? "MUxR" : "RxMUxMU_SxNU") +
-                           " (integers separated by 'x')");
-  return out;
 }
 
 // Text written atomically: a temporary in the same directory, then rename().
