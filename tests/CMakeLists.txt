@@ -229,3 +229,9 @@ add_test(NAME docs.check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_docs.s
 set_tests_properties(docs.check PROPERTIES LABELS unit)
 add_test(NAME docs.check_selftest COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs_check_selftest.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.check_selftest PROPERTIES LABELS unit)
+
+# The command line's helpers (suggestions, progress, size and range text) without the
+# executable: label unit.
+add_executable(skylut_cli_helper_tests test_cli_helpers.cpp)
+target_link_libraries(skylut_cli_helper_tests PRIVATE skylut_cli skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_cli_helper_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

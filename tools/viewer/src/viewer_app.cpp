@@ -29,6 +29,7 @@
 #include "skylut/generator/generator.hpp"
 #include "skylut/render/image_output.hpp"
 #include "skylut/lut_formats/lut_file.hpp"
+#include "skylut/scene_profiles/option_text.hpp"
 #include "skylut/scene_profiles/scene_profile.hpp"
 #include "skylut/viewer/viewer.hpp"
 #include "skylut/viewer/viewer_camera.hpp"
@@ -96,26 +97,14 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Parses "AxB" / "AxBxCxD" as `skylut bake` takes them.
-std::vector<int> parse_size(const std::string& text, std::size_t parts, const std::string& option) {
-  std::vector<int> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, 'x')) {
-    try {
-      std::size_t used = 0;
-      const int v = std::stoi(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      out.clear();
-      break;
-    }
+// Parses "AxB" / "AxBxCxD" as `skylut bake` takes them (skylut::scene_profiles::parse_size, option_text.hpp).
+std::vector<int> scene_profiles::parse_size(const std::string& text, std::size_t parts, const std::string& option) {
+  try {
+    return skylut::scene_profiles::parse_size(option, text, parts, parts == 2 ? "MUxR (integers joined by 'x', e.g. 256x64)"
+                                                              : "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
+  } catch (const std::invalid_argument& e) {
+    throw ViewerInputError(e.what());
   }
-  if (out.size() != parts)
-    throw ViewerInputError(option + " = '" + text + "' is not " + (parts == 2 ? "MUxR" : "RxMUxMU_SxNU") +
-                           " (integers separated by 'x')");
-  return out;
 }
 
 // Text written atomically: a temporary in the same directory, then rename().
@@ -389,12 +378,12 @@ generator::BakeOptions App::bake_options() const {
     if (m.scattering_samples > 0) b.scattering_samples = m.scattering_samples;
   }
   if (!opt_.size_transmittance.empty()) {
-    const auto s = parse_size(opt_.size_transmittance, 2, "--size-transmittance");
+    const auto s = scene_profiles::parse_size(opt_.size_transmittance, 2, "--size-transmittance");
     b.transmittance_size_mu = s[0];
     b.transmittance_size_r = s[1];
   }
   if (!opt_.size_scattering.empty()) {
-    const auto s = parse_size(opt_.size_scattering, 4, "--size-scattering");
+    const auto s = scene_profiles::parse_size(opt_.size_scattering, 4, "--size-scattering");
     b.scattering_size_r = s[0];
     b.scattering_size_mu = s[1];
     b.scattering_size_mu_s = s[2];
