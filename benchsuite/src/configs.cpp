@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "skylut/bench_suite.hpp"
+#include "skylut/raymarch_limits.hpp"
 
 namespace skylut::bench {
 namespace {
@@ -137,6 +138,11 @@ std::vector<Config> select_configs(const std::string& ids) {
     if (id.empty()) continue;
     const bool known = std::any_of(all_configs().begin(), all_configs().end(),
                                    [&](const Config& c) { return c.id == id; });
+    int view = 0, light = 0;
+    char end = 0;
+    if (!known && std::sscanf(id.c_str(), "rm-%dx%d%c", &view, &light, &end) == 2)
+      if (const std::string why = gpu::raymarch_steps_problem(view, light); !why.empty())
+        throw std::invalid_argument("--configs: '" + id + "' is not offered: " + why);
     if (!known) {
       std::string list;
       for (const Config& c : all_configs()) list += (list.empty() ? "" : ", ") + c.id;

@@ -19,6 +19,7 @@
 #include "skylut/generator.hpp"
 #include "skylut/gpu_sky.hpp"
 #include "skylut/image_output.hpp"
+#include "skylut/raymarch_limits.hpp"
 #include "skylut/render_sky.hpp"
 #include "skylut/version.hpp"
 #include "skylut/vulkan_compute.hpp"
@@ -40,7 +41,8 @@ std::string lower(std::string s) {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// "16x8" -> {16, 8}, each in [1, kMaxSteps].
+// "16x8" -> {16, 8}, each in [1, kMaxSteps], within the ray-march's loop-pass bound
+// (skylut/raymarch_limits.hpp).
 std::pair<int, int> parse_steps(const std::string& text) {
   const std::string expected = "; expected VIEWxLIGHT, two integers from 1 to " + std::to_string(kMaxSteps) +
                                " joined by 'x', e.g. 16x8";
@@ -60,6 +62,8 @@ std::pair<int, int> parse_steps(const std::string& text) {
     if (v[k] < 1 || v[k] > kMaxSteps)
       throw InputError("--steps = " + quoted(text) + ": " + std::to_string(v[k]) + " is out of range" + expected);
   }
+  if (const std::string why = gpu::raymarch_steps_problem(v[0], v[1]); !why.empty())
+    throw InputError("--steps = " + quoted(text) + ": " + why);
   return {v[0], v[1]};
 }
 

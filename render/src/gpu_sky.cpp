@@ -7,6 +7,7 @@
 #include <string>
 
 #include "render_shaders.hpp"
+#include "skylut/raymarch_limits.hpp"
 
 namespace skylut::gpu {
 namespace {
@@ -85,6 +86,10 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
                                 "' needs the transmittance and scattering tables");
   if (options.view_steps < 1 || options.light_steps < 1)
     throw std::invalid_argument("GpuSky: ray-march steps must be >= 1");
+  // Beyond this bound lavapipe/llvmpipe cut the loops short and return a ray too dark.
+  if (options.method == Method::raymarch)
+    if (const std::string why = raymarch_steps_problem(options.view_steps, options.light_steps); !why.empty())
+      throw std::invalid_argument("GpuSky: " + why);
   const std::size_t n = queries.size();
   std::vector<float> packed(n * 8, 0.0f);
   for (std::size_t i = 0; i < n; ++i) {
