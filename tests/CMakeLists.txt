@@ -212,3 +212,21 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bench_tests_labels.cmake")
+
+# The ray-march's step bound (test_raymarch_limits.cpp): Mesa's loop counter measured on the
+# device, the GLSL ray-march at the bound against the reference, and `skylut render --steps` /
+# `skylut bench --configs` refusing what lies beyond. Labels "cli;vulkan"; the device tests
+# skip without Vulkan.
+add_executable(skylut_raymarch_limits_tests test_raymarch_limits.cpp)
+target_link_libraries(skylut_raymarch_limits_tests PRIVATE skylut_render skylut_reference skylut_compile_options
+  GTest::gtest_main)
+target_compile_definitions(skylut_raymarch_limits_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_raymarch_limits_tests skylut)
+gtest_discover_tests(skylut_raymarch_limits_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmake"
+  "if(skylut_raymarch_limits_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_raymarch_limits_tests_TESTS} PROPERTIES LABELS \"cli;vulkan\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmake")
