@@ -1,8 +1,18 @@
-// Brute force: the seed's ray-marched single-scattering integral (seed eqs. 9-15), in float32,
-// with the planet's shadow, for engines that want no tables or a ground truth to compare
-// with. view_steps midpoint samples along the view ray; at each, light_steps midpoint samples
-// along the ray to the sun. The seed used 16 x 8. Uses the atmosphere coefficients of
-// SkylutParams, no textures. Error and cost against the tables: docs/benchmarks.md.
+// Brute force: the ray-marched single-scattering integral (Nishita et al. 1993, the sum of
+// Rayleigh and Mie in-scattering along the view ray, each sample lit through the optical depth
+// to the sun), in float32, with the planet's shadow, for engines that want no tables or a
+// ground truth to compare with. view_steps midpoint samples along the view ray; at each,
+// light_steps midpoint samples along the ray to the sun; 16 x 8 is the usual cheap setting.
+// Uses the atmosphere coefficients of SkylutParams, no textures. Error and cost against the
+// tables: docs/benchmarks.md.
+//
+// Valid steps on Mesa's lavapipe/llvmpipe: view_steps x (light_steps + 2) + 1 <= 65535 (e.g.
+// 512 x 125, 256 x 253). Those drivers give each invocation one loop counter of 65535 passes
+// for all its loops (LP_MAX_TGSI_LOOP_ITERATIONS) and silently stop every loop once it is
+// spent; these loops run at most that many passes (a loop of n iterations runs n + 1), and
+// beyond it the far end of the view ray is lost: radiance wrong (mostly too low), transmittance
+// too high.
+// Other drivers have no such counter (a watchdog may still end a long dispatch).
 // Part of skylut.glsl: include that file, not this one.
 #ifndef SKYLUT_RAYMARCH_GLSL
 #define SKYLUT_RAYMARCH_GLSL
