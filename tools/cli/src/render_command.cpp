@@ -24,6 +24,7 @@
 #include "skylut/atmosphere/number_text.hpp"
 #include "skylut/scene_profiles/option_text.hpp"
 #include "skylut/cli/progress_reporter.hpp"
+#include "skylut/render/raymarch_limits.hpp"
 #include "skylut/render/render_sky.hpp"
 #include "skylut/version.hpp"
 #include "skylut/vulkan/vulkan_compute.hpp"
@@ -48,7 +49,8 @@ std::string lower(std::string s) {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-// "16x8" -> {16, 8}, each in [1, kMaxSteps] (skylut::scene_profiles::parse_size, as bake's table sizes).
+// "16x8" -> {16, 8}, each in [1, kMaxSteps], within the ray-march's loop-pass bound
+// (skylut/raymarch_limits.hpp).
 std::pair<int, int> parse_steps(const std::string& text) {
   const std::string shape = "VIEWxLIGHT (two integers from 1 to " + std::to_string(kMaxSteps) + " joined by 'x', e.g. 16x8)";
   std::vector<int> v;
@@ -61,6 +63,8 @@ std::pair<int, int> parse_steps(const std::string& text) {
     if (v[k] < 1 || v[k] > kMaxSteps)
       reject_value("--steps", text, std::string(k == 0 ? "VIEW " : "LIGHT ") + std::to_string(v[k]) +
                                         " must be in [1, " + std::to_string(kMaxSteps) + "]");
+  if (const std::string why = render::raymarch_steps_problem(v[0], v[1]); !why.empty())
+    reject_value("--steps", text, why);
   return {v[0], v[1]};
 }
 

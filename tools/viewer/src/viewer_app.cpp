@@ -98,7 +98,7 @@ double median(std::vector<double> v) {
 }
 
 // Parses "AxB" / "AxBxCxD" as `skylut bake` takes them (skylut::scene_profiles::parse_size, option_text.hpp).
-std::vector<int> scene_profiles::parse_size(const std::string& text, std::size_t parts, const std::string& option) {
+std::vector<int> table_size_option(const std::string& text, std::size_t parts, const std::string& option) {
   try {
     return skylut::scene_profiles::parse_size(option, text, parts, parts == 2 ? "MUxR (integers joined by 'x', e.g. 256x64)"
                                                               : "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
@@ -378,12 +378,12 @@ generator::BakeOptions App::bake_options() const {
     if (m.scattering_samples > 0) b.scattering_samples = m.scattering_samples;
   }
   if (!opt_.size_transmittance.empty()) {
-    const auto s = scene_profiles::parse_size(opt_.size_transmittance, 2, "--size-transmittance");
+    const auto s = table_size_option(opt_.size_transmittance, 2, "--size-transmittance");
     b.transmittance_size_mu = s[0];
     b.transmittance_size_r = s[1];
   }
   if (!opt_.size_scattering.empty()) {
-    const auto s = scene_profiles::parse_size(opt_.size_scattering, 4, "--size-scattering");
+    const auto s = table_size_option(opt_.size_scattering, 4, "--size-scattering");
     b.scattering_size_r = s[0];
     b.scattering_size_mu = s[1];
     b.scattering_size_mu_s = s[2];
