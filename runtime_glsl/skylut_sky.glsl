@@ -24,21 +24,20 @@ bool skylut_enter_atmosphere(SkylutParams p, inout float altitude_m, inout float
                              inout float mu_s, float nu, out float entry_m)
 {
     entry_m = 0.0;
-    altitude_m = max(altitude_m, 0.0);
 #ifdef SKYLUT_CAMERA_INSIDE
     // The scene profile's camera never leaves the atmosphere: no view-from-space path.
-    altitude_m = min(altitude_m, p.thickness_m);
+    altitude_m = skylut_entry_altitude(p.thickness_m, altitude_m);
     return true;
 #else
+    altitude_m = max(altitude_m, 0.0);
     if (altitude_m <= p.thickness_m) return true;
     float R = p.bottom_radius_m;
-    float t_in = skylut_distance_to_top_from_outside(R, p.thickness_m, altitude_m, mu);
+    float H = p.thickness_m;
+    float t_in = skylut_entry_distance(R, H, altitude_m, mu);
     if (t_in < 0.0) return false;
-    float r = R + altitude_m;
-    float r_in = skylut_radius_along_ray(R, altitude_m, mu, t_in);
-    mu_s = skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
-    mu = skylut_zenith_cosine_along_ray(r, mu, 1.0, t_in, r_in);
-    altitude_m = p.thickness_m;
+    mu_s = skylut_entry_mu_s(R, H, altitude_m, mu, mu_s, nu);
+    mu = skylut_entry_mu(R, H, altitude_m, mu);
+    altitude_m = skylut_entry_altitude(H, altitude_m);
     entry_m = t_in;
     return true;
 #endif

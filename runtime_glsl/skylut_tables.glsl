@@ -14,18 +14,12 @@
 #ifndef SKYLUT_TABLES_GLSL
 #define SKYLUT_TABLES_GLSL
 
-// A decoded scattering value below this is an exact zero (fully shadowed ray); the format
-// stores ln(max(S H / d, 1e-30)) (docs/lut_format.md, lut_file.hpp kScatteringZero).
-#define SKYLUT_SCATTERING_ZERO 1e-25
-
 // GL_LINEAR + GL_CLAMP_TO_EDGE of a 2D texture of `size` texels at texture coordinate uv.
 vec3 skylut_filter_2d(sampler2D tex, vec2 uv, vec2 size)
 {
 #ifdef SKYLUT_MANUAL_FILTERING
-    vec2 x = clamp(uv * size - 0.5, vec2(0.0), size - 1.0);
-    vec2 i0 = min(floor(x), size - 2.0);
-    vec2 f = x - i0;
-    ivec2 i = ivec2(i0);
+    ivec2 i = ivec2(int(skylut_texel_index(uv.x, size.x)), int(skylut_texel_index(uv.y, size.y)));
+    vec2 f = vec2(skylut_texel_fraction(uv.x, size.x), skylut_texel_fraction(uv.y, size.y));
     vec3 a = mix(texelFetch(tex, i, 0).rgb, texelFetch(tex, i + ivec2(1, 0), 0).rgb, f.x);
     vec3 b = mix(texelFetch(tex, i + ivec2(0, 1), 0).rgb, texelFetch(tex, i + ivec2(1, 1), 0).rgb, f.x);
     return mix(a, b, f.y);
@@ -38,10 +32,11 @@ vec3 skylut_filter_2d(sampler2D tex, vec2 uv, vec2 size)
 vec3 skylut_filter_3d(sampler3D tex, vec3 uvw, vec3 size)
 {
 #ifdef SKYLUT_MANUAL_FILTERING
-    vec3 x = clamp(uvw * size - 0.5, vec3(0.0), size - 1.0);
-    vec3 i0 = max(min(floor(x), size - 2.0), vec3(0.0));  // an axis of one texel: i0 = 0, f = 0
-    vec3 f = x - i0;
-    ivec3 i = ivec3(i0);
+    // An axis of one texel: i = 0, f = 0 (and no second slice along z).
+    ivec3 i = ivec3(int(skylut_texel_index(uvw.x, size.x)), int(skylut_texel_index(uvw.y, size.y)),
+                    int(skylut_texel_index(uvw.z, size.z)));
+    vec3 f = vec3(skylut_texel_fraction(uvw.x, size.x), skylut_texel_fraction(uvw.y, size.y),
+                  skylut_texel_fraction(uvw.z, size.z));
     ivec3 dz = ivec3(0, 0, size.z > 1.0 ? 1 : 0);
     vec3 c00 = mix(texelFetch(tex, i, 0).rgb, texelFetch(tex, i + ivec3(1, 0, 0), 0).rgb, f.x);
     vec3 c10 = mix(texelFetch(tex, i + ivec3(0, 1, 0), 0).rgb, texelFetch(tex, i + ivec3(1, 1, 0), 0).rgb, f.x);
@@ -60,21 +55,12 @@ float skylut_view_x(SkylutParams p, float altitude_m, float mu, bool hits_ground
                        : skylut_x_mu_sky(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
 }
 
-// Cubic Lagrange weights of the four stencil texels at offset t in [0, 3] from the first
-// (docs/lut_format.md "Transmittance filtering"). At t = 0, 1, 2, 3 one weight is exactly 1.
+// The four cubic Lagrange weights of a stencil at offset t in [0, 3] from its first texel
+// (shared math: skylut_cubic_weight).
 vec4 skylut_cubic_weights(float t)
 {
-    float a = t - 1.0;
-    float b = t - 2.0;
-    float c = t - 3.0;
-    return vec4(-(a * b * c) / 6.0, (t * b * c) / 2.0, -(t * a * c) / 2.0, (t * a * b) / 6.0);
-}
-
-// First texel of the 4-texel stencil around texel-space position s on texels lo .. lo + m - 1
-// (m >= 4): centred inside, one-sided at either end, never outside the range.
-float skylut_stencil_start(float s, float lo, float m)
-{
-    return clamp(floor(s) - 1.0, lo, lo + m - 4.0);
+    return vec4(skylut_cubic_weight(t, 0), skylut_cubic_weight(t, 1), skylut_cubic_weight(t, 2),
+                skylut_cubic_weight(t, 3));
 }
 
 // One stencil row: the four texels from i along x, weighted.
@@ -98,8 +84,8 @@ vec3 skylut_optical_depth(SkylutParams p, sampler2D transmittance_texture, float
     float m_r = p.transmittance_size_r;
     if (n >= 4.0 && m_r >= 4.0) {
         float lo = hits_ground ? n : 0.0;
-        float s_mu = lo + clamp(x_mu, 0.0, 1.0) * (n - 1.0);
-        float s_r = clamp(x_r, 0.0, 1.0) * (m_r - 1.0);
+        float s_mu = skylut_stencil_position(x_mu, lo, n);
+        float s_r = skylut_stencil_position(x_r, 0.0, m_r);
         float i0 = skylut_stencil_start(s_mu, lo, n);
         float j0 = skylut_stencil_start(s_r, 0.0, m_r);
         vec4 wx = skylut_cubic_weights(s_mu - i0);
@@ -120,8 +106,14 @@ vec3 skylut_optical_depth(SkylutParams p, sampler2D transmittance_texture, float
 // Length of the view ray inside the atmosphere (to the ground or the top), m.
 float skylut_ray_length_m(SkylutParams p, float altitude_m, float mu, bool hits_ground)
 {
-    return hits_ground ? skylut_distance_to_ground(p.bottom_radius_m, altitude_m, mu)
-                       : skylut_distance_to_top(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
+    return skylut_distance_to_end(p.bottom_radius_m, p.thickness_m, altitude_m, mu, hits_ground);
+}
+
+// Decoded scattering per channel (shared math: skylut_decode_scattering).
+vec3 skylut_decode_scattering_rgb(vec3 log_value)
+{
+    return vec3(skylut_decode_scattering(log_value.r), skylut_decode_scattering(log_value.g),
+                skylut_decode_scattering(log_value.b));
 }
 
 // Single scattering per unit solar irradiance, without phase, from (h, mu) to the end of the
@@ -154,26 +146,26 @@ void skylut_scattering(SkylutParams p, sampler3D rayleigh_texture, sampler3D mie
     float u_s = skylut_tc_from_unit(skylut_x_mu_s_domain(R, H, h, mu_s, p.scattering_x_mu_s_lo, p.scattering_x_mu_s_hi),
                                     p.scattering_size_mu_s);
 #endif
-    float c = skylut_x_nu(mu, mu_s, nu) * (p.scattering_size_nu - 1.0);
-    float k = clamp(floor(c), 0.0, p.scattering_size_nu - 2.0);
-    float f = clamp(c - k, 0.0, 1.0);
-    vec3 uvw0 = vec3((k + u_s) / p.scattering_size_nu, v, w);
-    vec3 uvw1 = vec3((k + 1.0 + u_s) / p.scattering_size_nu, v, w);
-    float d_over_h = skylut_ray_length_m(p, h, mu, hits_ground) / H;
-    vec3 zero = vec3(SKYLUT_SCATTERING_ZERO);
-    vec3 s;
+    float x_nu = skylut_x_nu(mu, mu_s, nu);
+    float k = skylut_nu_slice(x_nu, p.scattering_size_nu);
+    float f = skylut_nu_fraction(x_nu, p.scattering_size_nu);
+    vec3 uvw0 = vec3(skylut_scattering_u(k, u_s, p.scattering_size_nu), v, w);
+    vec3 uvw1 = vec3(skylut_scattering_u(k + 1.0, u_s, p.scattering_size_nu), v, w);
+    float length_over_thickness = skylut_ray_length_over_thickness(R, H, h, mu, hits_ground);
     rayleigh = vec3(0.0);
     mie = vec3(0.0);
 #ifndef SKYLUT_NO_RAYLEIGH
     if (p.scattering_has_rayleigh > 0.5) {
-        s = exp(mix(skylut_filter_3d(rayleigh_texture, uvw0, size), skylut_filter_3d(rayleigh_texture, uvw1, size), f));
-        rayleigh = d_over_h * s * step(zero, s);
+        rayleigh = length_over_thickness
+                   * skylut_decode_scattering_rgb(mix(skylut_filter_3d(rayleigh_texture, uvw0, size),
+                                                      skylut_filter_3d(rayleigh_texture, uvw1, size), f));
     }
 #endif
 #ifndef SKYLUT_NO_MIE
     if (p.scattering_has_mie > 0.5) {
-        s = exp(mix(skylut_filter_3d(mie_texture, uvw0, size), skylut_filter_3d(mie_texture, uvw1, size), f));
-        mie = d_over_h * s * step(zero, s);
+        mie = length_over_thickness
+              * skylut_decode_scattering_rgb(mix(skylut_filter_3d(mie_texture, uvw0, size),
+                                                 skylut_filter_3d(mie_texture, uvw1, size), f));
     }
 #endif
 }

@@ -15,6 +15,12 @@ target_link_libraries(skylut_unit_tests PRIVATE
   GTest::gtest_main)
 gtest_discover_tests(skylut_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The shared math's table-lookup arithmetic and camera entry (lookup.glsl, camera_entry.glsl).
+add_executable(skylut_shared_lookup_tests test_shared_lookup.cpp)
+target_link_libraries(skylut_shared_lookup_tests PRIVATE skylut_shared_math skylut_lut_formats
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_shared_lookup_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(skylut_cli_tests test_cli.cpp)
 target_link_libraries(skylut_cli_tests PRIVATE skylut_atmosphere skylut_compile_options
   nlohmann_json::nlohmann_json GTest::gtest_main)

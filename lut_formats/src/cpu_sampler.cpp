@@ -1,4 +1,8 @@
-// Written from docs/lut_format.md; every step names the section it implements.
+// Written from docs/lut_format.md; every step names the section it implements. The scalar
+// formulas (texel addressing, cubic weights and stencils, the view-sun slices, the decode, the
+// d / H factor, camera entry, the shadow exit) are the shared math's (skylut_math/lookup.glsl,
+// camera_entry.glsl, ray_sphere.glsl), the ones the GLSL runtime calls; only the structure (loops
+// over texels, the 8-bit weight emulation) is written here, independently of the runtime's.
 #include "skylut/cpu_sampler.hpp"
 
 #include <algorithm>
@@ -10,34 +14,32 @@
 
 namespace skylut::lut {
 namespace sm = shared_f32;
+static_assert(kScatteringZero == shared_f64::kScatteringZero,
+              "lut::kScatteringZero must equal the shared math's SKYLUT_SCATTERING_ZERO");
 
 namespace {
 double radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // Texel-space position of texture coordinate u on an axis of n texels, as GL_LINEAR with
-// GL_CLAMP_TO_EDGE finds it: index i0 in [0, n-2] and the weight of texel i0 + 1, rounded to
-// 1/256 when emulating real GPUs' 8-bit filtering weights.
-// An axis of one texel (a scene profile's fixed altitude or sun) gives i0 = 0, f = 0.
+// GL_CLAMP_TO_EDGE finds it (skylut_texel_index / skylut_texel_fraction): index i0 in
+// [0, n-2] and the weight of texel i0 + 1, rounded to 1/256 when emulating real GPUs' 8-bit
+// filtering weights. An axis of one texel (a scene profile's fixed altitude or sun) gives
+// i0 = 0, f = 0.
 void locate(float u, int n, Filtering filtering, int& i0, float& f) {
-  float x = std::clamp(u * static_cast<float>(n) - 0.5f, 0.0f, static_cast<float>(n - 1));
-  i0 = std::max(std::min(static_cast<int>(x), n - 2), 0);
-  f = n > 1 ? x - static_cast<float>(i0) : 0.0f;
+  i0 = static_cast<int>(sm::skylut_texel_index(u, static_cast<float>(n)));
+  f = sm::skylut_texel_fraction(u, static_cast<float>(n));
   if (filtering == Filtering::gpu_8bit_weights) f = std::round(f * 256.0f) / 256.0f;
 }
 
-// Cubic Lagrange weights of the four stencil texels at offset t in [0, 3] from the first
-// (docs/lut_format.md "Transmittance filtering"); written as skylut_cubic_weights
-// (runtime_glsl/skylut_tables.glsl) computes them. At t = 0, 1, 2, 3 one weight is exactly 1.
+// The four cubic Lagrange weights of a stencil at offset t from its first texel.
 std::array<float, 4> cubic_weights(float t) {
-  const float a = t - 1.0f, b = t - 2.0f, c = t - 3.0f;
-  return {-(a * b * c) / 6.0f, (t * b * c) / 2.0f, -(t * a * c) / 2.0f, (t * a * b) / 6.0f};
+  return {sm::skylut_cubic_weight(t, 0), sm::skylut_cubic_weight(t, 1), sm::skylut_cubic_weight(t, 2),
+          sm::skylut_cubic_weight(t, 3)};
 }
 
-// First texel of the 4-texel stencil around texel-space position s on texels lo .. lo + m - 1
-// (m >= 4): centred (floor(s) - 1) inside, shifted inwards (one-sided) at either end, so the
-// stencil never leaves [lo, lo + m - 1].
+// First texel of the 4-texel stencil around s on texels lo .. lo + m - 1 (skylut_stencil_start).
 int stencil_start(float s, int lo, int m) {
-  return std::clamp(static_cast<int>(std::floor(s)) - 1, lo, lo + m - 4);
+  return static_cast<int>(sm::skylut_stencil_start(s, float(lo), float(m)));
 }
 }  // namespace
 
@@ -77,8 +79,8 @@ std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) c
   if (transmittance_filter_ == TransmittanceFilter::cubic && n >= 4 && hgt >= 4) {
     // "Transmittance filtering": texel-space positions straight from the unit coordinates,
     // x (m - 1) inside the half (offset by the half's first texel) and along the altitude axis.
-    const float s_mu = float(ground ? n : 0) + std::clamp(x_mu, 0.0f, 1.0f) * float(n - 1);
-    const float s_r = std::clamp(x_r, 0.0f, 1.0f) * float(hgt - 1);
+    const float s_mu = sm::skylut_stencil_position(x_mu, float(ground ? n : 0), float(n));
+    const float s_r = sm::skylut_stencil_position(x_r, 0.0f, float(hgt));
     return cubic_optical_depth(s_mu, s_r, ground);
   }
   const float u = sm::skylut_v_mu(x_mu, float(w), ground);
@@ -136,9 +138,9 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
   // Mapping version 2: the sun coordinate is relative to this altitude's horizon.
   const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]), float(nmus));
-  const float c_nu = sm::skylut_x_nu(mu, mu_s, nu) * float(nnu - 1);
-  const int k = std::clamp(static_cast<int>(std::floor(c_nu)), 0, nnu - 2);
-  const float f_nu = std::clamp(c_nu - float(k), 0.0f, 1.0f);
+  const float x_nu = sm::skylut_x_nu(mu, mu_s, nu);
+  const float k = sm::skylut_nu_slice(x_nu, float(nnu));
+  const float f_nu = sm::skylut_nu_fraction(x_nu, float(nnu));
 
   int y0, z0;
   float fy, fz;
@@ -160,20 +162,21 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
       }
     return sum;
   };
-  const float u0 = (float(k) + u_mus) / float(nnu), u1 = (float(k + 1) + u_mus) / float(nnu);
-  // Texels are ln(S H / d), filtered in the log domain; below 1e-25 is an exact zero.
-  auto decode = [](float log_value) {
-    const float v = std::exp(log_value);
-    return v < static_cast<float>(kScatteringZero) ? 0.0f : v;
-  };
+  const float u0 = sm::skylut_scattering_u(k, u_mus, float(nnu));
+  const float u1 = sm::skylut_scattering_u(k + 1.0f, u_mus, float(nnu));
+  // Texels are ln(S H / d), filtered in the log domain, decoded by skylut_decode_scattering.
   // Texels hold S H / d (scattering scaled to a ray as long as the atmosphere is thick):
   // multiply by this ray's length d over H.
-  const float d = (ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu)) / H;
+  const float length_over_thickness = sm::skylut_ray_length_over_thickness(R, H, h, mu, ground);
   // "Channels": a component the profile left out is absent (its scattering is 0 here).
   const int ray_channel = 0, mie_channel = m.rayleigh ? 3 : 0;
   for (int c = 0; c < 3; ++c) {
-    rayleigh[c] = m.rayleigh ? d * decode((1 - f_nu) * fetch3(u0, ray_channel + c) + f_nu * fetch3(u1, ray_channel + c)) : 0.0f;
-    mie[c] = m.mie ? d * decode((1 - f_nu) * fetch3(u0, mie_channel + c) + f_nu * fetch3(u1, mie_channel + c)) : 0.0f;
+    rayleigh[c] = m.rayleigh ? length_over_thickness * sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, ray_channel + c) +
+                                                                                     f_nu * fetch3(u1, ray_channel + c))
+                             : 0.0f;
+    mie[c] = m.mie ? length_over_thickness * sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, mie_channel + c) +
+                                                                           f_nu * fetch3(u1, mie_channel + c))
+                   : 0.0f;
   }
 }
 
@@ -185,7 +188,7 @@ bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
                                      std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
-  const float d = ground ? sm::skylut_distance_to_ground(R, h, mu) : sm::skylut_distance_to_top(R, H, h, mu);
+  const float d = sm::skylut_distance_to_end(R, H, h, mu, ground);  // ray length, m
   const float t0 = sm::skylut_scattering_start(R, h, mu, mu_s, nu, d);
   if (!(t0 > 0.0f) || !transmittance_) {
     scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
@@ -196,11 +199,9 @@ bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
     mie = {};
     return true;
   }
-  const float r = R + h;
-  const float r_x = sm::skylut_radius_along_ray(R, h, mu, t0);
   const float h_x = std::clamp(sm::skylut_altitude_along_ray(R, h, mu, t0), 0.0f, H);
-  const float mu_x = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0f, t0, r_x);
-  const float mu_s_x = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t0, r_x);
+  const float mu_x = sm::skylut_zenith_cosine_at_distance(R, h, mu, mu, 1.0f, t0);
+  const float mu_s_x = sm::skylut_zenith_cosine_at_distance(R, h, mu, mu_s, nu, t0);
   scattering(h_x, mu_x, mu_s_x, nu, ground, rayleigh, mie);
   const auto tau = optical_depth(h, mu, ground), tau_x = optical_depth(h_x, mu_x, ground);
   for (int c = 0; c < 3; ++c) {
@@ -231,17 +232,14 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
     h = 0.0f;
     out.altitude_clamped = true;
   }
-  if (h > H) {  // above the top: enter at the top sphere, or see nothing
-    const float t_in = sm::skylut_distance_to_top_from_outside(R, H, h, mu);
-    if (t_in < 0.0f) {
-      out.misses_atmosphere = true;
-      return out;
-    }
-    const float r = R + h, r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
-    mu_s = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
-    mu = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0f, t_in, r_in);
-    h = H;
+  // Above the top: enter at the top sphere, or see nothing (inside, these keep the camera's).
+  if (sm::skylut_entry_distance(R, H, h, mu) < 0.0f) {
+    out.misses_atmosphere = true;
+    return out;
   }
+  mu_s = sm::skylut_entry_mu_s(R, H, h, mu, mu_s, nu);
+  mu = sm::skylut_entry_mu(R, H, h, mu);
+  h = sm::skylut_entry_altitude(H, h);
   out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);
   if (transmittance_) {
     const auto tau = optical_depth(h, mu, out.hits_ground);

@@ -166,18 +166,15 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   double mu = std::cos(radians(g.view_zenith_deg));
   double mu_s = std::cos(radians(g.sun_zenith_deg));
 
-  // Camera above the atmosphere: start at the entry point, or see nothing (T = 1, L = 0).
-  if (h > H) {
-    const double t_in = sm::skylut_distance_to_top_from_outside(R, H, h, mu);
-    if (t_in < 0.0) {
-      out.misses_atmosphere = true;
-      return out;
-    }
-    const double r = R + h, r_in = sm::skylut_radius_along_ray(R, h, mu, t_in);
-    mu_s = sm::skylut_zenith_cosine_along_ray(r, mu_s, nu, t_in, r_in);
-    mu = sm::skylut_zenith_cosine_along_ray(r, mu, 1.0, t_in, r_in);
-    h = H;
+  // Camera above the atmosphere: start at the entry point, or see nothing (T = 1, L = 0);
+  // inside it the shared entry functions keep the camera's own values.
+  if (sm::skylut_entry_distance(R, H, h, mu) < 0.0) {
+    out.misses_atmosphere = true;
+    return out;
   }
+  mu_s = sm::skylut_entry_mu_s(R, H, h, mu, mu_s, nu);
+  mu = sm::skylut_entry_mu(R, H, h, mu);
+  h = sm::skylut_entry_altitude(H, h);
   const double r0 = R + h;
 
   out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);

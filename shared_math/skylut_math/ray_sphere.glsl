@@ -60,6 +60,23 @@ SKYLUT_FN skylut_real skylut_distance_to_ground(skylut_real bottom_radius_m, sky
     return c / (root - b);
 }
 
+// Length of the ray inside the atmosphere: to the ground if `hits_ground` (decided once per ray
+// by skylut_ray_hits_ground), else to the top.
+SKYLUT_FN skylut_real skylut_distance_to_end(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                             skylut_real altitude_m, skylut_real mu, bool hits_ground)
+{
+    return hits_ground ? skylut_distance_to_ground(bottom_radius_m, altitude_m, mu)
+                       : skylut_distance_to_top(bottom_radius_m, thickness_m, altitude_m, mu);
+}
+
+// Distance along the ray to its closest approach to the centre (perigee), where the ray is
+// lowest and the density peaks: d/dt r(t)^2 = 2 r mu + 2 t = 0 gives t = -r mu (behind the
+// origin, t <= 0, for a rising ray).
+SKYLUT_FN skylut_real skylut_perigee_distance(skylut_real r_m, skylut_real mu)
+{
+    return -r_m * mu;
+}
+
 // Cosine of the view zenith angle of the geometric horizon (ray tangent to the ground), <= 0:
 // -sqrt(r^2 - R^2) / r.
 SKYLUT_FN skylut_real skylut_horizon_mu(skylut_real bottom_radius_m, skylut_real altitude_m)
@@ -94,6 +111,15 @@ SKYLUT_FN skylut_real skylut_zenith_cosine_along_ray(skylut_real r_m, skylut_rea
                                            skylut_real t_m, skylut_real r_t_m)
 {
     return clamp((r_m * mu_d + t_m * nu) / r_t_m, SKYLUT_R(-1.0), SKYLUT_R(1.0));
+}
+
+// The same at distance t along the ray (h, mu) itself: r = R + h, r(t) = skylut_radius_along_ray.
+SKYLUT_FN skylut_real skylut_zenith_cosine_at_distance(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                                       skylut_real mu, skylut_real mu_d, skylut_real nu,
+                                                       skylut_real t_m)
+{
+    return skylut_zenith_cosine_along_ray(bottom_radius_m + altitude_m, mu_d, nu, t_m,
+                                          skylut_radius_along_ray(bottom_radius_m, altitude_m, mu, t_m));
 }
 
 // Distance from a camera above the top (altitude > thickness) to where its ray enters the

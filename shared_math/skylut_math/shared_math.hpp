@@ -17,11 +17,15 @@ namespace skylut::shared_f64 {
 using skylut_real = double;
 using std::clamp;
 using std::exp;
+using std::floor;
 using std::max;
 using std::min;
 using std::pow;
 using std::sqrt;
 #include "skylut_math.glsl"
+// The zero threshold of decoded scattering as a C++ constant, for lut_formats to check its own
+// against (lut::kScatteringZero).
+inline constexpr skylut_real kScatteringZero = SKYLUT_SCATTERING_ZERO;
 }  // namespace skylut::shared_f64
 
 #undef SKYLUT_MATH_GLSL
@@ -30,6 +34,7 @@ namespace skylut::shared_f32 {
 using skylut_real = float;
 using std::clamp;
 using std::exp;
+using std::floor;
 using std::max;
 using std::min;
 using std::pow;
@@ -41,3 +46,4 @@ using std::sqrt;
 #undef SKYLUT_PI
 #undef SKYLUT_PRECISE
 #undef SKYLUT_FN
+#undef SKYLUT_SCATTERING_ZERO

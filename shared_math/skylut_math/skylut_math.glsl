@@ -6,7 +6,7 @@
 //   SKYLUT_PI          pi as skylut_real
 //   SKYLUT_PRECISE     `precise` where the language has it (GLSL 4.00+), else empty
 //   SKYLUT_FN          function qualifier (`inline` in C++, empty elsewhere)
-// and make sqrt, exp, max, min, clamp callable on skylut_real with GLSL semantics.
+// and make sqrt, exp, pow, floor, max, min, clamp callable on skylut_real with GLSL semantics.
 // Rules for code in these files: scalar functions only (no structs, no out parameters, no
 // vectors), no overloading, no recursion, literals through SKYLUT_R, every name prefixed.
 #ifndef SKYLUT_MATH_GLSL
@@ -16,5 +16,7 @@
 #include "phase.glsl"
 #include "density.glsl"
 #include "mapping.glsl"
+#include "camera_entry.glsl"
+#include "lookup.glsl"
 
 #endif  // SKYLUT_MATH_GLSL

@@ -7,9 +7,12 @@ root="$1"
 command -v glslangValidator >/dev/null || { echo "glslangValidator not found: GLSL not checked"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# Every file that skylut_math.glsl includes, inlined by the build's own flattener.
+python3 "$root/runtime_glsl/flatten_glsl.py" --entry "$root/shared_math/skylut_math/skylut_math.glsl" \
+  --include-dir "$root/shared_math" --dialect 330 --version check --out "$tmp/skylut_math.glsl"
 body() {
   cat "$root/runtime_glsl/skylut_prelude.glsl"
-  for f in ray_sphere phase density mapping; do cat "$root/shared_math/skylut_math/$f.glsl"; done
+  cat "$tmp/skylut_math.glsl"
   cat <<'GLSL'
 // Uses every shared function so none is compiled away unchecked.
 void main() {
@@ -29,7 +32,16 @@ void main() {
             + skylut_distance_to_top_from_outside(R, H, 2.0 * H, -0.9)
             + skylut_shadow_bound(R, h, mu, -0.1, 0.2, false)
             + skylut_shadow_bound(R, h, mu, -0.1, 0.2, true)
-            + skylut_scattering_start(R, h, mu, -0.1, 0.2, 1.0e5);
+            + skylut_scattering_start(R, h, mu, -0.1, 0.2, 1.0e5)
+            + skylut_distance_to_end(R, H, h, mu, false) + skylut_perigee_distance(R + h, -mu)
+            + skylut_zenith_cosine_at_distance(R, h, mu, 0.5, 0.2, 10.0)
+            + skylut_entry_distance(R, H, 2.0 * H, -0.9) + skylut_entry_altitude(H, 2.0 * H)
+            + skylut_entry_mu(R, H, 2.0 * H, -0.9) + skylut_entry_mu_s(R, H, 2.0 * H, -0.9, 0.5, 0.2)
+            + skylut_texel_position(0.3, 8.0) + skylut_texel_index(0.3, 8.0) + skylut_texel_fraction(0.3, 8.0)
+            + skylut_cubic_weight(1.5, 0) + skylut_cubic_weight(1.5, 3) + skylut_stencil_start(5.5, 0.0, 16.0)
+            + skylut_stencil_position(0.5, 16.0, 16.0) + skylut_nu_slice(0.4, 8.0) + skylut_nu_fraction(0.4, 8.0)
+            + skylut_scattering_u(2.0, 0.3, 8.0) + skylut_decode_scattering(-3.0)
+            + skylut_ray_length_over_thickness(R, H, h, mu, false);
     if (skylut_ray_hits_ground(R, h, -mu)) v += skylut_distance_to_ground(R, h, -mu) + skylut_x_mu_ground(R, h, -mu);
     skylut_out = vec4(v);
 }

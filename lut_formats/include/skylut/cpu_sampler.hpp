@@ -1,8 +1,13 @@
-// CPU sampler of baked tables, written from docs/lut_format.md alone and computing what the
-// GLSL runtime computes: float32 arithmetic, the shared mapping (skylut::shared_f32), cubic
-// filtering of the transmittance table (4 x 4 texels, never across the horizon seam; or
-// bilinear), trilinear filtering with clamp-to-edge of the scattering table, and the manual
-// interpolation across the view-sun axis. `skylut eval --lut` reports its values next to the reference.
+// CPU sampler of baked tables, written from docs/lut_format.md and computing what the GLSL
+// runtime computes: float32 arithmetic, cubic filtering of the transmittance table (4 x 4
+// texels, never across the horizon seam; or bilinear), trilinear filtering with clamp-to-edge
+// of the scattering table, and the manual interpolation across the view-sun axis.
+// Every scalar formula is the shared math's (skylut::shared_f32: the mapping, texel
+// addressing, cubic weights and stencils, view-sun slices, decode, d / H, camera entry, shadow
+// exit), the same text the runtime compiles as GLSL. It is an independent cross-check of the
+// runtime only in its structure: the texel loops, fetches and sums are written here in C++
+// (and the 8-bit filtering-weight emulation, Filtering::gpu_8bit_weights, exists only here).
+// `skylut eval --lut` reports its values next to the reference.
 #pragma once
 
 #include <array>
