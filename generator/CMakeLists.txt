@@ -1,15 +1,24 @@
 # The OpenCL table generator (docs/lut_format.md): kernels built at run time from embedded
-# source (generator/kernels/*.cl + the shared math), host code in src/.
-set(SKYLUT_KERNEL_FILES
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/prelude.cl
-  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/bake.cl
-  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/ray_sphere.glsl
-  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/phase.glsl
-  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/density.glsl
-  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/mapping.glsl)
+# source, host code in src/. The program is generator/kernels/bake.cl with its #includes (the
+# OpenCL prelude, the shared math) inlined at build time by the script that flattens the GLSL
+# runtime, so a new shared-math file needs only its #include in skylut_math.glsl.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB SKYLUT_KERNEL_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl
+  ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/*.glsl)
+set(_program ${CMAKE_CURRENT_BINARY_DIR}/skylut_kernels.cl)
+add_custom_command(
+  OUTPUT ${_program}
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/runtime_glsl/flatten_glsl.py
+          --entry ${CMAKE_CURRENT_SOURCE_DIR}/kernels/bake.cl
+          --include-dir ${CMAKE_CURRENT_SOURCE_DIR}/kernels --include-dir ${PROJECT_SOURCE_DIR}/shared_math
+          --dialect opencl --version ${PROJECT_VERSION} --out ${_program}
+  DEPENDS ${PROJECT_SOURCE_DIR}/runtime_glsl/flatten_glsl.py ${SKYLUT_KERNEL_SOURCES}
+  COMMENT "Flattening the OpenCL program"
+  VERBATIM)
 set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp)
 skylut_embed_files(OUT ${_gen} HEADER kernel_source.hpp NAMESPACE skylut::detail
-                   FUNCTION embedded_kernel_files KEY name FILES ${SKYLUT_KERNEL_FILES})
+                   FUNCTION embedded_kernel_files KEY name FILES ${_program})
 
 add_library(skylut_generator
   src/gauss_legendre.cpp

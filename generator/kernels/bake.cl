@@ -1,7 +1,8 @@
 // Table generator kernels (docs/lut_format.md). The host computes every texel's geometry
 // (altitude, zenith cosines) in double from the shared mapping and passes it in, so kernels
 // need no fp64 and sample exactly the texel centres; the shared math (ray-sphere distances,
-// density, mapping) comes from shared_math/ through prelude.cl.
+// density, mapping, table lookups) is included from shared_math/ after the OpenCL prelude.
+// Built as one program: runtime_glsl/flatten_glsl.py inlines the includes at build time.
 //
 // Quadrature along a ray: Gauss-Legendre, 8 nodes per segment, segments whose lengths grow
 // geometrically away from the ray's densest point (its lowest altitude), so the first resolves the
@@ -10,18 +11,69 @@
 // and, for scattering, at the planet's shadow boundaries, where the integrand has a kink or a
 // step that would otherwise drop Gauss-Legendre to first order.
 
+#include "prelude.cl"
+#include "skylut_math/skylut_math.glsl"
+
 #define SKYLUT_GL_NODES 8
 
 // gl: [0..7] Gauss-Legendre nodes on [-1, 1], [8..15] weights, [16..79] the integration matrix
 // M[i][m] = integral from -1 to x_i of the m-th Lagrange basis polynomial (cumulative
 // integrals at the nodes), all computed by the host in double.
 
+// Kernel-argument structs, passed by value; each is mirrored by a C++ struct in
+// generator/src/opencl_generator.cpp whose size and member offsets are checked there.
+
+// The atmosphere as the kernels need it.
 typedef struct {
-    float bottom_radius_m;
-    float thickness_m;
-    float inv_scale_height_rayleigh;  // 1/m, 0 for constant density
-    float inv_scale_height_mie;       // 1/m
+    float4 rayleigh_extinction_per_m;           // beta_e at density 1, per channel (.w = 0)
+    float4 mie_extinction_per_m;                // beta_e at density 1, per channel (.w = 0)
+    float bottom_radius_m;                      // R
+    float thickness_m;                          // H = top radius - R
+    float rayleigh_inverse_scale_height_per_m;  // 1/H_R, 0 for constant density
+    float mie_inverse_scale_height_per_m;       // 1/H_M, 0 for constant density
 } skylut_shell;
+
+// One view ray of a table texel (a row of the scattering table): computed by the host in
+// double (texel_geometry.cpp), since float cannot resolve where a grazing ray meets the ground.
+typedef struct {
+    float altitude_m;  // h of the ray's origin
+    float mu;          // zenith cosine of the ray
+    float length_m;    // to the top (sky half of the view axis) or the ground (ground half)
+    float unused;      // 0 (pads to 16 bytes)
+} skylut_view_ray;
+
+// The sizes and counts of one launch of skylut_single_scattering.
+typedef struct {
+    int size_mu;                // scattering table axes, texels
+    int size_mu_s;
+    int size_nu;
+    int r_first;                // first altitude slice of this launch
+    int transmittance_size_mu;  // the optical-depth table the sun's transmittance is looked up in
+    int transmittance_size_r;
+    int segments;               // quadrature segments per view ray
+    int max_nodes;              // the stride of a row's shared nodes (skylut_view_ray_nodes)
+    int components;             // the components baked: bit 0 Rayleigh, bit 1 Mie
+} skylut_scattering_launch;
+
+// A quadrature node of a view ray: position, geometry, weight, densities, and the column
+// densities from the camera to it (the node buffer of skylut_view_ray_nodes holds these).
+typedef struct {
+    float t_m;                // distance from the camera along the ray
+    float radius_m;           // distance from the planet's centre
+    float altitude_m;         // clamped into [0, H]
+    float weight_m;           // Gauss-Legendre weight times the segment's half-length
+    float rayleigh_density;   // relative density at the node, dimensionless
+    float mie_density;
+    float rayleigh_column_m;  // column density camera -> node, m (density-weighted length)
+    float mie_column_m;
+} skylut_ray_node;
+
+// The optical-depth (transmittance) table in device memory: size_mu x size_r texels, row-major.
+typedef struct {
+    __global const float4* optical_depth;
+    int size_mu;
+    int size_r;
+} skylut_tau_table;
 
 // Geometric segments: lengths grow by a ratio q away from the dense end, with q^segments = 64
 // whatever the count (the longest segment is ~64x the shortest: q = 2 for 6 segments, 1.3 for
@@ -59,8 +111,8 @@ float2 skylut_column_density(skylut_shell s, float h, float mu, float a, float b
             float t = c + hw * gl[m];
             float ht = skylut_altitude_along_ray(s.bottom_radius_m, h, mu, t);
             float w = hw * gl[SKYLUT_GL_NODES + m];
-            total.x += w * skylut_density(s.inv_scale_height_rayleigh, ht);
-            total.y += w * skylut_density(s.inv_scale_height_mie, ht);
+            total.x += w * skylut_density(s.rayleigh_inverse_scale_height_per_m, ht);
+            total.y += w * skylut_density(s.mie_inverse_scale_height_per_m, ht);
         }
         sa = sb;
     }
@@ -71,7 +123,7 @@ float2 skylut_column_density(skylut_shell s, float h, float mu, float a, float b
 float2 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end, int segments,
                                  __constant float* gl)
 {
-    float t_p = clamp(-(s.bottom_radius_m + h) * mu, 0.0f, t_end);
+    float t_p = clamp(skylut_perigee_distance(s.bottom_radius_m + h, mu), 0.0f, t_end);
     if (t_p <= 0.0f) return skylut_column_density(s, h, mu, 0.0f, t_end, 1, segments, gl);
     if (t_p >= t_end) return skylut_column_density(s, h, mu, 0.0f, t_end, 0, segments, gl);
     int first = max(segments / 2, 1);
@@ -80,20 +132,14 @@ float2 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end,
 }
 
 // Optical depth per texel of the transmittance table: to the top for the sky half, to the
-// ground for the ground half.
-// geometry[i] = (h, mu, ray length, 0): the host computes the length (to the top or to the
-// ground, by the texel's half) in double, since float cannot resolve where a grazing ray
-// meets the ground.
-__kernel void skylut_optical_depth(__global const float4* geometry,
-                                   skylut_shell s, float4 extinction_rayleigh,
-                                   float4 extinction_mie, __constant float* gl, int segments,
-                                   __global float4* tau_out)
+// ground for the ground half (the texel's ray and its length from the host).
+__kernel void skylut_optical_depth(__global const skylut_view_ray* rays, skylut_shell s,
+                                   __constant float* gl, int segments, __global float4* tau_out)
 {
     size_t i = get_global_id(0);
-    float4 g = geometry[i];
-    float t_end = g.z;
-    float2 d = skylut_column_density_ray(s, g.x, g.y, t_end, segments, gl);
-    float4 tau = extinction_rayleigh * d.x + extinction_mie * d.y;
+    skylut_view_ray ray = rays[i];
+    float2 column_m = skylut_column_density_ray(s, ray.altitude_m, ray.mu, ray.length_m, segments, gl);
+    float4 tau = s.rayleigh_extinction_per_m * column_m.x + s.mie_extinction_per_m * column_m.y;
     tau.w = 0.0f;
     tau_out[i] = tau;
 }
@@ -101,30 +147,27 @@ __kernel void skylut_optical_depth(__global const float4* geometry,
 // Bilinear lookup of the optical depth to the top (sky half of the transmittance table) with
 // clamp-to-edge, at the texture coordinates the shared mapping gives (the GLSL runtime samples
 // its transmittance texture the same way).
-float4 skylut_tau_lookup(skylut_shell s, __global const float4* tau, int width, int height,
-                         float h, float mu)
+float4 skylut_tau_lookup(skylut_shell s, skylut_tau_table tau, float h, float mu)
 {
     float x_mu = skylut_x_mu_sky(s.bottom_radius_m, s.thickness_m, h, mu);
     float x_r = skylut_x_r(s.bottom_radius_m, s.thickness_m, h);
-    float fx = skylut_v_mu(x_mu, (float)width, false) * (float)width - 0.5f;  // sky half
-    float fy = skylut_tc_from_unit(x_r, (float)height) * (float)height - 0.5f;
-    fx = clamp(fx, 0.0f, (float)(width - 1));
-    fy = clamp(fy, 0.0f, (float)(height - 1));
-    int x0 = min((int)fx, width - 2), y0 = min((int)fy, height - 2);  // sizes >= 2
+    float width = (float)tau.size_mu, height = (float)tau.size_r;  // both >= 2
+    float u = skylut_v_mu(x_mu, width, false);  // sky half
+    float v = skylut_tc_from_unit(x_r, height);
+    int x0 = (int)skylut_texel_index(u, width), y0 = (int)skylut_texel_index(v, height);
     int x1 = x0 + 1, y1 = y0 + 1;
-    float ax = fx - (float)x0, ay = fy - (float)y0;
-    float4 a = mix(tau[y0 * width + x0], tau[y0 * width + x1], ax);
-    float4 b = mix(tau[y1 * width + x0], tau[y1 * width + x1], ax);
+    float ax = skylut_texel_fraction(u, width), ay = skylut_texel_fraction(v, height);
+    __global const float4* t = tau.optical_depth;
+    float4 a = mix(t[y0 * tau.size_mu + x0], t[y0 * tau.size_mu + x1], ax);
+    float4 b = mix(t[y1 * tau.size_mu + x0], t[y1 * tau.size_mu + x1], ax);
     return mix(a, b, ay);
 }
 
-// The 8 Gauss-Legendre nodes of segment [sa, sb] of the view ray (h, mu): position t, radius,
-// altitude, weight, densities, and the column densities from the camera to each node
-// (`column` holds camera -> sa; the integration matrix gives the partial sums inside).
+// The 8 Gauss-Legendre nodes of segment [sa, sb] of the view ray (h, mu), with the column
+// densities from the camera to each node (`column` holds camera -> sa; the integration matrix
+// gives the partial sums inside). Returns the column densities camera -> sb, m.
 typedef struct {
-    float t[SKYLUT_GL_NODES], r[SKYLUT_GL_NODES], h[SKYLUT_GL_NODES], w[SKYLUT_GL_NODES];
-    float rho_r[SKYLUT_GL_NODES], rho_m[SKYLUT_GL_NODES];
-    float col_r[SKYLUT_GL_NODES], col_m[SKYLUT_GL_NODES];
+    skylut_ray_node node[SKYLUT_GL_NODES];
 } skylut_segment;
 
 float2 skylut_segment_nodes(skylut_shell s, float h, float mu, float sa, float sb, float2 column,
@@ -133,25 +176,26 @@ float2 skylut_segment_nodes(skylut_shell s, float h, float mu, float sa, float s
     float c = 0.5f * (sa + sb), hw = 0.5f * (sb - sa);
     float2 total = column;
     for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+        skylut_ray_node* n = &seg->node[m];
         float t = c + hw * gl[m];
-        seg->t[m] = t;
-        seg->r[m] = skylut_radius_along_ray(s.bottom_radius_m, h, mu, t);
-        seg->h[m] = clamp(skylut_altitude_along_ray(s.bottom_radius_m, h, mu, t), 0.0f, s.thickness_m);
-        seg->w[m] = hw * gl[SKYLUT_GL_NODES + m];
-        seg->rho_r[m] = skylut_density(s.inv_scale_height_rayleigh, seg->h[m]);
-        seg->rho_m[m] = skylut_density(s.inv_scale_height_mie, seg->h[m]);
-        total.x += seg->w[m] * seg->rho_r[m];
-        total.y += seg->w[m] * seg->rho_m[m];
+        n->t_m = t;
+        n->radius_m = skylut_radius_along_ray(s.bottom_radius_m, h, mu, t);
+        n->altitude_m = clamp(skylut_altitude_along_ray(s.bottom_radius_m, h, mu, t), 0.0f, s.thickness_m);
+        n->weight_m = hw * gl[SKYLUT_GL_NODES + m];
+        n->rayleigh_density = skylut_density(s.rayleigh_inverse_scale_height_per_m, n->altitude_m);
+        n->mie_density = skylut_density(s.mie_inverse_scale_height_per_m, n->altitude_m);
+        total.x += n->weight_m * n->rayleigh_density;
+        total.y += n->weight_m * n->mie_density;
     }
     for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
         float2 col = column;
         for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
             float wm = hw * gl[2 * SKYLUT_GL_NODES + i * SKYLUT_GL_NODES + m];
-            col.x += wm * seg->rho_r[m];
-            col.y += wm * seg->rho_m[m];
+            col.x += wm * seg->node[m].rayleigh_density;
+            col.y += wm * seg->node[m].mie_density;
         }
-        seg->col_r[i] = col.x;
-        seg->col_m[i] = col.y;
+        seg->node[i].rayleigh_column_m = col.x;
+        seg->node[i].mie_column_m = col.y;
     }
     return total;  // camera -> sb
 }
@@ -166,33 +210,31 @@ int skylut_segments_for(int segments, float a, float b, float t_end)
 // Adds one lit node's in-scattering to the accumulators of the components baked
 // (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out). The
 // transmittance is the whole atmosphere's either way.
-void skylut_add_node(skylut_shell s, float4 ext_r, float4 ext_m, __global const float4* tau,
-                     int tau_width, int tau_height, float r_mu_s, float nu, float t, float r_t,
-                     float h_t, float w, float rho_r, float rho_m, float col_r, float col_m,
-                     int components, float4* acc_r, float4* acc_m)
+// r_mu_s = r mu_s at the camera, m: the sun's zenith cosine at the node is (r mu_s + t nu) / r(t).
+void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu_s, float nu,
+                     skylut_ray_node node, int components, float4* acc_r, float4* acc_m)
 {
-    float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, t, r_t);
-    float4 tau_sun = skylut_tau_lookup(s, tau, tau_width, tau_height, h_t, mu_s_t);
-    float3 transmit = exp(-(ext_r.xyz * col_r + ext_m.xyz * col_m + tau_sun.xyz));  // 3 exp, not 4
-    if (components & 1) (*acc_r).xyz += (w * rho_r) * transmit;
-    if (components & 2) (*acc_m).xyz += (w * rho_m) * transmit;
+    float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, node.t_m, node.radius_m);
+    float4 tau_sun = skylut_tau_lookup(s, tau, node.altitude_m, mu_s_t);
+    float3 transmit = exp(-(s.rayleigh_extinction_per_m.xyz * node.rayleigh_column_m
+                            + s.mie_extinction_per_m.xyz * node.mie_column_m + tau_sun.xyz));  // 3 exp, not 4
+    if (components & 1) (*acc_r).xyz += (node.weight_m * node.rayleigh_density) * transmit;
+    if (components & 2) (*acc_m).xyz += (node.weight_m * node.mie_density) * transmit;
 }
 
 // Per view-ray row of the scattering table (i_r, i_mu): the quadrature nodes of the whole ray
 // cut at its perigee, shared by all size_mu_s x size_nu texels of the row whose ray the
-// planet's shadow does not cross (most of them). Node k of row y is nodes[y * max_nodes + k]:
-// a = (t, r, h, w), b = (rho_r, rho_m, col_r, col_m).
-__kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
+// planet's shadow does not cross (most of them). Node k of row y is nodes[y * max_nodes + k].
+__kernel void skylut_view_ray_nodes(__global const skylut_view_ray* rows, skylut_shell s,
                                     __constant float* gl, int segments, int max_nodes,
-                                    __global float4* nodes_a, __global float4* nodes_b,
-                                    __global int* node_count)
+                                    __global skylut_ray_node* nodes, __global int* node_count)
 {
     int y = (int)get_global_id(0);
-    float4 row = rows[y];
-    float h = row.x, mu = row.y;
+    skylut_view_ray ray = rows[y];
+    float h = ray.altitude_m, mu = ray.mu;
     float R = s.bottom_radius_m;
-    float t_end = row.z;
-    float t_p = clamp(-(R + h) * mu, 0.0f, t_end);
+    float t_end = ray.length_m;
+    float t_p = clamp(skylut_perigee_distance(R + h, mu), 0.0f, t_end);
     float cuts[3] = {0.0f, t_p, t_end};
     float2 column = (float2)(0.0f, 0.0f);
     int n = 0;
@@ -207,10 +249,7 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
         for (int j = 0; j < segs && n + SKYLUT_GL_NODES <= max_nodes; ++j) {
             float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
             column = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
-            for (int i = 0; i < SKYLUT_GL_NODES; ++i, ++n) {
-                nodes_a[y * max_nodes + n] = (float4)(seg.t[i], seg.r[i], seg.h[i], seg.w[i]);
-                nodes_b[y * max_nodes + n] = (float4)(seg.rho_r[i], seg.rho_m[i], seg.col_r[i], seg.col_m[i]);
-            }
+            for (int i = 0; i < SKYLUT_GL_NODES; ++i, ++n) nodes[y * max_nodes + n] = seg.node[i];
             sa = sb;
         }
     }
@@ -222,30 +261,29 @@ __kernel void skylut_view_ray_nodes(__global const float4* rows, skylut_shell s,
 // Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = (i_r - r_first) * size_mu + i_mu;
 // outputs are indexed over the whole table.
 __kernel void skylut_single_scattering(
-    __global const float4* rows,      // per (i_r, i_mu): (h, mu, ray length, 0)
-    __global const float* mu_s_values,  // per (i_r, i_mu_s): the sun axis follows each altitude's horizon
-    int size_mu, int size_mu_s, int size_nu, int r_first,
-    skylut_shell s, float4 extinction_rayleigh, float4 extinction_mie,
-    __global const float4* tau, int tau_width, int tau_height,
-    __constant float* gl, int segments,
-    __global const float4* nodes_a, __global const float4* nodes_b,
-    __global const int* node_count, int max_nodes,
-    __global float4* rayleigh_out, __global float4* mie_out, int components)
+    __global const skylut_view_ray* rows,  // per (i_r, i_mu)
+    __global const float* mu_s_values,     // per (i_r, i_mu_s): the sun axis follows each altitude's horizon
+    skylut_scattering_launch launch, skylut_shell s,
+    __global const float4* optical_depth,  // the transmittance table, launch.transmittance_size_mu x _r
+    __constant float* gl,
+    __global const skylut_ray_node* nodes, __global const int* node_count,
+    __global float4* rayleigh_out, __global float4* mie_out)
 {
     int x = (int)get_global_id(0);
-    int y = (int)get_global_id(1) + r_first * size_mu;
-    int width = size_nu * size_mu_s;
-    int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
+    int y = (int)get_global_id(1) + launch.r_first * launch.size_mu;
+    int width = launch.size_nu * launch.size_mu_s;
+    int i_nu = x / launch.size_mu_s, i_mu_s = x % launch.size_mu_s;
+    skylut_tau_table tau = {optical_depth, launch.transmittance_size_mu, launch.transmittance_size_r};
 
-    float4 row = rows[y];
-    float h = row.x, mu = row.y;
-    float mu_s = mu_s_values[(y / size_mu) * size_mu_s + i_mu_s];
-    float nu = skylut_nu_from_x(mu, mu_s, (float)i_nu / (float)(size_nu - 1));
+    skylut_view_ray ray = rows[y];
+    float h = ray.altitude_m, mu = ray.mu;
+    float mu_s = mu_s_values[(y / launch.size_mu) * launch.size_mu_s + i_mu_s];
+    float nu = skylut_nu_from_x(mu, mu_s, (float)i_nu / (float)(launch.size_nu - 1));
     float R = s.bottom_radius_m;
     float r = R + h;
 
-    float t_end = row.z;
-    float t_p = clamp(-r * mu, 0.0f, t_end);
+    float t_end = ray.length_m;
+    float t_p = clamp(skylut_perigee_distance(r, mu), 0.0f, t_end);
 
     // The planet's shadow on this ray (shared math), clipped to the ray.
     float r_mu_s = r * mu_s;
@@ -256,11 +294,8 @@ __kernel void skylut_single_scattering(
     if (!(hi > lo)) {
         // No shadow on this ray: the row's shared nodes.
         int n = node_count[y];
-        for (int k = 0; k < n; ++k) {
-            float4 a = nodes_a[y * max_nodes + k], b = nodes_b[y * max_nodes + k];
-            skylut_add_node(s, extinction_rayleigh, extinction_mie, tau, tau_width, tau_height,
-                            r_mu_s, nu, a.x, a.y, a.z, a.w, b.x, b.y, b.z, b.w, components, &acc_r, &acc_m);
-        }
+        for (int k = 0; k < n; ++k)
+            skylut_add_node(s, tau, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, &acc_r, &acc_m);
     } else {
         // The shadow cuts the ray: own nodes, with the shadow ends as extra cut points.
         float cuts[5];
@@ -281,7 +316,7 @@ __kernel void skylut_single_scattering(
             if (b <= a) continue;
             float mid = 0.5f * (a + b);
             int lit = !(mid > lo && mid < hi);
-            int segs = skylut_segments_for(segments, a, b, t_end);
+            int segs = skylut_segments_for(launch.segments, a, b, t_end);
             float unit = skylut_segment_unit(b - a, segs);
             float sa = a;
             // Segments in increasing t: `column` must always hold camera -> segment start.
@@ -290,10 +325,7 @@ __kernel void skylut_single_scattering(
                 float2 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
                 if (lit)
                     for (int i = 0; i < SKYLUT_GL_NODES; ++i)
-                        skylut_add_node(s, extinction_rayleigh, extinction_mie, tau, tau_width,
-                                        tau_height, r_mu_s, nu, seg.t[i], seg.r[i], seg.h[i],
-                                        seg.w[i], seg.rho_r[i], seg.rho_m[i], seg.col_r[i],
-                                        seg.col_m[i], components, &acc_r, &acc_m);
+                        skylut_add_node(s, tau, r_mu_s, nu, seg.node[i], launch.components, &acc_r, &acc_m);
                 column = next;
                 sa = sb;
             }
@@ -310,14 +342,14 @@ __kernel void skylut_single_scattering(
         acc_m *= s.thickness_m / t_end;
     } else {
         int lit0 = !(hi > lo && lo <= 0.0f && hi > 0.0f);
-        float4 transmit = lit0 ? exp(-skylut_tau_lookup(s, tau, tau_width, tau_height, h, mu_s))
+        float4 transmit = lit0 ? exp(-skylut_tau_lookup(s, tau, h, mu_s))
                                : (float4)(0.0f);
-        acc_r = (s.thickness_m * skylut_density(s.inv_scale_height_rayleigh, h)) * transmit;
-        acc_m = (s.thickness_m * skylut_density(s.inv_scale_height_mie, h)) * transmit;
+        acc_r = (s.thickness_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)) * transmit;
+        acc_m = (s.thickness_m * skylut_density(s.mie_inverse_scale_height_per_m, h)) * transmit;
     }
     int out = y * width + x;
     acc_r.w = 0.0f;
     acc_m.w = 0.0f;
-    if (components & 1) rayleigh_out[out] = acc_r;
-    if (components & 2) mie_out[out] = acc_m;
+    if (launch.components & 1) rayleigh_out[out] = acc_r;
+    if (launch.components & 2) mie_out[out] = acc_m;
 }

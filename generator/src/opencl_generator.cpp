@@ -6,6 +6,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -91,10 +92,51 @@ cl::NDRange local_range_1d(const cl::Kernel& k, const cl::Device& d, std::size_t
   return cl::NDRange(local);
 }
 
-// Kernel-side description of the shell; layout matches `skylut_shell` in bake.cl.
-struct Shell {
-  cl_float bottom_radius_m, thickness_m, inv_scale_height_rayleigh, inv_scale_height_mie;
+// Mirrors of the kernel-argument structs of generator/kernels/bake.cl (OpenCL C layout: a
+// float4 is 16-byte aligned, as cl_float4 is), checked member by member.
+struct Shell {  // skylut_shell
+  cl_float4 rayleigh_extinction_per_m;  // beta_e at density 1, per channel (.w = 0)
+  cl_float4 mie_extinction_per_m;
+  cl_float bottom_radius_m, thickness_m;
+  cl_float rayleigh_inverse_scale_height_per_m, mie_inverse_scale_height_per_m;  // 0: constant
 };
+static_assert(sizeof(Shell) == 48 && alignof(Shell) == 16);
+static_assert(offsetof(Shell, rayleigh_extinction_per_m) == 0 && offsetof(Shell, mie_extinction_per_m) == 16 &&
+              offsetof(Shell, bottom_radius_m) == 32 && offsetof(Shell, thickness_m) == 36 &&
+              offsetof(Shell, rayleigh_inverse_scale_height_per_m) == 40 &&
+              offsetof(Shell, mie_inverse_scale_height_per_m) == 44);
+
+struct ViewRay {  // skylut_view_ray: one texel's (or row's) ray, from the double geometry
+  cl_float altitude_m, mu, length_m, unused;
+};
+static_assert(sizeof(ViewRay) == 16 && offsetof(ViewRay, altitude_m) == 0 && offsetof(ViewRay, mu) == 4 &&
+              offsetof(ViewRay, length_m) == 8 && offsetof(ViewRay, unused) == 12);
+
+struct ScatteringLaunch {  // skylut_scattering_launch
+  cl_int size_mu, size_mu_s, size_nu, r_first;
+  cl_int transmittance_size_mu, transmittance_size_r;
+  cl_int segments, max_nodes, components;  // components: bit 0 Rayleigh, bit 1 Mie
+};
+static_assert(sizeof(ScatteringLaunch) == 36 && offsetof(ScatteringLaunch, size_mu) == 0 &&
+              offsetof(ScatteringLaunch, size_mu_s) == 4 && offsetof(ScatteringLaunch, size_nu) == 8 &&
+              offsetof(ScatteringLaunch, r_first) == 12 && offsetof(ScatteringLaunch, transmittance_size_mu) == 16 &&
+              offsetof(ScatteringLaunch, transmittance_size_r) == 20 && offsetof(ScatteringLaunch, segments) == 24 &&
+              offsetof(ScatteringLaunch, max_nodes) == 28 && offsetof(ScatteringLaunch, components) == 32);
+
+struct RayNode {  // skylut_ray_node: written and read by the kernels only; sizes the buffer
+  cl_float t_m, radius_m, altitude_m, weight_m;
+  cl_float rayleigh_density, mie_density, rayleigh_column_m, mie_column_m;
+};
+static_assert(sizeof(RayNode) == 32 && offsetof(RayNode, weight_m) == 12 && offsetof(RayNode, mie_column_m) == 28);
+
+std::vector<ViewRay> view_rays(const std::vector<ViewTexel>& texels) {
+  std::vector<ViewRay> out;
+  out.reserve(texels.size());
+  for (const auto& t : texels)
+    out.push_back({static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
+                   static_cast<cl_float>(t.length_m), 0.0f});
+  return out;
+}
 
 }  // namespace
 
@@ -259,13 +301,13 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
   for (double v : gl.weights) gl_data.push_back(static_cast<cl_float>(v));
   for (double v : gl.cumulative) gl_data.push_back(static_cast<cl_float>(v));
 
-  const Shell shell{static_cast<cl_float>(atmosphere.bottom_radius_m),
-                    static_cast<cl_float>(atmosphere.thickness_m()),
-                    static_cast<cl_float>(atmosphere.rayleigh.density.inverse_scale_height_per_m()),
-                    static_cast<cl_float>(atmosphere.mie.density.inverse_scale_height_per_m())};
   const Rgb zero{0, 0, 0};
   const Rgb& ext_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.extinction_per_m : zero;
   const Rgb& ext_m = atmosphere.mie.present ? atmosphere.mie.extinction_per_m : zero;
+  const Shell shell{float4(ext_r), float4(ext_m), static_cast<cl_float>(atmosphere.bottom_radius_m),
+                    static_cast<cl_float>(atmosphere.thickness_m()),
+                    static_cast<cl_float>(atmosphere.rayleigh.density.inverse_scale_height_per_m()),
+                    static_cast<cl_float>(atmosphere.mie.density.inverse_scale_height_per_m())};
   const Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
   const Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
 
@@ -291,21 +333,16 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
     //    looks the sun's transmittance up in).
     const int tw = o.transmittance_size_mu, th = o.transmittance_size_r;
     const std::size_t t_count = static_cast<std::size_t>(tw) * th;
-    std::vector<cl_float4> t_geometry;
-    for (const auto& t : view_texels(atmosphere, th, tw))
-      t_geometry.push_back({{static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
-                             static_cast<cl_float>(t.length_m), 0.0f}});
-    cl::Buffer t_geom_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t_count * sizeof(cl_float4),
+    std::vector<ViewRay> t_geometry = view_rays(view_texels(atmosphere, th, tw));
+    cl::Buffer t_geom_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, t_count * sizeof(ViewRay),
                           t_geometry.data());
     cl::Buffer tau_buf(ctx, CL_MEM_READ_WRITE, t_count * sizeof(cl_float4));
     cl::Kernel tk(impl_->program, "skylut_optical_depth");
     tk.setArg(0, t_geom_buf);
     tk.setArg(1, shell);
-    tk.setArg(2, float4(ext_r));
-    tk.setArg(3, float4(ext_m));
-    tk.setArg(4, gl_buf);
-    tk.setArg(5, static_cast<cl_int>(o.transmittance_samples / kNodesPerSegment));
-    tk.setArg(6, tau_buf);
+    tk.setArg(2, gl_buf);
+    tk.setArg(3, static_cast<cl_int>(o.transmittance_samples / kNodesPerSegment));
+    tk.setArg(4, tau_buf);
     cl::Event t_event;
     q.enqueueNDRangeKernel(tk, cl::NullRange, cl::NDRange(t_count),
                            local_range_1d(tk, impl_->entry.device, t_count), nullptr, &t_event);
@@ -332,13 +369,10 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       const int nmus = o.scattering_size_mu_s, nnu = o.scattering_size_nu;
       const int width = nnu * nmus, height = nr * nmu;
       const std::size_t count = static_cast<std::size_t>(width) * height;
-      std::vector<cl_float4> rows;
-      for (const auto& r : view_texels(atmosphere, nr, nmu, h_min, h_max))
-        rows.push_back({{static_cast<cl_float>(r.altitude_m), static_cast<cl_float>(r.mu),
-                         static_cast<cl_float>(r.length_m), 0.0f}});
+      std::vector<ViewRay> rows = view_rays(view_texels(atmosphere, nr, nmu, h_min, h_max));
       std::vector<cl_float> mu_s;
       for (double v : scattering_mu_s(atmosphere, nr, nmus, h_min, h_max, mu_s_lo, mu_s_hi)) mu_s.push_back(static_cast<cl_float>(v));
-      cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(cl_float4), rows.data());
+      cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(ViewRay), rows.data());
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
       // A component left out gets a one-texel placeholder (the kernel never writes it).
       cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, (o.rayleigh ? count : 1) * sizeof(cl_float4));
@@ -349,8 +383,7 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       const int segments = o.scattering_samples / kNodesPerSegment;
       const int max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
       const std::size_t row_count = rows.size();
-      cl::Buffer nodes_a(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(cl_float4));
-      cl::Buffer nodes_b(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(cl_float4));
+      cl::Buffer nodes(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(RayNode));
       cl::Buffer node_count(ctx, CL_MEM_READ_WRITE, row_count * sizeof(cl_int));
       cl::Kernel rk(impl_->program, "skylut_view_ray_nodes");
       rk.setArg(0, rows_buf);
@@ -358,9 +391,8 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       rk.setArg(2, gl_buf);
       rk.setArg(3, static_cast<cl_int>(segments));
       rk.setArg(4, static_cast<cl_int>(max_nodes));
-      rk.setArg(5, nodes_a);
-      rk.setArg(6, nodes_b);
-      rk.setArg(7, node_count);
+      rk.setArg(5, nodes);
+      rk.setArg(6, node_count);
       cl::Event r_event;
       q.enqueueNDRangeKernel(rk, cl::NullRange, cl::NDRange(row_count),
                              local_range_1d(rk, impl_->entry.device, row_count), nullptr, &r_event);
@@ -368,31 +400,22 @@ BakedTables OpenClGenerator::bake(const Atmosphere& atmosphere, const BakeOption
       out.timing.scattering_kernel_s += event_seconds(r_event);
 
       cl::Kernel sk(impl_->program, "skylut_single_scattering");
-      int arg = 0;
-      sk.setArg(arg++, rows_buf);
-      sk.setArg(arg++, mus_buf);
-      sk.setArg(arg++, static_cast<cl_int>(nmu));
-      sk.setArg(arg++, static_cast<cl_int>(nmus));
-      sk.setArg(arg++, static_cast<cl_int>(nnu));
-      const int r_first_arg = arg++;
-      sk.setArg(arg++, shell);
-      sk.setArg(arg++, float4(ext_r));
-      sk.setArg(arg++, float4(ext_m));
-      sk.setArg(arg++, tau_buf);
-      sk.setArg(arg++, static_cast<cl_int>(tw));
-      sk.setArg(arg++, static_cast<cl_int>(th));
-      sk.setArg(arg++, gl_buf);
-      sk.setArg(arg++, static_cast<cl_int>(segments));
-      sk.setArg(arg++, nodes_a);
-      sk.setArg(arg++, nodes_b);
-      sk.setArg(arg++, node_count);
-      sk.setArg(arg++, static_cast<cl_int>(max_nodes));
-      sk.setArg(arg++, ray_buf);
-      sk.setArg(arg++, mie_buf);
-      sk.setArg(arg++, static_cast<cl_int>((o.rayleigh ? 1 : 0) | (o.mie ? 2 : 0)));
+      ScatteringLaunch launch{nmu, nmus, nnu, 0, tw, th, segments, max_nodes, (o.rayleigh ? 1 : 0) | (o.mie ? 2 : 0)};
+      constexpr int kLaunchArg = 2;
+      sk.setArg(0, rows_buf);
+      sk.setArg(1, mus_buf);
+      sk.setArg(kLaunchArg, launch);
+      sk.setArg(3, shell);
+      sk.setArg(4, tau_buf);
+      sk.setArg(5, gl_buf);
+      sk.setArg(6, nodes);
+      sk.setArg(7, node_count);
+      sk.setArg(8, ray_buf);
+      sk.setArg(9, mie_buf);
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       for (int i_r = 0; i_r < nr; ++i_r) {
-        sk.setArg(r_first_arg, static_cast<cl_int>(i_r));
+        launch.r_first = i_r;
+        sk.setArg(kLaunchArg, launch);
         cl::Event e;
         q.enqueueNDRangeKernel(sk, cl::NullRange, cl::NDRange(width, nmu), local, nullptr, &e);
         e.wait();
