@@ -21,6 +21,15 @@ target_link_libraries(skylut_shared_lookup_tests PRIVATE skylut_shared_math skyl
   skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_shared_lookup_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The generator's embedded OpenCL program (no device needed): every shared-math file inlined.
+add_executable(skylut_kernel_source_tests test_kernel_source.cpp)
+target_include_directories(skylut_kernel_source_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/src)
+target_compile_definitions(skylut_kernel_source_tests PRIVATE
+  SKYLUT_SHARED_MATH_DIR="${PROJECT_SOURCE_DIR}/shared_math/skylut_math")
+target_link_libraries(skylut_kernel_source_tests PRIVATE skylut_generator skylut_compile_options
+  GTest::gtest_main)
+gtest_discover_tests(skylut_kernel_source_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(skylut_cli_tests test_cli.cpp)
 target_link_libraries(skylut_cli_tests PRIVATE skylut_atmosphere skylut_compile_options
   nlohmann_json::nlohmann_json GTest::gtest_main)
