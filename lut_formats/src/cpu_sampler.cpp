@@ -164,9 +164,9 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   };
   const float u0 = sm::skylut_scattering_u(k, u_mus, float(nnu));
   const float u1 = sm::skylut_scattering_u(k + 1.0f, u_mus, float(nnu));
-  // Texels are ln(S H / d), filtered in the log domain, decoded by skylut_decode_scattering.
-  // Texels hold S H / d (scattering scaled to a ray as long as the atmosphere is thick):
-  // multiply by this ray's length d over H.
+  // Texels are ln(S H / d) (scattering scaled to a ray as long as the atmosphere is thick),
+  // filtered in the log domain, decoded by skylut_decode_scattering, then multiplied by this
+  // ray's length d over H.
   const float length_over_thickness = sm::skylut_ray_length_over_thickness(R, H, h, mu, ground);
   // "Channels": a component the profile left out is absent (its scattering is 0 here).
   const int ray_channel = 0, mie_channel = m.rayleigh ? 3 : 0;
