@@ -12,7 +12,7 @@
 namespace {
 
 TEST(KernelSource, HoldsEverySharedMathFileOnceWithLineMarkers) {
-  const std::string program = skylut::detail::generator_program_source();
+  const std::string program = skylut::generator::detail::generator_program_source();
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(SKYLUT_SHARED_MATH_DIR)) {
     if (entry.path().extension() != ".glsl") continue;
@@ -31,7 +31,7 @@ TEST(KernelSource, HoldsEverySharedMathFileOnceWithLineMarkers) {
 }
 
 TEST(KernelSource, NoIncludeIsLeft) {
-  std::istringstream lines(skylut::detail::generator_program_source());
+  std::istringstream lines(skylut::generator::detail::generator_program_source());
   std::string line;
   int number = 0;
   while (std::getline(lines, line)) {
