@@ -18,6 +18,6 @@ add_dependencies(skylut_render skylut_glsl)
 target_include_directories(skylut_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(skylut_render
   PUBLIC skylut_runtime_cpp skylut_vulkan skylut_reference skylut_accuracy
-  PRIVATE OpenEXR::OpenEXR ZLIB::ZLIB skylut_version $<BUILD_INTERFACE:skylut_compile_options>)
+  PRIVATE skylut_shared_math OpenEXR::OpenEXR ZLIB::ZLIB skylut_version $<BUILD_INTERFACE:skylut_compile_options>)
 # The package (cmake/SkylutInstall.cmake): skylut::render, headers into include/skylut/.
 skylut_install_library(skylut_render NAME render SET render HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,6 @@
 // GLSL prelude for the shared math (shared_math/skylut_math/*.glsl): float32 with `highp`
 // precision, `precise` where the dialect has it (GLSL 4.00+), so the factored ray-sphere
-// formulas are not re-associated by the compiler (field notes section 3).
+// formulas are not re-associated by the compiler.
 #ifndef SKYLUT_PRELUDE_GLSL
 #define SKYLUT_PRELUDE_GLSL
 

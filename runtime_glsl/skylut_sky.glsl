@@ -1,7 +1,7 @@
 // The public sky functions (docs/glsl_api.md): sky radiance, aerial perspective,
 // transmittance, sunlight and the sun disc, for a camera anywhere (ground, air, space).
 // Inputs are the camera altitude above the ground (carried separately from the planet
-// radius: a float radius resolves altitude to ~0.5 m only, field notes section 3) and the
+// radius: a float radius of 6.4e6 m resolves altitude to ~0.5 m only) and the
 // cosines of the view and sun directions with the local zenith and with each other; the
 // overloads taking vectors compute those cosines from unit vectors.
 // Radiance is per steradian in the unit of the solar irradiance E (SkylutParams).

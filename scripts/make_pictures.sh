@@ -60,19 +60,19 @@ render earth_from_20000km --lut "$work/earth" $wide --camera-altitude 20000000 -
 render earth_allsky --lut "$work/earth" --width 400 --height 400 --projection fisheye --camera-altitude 2 \
   --view-azimuth 180 --sun-zenith 60 --sun-azimuth 135
 
-# The seed's three figures with the `seed` preset: sunrise, day, green-only scattering.
+# Smutny 2021's three figures with the `seed` preset: sunrise, day, green-only scattering.
 render seed_sunrise --lut "$work/seed" $wide --camera-altitude 2 --view-zenith 80 --sun-zenith 88
 render seed_day --lut "$work/seed" $wide --camera-altitude 2 --view-zenith 70 --sun-zenith 45
 render seed_green --lut "$work/seed" $wide --camera-altitude 2 --view-zenith 70 --sun-zenith 45 --channel g
 
 # Error maps against the reference: the tables at noon and with the sun 2 deg up (the views of
-# earth_noon and earth_sunrise), and the seed's 16 x 8 ray-march at noon for scale.
+# earth_noon and earth_sunrise), and Smutny 2021's 16 x 8 ray-march at noon for scale.
 compare earth_noon --lut "$work/earth" $noon
 compare earth_sunrise --lut "$work/earth" $sunrise
 compare earth_noon_raymarch --lut "$work/earth" --method raymarch $noon
 cp "$work/earth_noon_raymarch.png" "$img/earth_noon_raymarch.png"
 
-# GPU cost of the noon view: tables (both filterings) against the seed's ray-march.
+# GPU cost of the noon view: tables (both filterings) against Smutny 2021's ray-march.
 timing "noon 640x360, tables" --lut "$work/earth" $noon
 timing "noon 640x360, tables, manual filtering" --lut "$work/earth" --filtering manual $noon
 timing "noon 640x360, ray-march 16x8" --lut "$work/earth" --method raymarch $noon

@@ -100,7 +100,7 @@ TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
 TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
   const Atmosphere a = skylut::atmosphere::preset_atmosphere("seed");
   EXPECT_EQ(a.name, "seed");
-  // The description explains why blue Rayleigh is not the seed document's 5.8e-6.
+  // The description explains why blue Rayleigh is not the student project's 5.8e-6 (Smutny 2021).
   EXPECT_TRUE(contains(a.description, "5.8e-6"));
   EXPECT_TRUE(contains(a.description, "33.1e-6"));
   EXPECT_EQ(a.bottom_radius_m, 6360000.0);

@@ -1,6 +1,6 @@
 // `skylut bench` as users and scripts see it: --help and --list, every rejected option as
 // message + exit code 2 with nothing written, and one small run (the default tables and the
-// seed's ray-march over the full 10,000-geometry set, one dispatch, a loose reference) whose
+// 16 x 8 ray-march over the full 10,000-geometry set, one dispatch, a loose reference) whose
 // results.json, CSV, SVG plots, summary and rewritten document are checked for their fields
 // and finite values, never for timings. The run skips where `skylut bench` reports no Vulkan
 // or no OpenCL device. The analysis (Pareto front, dominance, growth fits, knees) and the
@@ -52,7 +52,7 @@ TEST_F(CliBench, HelpListsEveryOption) {
     EXPECT_TRUE(contains(r.out, option)) << option;
 }
 
-// --list needs no device: every id once; --quick lists a subset with the default and the seed.
+// --list needs no device: every id once; --quick lists a subset with the default and the 16 x 8 ray-march.
 TEST_F(CliBench, ListPrintsTheConfigurations) {
   const CmdResult all = run("bench --list");
   ASSERT_EQ(all.exit_code, 0) << all.err;

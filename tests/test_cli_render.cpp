@@ -253,7 +253,7 @@ TEST_F(CliRender, LutAndRaymarchAgreeWithinTheMeasuredRaymarchError) {
   // |rm - lut| / lut <= (|rm - ref| + |lut - ref|) / lut, and lut is within lut_max of ref.
   EXPECT_LE(diff.back(), (rm_max + lut_max) / (1.0 - lut_max) * 1.001);
   EXPECT_NEAR(diff[diff.size() / 2], rm_median, 0.5 * rm_median + lut_max);
-  EXPECT_GT(rm_median, 10 * lut["compare"]["median"].get<double>());  // the seed's 16 x 8 is the coarse one
+  EXPECT_GT(rm_median, 10 * lut["compare"]["median"].get<double>());  // Smutny 2021's 16 x 8 is the coarse one
 }
 
 // --compare: both error images, and finite, small statistics; the tables are baked in memory

@@ -40,7 +40,7 @@ TEST(Mapping, AltitudeAxisPair) {
   }
   EXPECT_EQ(d::skylut_x_r(kR, kH, 0.0), 0.0);
   EXPECT_NEAR(d::skylut_x_r(kR, kH, kH), 1.0, 1e-15);
-  // Float keeps the altitude near the ground (field notes: a float radius resolves ~0.5 m).
+  // Float keeps the altitude near the ground (a float radius of 6.4e6 m resolves ~0.5 m).
   EXPECT_NEAR(f::skylut_altitude_from_x_r(float(kR), float(kH), f::skylut_x_r(float(kR), float(kH), 1.0f)),
               1.0f, 1e-4f);
 }

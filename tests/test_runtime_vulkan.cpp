@@ -163,7 +163,7 @@ void expect_matches_cpu_sampler(Method method) {
   // The ground flag is computed by the same shared-math function with `precise` (no
   // contraction) on both sides: it must agree exactly.
   EXPECT_EQ(flag_mismatch, 0u);
-  // Tolerance: lavapipe's exp is off by up to 132 ulp and pow by 18 ulp (field notes 4):
+  // Tolerance: lavapipe's exp is off by up to 132 ulp and pow by 18 ulp (measured):
   // 132 * 2^-23 = 1.6e-5 on each exp, and pow in the sun-axis warp moves the texture
   // coordinate by ~18 ulp, which the log-encoded texels turn into ~1e-5 more where they
   // change fastest; two exps in a row (decode, then transmittance in the shadow-exit case)
@@ -240,7 +240,7 @@ TEST(RuntimeVulkan, AccuracyAgainstReference) {
   EXPECT_LE(a_hw.day.p99, 0.01);
 }
 
-// The ray-march in GLSL converges to the reference: the seed's 16 x 8 and finer settings.
+// The ray-march in GLSL converges to the reference: Smutny 2021's 16 x 8 and finer settings.
 TEST(RuntimeVulkan, RaymarchConvergesToReference) {
   SKIP_IF_UNAVAILABLE();
   Fixture& f = fixture();

@@ -15,7 +15,7 @@ target_include_directories(skylut_vulkan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 # Its headers and Vulkan's live in /usr/include, a system directory, so they do not trip
 # -Wconversion/-Wshadow.
 target_link_libraries(skylut_vulkan
-  PRIVATE Vulkan::Vulkan glslang::SPIRV glslang::glslang glslang::glslang-default-resource-limits
+  PRIVATE skylut_accuracy Vulkan::Vulkan glslang::SPIRV glslang::glslang glslang::glslang-default-resource-limits
           $<BUILD_INTERFACE:skylut_compile_options>)
 # glslang is built without RTTI: UBSan's vptr check (SKYLUT_SANITIZE) would need the typeinfo
 # of glslang::TShader/TProgram, which the library does not have.

@@ -89,7 +89,7 @@ std::vector<Config> make_configs() {
     b.scattering_size_mu_s = 48;
     b.scattering_size_nu = 15;
   });
-  // The ray-march: the seed's 16 x 8 and coarser/finer settings up to one converged on the set.
+  // The ray-march: Smutny 2021's 16 x 8 and coarser/finer settings up to one converged on the set.
   struct Steps {
     int view, light;
     bool quick;
@@ -105,7 +105,7 @@ std::vector<Config> make_configs() {
     c.view_steps = s.view;
     c.light_steps = s.light;
     c.label = "ray-march " + std::to_string(s.view) + " x " + std::to_string(s.light) +
-              (s.view == 16 && s.light == 8 ? " (the seed)" : "");
+              (s.view == 16 && s.light == 8 ? " (Smutny 2021)" : "");
     c.quick = s.quick;
     out.push_back(std::move(c));
   }

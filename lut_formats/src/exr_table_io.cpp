@@ -19,6 +19,7 @@
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include "lut_internal.hpp"
+#include "skylut/lut_formats/atomic_file.hpp"
 #include "skylut/lut_formats/exr_table_reader.hpp"
 
 namespace skylut::lut_formats {
@@ -252,7 +253,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     for (const float v : table.pixels) half_pixels.emplace_back(v);
   }
 
-  detail::atomic_write(path, [&](const std::filesystem::path& temporary) {
+  atomic_write(path, [&](const std::filesystem::path& temporary) {
     Imf::Header header(width, height);
     header.lineOrder() = Imf::INCREASING_Y;
     header.compression() =

@@ -50,13 +50,6 @@ std::string pixel_hash(const float* pixels, std::size_t count, Precision precisi
 bool is_sha256_hex(std::string_view text);       // 64 lowercase hex digits
 bool is_content_hash(std::string_view text);     // "sha256:" + 64 lowercase hex digits
 
-// Writes `destination` atomically: `write_temporary` writes the whole content to the path it is
-// given (a temporary in the same directory), which is then fsynced and renamed onto the
-// destination. On any failure the temporary is removed, the destination left as it was, and a
-// LutError naming the destination is thrown.
-void atomic_write(const std::filesystem::path& destination,
-                  const std::function<void(const std::filesystem::path&)>& write_temporary);
-
 // Equality of two atmosphere JSON texts as atmospheres (field by field), not as text.
 bool same_atmosphere(const std::string& json_a, const std::string& json_b);
 

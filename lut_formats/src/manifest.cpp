@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "lut_internal.hpp"
+#include "skylut/lut_formats/atomic_file.hpp"
 
 namespace skylut::lut_formats {
 namespace {
@@ -312,7 +313,7 @@ Manifest write_manifest(const fs::path& dir, const Manifest& base) {
 
   const fs::path destination = dir / kManifestFile;
   const std::string text = manifest_text(m, destination.string());
-  detail::atomic_write(destination, [&](const fs::path& temporary) {
+  atomic_write(destination, [&](const fs::path& temporary) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(std::string("cannot create: ") + std::strerror(errno));
     out.write(text.data(), static_cast<std::streamsize>(text.size()));

@@ -1,4 +1,4 @@
-// Reference single scattering (seed eqs. 9-15):
+// Reference single scattering (Nishita et al. 1993):
 //   L_i(c) = E(c) P_i(nu) beta_s,i(c) * integral over the lit part of the view ray of
 //            rho_i(h(t)) exp(-tau_c(camera -> X(t)) - tau_c(X(t) -> sun)) dt,  i in {R, M},
 // with tau_c = sum_j beta_e,j(c) D_j and D_j the column density of component j.
@@ -102,7 +102,7 @@ ColumnDensity ReferenceIntegrator::column_density(double altitude_m, double mu, 
             sm::skylut_density(inv_scale_height_mie_, h)};
   };
   // The density peaks where the ray is lowest (its perigee, t = -r mu): split there.
-  const double t_perigee = -(R + altitude_m) * mu;
+  const double t_perigee = sm::skylut_perigee_distance(R + altitude_m, mu);
   std::vector<std::pair<double, double>> intervals;
   if (t_perigee > 0.0 && t_perigee < length_m) {
     intervals = {{0.0, t_perigee}, {t_perigee, length_m}};
@@ -191,7 +191,7 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   // Kinks of the integrand: the ends of the planet's shadow (shared math, the same interval
   // the generator cuts at), and the perigee, which is no kink but where the density peaks.
   std::vector<double> cuts{0.0, t_end};
-  const double t_perigee = -r0 * mu;
+  const double t_perigee = sm::skylut_perigee_distance(r0, mu);
   if (t_perigee > 0.0 && t_perigee < t_end) cuts.push_back(t_perigee);
   const double shadow_lo = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, false);
   const double shadow_hi = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, true);

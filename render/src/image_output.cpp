@@ -5,7 +5,6 @@
 #include "skylut/render/image_output.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +14,9 @@
 #include <system_error>
 
 #include <unistd.h>
+
+#include "skylut/lut_formats/atomic_file.hpp"
+#include "skylut_math/shared_math.hpp"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfDoubleAttribute.h>
@@ -138,16 +140,11 @@ std::string filtered_rows(const Srgb8Image& img) {
   return out;
 }
 
-std::atomic<unsigned long> g_temp_counter{0};
-
 }  // namespace
 
-double tone_curve(double x) { return x > 0.0 ? -std::expm1(-x) : 0.0; }
+double tone_curve(double x) { return shared_math::f64::skylut_tone_curve(x); }
 
-double srgb_encode(double l) {
-  l = std::clamp(l, 0.0, 1.0);
-  return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
-}
+double srgb_encode(double l) { return shared_math::f64::skylut_srgb_encode(l); }
 
 Srgb8Image tone_map(const FloatImage& radiance, double scale) {
   Srgb8Image out{radiance.width, radiance.height, {}};
@@ -165,11 +162,8 @@ Srgb8Image tone_map(const FloatImage& radiance, double scale) {
 std::array<std::uint8_t, 3> error_colour(double e) {
   const double lo = std::log10(kErrorMapMin), hi = std::log10(kErrorMapMax);
   const double t = e > 0.0 ? std::clamp((std::log10(e) - lo) / (hi - lo), 0.0, 1.0) : 0.0;
-  // Turbo's polynomial fit (Anton Mikhailov, Google AI blog 2019), sRGB-encoded output.
-  const double r = 0.13572138 + t * (4.61539260 + t * (-42.66032258 + t * (132.13108234 + t * (-152.94239396 + t * 59.28637943))));
-  const double g = 0.09140261 + t * (2.19418839 + t * (4.84296658 + t * (-14.18503333 + t * (4.27729857 + t * 2.82956604))));
-  const double b = 0.10667330 + t * (12.64194608 + t * (-60.58204836 + t * (110.36276771 + t * (-89.90310912 + t * 27.34824973))));
-  return {to_byte(r), to_byte(g), to_byte(b)};
+  namespace sm = shared_math::f64;  // Turbo (display.glsl), display-encoded output
+  return {to_byte(sm::skylut_turbo_red(t)), to_byte(sm::skylut_turbo_green(t)), to_byte(sm::skylut_turbo_blue(t))};
 }
 
 Srgb8Image error_map(const FloatImage& error) {
@@ -270,16 +264,21 @@ StagedFiles::~StagedFiles() {
 }
 
 std::filesystem::path StagedFiles::stage(const std::filesystem::path& final_path) {
-  // Built by appending: GCC 12 reports a false -Wrestrict for "." + std::string.
-  std::string name = ".";
-  name += final_path.filename().string();
-  name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(g_temp_counter.fetch_add(1));
-  const std::filesystem::path temp = final_path.parent_path() / name;
+  const std::filesystem::path temp = lut_formats::temporary_path_for(final_path);
   files_.emplace_back(temp, final_path);
   return temp;
 }
 
 void StagedFiles::commit() {
+  // Durable before they replace anything (as lut_formats::atomic_write does for one file).
+  for (const auto& [temp, final_path] : files_) {
+    try {
+      lut_formats::fsync_file(temp);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(final_path.string() + ": cannot write (through temporary " +
+                               temp.filename().string() + "): " + e.what());
+    }
+  }
   for (std::size_t i = 0; i < files_.size(); ++i) {
     std::error_code ec;
     std::filesystem::rename(files_[i].first, files_[i].second, ec);
@@ -291,6 +290,7 @@ void StagedFiles::commit() {
     }
   }
   committed_ = true;
+  for (const auto& [temp, final_path] : files_) lut_formats::fsync_directory(final_path.parent_path());
 }
 
 }  // namespace skylut::render

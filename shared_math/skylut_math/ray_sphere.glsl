@@ -1,6 +1,6 @@
 // Ray-sphere geometry for a ray starting at altitude h above a sphere of radius R (the ground)
 // in a direction whose cosine with the local zenith is mu. Lengths in metres.
-// Float32 robustness (field notes section 3): the textbook discriminant r^2 (mu^2 - 1) + R^2
+// Float32 robustness: the textbook discriminant r^2 (mu^2 - 1) + R^2
 // cancels catastrophically at r ~ 6.4e6 m, so every difference of squares is factored, the
 // altitude h is carried as its own variable (a float r resolves altitude to ~0.5 m only), and
 // each root is taken in the form that does not subtract nearly equal numbers.

@@ -20,5 +20,6 @@
 #include "mapping.glsl"
 #include "camera_entry.glsl"
 #include "lookup.glsl"
+#include "display.glsl"
 
 #endif  // SKYLUT_MATH_GLSL

@@ -1,4 +1,4 @@
-# The stress suite (docs/testing.md): the issue's geometry and parameter extremes through the
+# The stress suite (docs/testing.md): geometry and parameter extremes through the
 # reference, the shared math in float32, the baked tables, the CPU sampler and the GLSL
 # runtime. Label `stress` on every test (`ctest -L stress`), plus `opencl` / `vulkan` where a
 # test needs that device (those skip with a message where it is missing, like the suites in

@@ -36,7 +36,7 @@ inline atmosphere::Atmosphere scaled_coefficients(atmosphere::Atmosphere a, doub
   return a;
 }
 
-// The issue's parameter extremes, each a change of the `earth` preset.
+// The parameter extremes, each a change of the `earth` preset.
 inline std::vector<ParameterSet> parameter_sets() {
   const atmosphere::Atmosphere earth = atmosphere::preset_atmosphere("earth");
   std::vector<ParameterSet> out;
@@ -137,7 +137,7 @@ struct NamedValue {
   double value;
 };
 
-// The camera altitudes of the issue: below the ground, exactly on it, 1 mm above, the middle of
+// The camera altitudes: below the ground, exactly on it, 1 mm above, the middle of
 // the shell, exactly at the top, 1 m above it, 10 planet radii away.
 inline std::vector<NamedValue> stress_altitudes(const atmosphere::Atmosphere& a) {
   const double H = a.thickness_m(), R = a.bottom_radius_m;

@@ -189,7 +189,7 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
       }
     }
   }
-  // The ray-march (no tables) at the same extremes: finite, in range (the seed's 16 x 8 steps).
+  // The ray-march (no tables) at the same extremes: finite, in range (Smutny 2021's 16 x 8 steps).
   const auto march = sky.evaluate(queries, {.method = Method::raymarch});
   for (std::size_t i = 0; i < queries.size(); ++i)
     for (int ch = 0; ch < 3; ++ch) {

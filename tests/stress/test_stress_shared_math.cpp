@@ -41,7 +41,7 @@ std::vector<Planet> planets() {
   return out;
 }
 
-// Altitudes: the extremes plus 1 m, 1 km (inside the shell) and 1 mm below the top.
+// Altitudes: the extremes plus 1 m, 1 km (inside the shell) and 1 mm below the top.
 std::vector<float> altitudes(const Planet& p) {
   atmosphere::Atmosphere a;
   a.bottom_radius_m = p.R;

@@ -222,7 +222,7 @@ TEST(ViewerParams, EveryParameterHasHelpRangeAndARoundTrip) {
     p.set(a, v);
     EXPECT_EQ(a, earth) << p.id;
   }
-  // Everything the seed's panel had: radii, E, Rayleigh per channel + H, Mie scattering,
+  // Everything Smutny 2021's panel had: radii, E, Rayleigh per channel + H, Mie scattering,
   // extinction, H, g.
   for (const char* id : {"bottom_radius_m", "top_radius_m", "solar_irradiance.r", "rayleigh.scattering_per_m.b",
                          "rayleigh.scale_height_m", "mie.scattering_per_m.g", "mie.extinction_per_m.r",

@@ -225,7 +225,7 @@ TEST_F(ViewerDisplay, SunriseHorizonIsReddish) {
 
 TEST_F(ViewerDisplay, ScriptedParameterChangeRebakesAndChangesTheImage) {
   REQUIRE_DISPLAY(x);
-  // The seed's typo (blue Rayleigh 5.8e-6 instead of 33.1e-6, field notes section 1): the
+  // Smutny 2021's typo (blue Rayleigh 5.8e-6 instead of 33.1e-6): the
   // noon sky must lose its blue once the re-baked tables are on screen.
   write("s.json", R"({"events":[
       {"frame":0,"set":"camera.pitch_deg","value":40},
@@ -307,7 +307,7 @@ TEST_F(ViewerDisplay, RaymarchAndErrorViews) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   REQUIRE_BAKES(r);
   const Image lut = read_png(dir_ / "lut.png"), march = read_png(dir_ / "march.png"), err = read_png(dir_ / "error.png");
-  // The seed's 16 x 8 ray-march is 1.6 % off (median, docs/glsl_api.md) and the small tables
+  // Smutny 2021's 16 x 8 ray-march is 1.6 % off (median, docs/glsl_api.md) and the small tables
   // a few %: after the tone curve and sRGB that is a few levels of 255 on average; 8 allows
   // for both and still fails for a wrong frame, a wrong sun or a missing sky.
   EXPECT_LT(mean_abs_difference(lut, march), 8.0);

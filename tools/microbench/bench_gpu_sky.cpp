@@ -1,6 +1,6 @@
 // GPU cost per pixel of the GLSL runtime's methods against their error (docs/benchmarks.md
 // "The sky on the GPU"): the tables with hardware and with manual filtering, and the GLSL
-// ray-march at the seed's 16 x 8 steps up to a converged 256 x 64, on the Vulkan device
+// ray-march at Smutny 2021's 16 x 8 steps up to a converged 256 x 64, on the Vulkan device
 // (lavapipe here). Each benchmark evaluates the 10,000 rays of the fixed accuracy set
 // (skylut geometry-set) as one dispatch; its time is the median GPU time of the dispatches
 // (timestamp queries), its counters the cost per ray and the sky's error against the double
@@ -117,7 +117,7 @@ BENCHMARK(BM_TablesHardwareFiltering)->ArgName("copies")->Arg(1)->Arg(20)
     ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TablesManualFiltering)->ArgName("copies")->Arg(1)->Arg(20)
     ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
-// The seed's 16 x 8, then finer settings up to one that converges on this set.
+// Smutny 2021's 16 x 8, then finer settings up to one that converges on this set.
 BENCHMARK(BM_Raymarch)->ArgNames({"copies", "view", "light"})
     ->Args({1, 16, 8})->Args({20, 16, 8})->Args({1, 32, 16})->Args({1, 64, 16})->Args({1, 128, 32})
     ->Args({1, 256, 64})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -50,5 +50,5 @@ target_include_directories(skylut_viewer PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}
 target_include_directories(skylut_viewer SYSTEM PRIVATE ${SKYLUT_IMGUI_INCLUDE_DIRS} ${SKYLUT_IMGUI_BACKENDS_DIR})
 target_link_libraries(skylut_viewer
   PUBLIC skylut_viewer_core
-  PRIVATE skylut_generator skylut_runtime_cpp skylut_render PkgConfig::SKYLUT_IMGUI glfw OpenGL::GL
+  PRIVATE skylut_generator skylut_runtime_cpp skylut_render skylut_accuracy PkgConfig::SKYLUT_IMGUI glfw OpenGL::GL
           Threads::Threads ${CMAKE_DL_LIBS} skylut_compile_options)

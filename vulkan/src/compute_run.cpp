@@ -11,6 +11,7 @@
 #include "context_state.hpp"
 #include "gpu_memory.hpp"
 #include "resource_scope.hpp"
+#include "skylut/accuracy/median.hpp"
 #include "skylut/vulkan/vulkan_compute.hpp"
 #include "texture_upload.hpp"
 #include "vk_check.hpp"
@@ -62,12 +63,6 @@ void validate(const ComputeContext::State& s, const std::vector<std::uint32_t>& 
   detail::validate_textures(s, textures);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 VkDescriptorType descriptor_type(BufferKind kind) {
   return kind == BufferKind::uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
@@ -278,7 +273,7 @@ DispatchResult ComputeContext::run(const std::vector<std::uint32_t>& spirv,
       const std::uint64_t ticks = (stamps[2 * r + 1] - stamps[2 * r]) & mask;
       result.gpu_ms.push_back(static_cast<double>(ticks) * ns_per_tick * 1e-6);
     }
-    result.gpu_ms_median = median(result.gpu_ms);
+    result.gpu_ms_median = accuracy::median(result.gpu_ms);
   }
   for (std::size_t i = 0; i < buffers.size(); ++i)
     if (buffers[i].read_back)

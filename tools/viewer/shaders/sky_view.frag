@@ -29,21 +29,6 @@ uniform vec3 ground_albedo;
 in vec2 ndc;
 out vec4 colour;
 
-vec3 viewer_turbo(float t)
-{
-    t = clamp(t, 0.0, 1.0);
-    // Turbo's polynomial fit (Mikhailov 2019), display-encoded: the colours of render's map.
-    float r = 0.13572138 + t * (4.61539260 + t * (-42.66032258 + t * (132.13108234 + t * (-152.94239396 + t * 59.28637943))));
-    float g = 0.09140261 + t * (2.19418839 + t * (4.84296658 + t * (-14.18503333 + t * (4.27729857 + t * 2.82956604))));
-    float b = 0.10667330 + t * (12.64194608 + t * (-60.58204836 + t * (110.36276771 + t * (-89.90310912 + t * 27.34824973))));
-    return clamp(vec3(r, g, b), 0.0, 1.0);
-}
-
-float viewer_srgb(float x)
-{
-    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
-}
-
 // Sunlit Lambertian ground (no sky light: the runtime has no irradiance table) seen through
 // the view ray's transmittance; 0 if the ray misses the ground. The intersection is in float
 // around the planet's centre: only the ground normal comes from it, good to ~1e-6 rad.
@@ -82,7 +67,7 @@ void main()
         float lo = -4.0;
         float hi = -1.0;
         float t = e > 0.0 ? (log(e) / log(10.0) - lo) / (hi - lo) : 0.0;
-        colour = vec4(viewer_turbo(t), 1.0);
+        colour = vec4(skylut_turbo_red(t), skylut_turbo_green(t), skylut_turbo_blue(t), 1.0);
         return;
     }
     if (m == 0) {
@@ -98,6 +83,6 @@ void main()
         radiance += viewer_ground(skylut_march_params, v, transmittance, false);
     }
     vec3 x = max(radiance * exposure_scale, vec3(0.0));
-    vec3 display = vec3(1.0) - exp(-x);
-    colour = vec4(viewer_srgb(display.r), viewer_srgb(display.g), viewer_srgb(display.b), 1.0);
+    colour = vec4(skylut_srgb_encode(skylut_tone_curve(x.r)), skylut_srgb_encode(skylut_tone_curve(x.g)),
+                  skylut_srgb_encode(skylut_tone_curve(x.b)), 1.0);
 }

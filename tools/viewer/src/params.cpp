@@ -12,7 +12,7 @@
 namespace skylut::viewer {
 namespace {
 
-// Slider ranges: wide enough for Earth, Mars-like and the seed's exaggerated planets (the
+// Slider ranges: wide enough for Earth, Mars-like and Smutny 2021's exaggerated planets (the
 // seed preset uses km-scaled coefficients 1e3 larger), narrow enough that a drag stays useful.
 constexpr double kRadiusMin = 1e5, kRadiusMax = 1e8;          // m: small moon .. gas giant
 constexpr double kCoefficientMin = 1e-8, kCoefficientMax = 1e-2;  // 1/m
@@ -28,7 +28,7 @@ AtmosphereParameter irradiance() {
           std::string("Solar irradiance (") + kChannelName[C] + ")",
           std::string("Sunlight at the top of the atmosphere, ") + kChannelName[C] +
               " channel, in any unit E: the sky's radiance comes out in E per steradian, so "
-              "this scales that channel of the whole sky and the sun disc (the seed's I_sun = "
+              "this scales that channel of the whole sky and the sun disc (Smutny 2021's I_sun = "
               "20). Applied at render time: no re-bake.",
           0.0, 100.0, false, false,
           [](const atmosphere::Atmosphere& a) { return a.solar_irradiance[C]; },
@@ -73,7 +73,7 @@ AtmosphereParameter mie_extinction() {
           std::string("Mie extinction (") + kChannelName[C] + ")",
           std::string("Mie extinction = scattering + absorption at the ground, ") +
               kChannelName[C] +
-              " channel, 1/m (Earth 4.44e-6; the seed: 1.1 x scattering). Above the "
+              " channel, 1/m (Earth 4.44e-6; Smutny 2021: 1.1 x scattering). Above the "
               "scattering, the aerosol absorbs: a darker, browner sky near the horizon. "
               "Below the scattering is refused (absorption cannot be negative).",
           kCoefficientMin, kCoefficientMax, true, true,
@@ -123,7 +123,7 @@ std::vector<AtmosphereParameter> make_table() {
                [](const atmosphere::Atmosphere& a) { return a.mie.density.scale_height_m; },
                [](atmosphere::Atmosphere& a, double v) { a.mie.density.scale_height_m = v; }});
   t.push_back({"mie.phase.g", "mie", "Mie asymmetry g",
-               "How much aerosol light goes forward, -1 < g < 1 (Earth 0.8, the seed 0.888): "
+               "How much aerosol light goes forward, -1 < g < 1 (Earth 0.8, Smutny 2021: 0.888): "
                "near 1 a small, bright halo around the sun; 0 scatters evenly; negative "
                "backwards. Applied at render time: no re-bake.",
                -0.999, 0.999, false, false,
@@ -226,8 +226,8 @@ const std::vector<ViewParameter>& view_parameters() {
       {"camera.speed_m_per_s", "WASD speed, m/s", 0.1, 1e7},
       {"camera.fov_deg", "Horizontal field of view, degrees", 5, 150},
       {"view.mode", "0 tables, 1 ray-march, 2 error view (tables against the ray-march)", 0, 2},
-      {"raymarch.view_steps", "Ray-march steps along the view ray (the seed: 16)", 1, 512},
-      {"raymarch.light_steps", "Ray-march steps towards the sun (the seed: 8)", 1, 256},
+      {"raymarch.view_steps", "Ray-march steps along the view ray (Smutny 2021: 16)", 1, 512},
+      {"raymarch.light_steps", "Ray-march steps towards the sun (Smutny 2021: 8)", 1, 256},
       {"ui.visible", "1 show the panels, 0 hide them", 0, 1},
   };
   return table;

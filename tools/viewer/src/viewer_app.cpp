@@ -24,6 +24,8 @@
 #include <unistd.h>
 
 #include "bake_worker.hpp"
+#include "skylut/lut_formats/atomic_file.hpp"
+#include "skylut/accuracy/median.hpp"
 #include "skylut/atmosphere/atmosphere.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
 #include "skylut/generator/generator.hpp"
@@ -90,12 +92,6 @@ std::string ms(double v) {
   return s.str();
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // Parses "AxB" / "AxBxCxD" as `skylut bake` takes them (skylut::scene_profiles::parse_size, option_text.hpp).
 std::vector<int> table_size_option(const std::string& text, std::size_t parts, const std::string& option) {
@@ -104,28 +100,6 @@ std::vector<int> table_size_option(const std::string& text, std::size_t parts, c
                                                               : "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
   } catch (const std::invalid_argument& e) {
     throw ViewerInputError(e.what());
-  }
-}
-
-// Text written atomically: a temporary in the same directory, then rename().
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot write (" + tmp.string() + ")");
-    out << text;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(path.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(path.string() + ": cannot rename the temporary file: " + ec.message());
   }
 }
 
@@ -429,7 +403,7 @@ void App::load_start_state() {
   mode_ = *render_mode_index(opt_.mode);
   ui_visible_ = !opt_.hide_ui;
   camera_.set_planet_radius(atm_.bottom_radius_m);
-  // The seed's start: on the ground, looking at the horizon towards the sun.
+  // Smutny 2021's start: on the ground, looking at the horizon towards the sun.
   camera_.jump_to_ground(2.0, sun_azimuth_deg_);
   camera_.set_orientation(sun_azimuth_deg_, 5.0);
   save_path_.set("atmosphere.json");
@@ -461,7 +435,7 @@ int App::run() {
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  // Window positions persist next to the log in interactive use (the seed's imgui.ini);
+  // Window positions persist next to the log in interactive use (Smutny 2021's imgui.ini);
   // scripted runs use none, so every run starts from the same layout.
   static std::string ini_path;
   ini_path = (log_.path().has_parent_path() ? log_.path().parent_path() : std::filesystem::path(".")) / "view_imgui.ini";
@@ -554,7 +528,7 @@ int App::run() {
   std::vector<double> steady(frame_ms_.size() > 1 ? frame_ms_.begin() + 1 : frame_ms_.begin(), frame_ms_.end());
   std::ostringstream summary;
   summary << frame << " frames at " << opt_.width << "x" << opt_.height << ", mode " << render_mode_names()[mode_]
-          << ": median frame " << ms(median(steady)) << " ms, median sky pass " << ms(median(gpu_ms_))
+          << ": median frame " << ms(accuracy::median(steady)) << " ms, median sky pass " << ms(accuracy::median(gpu_ms_))
           << " ms (draw + glFinish), " << bakes_done_ << " bakes, last bake " << fmt(last_bake_s_) << " s";
   log_.info("exit: " + summary.str());
   std::cerr << "skylut view: " << summary.str() << '\n';
@@ -796,7 +770,7 @@ void App::handle_input(double dt) {
     else if (name == "M") mode_ = (mode_ + 1) % static_cast<int>(render_mode_names().size());
     else if (name == "Space") animate_ = !animate_;
     else if (name == "Escape") {
-      // The seed's ESC: toggles between the panel and camera control (mouse look).
+      // Smutny 2021's ESC: toggles between the panel and camera control (mouse look).
       mouse_captured_ = !mouse_captured_;
       glfwSetInputMode(window_, GLFW_CURSOR, mouse_captured_ ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
       have_cursor_ = false;
@@ -919,7 +893,7 @@ void App::screenshot(const std::filesystem::path& path, int fb_w, int fb_h) {
 
 void App::save_atmosphere(const std::filesystem::path& path) {
   try {
-    write_text_atomically(path, atmosphere::atmosphere_to_json(atm_));
+    lut_formats::atomic_write_text(path, atmosphere::atmosphere_to_json(atm_));
     log_.info("saved the atmosphere to " + path.string());
     refusal_.clear();
   } catch (const std::exception& e) {
@@ -947,7 +921,7 @@ void help_marker(const std::string& text) {
 }
 
 void App::draw_ui() {
-  // ---- metrics (the seed's second window) ----
+  // ---- metrics (Smutny 2021's second window) ----
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(opt_.width) - 250.0f, 10.0f), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(240.0f, 0.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("Metrics");
@@ -980,7 +954,7 @@ void App::draw_ui() {
   const char* modes[] = {"tables", "ray-march", "error: tables vs ray-march"};
   ImGui::Combo("Mode (M)", &mode_, modes, 3);
   help_marker("tables: the baked tables through the GLSL runtime (skylut_sky_radiance). ray-march: "
-              "skylut_raymarch_radiance with the steps below, no tables (the seed's method). error: the "
+              "skylut_raymarch_radiance with the steps below, no tables (Smutny 2021's method). error: the "
               "relative difference |tables - ray-march| / ray-march in false colour, 0.01 % (blue) to "
               "10 % (red) on a log scale; with few steps it shows mostly the ray-march's own error.");
   if (mode_ != 0) {

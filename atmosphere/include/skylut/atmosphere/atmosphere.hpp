@@ -16,7 +16,7 @@ namespace skylut::atmosphere {
 using Rgb = std::array<double, 3>;
 
 enum class DensityType {
-  exponential,  // rho(h) = exp(-h / scale_height_m)   (seed eq. 3)
+  exponential,  // rho(h) = exp(-h / scale_height_m)   (Nishita et al. 1993)
   constant,     // rho(h) = 1 everywhere in the shell
 };
 
@@ -36,7 +36,7 @@ struct DensityProfile {
 };
 
 enum class PhaseType {
-  cornette_shanks,    // Cornette & Shanks 1992 (seed eq. 8)
+  cornette_shanks,    // Cornette & Shanks 1992
   henyey_greenstein,  // Henyey & Greenstein 1941
 };
 

@@ -1,5 +1,5 @@
 // The double-precision reference: transmittance and single-scattering radiance of an
-// atmosphere (seed eqs. 9-15) integrated to a requested relative tolerance, with an error
+// atmosphere (Nishita et al. 1993) integrated to a requested relative tolerance, with an error
 // estimate that bounds the true error. Everything skylut claims about accuracy is measured
 // against this. Method and error analysis: docs/reference.md.
 #pragma once

@@ -39,7 +39,7 @@ struct SkyResult {
 
 struct QueryOptions {
   Method method = Method::lut;
-  int view_steps = 16, light_steps = 8;  // ray-march only (the seed's 16 x 8)
+  int view_steps = 16, light_steps = 8;  // ray-march only (Smutny 2021's 16 x 8)
   bool sun_disc = false;                 // add skylut_sun_disc_radiance to sky rays
   bool radiance_only = false;            // write only the radiance (what a renderer needs)
   int repetitions = 1;                   // timed dispatches (GPU cost benchmarks)

@@ -37,9 +37,9 @@ struct Srgb8Image {
 //   x = radiance / mean(solar irradiance) * kExposureScale * 2^exposure_ev
 //   display = srgb_encode(1 - exp(-x))
 // i.e. radiance measured in units of the sun's irradiance per sr (whatever unit the
-// atmosphere gives its irradiance in), scaled by 20: the seed's (and Scratchapixel's) tone
+// atmosphere gives its irradiance in), scaled by 20: Smutny 2021's (and Scratchapixel's) tone
 // mapping, 1 - exp(-L) with a sun intensity of 20, so that the `seed` preset at EV 0 looks
-// as the seed's own figures do, and the `earth` noon sky (blue ~0.02 E/sr) lands mid-range.
+// as Smutny 2021's own figures do, and the `earth` noon sky (blue ~0.02 E/sr) lands mid-range.
 inline constexpr double kExposureScale = 20.0;
 
 // 1 - exp(-x) for x >= 0 (negative values count 0).

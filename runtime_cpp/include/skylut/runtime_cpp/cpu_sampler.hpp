@@ -21,7 +21,7 @@ namespace skylut::runtime_cpp {
 
 enum class Filtering {
   exact,             // float weights (what lavapipe and this sampler's default do)
-  gpu_8bit_weights,  // weights rounded to 1/256, as real GPUs filter (field notes section 4)
+  gpu_8bit_weights,  // weights rounded to 1/256, as real GPUs filter (the 8-bit fixed-point filter weights GL and Vulkan allow)
 };
 
 // How optical depth is interpolated in the transmittance table (docs/lut_format.md

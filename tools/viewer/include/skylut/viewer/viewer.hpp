@@ -1,4 +1,4 @@
-// `skylut view`: the seed's interactive sky app rebuilt on the library (docs/viewer.md). A
+// `skylut view`: Smutny 2021's interactive sky app rebuilt on the library (docs/viewer.md). A
 // GLFW window draws the sky with the GLSL 330 runtime (runtime_glsl/), a Dear ImGui panel edits
 // every atmosphere parameter, and each edit re-bakes the tables in the background with the
 // OpenCL generator while the old tables stay on screen. Headless runs (--frames, --script,

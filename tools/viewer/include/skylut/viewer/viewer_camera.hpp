@@ -1,4 +1,4 @@
-// The viewer's FPS camera (the seed's: mouse look, WASD, a speed, jumps to the ground and
+// The viewer's FPS camera (Smutny 2021's: mouse look, WASD, a speed, jumps to the ground and
 // above the atmosphere), in double precision on the CPU.
 //
 // World frame: the local frame of the start point on the ground, x = north (azimuth 0),
@@ -6,7 +6,7 @@
 // (0, 0, -R); the frame of `skylut render` (render/include/skylut/camera_rays.hpp), so
 // azimuths are compass bearings. The shader gets the camera's altitude and local zenith,
 // computed here in double: a float position 6.4e6 m from the centre resolves altitude to
-// ~0.5 m only (field notes section 3).
+// ~0.5 m only.
 #pragma once
 
 #include <array>
@@ -48,7 +48,7 @@ class FpsCamera {
   DVec3 local_up() const;
   CameraFrame frame() const;
 
-  // The seed's buttons: back to the start point `altitude_m` above the ground looking at
+  // Smutny 2021's buttons: back to the start point `altitude_m` above the ground looking at
   // the horizon towards `yaw_deg`; or far above the atmosphere (view from space): at
   // altitude `altitude_m` over the start point, looking straight down at the planet.
   void jump_to_ground(double altitude_m = 2.0, double yaw_deg = 0.0);

@@ -71,7 +71,7 @@ const ViewParameter* find_view_parameter(std::string_view id);
 const std::vector<std::string>& render_mode_names();
 std::optional<int> render_mode_index(std::string_view name);
 
-// SCENE PROFILES (issue 6, another engineer's work): the profile combo's entries. Only "full"
+// SCENE PROFILES: the profile combo's entries. Only "full"
 // until scene profiles exist; when they do, fill this from their list and pass the selected
 // profile to the bake (viewer_app.cpp, "SCENE PROFILE HOOK").
 std::vector<std::string> scene_profile_names();
