@@ -1,4 +1,4 @@
-# The benchmark sweep behind `skylut bench` (include/skylut/bench_suite.hpp): configurations,
+# The benchmark sweep behind `skylut bench` (bench/include/skylut/bench/bench_suite.hpp): configurations,
 # the measurement on the OpenCL and Vulkan devices, the analysis and the reports.
 add_library(skylut_bench
   src/configs.cpp

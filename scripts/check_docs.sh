@@ -21,6 +21,9 @@
 #      field notes, seed eq(uation), the seed / the seed's / seed document (the student project
 #      is cited by its title; the preset is "the `seed` preset" or "the seed preset"), issue(s),
 #      time box / time-boxed / timebox, lent, this project's, §.
+# 3. Layout. When docs/README.md has a "## Layout" table, its first column must list exactly the
+#    folders of the tree: every top-level folder with tracked files (git ls-files; without git,
+#    every non-hidden folder but build*/ and out/) and every folder of tools/.
 #
 # Exit status 0 when everything passes; 1 with one "file:line: problem" line per finding; 2 when
 # the code's version constants cannot be found.
@@ -167,6 +170,29 @@ for f in "${files[@]}"; do
     report "$f" "$n" "a '<!-- skylut bench ... begin -->' marker has no matching end marker"
   fi
 done
+
+# --- 3. The layout table against the tree ---------------------------------------------------
+layout_doc="$root/docs/README.md"
+if [[ -f $layout_doc ]] && grep -q '^## Layout' "$layout_doc"; then
+  # Folders named in the table: first-column cells like `name/` or `tools/name/`.
+  listed=$(awk '/^## Layout/{on=1; next} /^## /{on=0} on && /^\| `/{split($0, c, "`"); print c[2]}' "$layout_doc" |
+           sed 's#/$##' | sort -u)
+  if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    tracked=$(git -C "$root" ls-files | awk -F/ 'NF > 1 {print $1} NF > 2 && $1 == "tools" {print $1 "/" $2}')
+  else
+    tracked=$(cd "$root" && find . -mindepth 1 -maxdepth 2 -type d ! -name '.*' ! -path './build*' ! -path './out*' |
+              sed 's#^\./##' | awk -F/ 'NF == 1 || $1 == "tools"')
+  fi
+  actual=$(printf '%s\n' "$tracked" | grep -v '^\.' | grep -vx 'tools' | sort -u)
+  listed_no_tools=$(printf '%s\n' "$listed" | grep -vx 'tools' | sort -u)
+  line=$(grep -n '^## Layout' "$layout_doc" | head -1 | cut -d: -f1)
+  while IFS= read -r d; do
+    [[ -n $d ]] && report "$layout_doc" "$line" "the layout table does not list the folder '$d/'"
+  done < <(comm -23 <(printf '%s\n' "$actual") <(printf '%s\n' "$listed_no_tools"))
+  while IFS= read -r d; do
+    [[ -n $d ]] && report "$layout_doc" "$line" "the layout table lists '$d/', which is not in the tree"
+  done < <(comm -13 <(printf '%s\n' "$actual") <(printf '%s\n' "$listed_no_tools"))
+fi
 
 if (( findings > 0 )); then
   echo "check_docs: $findings problem(s) in the docs (code: schema version $schema_version, mapping version $mapping_version, manifest version $manifest_version)" >&2

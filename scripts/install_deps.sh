@@ -11,7 +11,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-15 libclang-common-15-dev  # .ci/fuzz.sh: clang and its libFuzzer runtime
-  libglfw3-dev libimgui-dev libstb-dev libgl-dev xvfb  # skylut view (viewer/) and its display tests
+  libglfw3-dev libimgui-dev libstb-dev libgl-dev xvfb  # skylut view (tools/viewer/) and its display tests
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -49,7 +49,7 @@ target_compile_definitions(skylut_cli_tests PRIVATE
 add_dependencies(skylut_cli_tests skylut)
 gtest_discover_tests(skylut_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
-# The header-only table reader (lut_formats/include/skylut/exr_table_reader.hpp) with OpenEXR
+# The header-only table reader (lut_formats/include/skylut/lut_formats/exr_table_reader.hpp) with OpenEXR
 # alone: this program links nothing else; its test reads a missing file and must name it.
 add_executable(skylut_exr_reader_only exr_reader_only.cpp)
 target_include_directories(skylut_exr_reader_only PRIVATE ${PROJECT_SOURCE_DIR}/lut_formats/include)
@@ -122,7 +122,7 @@ add_test(NAME glsl.runtime_compiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/glsl/compile_runtime.sh ${PROJECT_SOURCE_DIR} ${SKYLUT_GLSL_DIR})
 set_tests_properties(glsl.runtime_compiles PROPERTIES LABELS glsl SKIP_RETURN_CODE 77)
 
-# Headless Vulkan compute (gpu_vulkan/): glslang compile, buffers, bilinear/trilinear sampling,
+# Headless Vulkan compute (vulkan/): glslang compile, buffers, bilinear/trilinear sampling,
 # timestamps (label `vulkan`; skipped where no Vulkan device exists). The shader cache is off
 # so every run compiles what it tests.
 add_executable(skylut_vulkan_tests test_vulkan_compute.cpp)

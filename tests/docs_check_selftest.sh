@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Self-test of scripts/check_docs.sh on made-up repositories in a temporary directory: a stale
 # mapping version, a newer schema version, a forbidden reference and a marked older version,
-# each with the file:line the check must print; clean docs and generated sections must pass.
+# a layout table that disagrees with the tree, each with the file:line the check must print;
+# clean docs and generated sections must pass.
 #   bash tests/docs_check_selftest.sh REPO_ROOT
 set -u
 check="$1/scripts/check_docs.sh"
@@ -43,6 +44,13 @@ expect "$tmp/stale" 1 \
 make_repo "$tmp/unterminated"
 printf '<!-- skylut bench begin -->\ntext\n' >"$tmp/unterminated/docs/bench.md"
 expect "$tmp/unterminated" 1 "docs/bench.md:2: a '<!-- skylut bench ... begin -->' marker has no matching end marker"
+
+make_repo "$tmp/layout"
+mkdir -p "$tmp/layout/tools/x" "$tmp/layout/tools/y"
+printf '# Docs\n\n## Layout\n\n| folder | holds |\n|---|---|\n| `docs/` | d |\n| `lib/` | l |\n| `tools/x/` | x |\n| `gone/` | g |\n' \
+  >"$tmp/layout/docs/README.md"
+expect "$tmp/layout" 1 "docs/README.md:3: the layout table does not list the folder 'tools/y/'" \
+  "docs/README.md:3: the layout table lists 'gone/', which is not in the tree"
 
 mkdir -p "$tmp/noheaders/docs" && echo "text" >"$tmp/noheaders/docs/a.md"
 expect "$tmp/noheaders" 2 "cannot find kSchemaVersion"

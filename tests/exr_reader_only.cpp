@@ -1,5 +1,5 @@
 // Built with OpenEXR alone (tests/CMakeLists.txt links nothing else): proves that
-// skylut/exr_table_reader.hpp is a header-only reader an engine can drop in. Prints what a
+// skylut/lut_formats/exr_table_reader.hpp is a header-only reader an engine can drop in. Prints what a
 // table file holds; exit 1 with the reader's message on a bad file. With a second argument N,
 // also prints the process's peak resident memory and exits 3 if it exceeded N MiB (the fuzz
 // regressions: a reader must not allocate what a small file's header claims).

@@ -328,7 +328,7 @@ TEST_F(CliBake, RejectsBadOptionsWithExitCode2) {
   EXPECT_TRUE(contains(no_out.err, "--out")) << no_out.err;
 }
 
-// BUG (cli/src/bake_command.cpp, parse_size): std::getline drops a trailing empty field, so
+// BUG (tools/cli/src/bake_command.cpp, parse_size): std::getline drops a trailing empty field, so
 // "64x16x" parses as 64x16 and bakes; a malformed size must be rejected like "64".
 TEST_F(CliBake, RejectsSizeWithTrailingSeparator) {
   const fs::path out = dir_ / "never";
@@ -342,7 +342,7 @@ TEST_F(CliBake, RejectsSizeWithTrailingSeparator) {
   }
 }
 
-// BUG (cli/src/bake_command.cpp, run_bake; cli/include/skylut/cli_commands.hpp BakeCommand):
+// BUG (tools/cli/src/bake_command.cpp, run_bake; tools/cli/include/skylut/cli/cli_commands.hpp BakeCommand):
 // 0 is the "not given" sentinel of --samples, --transmittance-samples and --max-sun-zenith, so
 // an explicit 0 silently bakes with the default (48, 128, 120 deg) instead of being rejected
 // as out of range like 12 or 80 are.
@@ -528,7 +528,7 @@ TEST_F(CliBake, AccuracyOfTransmittanceOnlyDirectory) {
   EXPECT_FALSE(j.contains("radiance_all_suns_floor_1e-4_noon"));
 }
 
-// BUG (cli/src/accuracy_command.cpp, run_accuracy: `const ReferenceIntegrator ref(...)`): an
+// BUG (tools/cli/src/accuracy_command.cpp, run_accuracy: `const ReferenceIntegrator ref(...)`): an
 // out-of-range --tolerance escapes as std::invalid_argument, so main prints
 // "skylut: failed: tolerance = 1 ..." and exits 1 (the work failed) instead of 2 (invalid
 // input) as `eval --tolerance 1` does.

@@ -1,6 +1,6 @@
 // The command line's small helpers, without the executable: the suggestion's edit distance,
 // the progress reporter (terminal and log forms), and the size and range parsers shared with
-// the viewer (atmosphere/include/skylut/option_text.hpp).
+// the viewer (scene_profiles/include/skylut/scene_profiles/option_text.hpp).
 #include <algorithm>
 #include <optional>
 #include <sstream>

@@ -1,4 +1,4 @@
-// The ray-march's step bound (skylut/raymarch_limits.hpp): Mesa's gallivm loop counter measured
+// The ray-march's step bound (skylut/render/raymarch_limits.hpp): Mesa's gallivm loop counter measured
 // on the device against a model of it, the GLSL ray-march at the largest steps the bound allows
 // against the double reference, and the steps beyond it refused by GpuSky, `skylut render
 // --steps` and `skylut bench --configs`. The device tests skip without Vulkan; the counter test

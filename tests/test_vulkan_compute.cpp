@@ -1,4 +1,4 @@
-// gpu_vulkan/ (skylut_vulkan): glslang compilation (includes, defines, errors, warnings) and
+// vulkan/ (skylut_vulkan): glslang compilation (includes, defines, errors, warnings) and
 // compute dispatches with known answers: buffer round trips, uniform buffers, bilinear and
 // trilinear sampling of RGBA32F textures against a CPU reference, repetitions and timestamps.
 // Tests that need a device skip where ComputeContext::create() finds none.

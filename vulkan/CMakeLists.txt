@@ -1,4 +1,4 @@
-# Headless Vulkan compute (gpu_vulkan/README.md): GLSL -> SPIR-V with the glslang library and
+# Headless Vulkan compute (vulkan/README.md): GLSL -> SPIR-V with the glslang library and
 # dispatches over sampled RGBA32F textures and buffers. Validates runtime_glsl/ on Vulkan
 # (lavapipe where there is no GPU) and backs `skylut render`.
 add_library(skylut_vulkan

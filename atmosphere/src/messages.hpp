@@ -7,7 +7,7 @@
 
 namespace skylut::atmosphere::detail {
 
-// See skylut/number_text.hpp.
+// See skylut/atmosphere/number_text.hpp.
 inline std::string format_number(double value) { return number_text(value); }
 
 // "rayleigh.scattering_per_m" + 2 -> "rayleigh.scattering_per_m[2]"

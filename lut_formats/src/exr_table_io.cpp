@@ -209,7 +209,7 @@ void check_exists(const std::filesystem::path& path) {
 }
 
 // The header's structure against the file, before OpenEXR sizes buffers from it (the check
-// and why: skylut/exr_table_reader.hpp, header_structure_problem; one copy for both readers).
+// and why: skylut/lut_formats/exr_table_reader.hpp, header_structure_problem; one copy for both readers).
 void check_header_fits_file(const std::filesystem::path& path) {
   const std::string problem = exr_reader::detail::header_structure_problem(path.string());
   if (!problem.empty())

@@ -89,7 +89,7 @@ SKYLUT_FN skylut_real skylut_scattering_u(skylut_real slice, skylut_real u_mu_s,
 
 // Scattering texels hold ln(max(S H / d, 1e-30)) (docs/lut_format.md "Decoding and radiance");
 // a decoded value below this is an exact zero (a fully shadowed ray). The C++ constant
-// lut_formats::kScatteringZero (lut_formats/include/skylut/lut_file.hpp) is checked against it.
+// lut_formats::kScatteringZero (lut_formats/include/skylut/lut_formats/lut_file.hpp) is checked against it.
 #define SKYLUT_SCATTERING_ZERO SKYLUT_R(1e-25)
 
 // The value S H / d of a filtered (log-domain) texel value: exp, and 0 below the zero threshold.

@@ -1,10 +1,10 @@
-# `skylut view` (viewer/, docs/viewer.md). Two programs:
+# `skylut view` (tools/viewer/, docs/viewer.md). Two programs:
 #   skylut_viewer_tests          script parser, camera, parameter table: no display (viewer;unit)
 #   skylut_viewer_display_tests  the skylut executable under a private Xvfb with Mesa's software
 #                                OpenGL (viewer;gl); every test that needs a display skips, with
 #                                a message, where no X server can be started.
 if(NOT TARGET skylut_viewer)
-  return()  # SKYLUT_BUILD_VIEWER off or its packages missing (viewer/CMakeLists.txt said why)
+  return()  # SKYLUT_BUILD_VIEWER off or its packages missing (tools/viewer/CMakeLists.txt said why)
 endif()
 
 add_executable(skylut_viewer_tests test_viewer_core.cpp)

@@ -1,4 +1,4 @@
-// The viewer's display-free parts (viewer/): script parser, FPS camera, parameter table.
+// The viewer's display-free parts (tools/viewer/): script parser, FPS camera, parameter table.
 #include <gtest/gtest.h>
 
 #include <algorithm>

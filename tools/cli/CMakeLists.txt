@@ -22,7 +22,7 @@ add_executable(skylut src/main.cpp src/usage_error.cpp)
 # build/bin/skylut: the path the README and scripts use.
 set_target_properties(skylut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(skylut PRIVATE skylut_cli CLI11::CLI11 skylut_compile_options)
-# `skylut view` (viewer/, docs/viewer.md) when it was built; otherwise skylut has no `view`.
+# `skylut view` (tools/viewer/, docs/viewer.md) when it was built; otherwise skylut has no `view`.
 if(TARGET skylut_viewer)
   target_link_libraries(skylut PRIVATE skylut_viewer)
   target_compile_definitions(skylut PRIVATE SKYLUT_HAVE_VIEWER=1)

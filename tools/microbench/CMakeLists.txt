@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED CONFIG)
-# Speed is measured here, never in tests. Run: build/bench/skylut_bench_reference
+# Speed is measured here, never in tests. Run: build/tools/microbench/skylut_bench_reference
 add_executable(skylut_bench_reference bench_reference.cpp)
 target_link_libraries(skylut_bench_reference PRIVATE
   skylut_reference skylut_atmosphere benchmark::benchmark skylut_compile_options)

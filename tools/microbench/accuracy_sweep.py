@@ -3,7 +3,7 @@
 measures it with `skylut accuracy --json` over the fixed geometry set, and prints a Markdown
 table (the one in docs/accuracy.md). Standard library only.
 
-    python3 bench/accuracy_sweep.py [--skylut build/bin/skylut] [--count 10000]
+    python3 tools/microbench/accuracy_sweep.py [--skylut build/bin/skylut] [--count 10000]
 """
 import argparse
 import json

@@ -1,4 +1,4 @@
-// `skylut bench`: the sweep of skylut::bench (benchsuite/) as a command. Every option is
+// `skylut bench`: the sweep of skylut::bench (bench/) as a command. Every option is
 // validated before any device is opened; every output file appears together with the others
 // or not at all (docs/cli.md "skylut bench").
 #include <cstdio>
@@ -61,7 +61,7 @@ std::string shell_word(const std::string& s) {
   return q + "'";
 }
 
-// `skylut bench --profiles`: the scene-profile benchmark (benchsuite/profile_bench.hpp).
+// `skylut bench --profiles`: the scene-profile benchmark (bench/profile_bench.hpp).
 void run_profiles_bench(const BenchOptions& o, const atmosphere::Atmosphere& atmosphere, int repetitions, int bake_runs,
                         std::ostream& out, std::ostream& err) {
   if (o.out_dir.empty()) throw InputError("--out DIR is required (where profiles.json and profiles.csv go)");
@@ -87,7 +87,7 @@ void run_profiles_bench(const BenchOptions& o, const atmosphere::Atmosphere& atm
   so.threads = o.threads;
   ProgressReporter reporter(err, "bench: ", !o.quiet);
   // The benchmark's own lines: each a finished step (its reference progress already comes
-  // every tenth, benchsuite/src/sweep.cpp).
+  // every tenth, bench/src/sweep.cpp).
   if (!o.quiet) so.progress = [&reporter](const std::string& line) { reporter.line(line); };
   bench::ProfileBench b;
   try {
@@ -193,7 +193,7 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.no_cache) so.cache_dir = o.out_dir;
   ProgressReporter reporter(err, "bench: ", !o.quiet);
   // The sweep's own lines: each a finished step (its reference progress already comes every
-  // tenth, benchsuite/src/sweep.cpp).
+  // tenth, bench/src/sweep.cpp).
   if (!o.quiet) so.progress = [&reporter](const std::string& line) { reporter.line(line); };
   reporter.line(std::to_string(configs.size()) + " configurations" + (o.quick ? " (--quick)" : "") + ", " +
                 std::to_string(repetitions) + " timed dispatches each, " + std::to_string(bake_runs) +

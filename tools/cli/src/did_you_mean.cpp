@@ -1,4 +1,4 @@
-// Edit distance and the closest known word (cli/include/skylut/did_you_mean.hpp).
+// Edit distance and the closest known word (tools/cli/include/skylut/did_you_mean.hpp).
 #include "skylut/cli/did_you_mean.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // skylut command line: argument parsing only; each subcommand calls one library function in
-// skylut::cli (cli/include/skylut/cli_commands.hpp).
+// skylut::cli (tools/cli/include/skylut/cli/cli_commands.hpp).
 #include <iostream>
 
 #include <CLI/CLI.hpp>

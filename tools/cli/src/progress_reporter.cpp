@@ -1,4 +1,4 @@
-// ProgressReporter (cli/include/skylut/progress_reporter.hpp).
+// ProgressReporter (tools/cli/include/skylut/progress_reporter.hpp).
 #include "skylut/cli/progress_reporter.hpp"
 
 #include <algorithm>

@@ -50,7 +50,7 @@ std::string lower(std::string s) {
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 // "16x8" -> {16, 8}, each in [1, kMaxSteps], within the ray-march's loop-pass bound
-// (skylut/raymarch_limits.hpp).
+// (skylut/render/raymarch_limits.hpp).
 std::pair<int, int> parse_steps(const std::string& text) {
   const std::string shape = "VIEWxLIGHT (two integers from 1 to " + std::to_string(kMaxSteps) + " joined by 'x', e.g. 16x8)";
   std::vector<int> v;

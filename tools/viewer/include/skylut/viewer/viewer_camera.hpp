@@ -3,7 +3,7 @@
 //
 // World frame: the local frame of the start point on the ground, x = north (azimuth 0),
 // y = east (azimuth 90 deg), z = up, origin on the ground, the planet's centre at
-// (0, 0, -R); the frame of `skylut render` (render/include/skylut/camera_rays.hpp), so
+// (0, 0, -R); the frame of `skylut render` (render/include/skylut/render/camera_rays.hpp), so
 // azimuths are compass bearings. The shader gets the camera's altitude and local zenith,
 // computed here in double: a float position 6.4e6 m from the centre resolves altitude to
 // ~0.5 m only.
