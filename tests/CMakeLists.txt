@@ -13,6 +13,7 @@ add_executable(skylut_unit_tests
   test_quadrature.cpp
   test_reference_closed_forms.cpp
   test_reference_properties.cpp)
+target_compile_definitions(skylut_unit_tests PRIVATE SKYLUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(skylut_unit_tests PRIVATE
   skylut_reference skylut_atmosphere skylut_shared_math skylut_compile_options
   GTest::gtest_main)

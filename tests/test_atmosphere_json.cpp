@@ -121,8 +121,8 @@ TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
 }
 
 TEST(AtmospherePresets, TextIsTheFileVerbatim) {
-  // __FILE__ is absolute in CMake builds: tests/ -> the repository root.
-  const std::filesystem::path root = std::filesystem::path(__FILE__).parent_path().parent_path();
+  // The repository root, from the build (tests/CMakeLists.txt): __FILE__ is relative under Ninja.
+  const std::filesystem::path root = SKYLUT_SOURCE_DIR;
   for (const std::string& name : skylut::atmosphere::preset_names()) {
     const std::filesystem::path file = root / "atmosphere" / "presets" / (name + ".json");
     std::ifstream in(file, std::ios::binary);

@@ -278,6 +278,8 @@ TEST_F(ViewerDisplay, InvalidValueIsRefusedWithAMessage) {
       {"frame":0,"action":"screenshot","path":"a.png"},
       {"frame":1,"set":"top_radius_m","value":1e6},
       {"frame":1,"set":"view.mode","value":7},
+      {"frame":1,"set":"raymarch.view_steps","value":512},
+      {"frame":1,"set":"raymarch.light_steps","value":256},
       {"frame":2,"action":"wait_bake"},
       {"frame":2,"action":"screenshot","path":"b.png"},
       {"frame":3,"action":"quit"}]})");
@@ -289,6 +291,11 @@ TEST_F(ViewerDisplay, InvalidValueIsRefusedWithAMessage) {
             std::string::npos)
       << r.log;
   EXPECT_NE(r.log.find("refused: view.mode = 7 is out of range"), std::string::npos) << r.log;
+  // 512 x 256 ray-march steps need 512 x 258 + 1 loop passes, beyond llvmpipe's 65535
+  // (skylut/render/raymarch_limits.hpp): refused; 512 x 8 is within it and accepted.
+  EXPECT_NE(r.log.find("raymarch.view_steps = 512"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("refused: raymarch.light_steps = 256: "), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("LP_MAX_TGSI_LOOP_ITERATIONS"), std::string::npos) << r.log;
   EXPECT_EQ(count(r.log, "re-bake requested"), 0u) << r.log;
   // Nothing changed on screen: the same pixels (same tables, same view).
   EXPECT_EQ(mean_abs_difference(read_png(dir_ / "a.png"), read_png(dir_ / "b.png")), 0.0);

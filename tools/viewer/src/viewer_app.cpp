@@ -25,6 +25,7 @@
 
 #include "bake_worker.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
+#include "skylut/render/raymarch_limits.hpp"
 #include "skylut/accuracy/median.hpp"
 #include "skylut/atmosphere/atmosphere.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
@@ -662,6 +663,16 @@ bool App::apply_set(const std::string& id, double value, const std::string& orig
                " <= value <= " + fmt(p->max, 8) + (integral ? ", an integer" : "");
     log_.warn(origin + ": " + refusal_);
     return false;
+  }
+  if (id == "raymarch.view_steps" || id == "raymarch.light_steps") {
+    // The ray-march's loop-pass bound on llvmpipe (skylut/render/raymarch_limits.hpp).
+    const int v = id == "raymarch.view_steps" ? static_cast<int>(value) : view_steps_;
+    const int l = id == "raymarch.light_steps" ? static_cast<int>(value) : light_steps_;
+    if (const std::string why = render::raymarch_steps_problem(v, l); !why.empty()) {
+      refusal_ = "refused: " + id + " = " + fmt(value, 8) + ": " + why;
+      log_.warn(origin + ": " + refusal_);
+      return false;
+    }
   }
   if (id == "sun.elevation_deg") {
     sun_elevation_deg_ = value;
