@@ -43,7 +43,7 @@ TEST(RaySphere, AltitudeAlongRayReachesTheTop) {
   }
 }
 
-// Field notes section 3: with the textbook discriminant, float32 got the ground distance from 1 m
+// Measured: with the textbook discriminant, float32 got the ground distance from 1 m
 // altitude just below the horizon 23 % wrong and misclassified the ray. With the factored form,
 // float against double at the same (float) mu: measured max 4.2e-7 relative over these cases
 // (h 1 m to 1 km, 1e-2 to 1e-4 below the horizon); bound 1e-5.
@@ -120,7 +120,7 @@ TEST(Phase, IntegratesToOneOverTheSphere) {
   }
 }
 
-// Field notes section 3: the textbook 1 + g^2 - 2 g nu is 7.4 % off at g = 0.999 in float.
+// Measured: the textbook 1 + g^2 - 2 g nu is 7.4 % off at g = 0.999 in float.
 // The factored base keeps float within 1e-5 of a long-double evaluation of the textbook form
 // (measured: 2.4e-7; 1e-5 leaves margin for libm differences and is 4 decades below the failure).
 TEST(Phase, StableForStrongForwardScattering) {
