@@ -35,8 +35,8 @@ bool skylut_enter_atmosphere(SkylutParams p, inout float altitude_m, inout float
     float H = p.thickness_m;
     float t_in = skylut_entry_distance(R, H, altitude_m, mu);
     if (t_in < 0.0) return false;
-    mu_s = skylut_entry_mu_s(R, H, altitude_m, mu, mu_s, nu);
-    mu = skylut_entry_mu(R, H, altitude_m, mu);
+    mu_s = skylut_entry_mu_s(R, altitude_m, mu, mu_s, nu, t_in);
+    mu = skylut_entry_mu(R, altitude_m, mu, t_in);
     altitude_m = skylut_entry_altitude(H, altitude_m);
     entry_m = t_in;
     return true;

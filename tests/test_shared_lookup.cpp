@@ -232,8 +232,8 @@ TEST(SharedLookup, PerigeeIsTheClosestApproach) {
 TEST(SharedLookup, EntryInsideKeepsTheCamera) {
   for (double h : {-50.0, 0.0, 5000.0, kH}) {
     EXPECT_EQ(d::skylut_entry_distance(kR, kH, h, -0.3), 0.0) << h;
-    EXPECT_EQ(d::skylut_entry_mu(kR, kH, h, -0.3), -0.3) << h;
-    EXPECT_EQ(d::skylut_entry_mu_s(kR, kH, h, -0.3, 0.4, 0.1), 0.4) << h;
+    EXPECT_EQ(d::skylut_entry_mu(kR, h, -0.3, d::skylut_entry_distance(kR, kH, h, -0.3)), -0.3) << h;
+    EXPECT_EQ(d::skylut_entry_mu_s(kR, h, -0.3, 0.4, 0.1, d::skylut_entry_distance(kR, kH, h, -0.3)), 0.4) << h;
     EXPECT_EQ(d::skylut_entry_altitude(kH, h), std::max(h, 0.0)) << h;
   }
   EXPECT_EQ(d::skylut_entry_altitude(kH, 3 * kH), kH);
@@ -269,8 +269,8 @@ TEST(SharedLookup, EntryFromSpaceMatchesVectorGeometry) {
       EXPECT_NEAR(r_x, top, 1e-6) << h << " " << view_zenith_deg;  // on the top sphere, 1 um
       const double nu = dot(v, sun);
       // Cosines of O(1) from coordinates of O(1e7) m: 1e-12 covers double rounding.
-      EXPECT_NEAR(d::skylut_entry_mu(kR, kH, h, mu), dot(x, v) / r_x, 1e-12) << h << " " << view_zenith_deg;
-      EXPECT_NEAR(d::skylut_entry_mu_s(kR, kH, h, mu, sun[2], nu), dot(x, sun) / r_x, 1e-12)
+      EXPECT_NEAR(d::skylut_entry_mu(kR, h, mu, t_in), dot(x, v) / r_x, 1e-12) << h << " " << view_zenith_deg;
+      EXPECT_NEAR(d::skylut_entry_mu_s(kR, h, mu, sun[2], nu, t_in), dot(x, sun) / r_x, 1e-12)
           << h << " " << view_zenith_deg;
       EXPECT_EQ(d::skylut_entry_altitude(kH, h), kH);
       ++entries;
@@ -278,8 +278,9 @@ TEST(SharedLookup, EntryFromSpaceMatchesVectorGeometry) {
   EXPECT_GE(entries, 8);  // most of the 15 cases enter (the others check the miss)
   // Straight down from 400 km: the entry is 300 km below, the cosines do not change.
   EXPECT_NEAR(d::skylut_entry_distance(kR, kH, 400e3, -1.0), 300e3, 1e-9 * 300e3);
-  EXPECT_NEAR(d::skylut_entry_mu(kR, kH, 400e3, -1.0), -1.0, 1e-15);
-  EXPECT_NEAR(d::skylut_entry_mu_s(kR, kH, 400e3, -1.0, 0.3, -0.3), 0.3, 1e-15);
+  const double down_m = d::skylut_entry_distance(kR, kH, 400e3, -1.0);
+  EXPECT_NEAR(d::skylut_entry_mu(kR, 400e3, -1.0, down_m), -1.0, 1e-15);
+  EXPECT_NEAR(d::skylut_entry_mu_s(kR, 400e3, -1.0, 0.3, -0.3, down_m), 0.3, 1e-15);
 }
 
 TEST(SharedLookup, Float32EntryMatchesDouble) {
@@ -293,10 +294,10 @@ TEST(SharedLookup, Float32EntryMatchesDouble) {
       if (t_d < 0.0) continue;
       const float t_f = f::skylut_entry_distance(float(kR), float(kH), hf, mf);
       EXPECT_NEAR(t_f, t_d, 1e-5 * t_d) << h << " " << mu;
-      EXPECT_NEAR(f::skylut_entry_mu(float(kR), float(kH), hf, mf), d::skylut_entry_mu(kR, kH, hf, mf), 1e-5)
+      EXPECT_NEAR(f::skylut_entry_mu(float(kR), hf, mf, t_f), d::skylut_entry_mu(kR, hf, mf, t_d), 1e-5)
           << h << " " << mu;
-      EXPECT_NEAR(f::skylut_entry_mu_s(float(kR), float(kH), hf, mf, 0.5f, 0.1f),
-                  d::skylut_entry_mu_s(kR, kH, hf, mf, 0.5f, 0.1f), 1e-5)
+      EXPECT_NEAR(f::skylut_entry_mu_s(float(kR), hf, mf, 0.5f, 0.1f, t_f),
+                  d::skylut_entry_mu_s(kR, hf, mf, 0.5f, 0.1f, t_d), 1e-5)
           << h << " " << mu;
     }
 }

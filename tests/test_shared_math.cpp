@@ -149,3 +149,32 @@ TEST(Density, ExponentialAndConstant) {
 }
 
 }  // namespace
+
+// Display transforms (display.glsl): the tone curve 1 - exp(-x) and the sRGB transfer function
+// (IEC 61966-2-1) at values known in closed form; the Turbo fit at its ends (Mikhailov 2019:
+// t = 0 is the constant terms (0.13572, 0.09140, 0.10667), dark blue; t = 1 is each fit's
+// coefficients summed, (0.56586, 0.05039, -0.02552 clamped to 0), dark red) and clamped outside
+// [0, 1]. Tolerances: double
+// rounding of a few operations on O(1) values (1e-12).
+TEST(SharedMath, DisplayTransformsAtKnownValues) {
+  EXPECT_EQ(d::skylut_tone_curve(0.0), 0.0);
+  EXPECT_EQ(d::skylut_tone_curve(-1.0), 0.0);
+  EXPECT_NEAR(d::skylut_tone_curve(std::log(2.0)), 0.5, 1e-12);
+  EXPECT_LT(d::skylut_tone_curve(50.0), 1.0 + 1e-15);
+  EXPECT_EQ(d::skylut_srgb_encode(0.0), 0.0);
+  EXPECT_NEAR(d::skylut_srgb_encode(1.0), 1.0, 1e-12);
+  EXPECT_NEAR(d::skylut_srgb_encode(0.0031308), 12.92 * 0.0031308, 1e-12);  // the linear segment's end
+  EXPECT_NEAR(d::skylut_srgb_encode(2.0), 1.0, 1e-12);                     // clamped
+  EXPECT_NEAR(d::skylut_turbo_red(0.0), 0.13572138, 1e-12);
+  EXPECT_NEAR(d::skylut_turbo_green(0.0), 0.09140261, 1e-12);
+  EXPECT_NEAR(d::skylut_turbo_blue(0.0), 0.10667330, 1e-12);
+  EXPECT_NEAR(d::skylut_turbo_red(1.0), 0.56585921, 1e-12);
+  EXPECT_NEAR(d::skylut_turbo_green(1.0), 0.05038886, 1e-12);
+  EXPECT_EQ(d::skylut_turbo_blue(1.0), 0.0);
+  EXPECT_EQ(d::skylut_turbo_red(-3.0), d::skylut_turbo_red(0.0));
+  EXPECT_EQ(d::skylut_turbo_blue(7.0), d::skylut_turbo_blue(1.0));
+  // The map runs blue -> green -> red: green peaks inside, blue leads at 0.2, red at 0.8.
+  EXPECT_GT(d::skylut_turbo_green(0.5), 0.9);
+  EXPECT_GT(d::skylut_turbo_blue(0.2), d::skylut_turbo_red(0.2));
+  EXPECT_GT(d::skylut_turbo_red(0.8), d::skylut_turbo_blue(0.8));
+}

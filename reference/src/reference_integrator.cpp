@@ -168,12 +168,13 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
 
   // Camera above the atmosphere: start at the entry point, or see nothing (T = 1, L = 0);
   // inside it the shared entry functions keep the camera's own values.
-  if (sm::skylut_entry_distance(R, H, h, mu) < 0.0) {
+  const double entry_m = sm::skylut_entry_distance(R, H, h, mu);
+  if (entry_m < 0.0) {
     out.misses_atmosphere = true;
     return out;
   }
-  mu_s = sm::skylut_entry_mu_s(R, H, h, mu, mu_s, nu);
-  mu = sm::skylut_entry_mu(R, H, h, mu);
+  mu_s = sm::skylut_entry_mu_s(R, h, mu, mu_s, nu, entry_m);
+  mu = sm::skylut_entry_mu(R, h, mu, entry_m);
   h = sm::skylut_entry_altitude(H, h);
   const double r0 = R + h;
 

@@ -234,12 +234,13 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
     out.altitude_clamped = true;
   }
   // Above the top: enter at the top sphere, or see nothing (inside, these keep the camera's).
-  if (sm::skylut_entry_distance(R, H, h, mu) < 0.0f) {
+  const float entry_m = sm::skylut_entry_distance(R, H, h, mu);
+  if (entry_m < 0.0f) {
     out.misses_atmosphere = true;
     return out;
   }
-  mu_s = sm::skylut_entry_mu_s(R, H, h, mu, mu_s, nu);
-  mu = sm::skylut_entry_mu(R, H, h, mu);
+  mu_s = sm::skylut_entry_mu_s(R, h, mu, mu_s, nu, entry_m);
+  mu = sm::skylut_entry_mu(R, h, mu, entry_m);
   h = sm::skylut_entry_altitude(H, h);
   out.hits_ground = sm::skylut_ray_hits_ground(R, h, mu);
   if (transmittance_) {
