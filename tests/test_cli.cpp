@@ -1,5 +1,6 @@
 // The skylut executable as users and their scripts see it: output contracts, round trips,
 // and every validation rule as message + exit code with nothing on stdout.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -316,6 +317,46 @@ TEST_F(Cli, RangeErrorsNameTheFlagAsTyped) {
     EXPECT_TRUE(skylut::test::contains(r.err, c.message)) << c.args << ": " << r.err;
   }
   EXPECT_FALSE(fs::exists(dir_ / "never"));
+}
+
+// Values CLI11 would read as something else than what was typed: an empty string (0 or the
+// default), hexadecimal or leading-zero octal integers (strtoll base 0), -1 for a count
+// (wrapped to 2^64 - 1, then "vector::reserve"). Each is refused, exit 2, naming the option.
+TEST_F(Cli, EmptyNonDecimalAndNegativeCountValuesAreRefused) {
+  const std::string geometry = " --view-zenith 0 --sun-zenith 0 --azimuth 0";
+  const std::string out = " --out '" + (dir_ / "never").string() + "'";
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"eval --preset earth --altitude ''" + geometry, "--altitude: an empty value; expected a number"},
+           {"eval --preset earth --altitude 0x10" + geometry, "--altitude: 0x10 is hexadecimal"},
+           {"eval --preset earth --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0 --threads ''",
+            "--threads: an empty value; expected a whole number"},
+           {"eval --preset earth --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0 --threads 0x10",
+            "--threads: 0x10 is not a whole number"},
+           {"bake --preset earth" + out + " --samples ''", "--samples: an empty value"},
+           {"bake --preset earth" + out + " --samples 0x10", "--samples: 0x10 is not"},
+           {"bake --preset earth" + out + " --samples 010", "--samples: 010 is not"},
+           {"bake --preset earth" + out + " --size-transmittance ''", "--size-transmittance: an empty value"},
+           {"bake --preset earth" + out + " --device ''", "--device: an empty value"},
+           {"geometry-set --preset earth --count -1", "--count: -1 is outside [1, 10000000]"},
+           {"geometry-set --preset earth --count 10000001", "--count: 10000001 is outside [1, 10000000]"},
+           {"geometry-set --preset earth --count 0x10", "--count: 0x10 is not"},
+           {"accuracy --lut '" + dir_.string() + "' --count -1", "--count: -1 is outside [1, 10000000]"}}) {
+    const CmdResult r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
+    EXPECT_TRUE(skylut::test::contains(r.err, c.message)) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+  // Decimal forms still parse: a signed float, a plain count.
+  const CmdResult ok = run("eval --preset seed -q --altitude -0.0 --view-zenith +80 --sun-zenith 3e1 --azimuth 0 "
+                           "--threads 1");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  const CmdResult set = run("geometry-set --preset seed --count 3");
+  EXPECT_EQ(set.exit_code, 0) << set.err;
+  EXPECT_EQ(std::count(set.out.begin(), set.out.end(), '\n'), 4) << set.out;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // skylut command line: argument parsing only; each subcommand calls one library function in
 // skylut::cli (tools/cli/include/skylut/cli/cli_commands.hpp).
+#include <cstdint>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,10 @@
 #endif
 
 namespace {
+
+// Largest --count of a geometry set: 10^7 geometries are 320 MB as doubles (four per
+// geometry) before any sample is computed, 1000 times the default count.
+constexpr std::int64_t kMaxGeometryCount = 10'000'000;
 
 void add_atmosphere_options(CLI::App& cmd, skylut::cli::AtmosphereSource& source) {
   auto* preset = cmd.add_option("--preset", source.preset,
@@ -76,7 +81,9 @@ int main(int argc, char** argv) {
       "Print the fixed accuracy geometry set as a CSV for `eval --input` (altitudes 0..top, "
       "30 % of view directions within 1 deg of the horizon)");
   add_atmosphere_options(*set_cmd, set_options.atmosphere);
-  set_cmd->add_option("--count", set_options.count, "Number of geometries")->default_val(10000);
+  set_cmd->add_option("--count", set_options.count, "Number of geometries, 1..10000000")
+      ->default_val(10000)
+      ->check(whole_number_in(1, kMaxGeometryCount));
   set_cmd->add_option("--max-sun-zenith", set_options.max_sun_zenith_deg,
                       "Largest sun zenith angle, deg")
       ->default_val(120.0);
@@ -150,7 +157,9 @@ int main(int argc, char** argv) {
       "accuracy", "Measure a baked directory's error against the reference over the fixed "
                   "geometry set (docs/accuracy.md)");
   accuracy_cmd->add_option("--lut", accuracy.lut_dir, "Baked directory")->required();
-  accuracy_cmd->add_option("--count", accuracy.count, "Geometries")->default_val(10000);
+  accuracy_cmd->add_option("--count", accuracy.count, "Geometries, 1..10000000")
+      ->default_val(10000)
+      ->check(whole_number_in(1, kMaxGeometryCount));
   accuracy_cmd->add_option("--tolerance", accuracy.tolerance, "Reference tolerance")
       ->default_val(1e-8);
   accuracy_cmd->add_option("--threads", accuracy.threads, "Worker threads (0: all cores)")
@@ -276,6 +285,7 @@ int main(int argc, char** argv) {
   view_cmd->add_flag("--no-vsync", view_no_vsync, "Swap without waiting for the display (frame-time measurements)");
 #endif
 
+  add_value_checks(app);  // empty values, non-decimal integers: refused for every option alike
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

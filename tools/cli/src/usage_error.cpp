@@ -5,6 +5,8 @@
 #include "usage_error.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -47,6 +49,7 @@ std::string type_words(const std::string& type) {
   if (type == "INT") return "an integer";
   if (type == "UINT") return "a whole number (0 or more)";
   if (type == "FLOAT") return "a number";
+  if (type == "TEXT") return "a non-empty value";
   return "a value of type " + type;
 }
 
@@ -86,7 +89,74 @@ std::string reworded(const CLI::App& cmd, const CLI::ParseError& e) {
   return what;
 }
 
+// An optional sign, then decimal digits with no leading zero ("0" itself is fine): the forms
+// strtoll(..., 0) reads as the number a person wrote.
+bool is_decimal_integer(const std::string& v, bool allow_minus) {
+  std::size_t i = 0;
+  if (i < v.size() && (v[i] == '+' || (allow_minus && v[i] == '-'))) ++i;
+  if (i == v.size()) return false;
+  if (v[i] == '0' && i + 1 < v.size()) return false;  // "010" is octal to strtoll, "0x10" hex
+  for (std::size_t k = i; k < v.size(); ++k)
+    if (v[k] < '0' || v[k] > '9') return false;
+  return true;
+}
+
+// A number CLI11 would convert to another value than the digits say: a leading 0 followed by
+// more (octal "010", hexadecimal "0x10", binary "0b10"), or for an unsigned option a minus sign
+// ("-1" wraps to 2^64 - 1). Other words ("abc") are left to CLI11's "not an integer".
+bool is_misread_integer(const std::string& v, bool unsigned_type) {
+  std::size_t i = 0;
+  if (i < v.size() && (v[i] == '+' || v[i] == '-')) {
+    if (v[i] == '-' && unsigned_type) return true;
+    ++i;
+  }
+  return i + 1 < v.size() && v[i] == '0';
+}
+
+// After an optional sign, "0x" or "0X": strtold's hexadecimal floating form.
+bool is_hexadecimal(const std::string& v) {
+  const std::size_t i = (!v.empty() && (v[0] == '+' || v[0] == '-')) ? 1 : 0;
+  return v.size() >= i + 2 && v[i] == '0' && (v[i + 1] == 'x' || v[i + 1] == 'X');
+}
+
+std::string value_check(const std::string& type, const std::string& value) {
+  if (value.empty()) return "an empty value; expected " + type_words(type);
+  if (type == "INT" && is_misread_integer(value, false))
+    return value + " is not a decimal integer; write it with the digits 0-9 (no 0x, no leading 0)";
+  if (type == "UINT" && is_misread_integer(value, true))
+    return value + " is not a whole number (0 or more) in decimal digits (no sign, no 0x, no leading 0)";
+  if (type == "FLOAT" && is_hexadecimal(value))
+    return value + " is hexadecimal; write the number in decimal";
+  return {};
+}
+
+void add_checks(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    if (o->get_type_size() == 0) continue;  // a flag: no value to check
+    // "UINT", or "UINT:DESCRIPTION" once a validator with a description is attached.
+    const std::string full = o->get_type_name();
+    const std::string type = full.substr(0, full.find(':'));
+    o->check([type](const std::string& value) { return value_check(type, value); });
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_checks(*sub);
+}
+
 }  // namespace
+
+void add_value_checks(CLI::App& app) { add_checks(app); }
+
+CLI::Validator whole_number_in(std::int64_t lo, std::int64_t hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& value) -> std::string {
+        if (!is_decimal_integer(value, true)) return {};  // worded by add_value_checks' check
+        errno = 0;
+        const long long v = std::strtoll(value.c_str(), nullptr, 10);
+        if (errno == ERANGE || v < lo || v > hi) return value + " is outside " + range;
+        return {};
+      },
+      "INT in " + range);
+}
 
 int report_parse_error(const CLI::App& app, const CLI::ParseError& e, int argc, const char* const* argv,
                        std::ostream& out, std::ostream& err) {
