@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <Imath/half.h>
@@ -32,6 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/atmosphere/text_file.hpp"
 #include "skylut/lut_formats/exr_table_reader.hpp"
 #include "skylut/lut_formats/lut_file.hpp"
 
@@ -897,6 +899,81 @@ TEST_F(LutFile, ReadManifestValidatesFieldsAndTypes) {
   expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.file"});
   write_bytes(d / kManifestFile, "{ not json");
   expect_lut_error([&] { read_manifest(d); }, {"skylut.json", "not valid JSON"});
+}
+
+// The manifest is read as strictly as an atmosphere file: a stray or misspelt field, a key
+// given twice (nlohmann alone keeps the last one) and a NUL byte are refused; the optional
+// `warnings` is an array of strings.
+TEST_F(LutFile, ReadManifestRejectsUnknownFieldsDuplicateKeysAndNul) {
+  const fs::path d = baked_dir();
+  const std::string good = read_bytes(d / kManifestFile);
+  const Json good_json = Json::parse(good);
+  const auto with = [&](const std::function<void(Json&)>& edit) {
+    Json j = good_json;
+    edit(j);
+    write_bytes(d / kManifestFile, j.dump(2) + "\n");
+  };
+  with([](Json& j) { j["generator_verison"] = "0.1.0"; });
+  expect_lut_error([&] { read_manifest(d); },
+                   {"skylut.json", "generator_verison: not a known field", "generator_version"});
+  with([](Json& j) { j["tables"]["scattering"]["byte"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.byte: not a known field"});
+  with([](Json& j) { j["tables"]["transmittance"]["mu_s_min"] = 0.0; });  // a scattering field
+  expect_lut_error([&] { read_manifest(d); }, {"tables.transmittance.mu_s_min: not a known field"});
+  with([](Json& j) { j["tables"]["scattering"]["sizes"]["z"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.sizes.z: not a known field"});
+  with([](Json& j) { j["tables"]["scattering"]["domain"]["x"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.domain.x: not a known field"});
+  with([](Json& j) { j["quadrature"]["nodes"] = 8; });
+  expect_lut_error([&] { read_manifest(d); }, {"quadrature.nodes: not a known field"});
+  with([](Json& j) { j["warnings"] = Json::array({"a", 1}); });
+  expect_lut_error([&] { read_manifest(d); }, {"warnings", "expected an array of strings"});
+  with([](Json& j) { j["warnings"] = Json::array({"optically thick"}); });
+  EXPECT_NO_THROW(read_manifest(d));
+
+  // Duplicates, written as text: the second "bytes" of the scattering entry, and at the top.
+  const std::string bytes_key = "\"bytes\": ";
+  const std::size_t scattering = good.find("\"scattering\": {");
+  ASSERT_NE(scattering, std::string::npos);
+  const std::size_t at = good.find(bytes_key, scattering);
+  ASSERT_NE(at, std::string::npos);
+  write_bytes(d / kManifestFile, good.substr(0, at) + "\"bytes\": 1, " + good.substr(at));
+  expect_lut_error([&] { read_manifest(d); },
+                   {"skylut.json", "tables.scattering.bytes appears twice"});
+  write_bytes(d / kManifestFile, "{\"generator_version\": \"x\", " + good.substr(good.find('{') + 1));
+  expect_lut_error([&] { read_manifest(d); }, {"generator_version appears twice"});
+  write_bytes(d / kManifestFile, good + std::string(1, '\0') + "junk");
+  expect_lut_error([&] { read_manifest(d); }, {"skylut.json", "a NUL byte"});
+  write_bytes(d / kManifestFile, good);
+  EXPECT_NO_THROW(read_manifest(d));
+}
+
+// A FIFO named skylut.json would block an ordinary open (no writer) and a device such as
+// /dev/zero never ends: both are refused at once, naming the file; so is an oversized one.
+TEST_F(LutFile, ReadManifestRefusesAFifoAndAnOversizedFile) {
+  const fs::path d = baked_dir();
+  const std::string good = read_bytes(d / kManifestFile);
+  fs::remove(d / kManifestFile);
+  ASSERT_EQ(::mkfifo((d / kManifestFile).c_str(), 0600), 0);
+  expect_lut_error([&] { read_manifest(d); }, {"skylut.json", "a FIFO, not a regular file"});
+  expect_lut_error([&] { check_directory(d); }, {"skylut.json", "a FIFO"});
+  expect_lut_error([&] { describe_json(d); }, {"skylut.json", "a FIFO"});
+  fs::remove(d / kManifestFile);
+  // One byte over the cap (kMaxJsonFileBytes): JSON whitespace, so only the size is wrong.
+  write_bytes(d / kManifestFile, good + std::string(skylut::atmosphere::kMaxJsonFileBytes + 1 - good.size(), ' '));
+  expect_lut_error([&] { read_manifest(d); }, {"skylut.json", "1048577 bytes; at most 1048576"});
+  write_bytes(d / kManifestFile, good + std::string(skylut::atmosphere::kMaxJsonFileBytes - good.size(), ' '));
+  EXPECT_NO_THROW(read_manifest(d));
+}
+
+// A table whose skylut:profile header is not JSON: `info` names the file (LutError, exit 2)
+// instead of failing with the JSON library's bare message (exit 1).
+TEST_F(LutFile, DescribeNamesATableWithADamagedProfile) {
+  const fs::path bad = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:profile", std::string("{\"name\": \"sky"));
+  });
+  expect_lut_error([&] { describe_json(bad); }, {"bad.exr", "skylut:profile: not valid JSON"});
+  expect_lut_error([&] { describe_text(bad); }, {"bad.exr", "skylut:profile"});
 }
 
 // --- describe ---------------------------------------------------------------------------------

@@ -14,6 +14,7 @@
 #include "json_document.hpp"
 #include "messages.hpp"
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/atmosphere/text_file.hpp"
 
 namespace skylut::atmosphere {
 namespace {
@@ -118,7 +119,11 @@ class Reader {
 
   std::string string(const json& value, const std::string& path) const {
     if (!value.is_string()) wrong_type(path, value, "a string");
-    return value.get<std::string>();
+    const auto& text = value.get_ref<const std::string&>();
+    if (text.size() > kMaxTextFieldBytes)  // copied into every table header and the manifest
+      fail(path + " is " + std::to_string(text.size()) + " bytes long; allowed: at most " +
+           std::to_string(kMaxTextFieldBytes));
+    return text;
   }
 
   DensityProfile density(const json& value, const std::string& path) const {
@@ -272,21 +277,13 @@ std::string atmosphere_to_json(const Atmosphere& a) {
 }
 
 Atmosphere load_atmosphere_file(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  auto fail = [&](std::string_view what, int error) {
-    throw AtmosphereError(source + ": " + std::string(what) + ": " +
-                          std::generic_category().message(error));
-  };
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                              &std::fclose);
-  if (!file) fail("cannot open the atmosphere file", errno);
   std::string text;
-  char buffer[4096];
-  std::size_t count;
-  while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
-  // A directory opens fine on Linux and fails here with EISDIR.
-  if (std::ferror(file.get())) fail("cannot read the atmosphere file", errno);
-  return parse_atmosphere_json(text, source);
+  try {
+    text = read_text_file(path, "atmosphere file");  // regular file, size cap, no NUL
+  } catch (const TextFileError& e) {
+    throw AtmosphereError(e.what());
+  }
+  return parse_atmosphere_json(text, path.string());
 }
 
 }  // namespace skylut::atmosphere

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/atmosphere/text_file.hpp"
 
 namespace skylut::atmosphere::detail {
 
@@ -190,6 +191,8 @@ class DomBuilder final : public json::json_sax_t {
 }  // namespace
 
 json parse_json_document(std::string_view text, std::string_view source) {
+  // nlohmann's parser ends the document at a NUL byte and ignores what follows.
+  if (const std::string nul = nul_byte_message(text, source); !nul.empty()) throw AtmosphereError(nul);
   DomBuilder builder(text, source);
   // strict = true: nothing but whitespace may follow the document. Comments are not JSON.
   if (!json::sax_parse(text.begin(), text.end(), &builder)) throw AtmosphereError(builder.error());

@@ -32,7 +32,15 @@ Json table_json(const fs::path& path, const TableMetadata& m) {
     j["sun_zenith_max_deg"] = m.sun_zenith_max_deg;
     j["components"] = m.components();
   }
-  if (!m.profile_json.empty()) j["profile"] = Json::parse(m.profile_json);
+  if (!m.profile_json.empty()) {
+    // read_table_metadata keeps the header's text as is: a damaged one is named, exit 2.
+    try {
+      j["profile"] = Json::parse(m.profile_json);
+    } catch (const Json::exception& e) {
+      detail::fail(path, std::string("skylut:profile: not valid JSON (") + e.what() +
+                             "); expected a scene profile (docs/profiles.md)");
+    }
+  }
   j["width"] = m.width();
   j["height"] = m.height();
   j["channels"] = m.channel_names();

@@ -1,14 +1,19 @@
 // The manifest of a baked directory, DIR/skylut.json (docs/lut_format.md "Manifest").
 #include <cerrno>
 #include <climits>
+#include <initializer_list>
+#include <memory>
+#include <set>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "lut_internal.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
+#include "skylut/atmosphere/text_file.hpp"
 
 namespace skylut::lut_formats {
 namespace {
@@ -20,6 +25,61 @@ using Json = nlohmann::ordered_json;
 
 
 constexpr TableKind kKinds[] = {TableKind::transmittance, TableKind::scattering};
+
+// A parser callback that refuses a key given twice in one object, as atmosphere files do:
+// nlohmann would keep the last value silently. "FILE: tables.scattering.bytes appears twice".
+Json::parser_callback_t reject_duplicate_keys(const fs::path& file) {
+  struct Frame {
+    bool object;
+    std::string path, key;
+    std::set<std::string> keys;
+  };
+  auto frames = std::make_shared<std::vector<Frame>>();
+  return [frames, file](int, Json::parse_event_t event, Json& parsed) {
+    auto child_path = [&]() {
+      if (frames->empty()) return std::string();
+      const Frame& f = frames->back();
+      if (!f.object) return f.path + "[]";
+      return f.path.empty() ? f.key : f.path + "." + f.key;
+    };
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        frames->push_back(Frame{event == Json::parse_event_t::object_start, child_path(), {}, {}});
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        if (!frames->empty()) frames->pop_back();
+        break;
+      case Json::parse_event_t::key: {
+        Frame& f = frames->back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          fail(file, child_path() + " appears twice; each field may appear only once");
+        break;
+      }
+      case Json::parse_event_t::value: break;
+    }
+    return true;
+  };
+}
+
+// Typos and stray fields must not pass silently: every key of `object` must be in `allowed`.
+void only_fields(const Json& object, const std::string& path, std::initializer_list<const char*> allowed,
+                 const std::string& where) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    bool known = false;
+    std::string list;
+    for (const char* a : allowed) {
+      known = known || it.key() == a;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    if (!known)
+      fail(where, (path.empty() ? it.key() : path + "." + it.key()) + ": not a known field; allowed " +
+                      (path.empty() ? "at the top level" : "in " + path) + ": " + list +
+                      " (docs/lut_format.md)");
+  }
+}
 
 Json entry_to_json(const ManifestEntry& e) {
   const TableMetadata& m = e.meta;
@@ -153,7 +213,20 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
     f.wrong("file", Json(e.file), "a file name inside the directory");
   TableMetadata& meta = e.meta;
   meta.kind = kind;
+  const bool scattering = kind == TableKind::scattering;
+  const std::string table_path = f.name("");
+  const std::string entry_path = table_path.substr(0, table_path.size() - 1);  // "tables.KIND"
+  if (scattering)
+    only_fields(f.json(), entry_path, {"file", "width", "height", "sizes", "mu_s_min", "domain", "components",
+                                       "precision", "bytes", "sha256", "content_hash"}, where);
+  else
+    only_fields(f.json(), entry_path, {"file", "width", "height", "sizes", "precision", "bytes", "sha256",
+                                       "content_hash"}, where);
   const Fields sizes = f.object("sizes");
+  if (scattering)
+    only_fields(sizes.json(), entry_path + ".sizes", {"r", "mu", "mu_s", "nu"}, where);
+  else
+    only_fields(sizes.json(), entry_path + ".sizes", {"r", "mu"}, where);
   meta.size_r = sizes.integer("r", 1);
   meta.size_mu = sizes.integer("mu", 4);
   if (meta.size_mu % 2 != 0)  // both tables split the view axis at the horizon
@@ -165,6 +238,7 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
     if (!(meta.mu_s_min >= -1.0 && meta.mu_s_min <= 1.0))
       f.wrong("mu_s_min", Json(meta.mu_s_min), "a value in [-1, 1]");
     const Fields domain = f.object("domain");
+    only_fields(domain.json(), entry_path + ".domain", {"altitude_m", "sun_zenith_deg"}, where);
     auto range = [&](const char* key, double& lo, double& hi) {
       const Json& v = domain.get(key, "[min, max]");
       if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
@@ -230,13 +304,14 @@ nlohmann::ordered_json load_manifest_json(const fs::path& dir) {
   const fs::path file = dir / kManifestFile;
   if (!fs::exists(file, ec))
     fail(dir, std::string("no ") + kManifestFile + "; is this a baked directory?");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail(file, std::string("cannot open for reading: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail(file, "read error");
+  std::string text;
   try {
-    return Json::parse(text.str());
+    text = atmosphere::read_text_file(file, "manifest");  // regular file, size cap, no NUL
+  } catch (const atmosphere::TextFileError& e) {
+    throw LutError(std::string(e.what()) + "; expected the manifest (docs/lut_format.md)");
+  }
+  try {
+    return Json::parse(text, reject_duplicate_keys(file));
   } catch (const Json::exception& e) {
     fail(file, std::string("not valid JSON (") + e.what() +
                    "); expected the manifest (docs/lut_format.md)");
@@ -330,6 +405,13 @@ Manifest read_manifest(const fs::path& dir) {
   if (!json.is_object())
     fail(where, "top level: " + std::string(json.type_name()) + "; expected an object");
   const Fields top(json, "", where);
+  only_fields(json, "", {"skylut_manifest_version", "generator_version", "atmosphere", "tables", "profile",
+                         "quadrature", "warnings"}, where);
+  if (const auto it = json.find("warnings"); it != json.end()) {  // the bake's warnings, optional
+    bool strings = it->is_array();
+    for (std::size_t i = 0; strings && i < it->size(); ++i) strings = (*it)[i].is_string();
+    if (!strings) top.wrong("warnings", *it, "an array of strings");
+  }
   Manifest m;
   m.manifest_version = top.integer("skylut_manifest_version");
   if (m.manifest_version != 1)
@@ -345,6 +427,7 @@ Manifest read_manifest(const fs::path& dir) {
                     "); expected an atmosphere (docs/atmosphere_format.md)");
   }
   const Fields quadrature = top.object("quadrature");
+  only_fields(quadrature.json(), "quadrature", {"rule", "transmittance_samples", "scattering_samples"}, where);
   m.quadrature = quadrature.string("rule");
   m.transmittance_samples = quadrature.integer("transmittance_samples", 0);
   m.scattering_samples = quadrature.integer("scattering_samples", 0);

@@ -1,11 +1,14 @@
 #include "skylut/scene_profiles/scene_profile.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "skylut/atmosphere/text_file.hpp"
 
 namespace skylut::scene_profiles {
 using namespace lut_formats;  // the table files and their metadata
@@ -129,6 +132,8 @@ SceneProfile builtin_profile(std::string_view name) {
 }
 
 SceneProfile parse_profile_json(std::string_view json_text, std::string_view source) {
+  // nlohmann's parser ends the document at a NUL byte and ignores what follows.
+  if (const std::string nul = atmosphere::nul_byte_message(json_text, source); !nul.empty()) throw ProfileError(nul);
   ordered_json j;
   try {
     j = ordered_json::parse(json_text);
@@ -223,11 +228,16 @@ std::string profile_to_json(const SceneProfile& p) {
 SceneProfile load_profile(const std::string& name_or_path) {
   for (const auto& n : builtin_profile_names())
     if (n == name_or_path) return builtin_profile(n);
-  std::ifstream in(name_or_path, std::ios::binary);
-  if (!in) builtin_profile(name_or_path);  // throws: names the built-ins and the file option
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_profile_json(text.str(), name_or_path);
+  std::error_code ec;
+  if (!std::filesystem::exists(name_or_path, ec))
+    builtin_profile(name_or_path);  // throws: names the built-ins and the file option
+  std::string text;
+  try {
+    text = atmosphere::read_text_file(name_or_path, "profile file");  // regular file, size cap, no NUL
+  } catch (const atmosphere::TextFileError& e) {
+    throw ProfileError(e.what());
+  }
+  return parse_profile_json(text, name_or_path);
 }
 
 void validate_profile(const SceneProfile& p, const atmosphere::Atmosphere& atmosphere) {
