@@ -8,6 +8,11 @@
 #include <sstream>
 #include <string>
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -357,6 +362,112 @@ TEST_F(Cli, EmptyNonDecimalAndNegativeCountValuesAreRefused) {
   const CmdResult set = run("geometry-set --preset seed --count 3");
   EXPECT_EQ(set.exit_code, 0) << set.err;
   EXPECT_EQ(std::count(set.out.begin(), set.out.end(), '\n'), 4) << set.out;
+}
+
+// Inputs a hostile or mistaken path could make endless or huge: only regular files are read,
+// each JSON file at most 1 MiB (kMaxJsonFileBytes, text_file.hpp), name and description at most
+// 64 KiB, no NUL byte (nlohmann stops at one and would accept "earth.json\0junk"). A FIFO with
+// no writer would block an ordinary open: `timeout 20` turns such a hang into a failure.
+TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
+  const std::string geometry = " --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0";
+  const std::string earth = run("preset earth").out;
+  ASSERT_FALSE(earth.empty());
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path nul = write("nul.json", earth + std::string(1, '\0') + "junk");
+  const fs::path big = write("big.json", earth + std::string((std::size_t{1} << 20) + 1 - earth.size(), ' '));
+  nlohmann::json long_description = nlohmann::json::parse(earth);
+  long_description["description"] = std::string((std::size_t{64} << 10) + 1, 'x');
+  const fs::path described = write("described.json", long_description.dump());
+  const fs::path csv_nul = write("nul.csv", "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n0,0,0," +
+                                                std::string(1, '\0') + "1\n");
+  const fs::path csv_long = write("long.csv", "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n" +
+                                                  std::string(2000, '0') + ",0,0,0\n");
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"eval --atmosphere /dev/zero" + geometry, "/dev/zero: the atmosphere file is a character device, not a regular file"},
+           {"eval --atmosphere '" + fifo.string() + "'" + geometry, "fifo: the atmosphere file is a FIFO, not a regular file"},
+           {"eval --atmosphere '" + nul.string() + "'" + geometry, "nul.json:18:1: a NUL byte"},
+           {"eval --atmosphere '" + big.string() + "'" + geometry, "big.json: the atmosphere file is 1048577 bytes; at most 1048576"},
+           {"eval --atmosphere '" + described.string() + "'" + geometry, "description is 65537 bytes long; allowed: at most 65536"},
+           {"eval --preset earth --input /dev/zero", "/dev/zero: not a regular file"},
+           {"eval --preset earth --input '" + fifo.string() + "'", "fifo: not a regular file"},
+           {"eval --preset earth --input '" + csv_nul.string() + "'", "nul.csv:2: a NUL byte at column 7"},
+           {"eval --preset earth --input '" + csv_long.string() + "'", "long.csv:2: line longer than 1024 bytes"},
+           {"bake --preset earth --out '" + (dir_ / "never").string() + "' --profile '" + fifo.string() + "'",
+            "fifo: the profile file is a FIFO, not a regular file"},
+           {"check '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},
+           {"info '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},
+           {"eval --lut '" + dir_.string() + "'" + geometry, "skylut.json: the manifest is a FIFO"}}) {
+    if (c.args.rfind("check", 0) == 0 && !fs::exists(dir_ / "skylut.json")) {
+      ASSERT_EQ(::mkfifo((dir_ / "skylut.json").c_str(), 0600), 0);  // dir_: a "baked directory"
+    }
+    const CmdResult r = run_shell("timeout 20 '" + std::string(SKYLUT_EXE) + "' " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+    EXPECT_TRUE(skylut::test::contains(r.err, c.message)) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+  // At the limits exactly, the same inputs are accepted.
+  const fs::path at_limit = write("limit.json", earth + std::string((std::size_t{1} << 20) - earth.size(), ' '));
+  long_description["description"] = std::string(std::size_t{64} << 10, 'x');
+  const fs::path described_ok = write("described_ok.json", long_description.dump());
+  for (const fs::path& p : {at_limit, described_ok}) {
+    const CmdResult r = run("eval -q --atmosphere '" + p.string() + "'" + geometry);
+    EXPECT_EQ(r.exit_code, 0) << p << ": " << r.err;
+  }
+}
+
+// Peak resident memory (KiB) of `command` and the processes it waited for (wait4's rusage).
+long peak_rss_kib(const std::string& command) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", (command + " >/dev/null 2>&1 </dev/null").c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1;
+  return usage.ru_maxrss;
+}
+
+// `eval --input` writes chunk by chunk: 60,000 rows peak within 16 MiB of a 3-row run. The
+// bound: one chunk of 4096 rows is about 4 MiB (an output line is about 420 bytes, its JSON
+// object and sample a few hundred more), taken 4 times. Measured here: 3 rows 11.4 MiB,
+// 60,000 rows 14.3 MiB; buffered (before streaming) 60,000 rows took 58 MiB.
+TEST_F(Cli, EvalInputIsStreamedInChunks) {
+  const std::string exe = "'" + std::string(SKYLUT_EXE) + "'";
+  const CmdResult set = run("geometry-set --preset seed --count 60000");
+  ASSERT_EQ(set.exit_code, 0) << set.err;
+  const fs::path csv = write("set.csv", set.out);
+  std::string head;
+  {
+    std::ifstream in(csv);
+    for (int i = 0; i < 4; ++i) {
+      std::string line;
+      std::getline(in, line);
+      head += line + "\n";
+    }
+  }
+  const fs::path small = write("small.csv", head);
+  const std::string eval = exe + " eval --preset seed -q --tolerance 0.1 --threads 2 --input ";
+  const long base = peak_rss_kib(eval + "'" + small.string() + "'");
+  const long many = peak_rss_kib(eval + "'" + csv.string() + "'");
+  ASSERT_GT(base, 0);
+  ASSERT_GT(many, 0);
+  EXPECT_LT(many, base + 16 * 1024) << "3 rows: " << base << " KiB, 60000 rows: " << many << " KiB";
+
+  // A bad row after the first chunk still leaves stdout empty: every row is validated first.
+  std::string text = skylut::test::slurp(csv);
+  text += "0,0,190,0\n";
+  write("bad.csv", text);
+  const CmdResult r = run("eval --preset seed -q --tolerance 0.1 --input '" + (dir_ / "bad.csv").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  EXPECT_TRUE(skylut::test::contains(r.err, "bad.csv:60002: column 3 (sun_zenith_deg) 190")) << r.err;
 }
 
 }  // namespace

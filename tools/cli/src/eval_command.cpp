@@ -2,6 +2,8 @@
 // a public contract (docs/cli.md); add fields, never rename.
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geometry_csv.hpp"
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
@@ -107,9 +110,11 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
                        "one given; drop --preset/--atmosphere to use the tables' own");
   }
   std::vector<reference::Geometry> geometries;
+  std::size_t total = 1;  // geometries to evaluate
   if (!options.input_csv.empty()) {
     if (options.geometry) throw InputError("give either --input or the geometry flags, not both");
-    geometries = read_geometry_csv(options.input_csv);
+    // Every row is validated first (a bad row leaves stdout empty), holding none of them.
+    total = count_geometry_csv_rows(options.input_csv);
   } else if (options.geometry) {
     require_geometry(*options.geometry, {"--altitude", "--view-zenith", "--sun-zenith", "--azimuth"});
     try {
@@ -132,26 +137,36 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     throw InputError(std::string("--") + e.what());
   }
 
-  ProgressReporter reporter(err, "eval: ", !options.quiet && geometries.size() > 1);
+  ProgressReporter reporter(err, "eval: ", !options.quiet && total > 1);
+  std::size_t done_before = 0;  // geometries of the chunks already written
   std::function<void(std::size_t, std::size_t)> progress;
   if (reporter.enabled())
-    progress = [&reporter](std::size_t done, std::size_t total) { reporter.items(done, total, "geometries"); };
-  const auto samples = reference::evaluate_batch(*integrator, geometries, options.threads, progress);
-  reporter.finish();
-  // All work is done before the first byte goes out: a failure leaves no partial output.
+    progress = [&](std::size_t done, std::size_t) { reporter.items(done_before + done, total, "geometries"); };
+  // Evaluated and written chunk by chunk (kChunkRows geometries, about 1 MB of JSON lines):
+  // memory stays that of one chunk however many rows the CSV holds, and output starts early.
+  constexpr std::size_t kChunkRows = 4096;
+  std::optional<GeometryCsvReader> csv;
+  if (!options.input_csv.empty()) csv.emplace(options.input_csv);
   std::string text;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    auto j = to_json(geometries[i], samples[i]);
-    if (sampler) {
-      const reference::Geometry& g = geometries[i];
-      add_lut_fields(j, samples[i],
-                     sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg),
-                     *sampler);
+  while (csv ? csv->next(geometries, kChunkRows) : !geometries.empty()) {
+    const auto samples = reference::evaluate_batch(*integrator, geometries, options.threads, progress);
+    text.clear();
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      auto j = to_json(geometries[i], samples[i]);
+      if (sampler) {
+        const reference::Geometry& g = geometries[i];
+        add_lut_fields(j, samples[i],
+                       sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg),
+                       *sampler);
+      }
+      text += j.dump();
+      text += '\n';
     }
-    text += j.dump();
-    text += '\n';
+    out << text << std::flush;
+    done_before += geometries.size();
+    if (!csv) geometries.clear();
   }
-  out << text << std::flush;
+  reporter.finish();
 }
 
 void run_presets(std::ostream& out) {

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
+#include "geometry_csv.hpp"
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
 
@@ -42,37 +44,67 @@ std::string expected_header() {
   return h;
 }
 
+// One line without its '\n', refused when longer than kMaxCsvLineBytes or holding a NUL
+// byte (strtod would stop at it and read "1\0junk" as 1); false at the end of the file.
+bool read_line(std::istream& in, std::string& line, const std::string& where_prefix, int line_no) {
+  line.clear();
+  for (int c; (c = in.get()) != std::char_traits<char>::eof();) {
+    if (c == '\n') return true;
+    if (c == '\0')
+      throw InputError(where_prefix + ":" + std::to_string(line_no) + ": a NUL byte at column " +
+                       std::to_string(line.size() + 1) + "; a geometry CSV is text");
+    if (line.size() == kMaxCsvLineBytes)
+      throw InputError(where_prefix + ":" + std::to_string(line_no) + ": line longer than " +
+                       std::to_string(kMaxCsvLineBytes) + " bytes; a row is four numbers (" +
+                       expected_header() + ")");
+    line.push_back(static_cast<char>(c));
+  }
+  return !line.empty();
+}
+
 }  // namespace
 
-std::vector<reference::Geometry> read_geometry_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
+GeometryCsvReader::GeometryCsvReader(const std::filesystem::path& path) : path_(path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path.string() + ": not a regular file; the geometry CSV is read twice (validated, "
+                     "then evaluated), so it must be a file, not a FIFO, a device or a directory");
+  in_.open(path, std::ios::binary);
+  if (!in_) {
     throw InputError(path.string() + ": cannot open geometry CSV: " + std::strerror(errno));
   }
-  std::vector<reference::Geometry> out;
   std::string line;
-  int line_no = 0;
-  bool have_header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
+  while (read_line(in_, line, path.string(), ++line_no_)) {
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     const auto cells = split(t);
-    const std::string where = path.string() + ":" + std::to_string(line_no);
-    if (!have_header) {
-      bool ok = cells.size() == kColumns.size();
-      for (std::size_t i = 0; ok && i < cells.size(); ++i) ok = cells[i] == kColumns[i];
-      if (!ok) {
-        throw InputError(where + ": header is '" + t + "'; expected exactly '" +
-                         expected_header() + "'");
-      }
-      have_header = true;
-      continue;
+    bool ok = cells.size() == kColumns.size();
+    for (std::size_t i = 0; ok && i < cells.size(); ++i) ok = cells[i] == kColumns[i];
+    if (!ok) {
+      throw InputError(path.string() + ":" + std::to_string(line_no_) + ": header is '" + t +
+                       "'; expected exactly '" + expected_header() + "'");
     }
+    return;
+  }
+  throw InputError(path.string() + ": empty geometry CSV; expected the header '" +
+                   expected_header() + "' and one row per geometry");
+}
+
+bool GeometryCsvReader::next_row(reference::Geometry& g) {
+  std::string line;
+  while (read_line(in_, line, path_.string(), ++line_no_)) {
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto cells = split(t);
+    const std::string where = path_.string() + ":" + std::to_string(line_no_);
     if (cells.size() != kColumns.size()) {
       throw InputError(where + ": " + std::to_string(cells.size()) + " values; expected " +
                        std::to_string(kColumns.size()) + " (" + expected_header() + ")");
     }
+    if (++rows_ > kMaxCsvRows)
+      throw InputError(where + ": more than " + std::to_string(kMaxCsvRows) +
+                       " rows; split the geometries into several files");
     std::array<double, 4> v{};
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const char* s = cells[i].c_str();
@@ -84,7 +116,7 @@ std::vector<reference::Geometry> read_geometry_csv(const std::filesystem::path& 
                          ") = '" + cells[i] + "' is not a finite number");
       }
     }
-    reference::Geometry g{v[0], v[1], v[2], v[3]};
+    g = reference::Geometry{v[0], v[1], v[2], v[3]};
     std::string names[4];
     for (std::size_t i = 0; i < kColumns.size(); ++i)
       names[i] = where + ": column " + std::to_string(i + 1) + " (" + kColumns[i] + ")";
@@ -94,12 +126,31 @@ std::vector<reference::Geometry> read_geometry_csv(const std::filesystem::path& 
     } catch (const std::invalid_argument& e) {
       throw InputError(where + ": " + e.what());
     }
-    out.push_back(g);
+    return true;
   }
-  if (!have_header) {
-    throw InputError(path.string() + ": empty geometry CSV; expected the header '" +
-                     expected_header() + "' and one row per geometry");
-  }
+  if (in_.bad()) throw InputError(path_.string() + ": read error: " + std::strerror(errno));
+  return false;
+}
+
+bool GeometryCsvReader::next(std::vector<reference::Geometry>& out, std::size_t max_rows) {
+  out.clear();
+  reference::Geometry g;
+  while (out.size() < max_rows && next_row(g)) out.push_back(g);
+  return !out.empty();
+}
+
+std::size_t count_geometry_csv_rows(const std::filesystem::path& path) {
+  GeometryCsvReader reader(path);
+  std::vector<reference::Geometry> chunk;
+  std::size_t rows = 0;
+  while (reader.next(chunk, 4096)) rows += chunk.size();
+  return rows;
+}
+
+std::vector<reference::Geometry> read_geometry_csv(const std::filesystem::path& path) {
+  GeometryCsvReader reader(path);
+  std::vector<reference::Geometry> out, chunk;
+  while (reader.next(chunk, 4096)) out.insert(out.end(), chunk.begin(), chunk.end());
   return out;
 }
 

@@ -16,15 +16,15 @@ void run_geometry_set(const GeometrySetOptions& options, std::ostream& out) {
   const auto set = reference::accuracy_geometry_set(atmosphere.bottom_radius_m, atmosphere.thickness_m(),
                                          options.count, options.max_sun_zenith_deg,
                                          options.seed);
-  std::string text = "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n";
+  out << "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n";
   char line[160];
-  for (const reference::Geometry& g : set) {
+  for (const reference::Geometry& g : set) {  // streamed: 10^7 rows are 800 MB of text
     // %.17g: the CSV round-trips to the identical doubles.
     std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g\n", g.altitude_m,
                   g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
-    text += line;
+    out << line;
   }
-  out << text << std::flush;
+  out << std::flush;
 }
 
 }  // namespace skylut::cli
