@@ -12,10 +12,13 @@
 #include <utility>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/atmosphere/text_file.hpp"
 
 namespace {
 
@@ -663,6 +666,42 @@ TEST_F(AtmosphereFile, ErrorsNameTheFile) {
   message = error_of([&] { skylut::atmosphere::load_atmosphere_file(out_of_range); });
   EXPECT_EQ(message, out_of_range.string() +
                          ": mie.phase.g = 1.2 is out of range; allowed: -1 < g < 1");
+}
+
+// nlohmann's parser ends a document at a NUL byte and ignores what follows: the reader refuses
+// the byte itself, at its line and column, in text from memory as from a file.
+TEST(AtmosphereReject, NulByteAnywhere) {
+  const std::string text = skylut::atmosphere::preset_json("earth");
+  EXPECT_TRUE(Rejected(text + std::string(1, '\0') + "junk", {"atm.json:", "a NUL byte"}));
+  std::string inside = text;
+  inside.insert(inside.find("\"name\""), std::string(1, '\0'));
+  EXPECT_TRUE(Rejected(inside, {"atm.json:2:", "a NUL byte"}));
+}
+
+// name and description go into every table header and the manifest: at most 64 KiB each.
+TEST(AtmosphereReject, OversizedNameAndDescription) {
+  for (const char* field : {"name", "description"}) {
+    json doc = earth();
+    doc[field] = std::string(skylut::atmosphere::kMaxTextFieldBytes + 1, 'x');
+    EXPECT_TRUE(RejectedDoc(doc, {field, "65537 bytes long; allowed: at most 65536"}));
+    doc[field] = std::string(skylut::atmosphere::kMaxTextFieldBytes, 'x');
+    EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t")) << field;
+  }
+}
+
+TEST_F(AtmosphereFile, OnlyARegularFileOfAtMostOneMebibyteIsRead) {
+  const std::string earth_text = skylut::atmosphere::preset_json("earth");
+  const auto big = write("big.json", earth_text + std::string(skylut::atmosphere::kMaxJsonFileBytes + 1 - earth_text.size(), '\n'));
+  std::string message = error_of([&] { skylut::atmosphere::load_atmosphere_file(big); });
+  EXPECT_TRUE(contains(message, big.string() + ": the atmosphere file is 1048577 bytes; at most 1048576")) << message;
+  message = error_of([&] { skylut::atmosphere::load_atmosphere_file("/dev/zero"); });
+  EXPECT_TRUE(contains(message, "/dev/zero: the atmosphere file is a character device, not a regular file")) << message;
+  const auto fifo = dir_ / "fifo.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  message = error_of([&] { skylut::atmosphere::load_atmosphere_file(fifo); });  // no writer: would block
+  EXPECT_TRUE(contains(message, fifo.string() + ": the atmosphere file is a FIFO, not a regular file")) << message;
+  const auto at_limit = write("limit.json", earth_text + std::string(skylut::atmosphere::kMaxJsonFileBytes - earth_text.size(), '\n'));
+  EXPECT_NO_THROW(skylut::atmosphere::load_atmosphere_file(at_limit));
 }
 
 }  // namespace

@@ -398,6 +398,8 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
            {"eval --preset earth --input '" + csv_long.string() + "'", "long.csv:2: line longer than 1024 bytes"},
            {"bake --preset earth --out '" + (dir_ / "never").string() + "' --profile '" + fifo.string() + "'",
             "fifo: the profile file is a FIFO, not a regular file"},
+           {"profile '" + nul.string() + "'", "nul.json:18:1: a NUL byte"},
+           {"profile '" + big.string() + "'", "big.json: the profile file is 1048577 bytes; at most 1048576"},
            {"check '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},
            {"info '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},
            {"eval --lut '" + dir_.string() + "'" + geometry, "skylut.json: the manifest is a FIFO"}}) {
