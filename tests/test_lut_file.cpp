@@ -1059,3 +1059,103 @@ TEST_F(LutFile, HeaderOnlyReaderRejectsWhatTheVersioningRuleRejects) {
   expect_error(text, "not a readable OpenEXR table");
 }
 
+
+// --- compressions (docs/lut_format.md "Images", docs/benchmarks.md "Writing the tables") -----
+
+namespace {
+// A scattering table of 40 rows (size_r 10 x size_mu 4): three ZIP chunks of 16 lines and 40
+// ZIPS chunks, so the writer threads have chunks to share.
+Table tall_scattering() {
+  Table t = make_table(TableKind::scattering);
+  t.meta.size_r = 10;
+  const int w = t.meta.width(), h = t.meta.height(), nc = t.channels();
+  t.pixels.resize(static_cast<std::size_t>(w) * h * nc);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < nc; ++c)
+        t.pixels[(static_cast<std::size_t>(y) * w + x) * nc + c] = pattern(x, y, c);
+  return t;
+}
+}  // namespace
+
+TEST_F(LutFile, CompressionNamesRoundTripAndOthersAreRefused) {
+  for (const Compression c : {Compression::zip, Compression::zips, Compression::none})
+    EXPECT_EQ(parse_compression(to_string(c)), c) << to_string(c);
+  EXPECT_STREQ(to_string(Compression::zips), "zips");
+  for (const char* other : {"", "ZIP", "piz", "zip ", "b44"})
+    EXPECT_FALSE(parse_compression(other).has_value()) << other;
+}
+
+TEST_F(LutFile, EveryCompressionAndLevelRoundTripsThroughBothReaders) {
+  const Table t = tall_scattering();
+  const std::string hash = content_hash(t);
+  struct Case {
+    Compression c;
+    int level;
+    Imf::Compression exr;
+  };
+  for (const Case k : {Case{Compression::zip, 1, Imf::ZIP_COMPRESSION},
+                       Case{Compression::zip, 4, Imf::ZIP_COMPRESSION},
+                       Case{Compression::zip, 9, Imf::ZIP_COMPRESSION},
+                       Case{Compression::zips, 4, Imf::ZIPS_COMPRESSION},
+                       Case{Compression::none, 4, Imf::NO_COMPRESSION}}) {
+    const fs::path p = path(std::string(to_string(k.c)) + std::to_string(k.level) + ".exr");
+    WriteOptions w;
+    w.compression = k.c;
+    w.zip_level = k.level;
+    // The content hash is of the texels: the same whatever the compression.
+    EXPECT_EQ(write_table(p, t, w), hash) << p;
+    const Table back = read_table(p);
+    EXPECT_EQ(back.pixels, t.pixels) << p;
+    EXPECT_EQ(read_raw(p).header.compression(), k.exr) << p;
+    const auto got = skylut::lut_formats::exr_reader::read_table_file(p.string());
+    EXPECT_EQ(got.pixels, t.pixels) << p;
+    EXPECT_EQ(skylut::lut_formats::exr_reader::detail::header_structure_problem(p.string()), "") << p;
+  }
+}
+
+TEST_F(LutFile, FileBytesDoNotDependOnTheWriterThreadCount) {
+  const Table t = tall_scattering();
+  for (const Compression c : {Compression::zip, Compression::zips, Compression::none}) {
+    WriteOptions one;
+    one.compression = c;
+    one.threads = 1;
+    WriteOptions many = one;
+    many.threads = 4;
+    write_table(path("one.exr"), t, one);
+    write_table(path("many.exr"), t, many);
+    const std::string bytes = read_bytes(path("one.exr"));
+    EXPECT_FALSE(bytes.empty());
+    EXPECT_EQ(bytes, read_bytes(path("many.exr"))) << to_string(c);
+  }
+  // The level changes the deflate stream (so it is applied), not the texels.
+  WriteOptions fast;
+  fast.zip_level = 1;
+  WriteOptions best;
+  best.zip_level = 9;
+  write_table(path("fast.exr"), t, fast);
+  write_table(path("best.exr"), t, best);
+  EXPECT_NE(read_bytes(path("fast.exr")), read_bytes(path("best.exr")));
+  EXPECT_EQ(read_table(path("fast.exr")).pixels, read_table(path("best.exr")).pixels);
+}
+
+TEST_F(LutFile, BadZipLevelOrThreadCountIsRefusedAndKeepsTheFile) {
+  const Table t = make_table(TableKind::transmittance);
+  const fs::path p = path("kept.exr");
+  write_table(p, t);
+  const std::string before = read_bytes(p);
+  WriteOptions w;
+  w.zip_level = 0;
+  expect_lut_error([&] { write_table(p, t, w); }, {"kept.exr", "zip level: 0", "1 to 9"});
+  w.zip_level = 10;
+  expect_lut_error([&] { write_table(p, t, w); }, {"zip level: 10"});
+  w = WriteOptions{};
+  w.threads = -1;
+  expect_lut_error([&] { write_table(p, t, w); }, {"kept.exr", "write threads: -1", "0 (one per hardware thread) to 256"});
+  EXPECT_EQ(read_bytes(p), before);
+  // No compression has no level to check.
+  w = WriteOptions{};
+  w.compression = Compression::none;
+  w.zip_level = 0;
+  EXPECT_NO_THROW(write_table(p, t, w));
+}

@@ -65,6 +65,15 @@ namespace detail {
 
 std::string pixel_hash(const float* pixels, std::size_t count, Precision precision) {
   Sha256 sha;
+  // The hashed bytes are the little-endian IEEE bits (docs/lut_format.md "Content hash"): on a
+  // little-endian host those of a float32 table are its memory, hashed in place.
+  if constexpr (std::endian::native == std::endian::little) {
+    if (precision == Precision::float32) {
+      static_assert(sizeof(float) == 4);
+      sha.update(reinterpret_cast<const unsigned char*>(pixels), count * sizeof(float));
+      return "sha256:" + sha.hex_digest();
+    }
+  }
   constexpr std::size_t kChunk = 16384;  // values per update
   std::vector<unsigned char> buffer;
   buffer.reserve(kChunk * 4);

@@ -1,10 +1,14 @@
 // write_table / read_table / read_table_metadata: the OpenEXR side of docs/lut_format.md.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Imath/half.h>
@@ -17,6 +21,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
 #include "lut_internal.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
@@ -222,7 +227,46 @@ void check_header_fits_file(const std::filesystem::path& path) {
                  "); expected a complete scanline OpenEXR image");
 }
 
+Imf::Compression exr_compression(Compression c) {
+  switch (c) {
+    case Compression::zip: return Imf::ZIP_COMPRESSION;
+    case Compression::zips: return Imf::ZIPS_COMPRESSION;
+    case Compression::none: return Imf::NO_COMPRESSION;
+  }
+  return Imf::NO_COMPRESSION;
+}
+
+// OpenEXR compresses a file's chunks on its global thread pool; the pool is only ever grown,
+// so writers that ask for fewer threads (or other users of OpenEXR) are not slowed down.
+int writer_threads(const WriteOptions& options, const std::string& where) {
+  if (options.threads < 0 || options.threads > 256)
+    fail(where, "write threads: " + std::to_string(options.threads) +
+                    "; expected 0 (one per hardware thread) to 256");
+  const int wanted =
+      options.threads > 0 ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (Imf::globalThreadCount() < wanted) Imf::setGlobalThreadCount(wanted);
+  return wanted;
+}
+
 }  // namespace
+
+const char* to_string(Compression c) {
+  switch (c) {
+    case Compression::zip: return "zip";
+    case Compression::zips: return "zips";
+    case Compression::none: return "none";
+  }
+  return "unknown";
+}
+
+std::optional<Compression> parse_compression(std::string_view text) {
+  for (const Compression c : {Compression::zip, Compression::zips, Compression::none})
+    if (text == to_string(c)) return c;
+  return std::nullopt;
+}
 
 std::string write_table(const std::filesystem::path& path, const Table& table,
                         const WriteOptions& options) {
@@ -238,6 +282,9 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
                     std::to_string(meta.height()) + " x " + std::to_string(table.channels()) +
                     " channels)");
   detail::check_finite(meta, table.pixels.data(), where);
+  if (options.compression != Compression::none && (options.zip_level < 1 || options.zip_level > 9))
+    fail(where, "zip level: " + std::to_string(options.zip_level) + "; expected 1 to 9 (zlib)");
+  const int threads = writer_threads(options, where);
   const std::string hash = content_hash(table);
 
   const int width = meta.width();
@@ -256,8 +303,8 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   atomic_write(path, [&](const std::filesystem::path& temporary) {
     Imf::Header header(width, height);
     header.lineOrder() = Imf::INCREASING_Y;
-    header.compression() =
-        options.compression == Compression::zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION;
+    header.compression() = exr_compression(options.compression);
+    if (options.compression != Compression::none) header.zipCompressionLevel() = options.zip_level;
     const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
     for (const std::string& name : names) header.channels().insert(name, Imf::Channel(type));
 
@@ -296,7 +343,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     for (std::size_t c = 0; c < nc; ++c)
       frame.insert(names[c], Imf::Slice(type, base + c * value_size, nc * value_size,
                                         nc * value_size * static_cast<std::size_t>(width)));
-    Imf::OutputFile out(temporary.c_str(), header);
+    Imf::OutputFile out(temporary.c_str(), header, threads);
     out.setFrameBuffer(frame);
     out.writePixels(height);
   });

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace skylut::lut_formats {
@@ -96,10 +97,25 @@ struct Table {
   }
 };
 
-enum class Compression { zip, none };
+// The EXR compressions the format allows (docs/lut_format.md): zip (deflate, 16 lines per
+// chunk), zips (deflate, 1 line per chunk), none. The deflate level is not stored in the file:
+// every reader reads every level.
+enum class Compression { zip, none, zips };
+const char* to_string(Compression c);                          // "zip", "none", "zips"
+std::optional<Compression> parse_compression(std::string_view text);  // the inverse
+
+// zlib level of zip and zips writes: OpenEXR 3.1's default, so zip files keep their earlier
+// bytes. On float tables the time is set by the incompressible mantissa bytes, not the level
+// (docs/benchmarks.md "Writing the tables": levels 1, 4 and 6 took the same time within noise).
+inline constexpr int kDefaultZipLevel = 4;
 
 struct WriteOptions {
   Compression compression = Compression::zip;
+  int zip_level = kDefaultZipLevel;  // zlib level 1..9 (zip and zips)
+  // Threads compressing chunks (OpenEXR's global thread pool, raised to this count if smaller);
+  // 0: std::thread::hardware_concurrency(). Chunks are compressed independently and written in
+  // order, so the file's bytes do not depend on the count.
+  int threads = 0;
 };
 
 // Writes atomically: to a temporary file in the same directory, then rename(). On any error
