@@ -101,6 +101,12 @@ target_link_libraries(skylut_cli_bake_tests PRIVATE skylut_compile_options
 target_compile_definitions(skylut_cli_bake_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
 add_dependencies(skylut_cli_bake_tests skylut)
 gtest_discover_tests(skylut_cli_bake_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+# bake --compression through the executable (test_cli_compression.cpp).
+add_executable(skylut_cli_compression_tests test_cli_compression.cpp)
+target_link_libraries(skylut_cli_compression_tests PRIVATE skylut_compile_options skylut_lut_formats GTest::gtest_main)
+target_compile_definitions(skylut_cli_compression_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_compression_tests skylut)
+gtest_discover_tests(skylut_cli_compression_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 # Labels "cli;opencl": gtest_discover_tests splits a list-valued property (CMake 3.25), so the
 # labels are set by a CTest include file that runs after the discovered tests are added
 # (GoogleTest's discovery leaves their names in skylut_cli_bake_tests_TESTS).

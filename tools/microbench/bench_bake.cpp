@@ -3,12 +3,16 @@
 // Counters: kernel_s (device time from OpenCL profiling events), wall_s (whole bake() call,
 // kernels cached), texels; the reference benchmark extrapolates from a sample of texels.
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <string>
+#include <unistd.h>
 
 #include <benchmark/benchmark.h>
 
 #include "skylut/generator/generator.hpp"
 #include "skylut/reference/reference.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 #include "skylut/lut_formats/texel_geometry.hpp"
 
 namespace {
@@ -73,6 +77,65 @@ void BM_ReferenceSameTexels(benchmark::State& state) {
                                                  benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ReferenceSameTexels)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The write phase of a default bake, per compression: both default earth tables (baked once)
+// written with lut_formats::write_table (content hash, compression, fsync, rename), then the
+// whole-file SHA-256 the manifest records. Arguments: compression (0 zip, 1 zips, 2 none), zlib
+// level, writer threads (0: one per hardware thread). Counters: MiB written, and the ratio of
+// the files to the float texels (1.0 = no gain).
+const generator::BakedTables& earth_tables() {
+  static const generator::BakedTables baked = [] {
+    const generator::OpenClGenerator gen;
+    return gen.bake(earth(), generator::BakeOptions{});
+  }();
+  return baked;
+}
+
+void BM_WriteEarthTables(benchmark::State& state) {
+  if (generator::list_opencl_devices().empty()) {
+    state.SkipWithError("no OpenCL device");
+    return;
+  }
+  const auto& baked = earth_tables();
+  lut_formats::WriteOptions w;
+  w.compression = state.range(0) == 0   ? lut_formats::Compression::zip
+                  : state.range(0) == 1 ? lut_formats::Compression::zips
+                                        : lut_formats::Compression::none;
+  w.zip_level = static_cast<int>(state.range(1));
+  w.threads = static_cast<int>(state.range(2));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("skylut_bench_write_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  double bytes = 0.0, texel_bytes = 0.0;
+  for (auto _ : state) {
+    bytes = texel_bytes = 0.0;
+    for (const auto* table : {&*baked.transmittance, &*baked.scattering}) {
+      const auto path = dir / (table->meta.kind == lut_formats::TableKind::scattering
+                                   ? lut_formats::kScatteringFile
+                                   : lut_formats::kTransmittanceFile);
+      lut_formats::write_table(path, *table, w);
+      benchmark::DoNotOptimize(lut_formats::file_sha256(path));
+      bytes += double(std::filesystem::file_size(path));
+      texel_bytes += double(table->pixels.size()) * sizeof(float);
+    }
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["MiB"] = bytes / (1024.0 * 1024.0);
+  state.counters["file_to_texels"] = bytes / texel_bytes;
+  state.SetLabel(std::string(lut_formats::to_string(w.compression)) + " level " +
+                 std::to_string(w.zip_level) + " threads " + std::to_string(w.threads));
+}
+BENCHMARK(BM_WriteEarthTables)
+    ->ArgNames({"compression", "level", "threads"})
+    ->Args({0, 6, 1})   // zlib's default level, one thread: the writes before this benchmark
+    ->Args({0, 6, 0})
+    ->Args({0, 4, 0})
+    ->Args({0, 1, 0})   // the default (lut_formats::kDefaultZipLevel, all threads)
+    ->Args({0, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({2, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

@@ -117,6 +117,7 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     err << "bake: warning: --max-sun-zenith has no effect since table mapping 2 (docs/lut_format.md): "
            "every altitude's sun axis runs from its own horizon to the zenith\n";
   }
+  if (const auto z = lut_formats::parse_compression(c.compression)) o.compression = *z;
   if (c.no_compression) o.compression = lut_formats::Compression::none;
   o.device = c.device;
   try {

@@ -120,7 +120,8 @@ int main(int argc, char** argv) {
                        "Deprecated, no effect since table mapping 2 (each altitude's sun axis runs from its own "
                        "horizon to the zenith); accepted, with a warning, for old scripts");
   bake_cmd->add_flag("--half", bake.half, "Store the scattering table as half floats");
-  bake_cmd->add_flag("--no-compression", bake.no_compression, "Write uncompressed EXR (default ZIP)");
+  bake_cmd->add_flag("--no-compression", bake.no_compression, "Same as --compression none");
+  bake_cmd->add_option("--compression", bake.compression, "EXR compression: none (default), zip or zips (docs/benchmarks.md)")->check(CLI::IsMember({"none", "zip", "zips"}));
   bake_cmd->add_option("--device", bake.device,
                        "OpenCL device: index or name substring (see `skylut devices`)");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");

@@ -81,6 +81,7 @@ struct BakeCommand {
   std::optional<double> max_sun_zenith_deg;         // --max-sun-zenith
   bool half = false;                                // --half: half-float scattering
   bool no_compression = false;
+  std::string compression = "none";                 // --compression none|zip|zips
   std::string device;
   bool json = false;                                // timing summary as JSON on stdout
   bool quiet = false;
