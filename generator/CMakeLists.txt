@@ -26,6 +26,10 @@ add_library(skylut_generator
   src/kernel_source.cpp
   src/opencl_generator.cpp
   src/bake_directory.cpp
+  src/bake_lock.cpp
+  src/bake_memory.cpp
+  src/directory_commit.cpp
+  src/fault_injection.cpp
   ${_gen})
 target_include_directories(skylut_generator PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src)
 target_compile_definitions(skylut_generator PRIVATE

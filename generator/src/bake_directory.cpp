@@ -1,6 +1,16 @@
-// Baking into a directory without ever losing a good table: all tables are computed in
-// memory first, each file is then written atomically (lut_formats::write_table), the manifest last.
+// Baking into a directory without ever losing a good table (docs/lut_format.md "Atomicity"):
+// everything is validated and the directory locked before any work, the tables are written into
+// a fresh sibling directory, and that directory replaces the old one by one atomic swap.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <system_error>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "bake_target.hpp"
+#include "skylut/lut_formats/atomic_file.hpp"
 
 #include "skylut/generator/generator.hpp"
 #include "skylut/version.hpp"
@@ -37,41 +47,151 @@ int kept_table_samples(const fs::path& dir, const char* file, const std::string&
 }
 }  // namespace
 
+namespace {
+std::string bytes_text(std::uint64_t bytes) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+  return std::to_string(bytes) + " bytes (" + text + ")";
+}
+
+// DIR as the swap needs it: no trailing separator, a symbolic link replaced by what it names
+// (the swap must replace the directory, not the link).
+fs::path target_path(const fs::path& dir) {
+  std::error_code ec;
+  fs::path target = fs::absolute(dir, ec).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  if (fs::is_symlink(target, ec)) target = fs::canonical(target, ec);
+  if (ec || target.empty() || target.filename() == "." || target.filename() == "..")
+    target = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (target.filename().empty() || target == target.root_path())
+    throw lut_formats::LutError(dir.string() + ": not a directory a bake can replace; name a directory DIR (its parent holds the swap)");
+  return target;
+}
+
+// The files of DIR the new directory keeps: kept tables (--tables), and whatever else the user
+// stored there (a bake replaces the tables, not the user's files). Hard links, since files in a
+// baked directory are never changed in place; a copy where linking is refused.
+void carry_over(const fs::path& old_dir, const fs::path& fresh, const BakeOptions& options) {
+  std::error_code ec;
+  if (!fs::is_directory(old_dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(old_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == lut_formats::kManifestFile || lut_formats::temporary_owner_pid(name) > 0) continue;
+    if ((name == lut_formats::kTransmittanceFile && options.transmittance) ||
+        (name == lut_formats::kScatteringFile && options.scattering))
+      continue;
+    if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) {
+      if (entry.is_symlink(ec)) fs::copy_symlink(entry.path(), fresh / name);
+      else throw lut_formats::LutError(entry.path().string() + ": not a regular file; a bake replaces the whole "
+                                       "directory and keeps only files: move it out of the output directory");
+      continue;
+    }
+    fs::create_hard_link(entry.path(), fresh / name, ec);
+    if (ec) fs::copy_file(entry.path(), fresh / name);
+    detail::fault_point("file carried over from the old directory");
+  }
+}
+}  // namespace
+
 BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
-                             const fs::path& dir, const BakeProgress& progress) {
+                             const fs::path& dir, const BakeProgress& progress,
+                             const DirectoryBakeOptions& directory) {
+  // 1. Everything that can be refused is refused before any work.
   validate_bake_options(options);
+  // The profile is recorded in the tables and the manifest and read back by `check`: it must
+  // parse now (its sizes within what a profile allows), not after the bake.
+  if (!options.profile_json.empty()) {
+    try {
+      (void)scene_profiles::parse_profile_json(options.profile_json, "the bake's profile");
+    } catch (const scene_profiles::ProfileError& e) {
+      throw std::invalid_argument(e.what());
+    }
+  }
+  const std::uint64_t limit = directory.max_bytes ? directory.max_bytes : default_max_bake_bytes();
+  const std::uint64_t needed = estimate_bake_bytes(options);
+  if (needed > limit)
+    throw std::invalid_argument("the bake needs about " + bytes_text(needed) + " of memory; --max-bytes allows " +
+                                bytes_text(limit) + (directory.max_bytes ? "" : " (half the physical memory)") +
+                                ": bake smaller tables (--size-transmittance, --size-scattering) or raise --max-bytes");
   const std::string atmosphere_json = atmosphere::atmosphere_to_json(atmosphere);
+
+  // 2. The target: its parent created, locked, cleared of dead bakes' temporaries.
+  const fs::path target = target_path(dir);
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw lut_formats::LutError(dir.string() + ": cannot create the output directory's parent: " + ec.message());
+  if (fs::exists(target, ec) && !fs::is_directory(target, ec))
+    throw lut_formats::LutError(dir.string() + ": exists and is not a directory; expected a baked directory or a new name");
+  const detail::BakeLock lock(target, directory.wait);
+  (void)detail::clean_stale_temporaries(target);
   const int kept_transmittance_samples =
-      options.transmittance ? 0 : kept_table_samples(dir, lut_formats::kTransmittanceFile, atmosphere_json, kQuadratureRule, options.profile_json);
+      options.transmittance ? 0 : kept_table_samples(target, lut_formats::kTransmittanceFile, atmosphere_json, kQuadratureRule, options.profile_json);
   const int kept_scattering_samples =
-      options.scattering ? 0 : kept_table_samples(dir, lut_formats::kScatteringFile, atmosphere_json, kQuadratureRule, options.profile_json);
+      options.scattering ? 0 : kept_table_samples(target, lut_formats::kScatteringFile, atmosphere_json, kQuadratureRule, options.profile_json);
+
+  // 3. The fresh directory: creating it is the writability check, before the kernels run.
+  fs::path fresh;
+  for (int attempt = 0; fresh.empty(); ++attempt) {
+    const fs::path candidate = lut_formats::temporary_path_for(target);
+    if (::mkdir(candidate.c_str(), 0755) == 0) fresh = candidate;
+    else if (errno != EEXIST || attempt > 100)
+      throw lut_formats::LutError(dir.string() + ": cannot write the output directory (creating " +
+                                  candidate.string() + "): " + std::strerror(errno));
+  }
+  struct RemoveUnlessCommitted {
+    const fs::path& path;
+    bool committed = false;
+    ~RemoveUnlessCommitted() {
+      std::error_code ignored;
+      if (!committed) fs::remove_all(path, ignored);
+    }
+  } cleanup{fresh};
 
   const OpenClGenerator generator(options.device);
   BakedTables baked = generator.bake(atmosphere, options, progress);
 
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw lut_formats::LutError(dir.string() + ": cannot create the output directory: " + ec.message());
-  const lut_formats::WriteOptions write{options.compression};
-  if (baked.transmittance) lut_formats::write_table(dir / lut_formats::kTransmittanceFile, *baked.transmittance, write);
-  if (baked.scattering) lut_formats::write_table(dir / lut_formats::kScatteringFile, *baked.scattering, write);
+  // 4. The write phase, into the fresh directory; a fault at any step leaves DIR as it was.
+  try {
+    detail::fault_point("fresh directory created");
+    carry_over(target, fresh, options);
+    const lut_formats::WriteOptions write{options.compression};
+    if (baked.transmittance) {
+      lut_formats::write_table(fresh / lut_formats::kTransmittanceFile, *baked.transmittance, write);
+      detail::fault_point("transmittance.exr written");
+    }
+    if (baked.scattering) {
+      detail::fault_point("writing scattering.exr");
+      lut_formats::write_table(fresh / lut_formats::kScatteringFile, *baked.scattering, write);
+      detail::fault_point("scattering.exr written");
+    }
 
-  lut_formats::Manifest base;
-  base.generator_version = kVersion;
-  base.atmosphere_json = atmosphere_json;
-  base.quadrature = kQuadratureRule;
-  // The profile, its tables being what the directory now holds (baked now or kept).
-  base.profile_json = options.profile_json;
-  if (!options.profile_json.empty()) {
-    scene_profiles::SceneProfile p = scene_profiles::parse_profile_json(options.profile_json, "the bake's profile");
-    p.transmittance = options.transmittance || kept_transmittance_samples > 0;
-    p.scattering = options.scattering || kept_scattering_samples > 0;
-    base.profile_json = scene_profiles::profile_to_json(p);
+    lut_formats::Manifest base;
+    base.generator_version = kVersion;
+    base.atmosphere_json = atmosphere_json;
+    base.quadrature = kQuadratureRule;
+    // The profile, its tables being what the directory now holds (baked now or kept).
+    base.profile_json = options.profile_json;
+    if (!options.profile_json.empty()) {
+      scene_profiles::SceneProfile p = scene_profiles::parse_profile_json(options.profile_json, "the bake's profile");
+      p.transmittance = options.transmittance || kept_transmittance_samples > 0;
+      p.scattering = options.scattering || kept_scattering_samples > 0;
+      base.profile_json = scene_profiles::profile_to_json(p);
+    }
+    // A table kept from an earlier bake keeps its own sample count in the manifest.
+    base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
+    base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
+    detail::fault_point("writing skylut.json");
+    lut_formats::write_manifest(fresh, base);
+    detail::fault_point("skylut.json written");
+    lut_formats::fsync_directory(fresh);
+
+    // 5. The commit: one swap.
+    detail::commit_directory(fresh, target);
+    cleanup.committed = true;
+  } catch (const std::system_error& e) {
+    throw lut_formats::LutError(dir.string() + ": the bake could not be written (" + e.what() +
+                                "); the directory is as it was");
   }
-  // A table kept from an earlier bake keeps its own sample count in the manifest.
-  base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
-  base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
-  lut_formats::write_manifest(dir, base);
   return baked.timing;
 }
 

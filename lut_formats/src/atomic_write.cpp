@@ -4,8 +4,11 @@
 
 #include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 #include <system_error>
 
 #include <fcntl.h>
@@ -85,6 +88,54 @@ void atomic_write_text(const std::filesystem::path& destination, const std::stri
     out.close();
     if (!out) throw std::runtime_error("cannot write " + temporary.string());
   });
+}
+
+long temporary_owner_pid(const std::string& filename, const std::string& base) {
+  // "." NAME (".tmp-" | ".old-") PID "-" N, PID and N decimal.
+  if (filename.size() < 2 || filename[0] != '.') return 0;
+  for (const char* marker : {".tmp-", ".old-"}) {
+    const std::size_t at = filename.rfind(marker);
+    if (at == std::string::npos || at < 2) continue;
+    if (!base.empty() && filename.compare(1, at - 1, base) != 0) continue;
+    if (!base.empty() && at - 1 != base.size()) continue;
+    const std::string rest = filename.substr(at + 5);
+    const std::size_t dash = rest.find('-');
+    if (dash == std::string::npos || dash == 0 || dash + 1 == rest.size()) continue;
+    bool digits = true;
+    for (std::size_t i = 0; i < rest.size(); ++i)
+      digits = digits && (i == dash || (rest[i] >= '0' && rest[i] <= '9'));
+    if (!digits || dash > 9) continue;
+    return std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+  }
+  return 0;
+}
+
+namespace {
+// kill(pid, 0) succeeds, or fails with EPERM, for a process that exists.
+bool process_alive(long pid) {
+  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+}  // namespace
+
+std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> out;
+  fs::path target = dir.lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  std::error_code ec;
+  if (fs::is_directory(target, ec))
+    for (fs::directory_iterator it(target, ec), end; !ec && it != end; it.increment(ec)) {
+      const long pid = temporary_owner_pid(it->path().filename().string());
+      if (pid > 0 && !process_alive(pid)) out.push_back(it->path());
+    }
+  const std::string base = target.filename().string();
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!base.empty() && base != "." && base != "..")
+    for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+      const long pid = temporary_owner_pid(it->path().filename().string(), base);
+      if (pid > 0 && !process_alive(pid)) out.push_back(target.parent_path() / it->path().filename());
+    }
+  return out;
 }
 
 }  // namespace skylut::lut_formats

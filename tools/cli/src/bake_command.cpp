@@ -1,5 +1,6 @@
 // `skylut bake`, `skylut info`, `skylut check`: thin wrappers over the generator and
 // lut_formats libraries (option parsing of sizes and table lists lives here).
+#include <cstdint>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -10,19 +11,50 @@
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
 #include "skylut/generator/generator.hpp"
+#include "skylut/lut_formats/atomic_file.hpp"
 #include "skylut/atmosphere/number_text.hpp"
 #include "skylut/scene_profiles/option_text.hpp"
 
 namespace skylut::cli {
 namespace {
 
+// The largest axis a scene profile records (sizes.* in docs/profiles.md).
+constexpr int kMaxAxisTexels = 4096;
+
 // skylut::scene_profiles::parse_size / parse_range (option_text.hpp, shared with `skylut view`) as InputError.
-std::vector<int> size_option(const std::string& flag, const std::string& text, std::size_t n, const char* shape) {
+// Every axis within [1, 4096], what a scene profile records and `check` reads back
+// (scene_profiles::parse_profile_json): refused here, before any work, not after the bake.
+std::vector<int> size_option(const std::string& flag, const std::string& text, std::size_t n, const char* shape,
+                             const std::vector<const char*>& axes) {
+  std::vector<int> v;
   try {
-    return scene_profiles::parse_size(flag, text, n, shape);
+    v = scene_profiles::parse_size(flag, text, n, shape);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i] < 1 || v[i] > kMaxAxisTexels)
+      throw InputError(flag + " = '" + text + "': " + axes[i] + " = " + std::to_string(v[i]) +
+                       " is outside [1, " + std::to_string(kMaxAxisTexels) + "] texels");
+  return v;
+}
+
+// --max-bytes N[K|M|G] (binary multiples) -> bytes; 0 for "" (the default).
+std::uint64_t max_bytes_option(const std::string& text) {
+  if (text.empty()) return 0;
+  const std::string rejected = "--max-bytes = '" + text + "' is not a byte count; expected N, NK, NM or NG with N >= 1";
+  std::size_t digits = 0;
+  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+  if (digits == 0 || digits > 15 || text.size() - digits > 1) throw InputError(rejected);
+  std::uint64_t n = std::stoull(text.substr(0, digits));
+  if (digits < text.size()) {
+    const char unit = text[digits];
+    const int shift = unit == 'K' || unit == 'k' ? 10 : unit == 'M' || unit == 'm' ? 20 : unit == 'G' || unit == 'g' ? 30 : -1;
+    if (shift < 0) throw InputError(rejected);
+    n <<= shift;
+  }
+  if (n == 0) throw InputError(rejected);
+  return n;
 }
 
 scene_profiles::Range range_option(const std::string& flag, const std::string& text) {
@@ -85,12 +117,14 @@ scene_profiles::SceneProfile bake_profile(const BakeCommand& c) {
   if (c.camera_inside) p.camera_leaves_atmosphere = false;
   if (c.half) p.scattering_precision = lut_formats::Precision::float16;
   if (!c.size_transmittance.empty()) {
-    const auto v = size_option("--size-transmittance", c.size_transmittance, 2, "MUxR (integers joined by 'x', e.g. 256x64)");
+    const auto v = size_option("--size-transmittance", c.size_transmittance, 2, "MUxR (integers joined by 'x', e.g. 256x64)",
+                               {"MU", "R"});
     p.transmittance_size_mu = v[0];
     p.transmittance_size_r = v[1];
   }
   if (!c.size_scattering.empty()) {
-    const auto v = size_option("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
+    const auto v = size_option("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)",
+                               {"R", "MU", "MU_S", "NU"});
     p.scattering_size_r = v[0];
     p.scattering_size_mu = v[1];
     p.scattering_size_mu_s = v[2];
@@ -101,6 +135,9 @@ scene_profiles::SceneProfile bake_profile(const BakeCommand& c) {
 
 void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   if (c.out_dir.empty()) throw InputError("--out DIR is required");
+  generator::DirectoryBakeOptions directory;
+  directory.wait = c.wait;
+  directory.max_bytes = max_bytes_option(c.max_bytes);
   const atmosphere::Atmosphere atmosphere = load_atmosphere(c.atmosphere);
   check_domain_flags(c, atmosphere);
   const scene_profiles::SceneProfile profile = bake_profile(c);
@@ -126,7 +163,12 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   }
 
   ProgressReporter reporter(err, "bake: ", !c.quiet);
-  const generator::BakeTiming t = generator::bake_to_directory(atmosphere, o, c.out_dir, bake_progress(reporter, o));
+  generator::BakeTiming t;
+  try {
+    t = generator::bake_to_directory(atmosphere, o, c.out_dir, bake_progress(reporter, o), directory);
+  } catch (const std::invalid_argument& e) {  // the memory estimate, refused before any work
+    throw InputError(e.what());
+  }
   reporter.finish();
   for (const auto& w : t.warnings) err << "skylut: warning: " << w << '\n';  // even with -q
   if (!c.quiet) {
@@ -180,6 +222,10 @@ void run_check(const std::filesystem::path& dir, std::ostream& out) {
   const auto m = lut_formats::read_manifest(dir);
   out << dir.string() << ": valid (" << m.tables.size() << (m.tables.size() == 1 ? " table" : " tables")
       << ")\n";
+  // Left by a bake or a write that died: not part of the tables, so not a failure.
+  for (const auto& stale : lut_formats::stale_temporaries(dir))
+    out << "warning: " << stale.string()
+        << ": stale temporary of a dead bake (its process is gone); the next bake of this directory removes it\n";
 }
 
 }  // namespace skylut::cli

@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
                        "OpenCL device: index or name substring (see `skylut devices`)");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
   bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");
+  bake_cmd->add_flag("--wait", bake.wait, "Wait for another bake of the same --out to finish (default: fail naming it)");
+  bake_cmd->add_option("--max-bytes", bake.max_bytes,
+                       "Refuse a bake whose memory estimate exceeds N bytes (suffix K, M, G: binary; default half the RAM)");
 
   auto* profiles_cmd = app.add_subcommand("profiles", "List the built-in scene profiles (docs/profiles.md)");
   std::string profile_name;

@@ -3,6 +3,7 @@
 // (PoCL on the CPU here), and writes a baked directory.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -112,11 +113,30 @@ class OpenClGenerator {
   std::unique_ptr<Impl> impl_;
 };
 
-// Bakes and writes DIR/{transmittance,scattering}.exr and DIR/skylut.json. Everything is
-// computed before the first file is written; each file is written atomically, the manifest
-// last, so a failed or interrupted bake never leaves a partial file or replaces a good table
-// with a bad one. Creates DIR if needed.
+// Host memory a bake with these options needs at its peak, in bytes: every buffer the generator
+// allocates (on a CPU OpenCL device its buffers are host memory too) and the table copies made
+// to write them. An upper estimate, computed from the sizes alone before any kernel runs.
+std::uint64_t estimate_bake_bytes(const BakeOptions& options);
+// The default --max-bytes: half of the physical memory (sysconf _SC_PHYS_PAGES x _SC_PAGE_SIZE),
+// leaving the rest to the system and the other programs.
+std::uint64_t default_max_bake_bytes();
+
+struct DirectoryBakeOptions {
+  bool wait = false;            // another bake holds the directory's lock: wait for it (else fail)
+  std::uint64_t max_bytes = 0;  // refuse a bake whose estimate_bake_bytes exceeds this; 0: the default
+};
+
+// Bakes DIR/{transmittance,scattering}.exr and DIR/skylut.json (docs/lut_format.md
+// "Atomicity"). Before any kernel runs: the options and sizes are validated, the memory estimate
+// checked against max_bytes, DIR's lock taken (PARENT/.NAME.lock; another bake of DIR fails
+// with a LutError naming it, or is waited for), dead bakes' temporaries removed, and a fresh
+// sibling PARENT/.NAME.tmp-PID-N created (which proves the parent writable). The tables and the
+// manifest are written there, tables kept from DIR (--tables) hard-linked (or copied) along with
+// any other regular file DIR holds, and the directory is committed by one atomic swap with DIR
+// (renameat2 RENAME_EXCHANGE; rename when DIR does not exist). A reader sees the old directory
+// or the new one, never a mix; a failed or killed bake leaves DIR as it was.
 BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
-                             const std::filesystem::path& dir, const BakeProgress& progress = {});
+                             const std::filesystem::path& dir, const BakeProgress& progress = {},
+                             const DirectoryBakeOptions& directory = {});
 
 }  // namespace skylut::generator

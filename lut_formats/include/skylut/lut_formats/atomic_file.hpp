@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace skylut::lut_formats {
 
@@ -30,5 +31,16 @@ void atomic_write(const std::filesystem::path& destination,
                   const std::function<void(const std::filesystem::path&)>& write_temporary);
 // The same for a text.
 void atomic_write_text(const std::filesystem::path& destination, const std::string& text);
+
+// The PID in a temporary's name: .NAME.tmp-PID-N (a file being written, or a bake's fresh
+// directory next to its target) or .NAME.old-PID-N (a directory being replaced); 0 for any
+// other name. `base`, when not empty, is the NAME the temporary must be for.
+long temporary_owner_pid(const std::string& filename, const std::string& base = "");
+
+// Temporaries whose writer is no longer running (no process has the PID in the name): the
+// .FILE.tmp-PID-N files inside DIR and the PARENT/.NAME.tmp-PID-N / .NAME.old-PID-N
+// directories a bake of DIR left next to it. `skylut check` reports them, the next bake of DIR
+// removes them; none makes the directory's tables invalid.
+std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace skylut::lut_formats

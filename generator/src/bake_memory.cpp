@@ -1,0 +1,44 @@
+// estimate_bake_bytes and default_max_bake_bytes (generator.hpp): a bake's memory, known from its
+// sizes before any work, so one too large for the machine is refused instead of dying in
+// std::bad_alloc after minutes.
+#include <algorithm>
+
+#include <unistd.h>
+
+#include "skylut/generator/generator.hpp"
+#include "skylut/lut_formats/texel_geometry.hpp"
+
+namespace skylut::generator {
+
+std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
+  using u64 = std::uint64_t;
+  constexpr u64 kFloat4 = 16, kFloat = 4, kViewRay = 16, kRayNode = 32, kNodesPerSegment = 8;
+  // OpenClGenerator::bake: the transmittance grid is always computed (the scattering kernel
+  // looks the sun's transmittance up in it): its texel geometry (ViewTexel, then ViewRay on the
+  // host and on the device), the optical depth (device and host float4) and the table (RGB float).
+  const u64 t = u64(o.transmittance_size_mu) * u64(o.transmittance_size_r);
+  const u64 transmittance = t * (sizeof(lut_formats::ViewTexel) + 2 * kViewRay + 2 * kFloat4 + 3 * kFloat);
+  if (!o.scattering) return transmittance;
+  // Scattering: a float4 per texel and component on the device, two float4 host copies (read
+  // back for both components), 3 floats per component in the table, a half copy (3 x 2 bytes per
+  // component) when written as half, and the shared quadrature nodes per view ray (rows x
+  // max_nodes RayNode, max_nodes = (S + ceil(S/2)) x 8 for S = samples / 8 segments).
+  const u64 s = u64(o.scattering_size_r) * u64(o.scattering_size_mu) * u64(o.scattering_size_mu_s) *
+                u64(o.scattering_size_nu);
+  const u64 components = u64(o.rayleigh) + u64(o.mie);
+  const u64 half = o.scattering_precision == lut_formats::Precision::float16 ? 6 : 0;
+  const u64 rows = u64(o.scattering_size_r) * u64(o.scattering_size_mu);
+  const u64 segments = u64(std::max(o.scattering_samples, 8)) / kNodesPerSegment;
+  const u64 max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
+  const u64 scattering = s * (components * (kFloat4 + 3 * kFloat + half) + 2 * kFloat4) +
+                         rows * (max_nodes * kRayNode + 2 * kViewRay + sizeof(lut_formats::ViewTexel));
+  return transmittance + scattering;
+}
+
+std::uint64_t default_max_bake_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::uint64_t(4) << 30;  // unknown: 4 GiB
+  return std::uint64_t(pages) * std::uint64_t(page) / 2;
+}
+
+}  // namespace skylut::generator
