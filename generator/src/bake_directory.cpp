@@ -147,13 +147,14 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     }
   } cleanup{fresh};
 
-  const OpenClGenerator generator(options.device);
-  BakedTables baked = generator.bake(atmosphere, options, progress);
-
+  BakedTables baked;
   // 4. The write phase, into the fresh directory; a fault at any step leaves DIR as it was.
   try {
     detail::fault_point("fresh directory created");
+    // Before the kernels: a subdirectory in DIR is refused before any work.
     carry_over(target, fresh, options);
+    const OpenClGenerator generator(options.device);
+    baked = generator.bake(atmosphere, options, progress);
     const lut_formats::WriteOptions write{options.compression};
     if (baked.transmittance) {
       lut_formats::write_table(fresh / lut_formats::kTransmittanceFile, *baked.transmittance, write);

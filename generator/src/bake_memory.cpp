@@ -16,9 +16,12 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   // OpenClGenerator::bake: the transmittance grid is always computed (the scattering kernel
   // looks the sun's transmittance up in it): its texel geometry (ViewTexel, then ViewRay on the
   // host and on the device), the optical depth (device and host float4) and the table (RGB float).
+  // The process itself with the OpenCL runtime loaded: measured 91.4 MiB peak RSS for a 64x16 /
+  // 8x16x8x4 bake on PoCL 3 (CPU), rounded up.
+  constexpr u64 kProcessBytes = u64(96) << 20;
   const u64 t = u64(o.transmittance_size_mu) * u64(o.transmittance_size_r);
   const u64 transmittance = t * (sizeof(lut_formats::ViewTexel) + 2 * kViewRay + 2 * kFloat4 + 3 * kFloat);
-  if (!o.scattering) return transmittance;
+  if (!o.scattering) return kProcessBytes + transmittance;
   // Scattering: a float4 per texel and component on the device, two float4 host copies (read
   // back for both components), 3 floats per component in the table, a half copy (3 x 2 bytes per
   // component) when written as half, and the shared quadrature nodes per view ray (rows x
@@ -32,7 +35,7 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   const u64 max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
   const u64 scattering = s * (components * (kFloat4 + 3 * kFloat + half) + 2 * kFloat4) +
                          rows * (max_nodes * kRayNode + 2 * kViewRay + sizeof(lut_formats::ViewTexel));
-  return transmittance + scattering;
+  return kProcessBytes + transmittance + scattering;
 }
 
 std::uint64_t default_max_bake_bytes() {

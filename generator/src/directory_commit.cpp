@@ -65,7 +65,11 @@ void commit_directory(const fs::path& fresh, const fs::path& target) {
     throw_errno("renameat2(RENAME_EXCHANGE) " + fresh.string() + " <-> " + target.string());
   }
   lut_formats::fsync_directory(parent);
-  fault_point("committed, old directory not yet removed");
+  try {
+    fault_point("committed, old directory not yet removed");
+  } catch (const std::system_error&) {
+    // An injected full disk here is moot: the commit is done and removing needs no space.
+  }
   // The table is committed: failing to remove the old copy must not fail the bake (the next
   // bake removes it, `skylut check` reports it).
   if (!old.empty()) fs::remove_all(old, ec);

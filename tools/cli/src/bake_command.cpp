@@ -39,9 +39,10 @@ std::vector<int> size_option(const std::string& flag, const std::string& text, s
   return v;
 }
 
-// --max-bytes N[K|M|G] (binary multiples) -> bytes; 0 for "" (the default).
-std::uint64_t max_bytes_option(const std::string& text) {
-  if (text.empty()) return 0;
+// --max-bytes N[K|M|G] (binary multiples) -> bytes; 0 when absent (the default).
+std::uint64_t max_bytes_option(const std::optional<std::string>& option) {
+  if (!option) return 0;
+  const std::string& text = *option;
   const std::string rejected = "--max-bytes = '" + text + "' is not a byte count; expected N, NK, NM or NG with N >= 1";
   std::size_t digits = 0;
   while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;

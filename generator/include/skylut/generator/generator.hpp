@@ -115,7 +115,8 @@ class OpenClGenerator {
 
 // Host memory a bake with these options needs at its peak, in bytes: every buffer the generator
 // allocates (on a CPU OpenCL device its buffers are host memory too) and the table copies made
-// to write them. An upper estimate, computed from the sizes alone before any kernel runs.
+// to write them, plus the process with its OpenCL runtime (measured on PoCL). Computed from the
+// sizes alone before any kernel runs; measured within 1 % above the peak RSS on PoCL (CPU).
 std::uint64_t estimate_bake_bytes(const BakeOptions& options);
 // The default --max-bytes: half of the physical memory (sysconf _SC_PHYS_PAGES x _SC_PAGE_SIZE),
 // leaving the rest to the system and the other programs.

@@ -85,7 +85,7 @@ struct BakeCommand {
   bool json = false;                                // timing summary as JSON on stdout
   bool quiet = false;
   bool wait = false;                                // --wait: wait for another bake of --out
-  std::string max_bytes;                            // --max-bytes N[K|M|G] ("": half the RAM)
+  std::optional<std::string> max_bytes;             // --max-bytes N[K|M|G] (absent: half the RAM)
 };
 void run_bake(const BakeCommand& command, std::ostream& out, std::ostream& err);
 void run_list_devices(std::ostream& out);
