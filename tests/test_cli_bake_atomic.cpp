@@ -380,3 +380,37 @@ TEST_F(CliBakeAtomic, SubdirectoryInTheOutputIsRefusedBeforeTheBake) {
 }
 
 }  // namespace
+
+namespace {
+
+// The commit on a filesystem without RENAME_EXCHANGE (forced by SKYLUT_FAULT_INJECT's
+// no-exchange): a crash at each step leaves the old or the new directory, except between the
+// fallback's two renames, where DIR is missing and its old copy aside; the next bake restores
+// that copy before anything else (here it then fails on the missing device) and it checks valid.
+TEST_F(CliBakeAtomic, CrashDuringTheFallbackCommitLeavesARestorableDirectory) {
+  REQUIRE_OPENCL();
+  const fs::path out = dir_ / "lut";
+  ASSERT_EQ(bake(out, "--preset earth" + kSmall).exit_code, 0);
+  const auto old_files = snapshot(out);
+  bool restored = false;
+  int faults = 0;
+  for (int n = 1; n <= 40; ++n) {
+    const CmdResult r = bake(out, "--preset seed" + kSmall, "SKYLUT_FAULT_INJECT=no-exchange,write:" + std::to_string(n));
+    if (!fs::exists(out)) {
+      EXPECT_TRUE(contains(r.err, "old directory renamed aside")) << "step " << n << ": " << r.err;
+      EXPECT_NE(bake(out, "--preset seed" + kNoDevice + kSmall).exit_code, 0);
+      ASSERT_TRUE(fs::exists(out)) << "the next bake did not restore the old directory";
+      EXPECT_TRUE(snapshot(out) == old_files);
+      restored = true;
+    }
+    const CmdResult c = check(out);
+    ASSERT_EQ(c.exit_code, 0) << "after a crash at write step " << n << ": " << c.err;
+    if (r.exit_code == 0) break;
+    ++faults;
+  }
+  EXPECT_TRUE(restored) << "no step fell between the fallback's renames";
+  EXPECT_GE(faults, 8);
+  EXPECT_EQ(check(out).exit_code, 0);
+}
+
+}  // namespace

@@ -45,5 +45,8 @@ std::filesystem::path aside_path_for(const std::filesystem::path& target);
 // "enospc:N" throws std::system_error(ENOSPC) there (a full disk). Unset: does nothing.
 // `step` names the point in the message printed before the fault.
 void fault_point(const char* step);
+// SKYLUT_FAULT_INJECT starting "no-exchange" ("no-exchange" or "no-exchange,write:N"): the
+// commit takes the path of a filesystem without RENAME_EXCHANGE.
+bool exchange_disabled();
 
 }  // namespace skylut::generator::detail

@@ -24,6 +24,10 @@ std::atomic<unsigned long> g_aside_counter{0};
 
 // renameat2(2) by its system call number (glibc wrappers are recent); -1 with errno on failure.
 int exchange_paths(const fs::path& a, const fs::path& b) {
+  if (exchange_disabled()) {
+    errno = EINVAL;  // what renameat2 returns on a filesystem without the flag
+    return -1;
+  }
 #ifdef SYS_renameat2
   return static_cast<int>(::syscall(SYS_renameat2, AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE));
 #else
