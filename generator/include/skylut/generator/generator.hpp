@@ -43,7 +43,8 @@ struct BakeOptions {
   int transmittance_samples = 64;            // quadrature nodes per ray, multiple of 8
   int scattering_samples = 16;               // quadrature nodes per view ray, multiple of 8
   lut_formats::Precision scattering_precision = lut_formats::Precision::float32;
-  lut_formats::Compression compression = lut_formats::Compression::zip;
+  // none by default: ZIP saves 13 % of the bytes at ~6x the write time (docs/benchmarks.md).
+  lut_formats::Compression compression = lut_formats::Compression::none;
   std::string device;                        // "" default; an index from list_devices() or a
                                              // case-insensitive substring of the device name
   // The scattering table's domain and components (docs/profiles.md; set by apply_profile).
