@@ -50,6 +50,16 @@ target_compile_definitions(skylut_cli_tests PRIVATE
 add_dependencies(skylut_cli_tests skylut)
 gtest_discover_tests(skylut_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
+# Inputs beyond float32 arithmetic and reference threads that cannot start, refused through
+# the executable (test_cli_float32_inputs.cpp): label cli.
+add_executable(skylut_cli_float32_tests test_cli_float32_inputs.cpp)
+target_link_libraries(skylut_cli_float32_tests PRIVATE skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_float32_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_float32_tests skylut)
+gtest_discover_tests(skylut_cli_float32_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
+
 # The header-only table reader (lut_formats/include/skylut/lut_formats/exr_table_reader.hpp) with OpenEXR
 # alone: this program links nothing else; its test reads a missing file and must name it.
 add_executable(skylut_exr_reader_only exr_reader_only.cpp)

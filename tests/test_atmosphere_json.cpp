@@ -198,7 +198,7 @@ TEST(AtmosphereRoundTrip, AwkwardDoublesKeepTheirBits) {
   Atmosphere a = minimal();
   a.name = "awkward \"quoted\" \u00e9";
   a.bottom_radius_m = 0.1 + 0.2;
-  a.top_radius_m = 1.7976931348623157e308;
+  a.top_radius_m = std::nextafter(0x1p60, 0.0);  // just below the float32-safe largest length
   a.solar_irradiance = {1.0 / 3.0, 5e-324, 0.0};
   a.rayleigh.present = true;
   a.rayleigh.scattering_per_m = {5.802e-6, 2.0 / 3.0 * 1e-5, std::nextafter(33.1e-6, 1.0)};
@@ -292,12 +292,77 @@ TEST(AtmosphereParse, BoundaryValuesAreAccepted) {
   json doc = earth();
   doc["solar_irradiance"] = {0, 0, 0};
   doc["rayleigh"]["scattering_per_m"] = {0, 0, 0};
-  doc["mie"]["phase"]["g"] = -0.999999;
+  doc["mie"]["phase"]["g"] = -(1.0 - 0x1p-16);  // the float32 bound on |g|, inclusive
   doc["mie"]["extinction_per_m"] = doc["mie"]["scattering_per_m"];  // equal is fine
-  doc["top_radius_m"] = std::nextafter(6360000.0, 1e7);
+  // The thinnest shell float32 resolves: just over its spacing at 6.36e6 m, 0.5 m.
+  doc["top_radius_m"] = std::nextafter(6360000.5, 1e7);
   EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
   doc["mie"]["scattering_per_m"] = {0, 0, 0};
   doc["mie"]["extinction_per_m"] = {1e-5, 0, 0};  // pure absorber
+  EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Rejections: values that do not fit float32 arithmetic (the tables are baked and sampled
+// in float32; each bound is derived in atmosphere/src/validate.cpp)
+
+TEST(AtmosphereFloat32, PhaseAsymmetryNearOneIsRefused) {
+  // 0.99999999 rounds to 1.0f: the float phase function would return 0 / 0 at nu = 1.
+  for (double g : {0.99999999, -0.99999999, std::nextafter(1.0 - 0x1p-16, 1.0)}) {
+    json doc = earth();
+    doc["mie"]["phase"]["g"] = g;
+    EXPECT_TRUE(RejectedDoc(doc, {"atm.json: mie.phase.g = ", "|g| <= 1 - 2^-16",
+                               "0.9999847412109375", "float32"}));
+  }
+}
+
+TEST(AtmosphereFloat32, HugeSolarIrradianceIsRefused) {
+  json doc = earth();
+  doc["solar_irradiance"] = {1, 1e39, 1};
+  EXPECT_TRUE(RejectedDoc(doc, {"atm.json: solar_irradiance[1] = 1e+39 is out of range",
+                             "<= 1.888946593147858e+22", "2^74"}));
+  doc["solar_irradiance"] = {0x1p74, 0x1p74, 0x1p74};  // the bound itself is allowed
+  EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
+}
+
+TEST(AtmosphereFloat32, LengthsOutsideFloat32RangeAreRefused) {
+  json doc = earth();
+  doc["bottom_radius_m"] = 1e-300;  // rounds to 0 in float32
+  doc["top_radius_m"] = 100000;
+  EXPECT_TRUE(RejectedDoc(doc, {"atm.json: bottom_radius_m = 1e-300 is out of range",
+                             "2^-60 <= metres <= 2^60"}));
+  doc = earth();
+  doc["top_radius_m"] = 1e19;
+  EXPECT_TRUE(RejectedDoc(doc, {"top_radius_m = 1e+19", "2^-60 <= metres <= 2^60"}));
+  doc = earth();
+  doc["mie"]["density"]["scale_height_m"] = 1e-30;
+  EXPECT_TRUE(RejectedDoc(doc, {"mie.density.scale_height_m = 1e-30", "2^-60"}));
+  doc = earth();
+  doc["bottom_radius_m"] = 1;  // a 1 m planet with a 100 km atmosphere fits float32
+  doc["top_radius_m"] = 100001;
+  EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
+}
+
+TEST(AtmosphereFloat32, ShellThinnerThanFloat32SpacingIsRefused) {
+  // A 1e18 m planet: float32 spacing there is 2^(59 - 23) m = 6.9e10 m, far above 100 km
+  // (a 1e20 m planet is already beyond the 2^60 m length bound).
+  json doc = earth();
+  doc["bottom_radius_m"] = 1e18;
+  doc["top_radius_m"] = 1e18 + 1e5;
+  EXPECT_TRUE(RejectedDoc(doc, {"top_radius_m = ", "float32 precision cannot resolve",
+                             "68719476736 m"}));
+  doc = earth();
+  doc["top_radius_m"] = 6360000.5;  // spacing at 6.36e6 m is 0.5 m: not above it
+  EXPECT_TRUE(RejectedDoc(doc, {"top_radius_m = 6360000.5", "> 0.5 m, the float32 spacing"}));
+}
+
+TEST(AtmosphereFloat32, OpticalDepthBeyondFloat32IsRefused) {
+  json doc = earth();
+  doc["rayleigh"]["scattering_per_m"] = {1e300, 1e300, 1e300};
+  EXPECT_TRUE(RejectedDoc(doc, {"rayleigh.extinction_per_m[0] = 1e+300 is out of range",
+                             "optical depth <= 2^64 along the longest chord"}));
+  doc = earth();
+  doc["mie"]["extinction_per_m"] = {1, 1, 1};  // dense fog is fine: depth 2.3e6
   EXPECT_NO_THROW(skylut::atmosphere::parse_atmosphere_json(doc.dump(), "t"));
 }
 
@@ -662,7 +727,8 @@ TEST_F(AtmosphereFile, ErrorsNameTheFile) {
   const auto out_of_range = write("g.json", doc.dump(2));
   message = error_of([&] { skylut::atmosphere::load_atmosphere_file(out_of_range); });
   EXPECT_EQ(message, out_of_range.string() +
-                         ": mie.phase.g = 1.2 is out of range; allowed: -1 < g < 1");
+                         ": mie.phase.g = 1.2 is out of range; allowed: -1 < g < 1 and |g| <= "
+                         "1 - 2^-16 = 0.9999847412109375 (so that float32 resolves 1 - g)");
 }
 
 }  // namespace

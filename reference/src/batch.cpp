@@ -4,15 +4,24 @@
 #include <chrono>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #include "skylut/reference/reference.hpp"
 
 namespace skylut::reference {
 
+unsigned max_batch_threads() { return 4 * std::max(1u, std::thread::hardware_concurrency()); }
+
 std::vector<SkySample> evaluate_batch(
     const ReferenceIntegrator& integrator, std::span<const Geometry> geometries, unsigned threads,
     const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (threads > max_batch_threads())
+    throw std::invalid_argument("threads = " + std::to_string(threads) + " is out of range; allowed: 0 (all " +
+                                "cores) to " + std::to_string(max_batch_threads()) +
+                                " (4 x the hardware's threads)");
   std::vector<SkySample> out(geometries.size());
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, geometries.size())));
@@ -35,10 +44,26 @@ std::vector<SkySample> evaluate_batch(
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  pool.reserve(threads);  // emplace_back then only throws for the thread itself
+  // std::thread's constructor throws std::system_error when the system refuses a thread; a
+  // joinable std::thread destroyed by that unwinding would call std::terminate, so stop the
+  // work, join what started and report it.
+  auto start = [&](unsigned index) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error& e) {
+      next = geometries.size();
+      for (auto& t : pool) t.join();
+      throw std::runtime_error("could not start reference thread " + std::to_string(index + 1) + " of " +
+                               std::to_string(threads) + " (" + e.what() + "); ask for fewer threads");
+    }
+  };
+  for (unsigned t = 1; t < threads; ++t) start(t - 1);
   if (progress) {
     // The calling thread reports progress and works between reports.
-    std::thread last(work);
+    start(threads - 1);
+    std::thread last = std::move(pool.back());
+    pool.pop_back();
     auto last_report = std::chrono::steady_clock::now();
     while (done.load() < geometries.size() && !failed.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -26,7 +26,8 @@
 namespace skylut::cli {
 namespace {
 
-// Thrown after the report is printed when some sampled or reference value was NaN or Inf:
+// Thrown after the report is printed when some sampled or reference value was NaN or Inf, or
+// when the reference missed its tolerance:
 // main turns it into "skylut: failed: ..." and exit 1 (kExitFailure, docs/cli.md).
 class NonFiniteValues : public std::runtime_error {
  public:
@@ -50,6 +51,7 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   }
   const reference::ReferenceIntegrator& ref = *maybe_ref;
   if (c.count == 0) throw InputError("--count = 0; allowed: >= 1");
+  require_in("--threads", c.threads, 0, reference::max_batch_threads());
   // The domain: the scattering table's (a scene profile's ranges), suns at most 120 deg, or
   // the ranges given.
   double h0 = 0.0, h1 = atm.thickness_m(), s0 = 0.0, s1 = 120.0;
@@ -151,6 +153,11 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
     j["radiance_twilight_sun_zenith_85_100_floor_1e-4_noon"] = accuracy::statistics_json(twilight);
   }
   j["non_finite"] = non_finite;
+  // A reference that missed its tolerance is no yardstick: every figure above is suspect.
+  std::size_t not_converged = 0;
+  for (const auto& r : refs) not_converged += r.converged ? 0 : 1;
+  for (const auto& r : float_refs) not_converged += r.converged ? 0 : 1;
+  j["reference_not_converged"] = not_converged;
   // After the report (stdout complete, JSON or text): the command fails when any value was
   // NaN or Inf, naming the first such geometry.
   auto fail_if_non_finite = [&] {
@@ -165,9 +172,17 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
                   g.azimuth_deg);
     throw NonFiniteValues(c.lut_dir.string() + ": " + buf);
   };
+  auto fail_if_not_converged = [&] {
+    if (not_converged == 0) return;
+    throw NonFiniteValues(c.lut_dir.string() + ": the reference did not converge to --tolerance " +
+                          atmosphere::number_text(c.tolerance) + " for " + std::to_string(not_converged) + " of " +
+                          std::to_string(refs.size() + float_refs.size()) +
+                          " evaluations (converged: false), so the errors above are not measured against it");
+  };
   if (c.json) {
     out << j.dump(2) << '\n';
     fail_if_non_finite();
+    fail_if_not_converged();
     return;
   }
   auto line = [&](const char* name, const accuracy::ErrorStatistics& s) {
@@ -222,7 +237,9 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   };
   if (sampler.has_transmittance()) worst("transmittance", sky.transmittance(), false);
   if (sampler.has_scattering()) worst("radiance, all suns", sky.all_suns(), true);
+  if (not_converged > 0) out << "reference not converged: " << not_converged << " evaluations\n";
   fail_if_non_finite();
+  fail_if_not_converged();
 }
 
 }  // namespace skylut::cli

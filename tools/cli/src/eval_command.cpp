@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 #include <ostream>
@@ -48,6 +49,26 @@ double max_rel_error(const atmosphere::Rgb& got, const atmosphere::Rgb& want) {
     else if (got[c] != 0.0) e = std::max(e, 1.0);
   }
   return e;
+}
+
+bool all_finite(const atmosphere::Rgb& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// A NaN or Inf would print as JSON null and count as zero error in max_rel_error (every
+// comparison with NaN is false): refuse the whole run instead, naming the geometry.
+void require_finite_values(const reference::Geometry& g, const reference::SkySample& ref,
+                    const runtime_cpp::SampledSky* lut) {
+  const bool finite = all_finite(ref.transmittance) && all_finite(ref.rayleigh) && all_finite(ref.mie) &&
+                      all_finite(ref.radiance) &&
+                      (!lut || (all_finite(lut->transmittance) && all_finite(lut->rayleigh) &&
+                                all_finite(lut->mie) && all_finite(lut->radiance)));
+  if (finite) return;
+  throw std::runtime_error(
+      std::string(lut ? "the tables or the reference" : "the reference") +
+      " gave a NaN or Inf value at altitude_m " + atmosphere::number_text(g.altitude_m) + ", view_zenith_deg " +
+      atmosphere::number_text(g.view_zenith_deg) + ", sun_zenith_deg " + atmosphere::number_text(g.sun_zenith_deg) +
+      ", azimuth_deg " + atmosphere::number_text(g.azimuth_deg) + "; no output written");
 }
 
 void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, const runtime_cpp::SampledSky& s,
@@ -123,6 +144,7 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
                      "--azimuth, or --input FILE.csv");
   }
   require_in("--tolerance", options.tolerance, kMinTolerance, kMaxTolerance);
+  require_in("--threads", options.threads, 0, reference::max_batch_threads());
   reference::ReferenceOptions ref_options;
   ref_options.tolerance = options.tolerance;
   std::unique_ptr<reference::ReferenceIntegrator> integrator;
@@ -142,11 +164,14 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
   std::string text;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     auto j = to_json(geometries[i], samples[i]);
+    const reference::Geometry& g = geometries[i];
     if (sampler) {
-      const reference::Geometry& g = geometries[i];
-      add_lut_fields(j, samples[i],
-                     sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg),
-                     *sampler);
+      const runtime_cpp::SampledSky lut =
+          sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+      require_finite_values(g, samples[i], &lut);
+      add_lut_fields(j, samples[i], lut, *sampler);
+    } else {
+      require_finite_values(g, samples[i], nullptr);
     }
     text += j.dump();
     text += '\n';

@@ -11,6 +11,8 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -159,6 +161,7 @@ Plan plan_of(const RenderOptions& o) {
   else if (o.channel != "all") throw InputError("--channel = " + quoted(o.channel) + "; allowed: r, g, b, all");
   p.channel_name = o.channel;
   require_in("--tolerance", o.tolerance, kMinTolerance, kMaxTolerance);
+  require_in("--threads", o.threads, 0, reference::max_batch_threads());
   if (o.compare) {
     const fs::path stem = o.out.parent_path() / o.out.stem();
     p.error_png = stem.string() + "_error.png";
@@ -294,6 +297,23 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
                     rendered.rays.size());
     say(line);
   }
+
+  // A NaN or Inf pixel is never written with exit 0: the validated atmosphere keeps every
+  // float32 product finite, so one here is a failure of the computation, reported as such.
+  std::size_t non_finite = 0;
+  int first_x = -1, first_y = -1;
+  for (int y = 0; y < rendered.image.height; ++y)
+    for (int x = 0; x < rendered.image.width; ++x)
+      for (int c = 0; c < rendered.image.channels; ++c)
+        if (!std::isfinite(rendered.image.at(x, y)[c])) {
+          if (non_finite++ == 0) first_x = x, first_y = y;
+          break;
+        }
+  if (non_finite > 0)
+    throw std::runtime_error(std::to_string(non_finite) + " of " +
+                             std::to_string(static_cast<long long>(rendered.image.width) * rendered.image.height) +
+                             " pixels are NaN or Inf (first at pixel (" + std::to_string(first_x) + ", " +
+                             std::to_string(first_y) + ")); no image written");
 
   std::optional<render::Comparison> comparison;
   double reference_s = 0.0;

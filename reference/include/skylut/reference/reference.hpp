@@ -85,7 +85,15 @@ class ReferenceIntegrator {
   double inner_abs_tol_mie_m_ = 0.0;
 };
 
-// Evaluates many geometries on `threads` threads (0: hardware concurrency). Results are in
+// The most threads evaluate_batch accepts: 4 x std::thread::hardware_concurrency() (4 x 1
+// where that is unknown). The work is CPU-bound, so more threads than that only cost memory
+// (a stack each) and risk failing to start.
+unsigned max_batch_threads();
+
+// Evaluates many geometries on `threads` threads (0: hardware concurrency; above
+// max_batch_threads(): std::invalid_argument). A thread that cannot be started (a resource
+// limit) stops the work: the threads already running are joined and std::runtime_error says
+// how many started. Results are in
 // input order and identical to evaluate() one by one. `progress(done, total)` is called from
 // the calling thread about every 0.5 s.
 std::vector<SkySample> evaluate_batch(const ReferenceIntegrator& integrator,
