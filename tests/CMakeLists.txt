@@ -59,6 +59,14 @@ target_compile_definitions(skylut_cli_float32_tests PRIVATE SKYLUT_EXE="$<TARGET
 add_dependencies(skylut_cli_float32_tests skylut)
 gtest_discover_tests(skylut_cli_float32_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
+# A bake's warnings in the manifest and in `skylut info` (test_cli_bake_warnings.cpp): labels
+# "cli;opencl"; the tests skip without an OpenCL device.
+add_executable(skylut_cli_warnings_tests test_cli_bake_warnings.cpp)
+target_link_libraries(skylut_cli_warnings_tests PRIVATE skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_warnings_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_warnings_tests skylut)
+gtest_discover_tests(skylut_cli_warnings_tests PROPERTIES LABELS "cli;opencl" DISCOVERY_TIMEOUT 60)
 
 # The header-only table reader (lut_formats/include/skylut/lut_formats/exr_table_reader.hpp) with OpenEXR
 # alone: this program links nothing else; its test reads a missing file and must name it.

@@ -71,6 +71,7 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
   // A table kept from an earlier bake keeps its own sample count in the manifest.
   base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
   base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
+  base.warnings = baked.timing.warnings;  // recorded, so that info and check can show them
   lut_formats::write_manifest(dir, base);
   return baked.timing;
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -204,6 +205,35 @@ std::vector<std::string> quadrature_warnings(const atmosphere::Atmosphere& a, co
   };
   if (o.scattering) check(o.scattering_samples, "--samples");
   if (o.transmittance || o.scattering) check(o.transmittance_samples, "--transmittance-samples");
+
+  // Float32 precision of radii: the kernels and the runtime hold r in float32, rounded by up to
+  // half the spacing at the top radius, 2^(floor(log2 r) - 24) (24-bit significand). An altitude
+  // error dh changes an exponential density by exp(dh / H) - 1, about dh / H: beyond 1 % of the
+  // smallest scale height (or of the thickness, for constant densities) the tables cannot
+  // resolve the air near the ground (a 1e12 m planet: dh = 32768 m against H = 1200 m).
+  {
+    const float top = static_cast<float>(a.top_radius_m);
+    const double rounding_m =
+        0.5 * static_cast<double>(std::nextafter(top, std::numeric_limits<float>::infinity()) - top);
+    double length_m = a.thickness_m();
+    const char* length_name = "the atmosphere's thickness";
+    for (const atmosphere::ScatteringComponent* c : {&a.rayleigh, &a.mie})
+      if (c->present && c->density.type == atmosphere::DensityType::exponential &&
+          c->density.scale_height_m < length_m) {
+        length_m = c->density.scale_height_m;
+        length_name = c == &a.rayleigh ? "rayleigh.density.scale_height_m" : "mie.density.scale_height_m";
+      }
+    if (rounding_m > 0.01 * length_m) {
+      char msg[400];
+      std::snprintf(msg, sizeof msg,
+                    "float32 precision: radii near top_radius_m = %.6g m round by up to %.6g m, %.3g "
+                    "times %s (%.6g m; the limit is 0.01), so the tables cannot resolve altitudes "
+                    "near the ground and will be inaccurate; a smaller planet radius keeps them "
+                    "resolved",
+                    a.top_radius_m, rounding_m, rounding_m / length_m, length_name, length_m);
+      out.push_back(msg);
+    }
+  }
   return out;
 }
 

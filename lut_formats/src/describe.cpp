@@ -143,6 +143,10 @@ std::string describe_text(const fs::path& path) {
         << e["precision"].get<std::string>() << ", " << e["bytes"].dump()
         << " bytes, sha256 " << e["sha256"].get<std::string>() << "\n";
   }
+  if (const auto w = m.find("warnings"); w != m.end() && !w->empty()) {
+    out << "  warnings           " << w->size() << " (recorded by the bake: the tables are known to be inaccurate)\n";
+    for (const Json& text : *w) out << "    warning: " << text.get<std::string>() << "\n";
+  }
   out << "  atmosphere:\n";
   indent_lines(out, m["atmosphere"].dump(2), "    ");
   for (auto it = d["tables"].begin(); it != d["tables"].end(); ++it) {

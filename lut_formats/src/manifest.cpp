@@ -73,6 +73,7 @@ std::string manifest_text(const Manifest& m, const std::string& where) {
   j["quadrature"] = Json{{"rule", m.quadrature},
                          {"transmittance_samples", m.transmittance_samples},
                          {"scattering_samples", m.scattering_samples}};
+  if (!m.warnings.empty()) j["warnings"] = m.warnings;  // absent: the bake did not warn
   return j.dump(2) + "\n";
 }
 
@@ -351,6 +352,16 @@ Manifest read_manifest(const fs::path& dir) {
   if (const auto it = json.find("profile"); it != json.end()) {
     if (!it->is_object()) top.wrong("profile", *it, "an object (docs/profiles.md)");
     m.profile_json = it->dump();
+  }
+  // Optional: manifests written before the field existed have no warnings recorded.
+  if (const auto it = json.find("warnings"); it != json.end()) {
+    if (!it->is_array()) top.wrong("warnings", *it, "an array of strings");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const Json& w = (*it)[i];
+      if (!w.is_string())
+        top.wrong("warnings[" + std::to_string(i) + "]", w, "a string");
+      m.warnings.push_back(w.get<std::string>());
+    }
   }
 
   const Fields tables = top.object("tables");

@@ -76,7 +76,9 @@ struct BakeTiming {
 // Warnings for an atmosphere the quadrature cannot resolve with these options: the shortest
 // segment of a vertical ray must stay optically thin (optical depth <= 0.5 in every channel),
 // or the scattering integral loses its accuracy (measured: coefficients x1000 give median
-// errors of 69 % at the default 24 nodes). Empty when the bake is within the rule's range.
+// errors of 69 % at the default 24 nodes). Also warns when float32 rounds radii by more than
+// 1 % of the smallest scale height (altitudes near the ground unresolved). Empty when the bake
+// is within the rule's range. The bake records these in the manifest ("warnings").
 std::vector<std::string> quadrature_warnings(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options);
 
 struct BakedTables {

@@ -142,6 +142,10 @@ struct Manifest {
   int transmittance_samples = 0;
   int scattering_samples = 0;
   std::string profile_json;  // the scene profile (docs/profiles.md); "" when none is recorded
+  // The bake's warnings: conditions under which the tables are known to be inaccurate (the
+  // same text the bake printed on stderr); empty when none, and in manifests written before
+  // the field existed.
+  std::vector<std::string> warnings;
 };
 
 // Builds the manifest from the table files present in `dir` (reads their headers, hashes
