@@ -87,6 +87,25 @@ TEST_F(CliBakeWarnings, DenseAtmosphereWarningIsRecorded) {
   EXPECT_TRUE(contains(run("info '" + lut().string() + "'").out, "warning: optically thick"));
 }
 
+TEST_F(CliBakeWarnings, ShapesTheTablesResolvePoorlyWarn) {
+  // Before: a 1 m planet with 100 km of air (radiance p99 144 %) and a constant-density
+  // atmosphere (p99 12.6 %) baked without any warning.
+  CmdResult r = bake([](json& d) {
+    d["bottom_radius_m"] = 1;
+    d["top_radius_m"] = 100001;
+  });
+  BAKED(r);
+  EXPECT_TRUE(contains(manifest()["warnings"].dump(), "atmosphere thicker than 3 planet radii")) << r.err;
+  r = bake([](json& d) {
+    d["rayleigh"]["density"] = {{"type", "constant"}};
+    d["mie"]["density"] = {{"type", "constant"}};
+  });
+  BAKED(r);
+  const std::string w = manifest()["warnings"].dump();
+  EXPECT_TRUE(contains(w, "rayleigh density at the top of the atmosphere is 1 of the ground's")) << w;
+  EXPECT_TRUE(contains(w, "mie density at the top")) << w;
+}
+
 TEST_F(CliBakeWarnings, MalformedWarningsAreRejectedNamingTheField) {
   const CmdResult r = bake([](json&) {});
   BAKED(r);

@@ -206,6 +206,36 @@ std::vector<std::string> quadrature_warnings(const atmosphere::Atmosphere& a, co
   if (o.scattering) check(o.scattering_samples, "--samples");
   if (o.transmittance || o.scattering) check(o.transmittance_samples, "--transmittance-samples");
 
+  // Shapes the table mapping resolves poorly (Bruneton 2017's r and mu axes follow an Earth-like
+  // thin shell of decaying air). Measured with `skylut accuracy --count 300` at the default
+  // sizes, radiance p99 with the sun up: the Earth 0.79 %; thickness / radius 1: 1.4 %, 10:
+  // 10 %, 100: 13 %, 1e5 (a 1 m planet): 144 % (transmittance p99 24 %); density at the top /
+  // at the ground exp(-1): 3.1 %, 1 (constant): 12.6 %. The limits lie between the measured
+  // good and bad cases: thickness / radius > 3, top density > 0.6 of the ground's.
+  if (a.thickness_m() > 3.0 * a.bottom_radius_m) {
+    char msg[320];
+    std::snprintf(msg, sizeof msg,
+                  "atmosphere thicker than 3 planet radii (%.3g m of air on a %.3g m planet, ratio "
+                  "%.3g): the tables resolve such a shell poorly (measured radiance p99 10 %% at "
+                  "ratio 10, 144 %% at 1e5); check them with `skylut accuracy`",
+                  a.thickness_m(), a.bottom_radius_m, a.thickness_m() / a.bottom_radius_m);
+    out.push_back(msg);
+  }
+  for (const atmosphere::ScatteringComponent* c : {&a.rayleigh, &a.mie}) {
+    if (!c->present) continue;
+    // rho(top) = exp(-thickness / H), 1 for a constant density.
+    const double top_density = std::exp(-a.thickness_m() * c->density.inverse_scale_height_per_m());
+    if (top_density > 0.6) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "%s density at the top of the atmosphere is %.3g of the ground's (> 0.6): the "
+                    "tables resolve nearly uniform air poorly (measured radiance p99 12.6 %% for a "
+                    "constant density); check them with `skylut accuracy`",
+                    c == &a.rayleigh ? "rayleigh" : "mie", top_density);
+      out.push_back(msg);
+    }
+  }
+
   // Float32 precision of radii: the kernels and the runtime hold r in float32, rounded by up to
   // half the spacing at the top radius, 2^(floor(log2 r) - 24) (24-bit significand). An altitude
   // error dh changes an exponential density by exp(dh / H) - 1, about dh / H: beyond 1 % of the
