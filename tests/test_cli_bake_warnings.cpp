@@ -106,6 +106,25 @@ TEST_F(CliBakeWarnings, ShapesTheTablesResolvePoorlyWarn) {
   EXPECT_TRUE(contains(w, "mie density at the top")) << w;
 }
 
+TEST_F(CliBakeWarnings, AccuracyFailsWhenTheReferenceDidNotConverge) {
+  // Before: the Earth's coefficients x1000 gave converged: false at tolerance 1e-8 and
+  // accuracy still exited 0. Measured: 2 of the 800 evaluations of --count 400 miss it.
+  const CmdResult r = bake([](json& d) {
+    for (const char* c : {"rayleigh", "mie"})
+      for (const char* f : {"scattering_per_m", "extinction_per_m"})
+        if (d[c].contains(f))
+          for (auto& v : d[c][f]) v = v.get<double>() * 1000;
+  });
+  BAKED(r);
+  const CmdResult acc = run("accuracy -q --count 400 --lut '" + lut().string() + "'");
+  EXPECT_EQ(acc.exit_code, 1) << acc.err;
+  EXPECT_TRUE(contains(acc.err, "the reference did not converge to --tolerance 1e-08 for ")) << acc.err;
+  EXPECT_TRUE(contains(acc.out, "reference not converged: ")) << acc.out;  // the report is complete
+  const CmdResult acc_json = run("accuracy -q --json --count 400 --lut '" + lut().string() + "'");
+  EXPECT_EQ(acc_json.exit_code, 1);
+  EXPECT_GT(json::parse(acc_json.out)["reference_not_converged"].get<int>(), 0);
+}
+
 TEST_F(CliBakeWarnings, MalformedWarningsAreRejectedNamingTheField) {
   const CmdResult r = bake([](json&) {});
   BAKED(r);
