@@ -224,6 +224,8 @@ void run_check(const std::filesystem::path& dir, std::ostream& out) {
   const auto m = lut_formats::read_manifest(dir);
   out << dir.string() << ": valid (" << m.tables.size() << (m.tables.size() == 1 ? " table" : " tables")
       << ")\n";
+  // What the bake warned about (the manifest's `warnings`): valid tables, but worth knowing.
+  for (const auto& w : m.warnings) out << "warning: bake: " << w << "\n";
   // Left by a bake or a write that died: not part of the tables, so not a failure.
   for (const auto& stale : lut_formats::stale_temporaries(dir))
     out << "warning: " << stale.string()
