@@ -282,7 +282,7 @@ TEST_F(CliBakeAtomic, SizesAndMemoryAreRefusedBeforeAnyWork) {
       {"--max-bytes 1000", "--max-bytes allows 1000 bytes"},
       {"--max-bytes 0", "--max-bytes = '0' is not a byte count"},
       {"--max-bytes 12X", "--max-bytes = '12X'"},
-      {"--max-bytes ''", "--max-bytes = ''"},
+      {"--max-bytes ''", "--max-bytes: an empty value"},
   };
   for (const Case& c : cases) {
     const CmdResult r = bake(out, "--preset earth" + kNoDevice + " " + c.args);

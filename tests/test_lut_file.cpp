@@ -927,7 +927,7 @@ TEST_F(LutFile, ReadManifestRejectsUnknownFieldsDuplicateKeysAndNul) {
   with([](Json& j) { j["quadrature"]["nodes"] = 8; });
   expect_lut_error([&] { read_manifest(d); }, {"quadrature.nodes: not a known field"});
   with([](Json& j) { j["warnings"] = Json::array({"a", 1}); });
-  expect_lut_error([&] { read_manifest(d); }, {"warnings", "expected an array of strings"});
+  expect_lut_error([&] { read_manifest(d); }, {"warnings[1]: 1; expected a string"});
   with([](Json& j) { j["warnings"] = Json::array({"optically thick"}); });
   EXPECT_NO_THROW(read_manifest(d));
 

@@ -408,11 +408,6 @@ Manifest read_manifest(const fs::path& dir) {
   const Fields top(json, "", where);
   only_fields(json, "", {"skylut_manifest_version", "generator_version", "atmosphere", "tables", "profile",
                          "quadrature", "warnings"}, where);
-  if (const auto it = json.find("warnings"); it != json.end()) {  // the bake's warnings, optional
-    bool strings = it->is_array();
-    for (std::size_t i = 0; strings && i < it->size(); ++i) strings = (*it)[i].is_string();
-    if (!strings) top.wrong("warnings", *it, "an array of strings");
-  }
   Manifest m;
   m.manifest_version = top.integer("skylut_manifest_version");
   if (m.manifest_version != 1)
