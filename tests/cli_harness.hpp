@@ -5,8 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,6 +40,42 @@ inline int shell(const std::string& command, const fs::path& out, const fs::path
   const std::string cmd = command + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Small earth tables: every option of a bake is exercised, a bake takes well under a second.
+inline const std::string kSmallBake =
+    " --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 --transmittance-samples 32";
+
+// Whether `skylut devices` finds an OpenCL device (asked once per process).
+inline bool opencl_available() {
+  static const bool available = [] {
+    const std::string cmd = std::string("'") + SKYLUT_EXE + "' devices >/dev/null 2>&1 </dev/null";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }();
+  return available;
+}
+
+// Skips the test, with the reason, where no OpenCL device can bake tables.
+#define REQUIRE_OPENCL()                                                                   \
+  do {                                                                                     \
+    if (!::skylut::test::opencl_available())                                               \
+      GTEST_SKIP() << "no OpenCL device: `skylut devices` exits non-zero (install PoCL or " \
+                      "an OpenCL driver)";                                                 \
+  } while (0)
+
+// The names in a directory.
+inline std::set<std::string> entries(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+// Every file of a directory, name -> bytes.
+inline std::vector<std::pair<std::string, std::string>> snapshot(const fs::path& dir) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& name : entries(dir)) files.emplace_back(name, slurp(dir / name));
+  return files;
 }
 
 // Base fixture: dir_ is a fresh directory named after the test, removed afterwards.

@@ -22,47 +22,19 @@
 
 namespace {
 namespace fs = std::filesystem;
+using skylut::test::entries;
+using skylut::test::opencl_available;
+using skylut::test::snapshot;
 
 using skylut::test::CmdResult;
 using skylut::test::shell;
 using skylut::test::slurp;
 
-// Small tables: every option of the bake is exercised, the suite stays fast.
-const std::string kSmall =
-    " --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 --transmittance-samples 32";
+const std::string& kSmall = skylut::test::kSmallBake;
 const std::string kGeometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 0";
 const std::set<std::string> kFullDirectory = {"scattering.exr", "skylut.json", "transmittance.exr"};
 
 using skylut::test::contains;
-
-bool opencl_available() {
-  static const bool available = [] {
-    const std::string cmd = std::string("'") + SKYLUT_EXE + "' devices >/dev/null 2>&1 </dev/null";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  }();
-  return available;
-}
-
-#define REQUIRE_OPENCL()                                                                   \
-  do {                                                                                     \
-    if (!opencl_available())                                                               \
-      GTEST_SKIP() << "no OpenCL device: `skylut devices` exits non-zero (install PoCL or " \
-                      "an OpenCL driver)";                                                 \
-  } while (0)
-
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
-
-// Every file of a directory, name -> bytes.
-std::vector<std::pair<std::string, std::string>> snapshot(const fs::path& dir) {
-  std::vector<std::pair<std::string, std::string>> files;
-  for (const auto& name : entries(dir)) files.emplace_back(name, slurp(dir / name));
-  return files;
-}
 
 class CliBake : public skylut::test::CliTest {
  protected:

@@ -15,19 +15,10 @@
 
 namespace {
 namespace fs = std::filesystem;
+using skylut::test::opencl_available;
 using skylut::test::contains;
 
-const std::string kSmall =
-    " --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 --transmittance-samples 32";
-
-bool opencl_available() {
-  static const bool available = [] {
-    const std::string cmd = std::string("'") + SKYLUT_EXE + "' devices >/dev/null 2>&1 </dev/null";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  }();
-  return available;
-}
+const std::string& kSmall = skylut::test::kSmallBake;
 
 Imf::Compression compression_of(const fs::path& file) {
   Imf::InputFile in(file.c_str());

@@ -24,6 +24,8 @@
 
 namespace {
 namespace fs = std::filesystem;
+using skylut::test::kSmallBake;
+using skylut::test::opencl_available;
 using skylut::test::CmdResult;
 using skylut::test::slurp;
 
@@ -48,18 +50,12 @@ CmdResult run_in_suite(const std::string& args) {
   return {rc, slurp(out), slurp(err)};
 }
 
-bool opencl_available() {
-  static const bool available = run_in_suite("devices").exit_code == 0;
-  return available;
-}
-
 // Small earth tables (the sizes of test_cli_bake.cpp), baked once for the suite.
 const fs::path& small_tables() {
   static const fs::path dir = [] {
     const fs::path d = suite_dir() / "small";
     const CmdResult r = run_in_suite("bake --preset earth -q --out '" + d.string() +
-                                     "' --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 "
-                                     "--transmittance-samples 32");
+                                     "'" + kSmallBake);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return d;
   }();
@@ -80,12 +76,6 @@ const auto* const g_cleanup = ::testing::AddGlobalTestEnvironment(new SuiteClean
     if (last_.exit_code == 1 && contains(last_.err, "no Vulkan device"))                       \
       GTEST_SKIP() << "skylut render reports no Vulkan device: " << last_.err;                 \
     ASSERT_EQ(last_.exit_code, 0) << last_.err;                                                \
-  } while (0)
-
-#define REQUIRE_OPENCL()                                                                   \
-  do {                                                                                     \
-    if (!opencl_available())                                                               \
-      GTEST_SKIP() << "no OpenCL device to bake tables: `skylut devices` exits non-zero";  \
   } while (0)
 
 struct Image {
