@@ -304,6 +304,38 @@ TEST_F(LutFile, FileSha256MatchesSha256sum) {
   expect_lut_error([&] { file_sha256(path("nope")); }, {"nope"});
 }
 
+// write_table hashes the bytes it writes (the header's content hash is patched into a
+// placeholder after encoding): the reported size and SHA-256 are the file's, the file reads back
+// with a valid content hash, for every compression and precision.
+TEST_F(LutFile, WrittenFileReportsTheFilesSizeAndSha256) {
+  for (const Compression c : {Compression::none, Compression::zip, Compression::zips})
+    for (const TableKind kind : {TableKind::transmittance, TableKind::scattering}) {
+      const Precision precision =
+          kind == TableKind::scattering ? Precision::float16 : Precision::float32;
+      const Table t = make_table(kind, precision);
+      const fs::path p = path(std::string("w_") + to_string(c) + ".exr");
+      WrittenFile written;
+      const std::string hash = write_table(p, t, {c}, &written);
+      EXPECT_EQ(written.bytes, fs::file_size(p)) << to_string(c);
+      EXPECT_EQ(written.sha256, file_sha256(p)) << to_string(c);
+      EXPECT_EQ(read_table(p).meta.content_hash, hash) << to_string(c);
+      EXPECT_EQ(hash, content_hash(t));
+    }
+}
+
+// write_manifest takes a file's SHA-256 from the writer when the size agrees (a bake does not
+// read 27 MiB back), and hashes the file itself when it does not.
+TEST_F(LutFile, WriteManifestUsesWrittenHashesOnlyWhenTheSizeAgrees) {
+  const fs::path d = baked_dir();
+  const std::uintmax_t bytes = fs::file_size(d / kScatteringFile);
+  const std::string marker(64, 'a');
+  Manifest m = write_manifest(d, base_manifest(), {{kScatteringFile, {bytes, marker}}});
+  for (const ManifestEntry& e : m.tables)
+    EXPECT_EQ(e.sha256, e.kind == TableKind::scattering ? marker : file_sha256(d / e.file));
+  m = write_manifest(d, base_manifest(), {{kScatteringFile, {bytes + 1, marker}}});
+  for (const ManifestEntry& e : m.tables) EXPECT_EQ(e.sha256, file_sha256(d / e.file));
+}
+
 // --- round trips -----------------------------------------------------------------------------
 
 TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {

@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <string>
 #include <system_error>
 
 #include <sys/stat.h>
@@ -155,14 +157,19 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     carry_over(target, fresh, options);
     const OpenClGenerator generator(options.device);
     baked = generator.bake(atmosphere, options, progress);
-    const lut_formats::WriteOptions write{options.compression};
+    lut_formats::WriteOptions write{options.compression};
+    // The fresh directory is fsynced once before the commit, which covers every rename in it.
+    write.directory_sync = lut_formats::DirectorySync::by_caller;
+    std::map<std::string, lut_formats::WrittenFile> written;  // so the manifest need not re-hash
     if (baked.transmittance) {
-      lut_formats::write_table(fresh / lut_formats::kTransmittanceFile, *baked.transmittance, write);
+      lut_formats::write_table(fresh / lut_formats::kTransmittanceFile, *baked.transmittance, write,
+                               &written[lut_formats::kTransmittanceFile]);
       detail::fault_point("transmittance.exr written");
     }
     if (baked.scattering) {
       detail::fault_point("writing scattering.exr");
-      lut_formats::write_table(fresh / lut_formats::kScatteringFile, *baked.scattering, write);
+      lut_formats::write_table(fresh / lut_formats::kScatteringFile, *baked.scattering, write,
+                               &written[lut_formats::kScatteringFile]);
       detail::fault_point("scattering.exr written");
     }
 
@@ -183,7 +190,7 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
     base.warnings = baked.timing.warnings;  // recorded, so that info and check can show them
     detail::fault_point("writing skylut.json");
-    lut_formats::write_manifest(fresh, base);
+    lut_formats::write_manifest(fresh, base, written);
     detail::fault_point("skylut.json written");
     lut_formats::fsync_directory(fresh);
 

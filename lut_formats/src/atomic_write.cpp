@@ -50,7 +50,8 @@ void fsync_directory(const std::filesystem::path& directory) noexcept {
 }
 
 void atomic_write(const std::filesystem::path& destination,
-                  const std::function<void(const std::filesystem::path&)>& write_temporary) {
+                  const std::function<void(const std::filesystem::path&)>& write_temporary,
+                  DirectorySync directory_sync) {
   namespace fs = std::filesystem;
   using detail::fail;
   const fs::path name = destination.filename();
@@ -78,7 +79,7 @@ void atomic_write(const std::filesystem::path& destination,
   }
   // The rename is done; making it durable is best effort, and a failure here must not report
   // the completed write as failed.
-  fsync_directory(destination.parent_path());
+  if (directory_sync == DirectorySync::after_rename) fsync_directory(destination.parent_path());
 }
 
 void atomic_write_text(const std::filesystem::path& destination, const std::string& text) {
@@ -88,6 +89,29 @@ void atomic_write_text(const std::filesystem::path& destination, const std::stri
     out.close();
     if (!out) throw std::runtime_error("cannot write " + temporary.string());
   });
+}
+
+void atomic_write_bytes(const std::filesystem::path& destination, const char* data,
+                        std::size_t size, DirectorySync directory_sync) {
+  atomic_write(
+      destination,
+      [&](const std::filesystem::path& temporary) {
+        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (fd < 0) throw std::system_error(errno, std::generic_category(), "cannot create");
+        std::size_t done = 0;
+        while (done < size) {
+          const ::ssize_t n = ::write(fd, data + done, size - done);
+          if (n < 0 && errno == EINTR) continue;
+          if (n <= 0) {
+            const int saved = n < 0 ? errno : EIO;
+            ::close(fd);
+            throw std::system_error(saved, std::generic_category(), "write");
+          }
+          done += static_cast<std::size_t>(n);
+        }
+        if (::close(fd) != 0) throw std::system_error(errno, std::generic_category(), "close");
+      },
+      directory_sync);
 }
 
 long temporary_owner_pid(const std::string& filename, const std::string& base) {

@@ -98,6 +98,12 @@ std::string pixel_hash(const float* pixels, std::size_t count, Precision precisi
   return "sha256:" + sha.hex_digest();
 }
 
+std::string bytes_sha256(const char* data, std::size_t size) {
+  Sha256 sha;
+  sha.update(reinterpret_cast<const unsigned char*>(data), size);
+  return sha.hex_digest();
+}
+
 bool is_sha256_hex(std::string_view text) { return text.size() == 64 && is_lower_hex(text); }
 
 bool is_content_hash(std::string_view text) {

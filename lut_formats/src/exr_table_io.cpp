@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <fstream>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -17,6 +19,7 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfPartType.h>
@@ -238,6 +241,51 @@ Imf::Compression exr_compression(Compression c) {
 
 // OpenEXR compresses a file's chunks on its global thread pool; the pool is only ever grown,
 // so writers that ask for fewer threads (or other users of OpenEXR) are not slowed down.
+// An OpenEXR output stream into memory: the whole file is encoded before anything is written,
+// so that its hash can be taken from the bytes and the file written with one write loop.
+class MemoryOStream final : public Imf::OStream {
+ public:
+  explicit MemoryOStream(const std::string& name) : Imf::OStream(name.c_str()) {}
+  void write(const char c[], int n) override {
+    if (n < 0) throw std::invalid_argument("negative write size");
+    const std::size_t end = position_ + static_cast<std::size_t>(n);
+    if (end > bytes_.size()) bytes_.resize(end);
+    std::memcpy(bytes_.data() + position_, c, static_cast<std::size_t>(n));
+    position_ = end;
+  }
+  std::uint64_t tellp() override { return position_; }
+  void seekp(std::uint64_t pos) override { position_ = static_cast<std::size_t>(pos); }
+  std::vector<char>& bytes() { return bytes_; }
+
+ private:
+  std::vector<char> bytes_;
+  std::size_t position_ = 0;
+};
+
+// A content hash's length: "sha256:" and 64 hex digits.
+const std::string kContentHashPlaceholder = "sha256:" + std::string(64, '0');
+
+// Overwrites the value of the header's string attribute `name`, written as `placeholder`, with
+// `value` of the same length. OpenEXR stores an attribute as its name, NUL, its type name, NUL,
+// a little-endian int32 size and the value (OpenEXR file layout, "Header"); the sequence is
+// unique because the name is.
+void patch_string_attribute(std::vector<char>& bytes, const std::string& name,
+                            const std::string& placeholder, const std::string& value,
+                            const std::string& where) {
+  if (value.size() != placeholder.size())
+    fail(where, "internal: attribute value length changed while patching " + name);
+  std::string key = name;
+  key.push_back('\0');
+  key += "string";
+  key.push_back('\0');
+  const auto size = static_cast<std::uint32_t>(placeholder.size());
+  for (int i = 0; i < 4; ++i) key.push_back(static_cast<char>((size >> (8 * i)) & 0xffu));
+  key += placeholder;
+  const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
+  if (at == bytes.end()) fail(where, "internal: attribute " + name + " not found in the header");
+  std::copy(value.begin(), value.end(), at + static_cast<std::ptrdiff_t>(key.size() - value.size()));
+}
+
 int writer_threads(const WriteOptions& options, const std::string& where) {
   if (options.threads < 0 || options.threads > 256)
     fail(where, "write threads: " + std::to_string(options.threads) +
@@ -269,7 +317,7 @@ std::optional<Compression> parse_compression(std::string_view text) {
 }
 
 std::string write_table(const std::filesystem::path& path, const Table& table,
-                        const WriteOptions& options) {
+                        const WriteOptions& options, WrittenFile* written) {
   const std::string where = path.string();
   const TableMetadata& meta = table.meta;
   if (meta.kind == TableKind::transmittance && meta.precision == Precision::float16)
@@ -285,7 +333,12 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   if (options.compression != Compression::none && (options.zip_level < 1 || options.zip_level > 9))
     fail(where, "zip level: " + std::to_string(options.zip_level) + "; expected 1 to 9 (zlib)");
   const int threads = writer_threads(options, where);
-  const std::string hash = content_hash(table);
+  // The pixel hash goes into the header, and hashing 27 MiB takes as long as encoding it: it
+  // runs on a second thread while the file is encoded with a placeholder of the same length,
+  // which is then overwritten in place (see patch_string_attribute).
+  // (A std::async future waits for its thread when destroyed, also when an exception leaves.)
+  std::future<std::string> hash_job =
+      std::async(std::launch::async, [&table] { return content_hash(table); });
 
   const int width = meta.width();
   const int height = meta.height();
@@ -300,7 +353,9 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     for (const float v : table.pixels) half_pixels.emplace_back(v);
   }
 
-  atomic_write(path, [&](const std::filesystem::path& temporary) {
+  MemoryOStream encoded(where);
+  encoded.bytes().reserve(count * (half ? sizeof(Imath::half) : sizeof(float)) + (1u << 16));
+  try {
     Imf::Header header(width, height);
     header.lineOrder() = Imf::INCREASING_Y;
     header.compression() = exr_compression(options.compression);
@@ -333,7 +388,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     header.insert("skylut:precision", Imf::StringAttribute(to_string(meta.precision)));
     header.insert("skylut:row_order", Imf::StringAttribute(kRowOrder));
     header.insert("skylut:profile", Imf::StringAttribute(meta.profile_json));
-    header.insert("skylut:content_hash", Imf::StringAttribute(hash));
+    header.insert("skylut:content_hash", Imf::StringAttribute(kContentHashPlaceholder));
 
     Imf::FrameBuffer frame;
     const std::size_t value_size = half ? sizeof(Imath::half) : sizeof(float);
@@ -343,10 +398,27 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     for (std::size_t c = 0; c < nc; ++c)
       frame.insert(names[c], Imf::Slice(type, base + c * value_size, nc * value_size,
                                         nc * value_size * static_cast<std::size_t>(width)));
-    Imf::OutputFile out(temporary.c_str(), header, threads);
+    Imf::OutputFile out(encoded, header, threads);
     out.setFrameBuffer(frame);
     out.writePixels(height);
-  });
+  } catch (const std::exception& e) {
+    fail(where, std::string("cannot encode the EXR file: ") + e.what());
+  }
+  const std::string hash = hash_job.get();
+  std::vector<char>& bytes = encoded.bytes();
+  patch_string_attribute(bytes, "skylut:content_hash", kContentHashPlaceholder, hash, where);
+
+  // The file's SHA-256 (for the manifest) is computed while the bytes go to disk and are fsynced.
+  std::future<std::string> file_hash_job;
+  if (written)
+    file_hash_job = std::async(std::launch::async, [&bytes] {
+      return detail::bytes_sha256(bytes.data(), bytes.size());
+    });
+  atomic_write_bytes(path, bytes.data(), bytes.size(), options.directory_sync);
+  if (written) {
+    written->bytes = bytes.size();
+    written->sha256 = file_hash_job.get();
+  }
   return hash;
 }
 

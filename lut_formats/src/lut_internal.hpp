@@ -46,6 +46,8 @@ void check_finite(const TableMetadata& meta, const float* pixels, const std::str
 // "sha256:<hex>" over `count` values in the order given, 4 bytes (float32) or 2 bytes (the
 // value rounded to half) each, little-endian.
 std::string pixel_hash(const float* pixels, std::size_t count, Precision precision);
+// SHA-256 of a byte range, hex only (what file_sha256 gives for a file holding those bytes).
+std::string bytes_sha256(const char* data, std::size_t size);
 
 bool is_sha256_hex(std::string_view text);       // 64 lowercase hex digits
 bool is_content_hash(std::string_view text);     // "sha256:" + 64 lowercase hex digits

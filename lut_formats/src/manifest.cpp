@@ -343,7 +343,8 @@ void check_agrees_with_manifest(const Manifest& manifest, const TableMetadata& m
 
 }  // namespace detail
 
-Manifest write_manifest(const fs::path& dir, const Manifest& base) {
+Manifest write_manifest(const fs::path& dir, const Manifest& base,
+                        const std::map<std::string, WrittenFile>& written) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fail(dir, "not a directory; expected a baked directory");
   Manifest m = base;
@@ -361,7 +362,10 @@ Manifest write_manifest(const fs::path& dir, const Manifest& base) {
                      to_string(kind) + " (from the file name)");
     e.bytes = fs::file_size(file, ec);
     if (ec) fail(file, "cannot read the file size: " + ec.message());
-    e.sha256 = file_sha256(file);
+    const auto known = written.find(e.file);
+    // A size that disagrees means the file is not the one written: hash what is there.
+    e.sha256 = known != written.end() && known->second.bytes == e.bytes ? known->second.sha256
+                                                                       : file_sha256(file);
     m.tables.push_back(std::move(e));
   }
   if (m.tables.empty())

@@ -5,6 +5,7 @@
 // interrupted write leaves the old file as it was.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -23,14 +24,24 @@ void fsync_file(const std::filesystem::path& path);
 // never throws.
 void fsync_directory(const std::filesystem::path& directory) noexcept;
 
+// Whether an atomic write fsyncs the destination's directory after its rename. A writer that
+// fills a fresh directory and fsyncs it once before committing it (a bake) skips the per-file
+// directory fsync: the one before the commit makes every rename in it durable.
+enum class DirectorySync { after_rename, by_caller };
+
 // Writes `destination` atomically: `write_temporary` writes the whole content to the path it is
 // given (temporary_path_for(destination)), which is then fsynced and renamed onto the
 // destination. On any failure the temporary is removed, the destination left as it was, and a
 // LutError naming the destination is thrown.
 void atomic_write(const std::filesystem::path& destination,
-                  const std::function<void(const std::filesystem::path&)>& write_temporary);
+                  const std::function<void(const std::filesystem::path&)>& write_temporary,
+                  DirectorySync directory_sync = DirectorySync::after_rename);
 // The same for a text.
 void atomic_write_text(const std::filesystem::path& destination, const std::string& text);
+// The same for bytes already in memory (one write(2) loop).
+void atomic_write_bytes(const std::filesystem::path& destination, const char* data,
+                        std::size_t size,
+                        DirectorySync directory_sync = DirectorySync::after_rename);
 
 // The PID in a temporary's name: .NAME.tmp-PID-N (a file being written, or a bake's fresh
 // directory next to its target) or .NAME.old-PID-N (a directory being replaced); 0 for any

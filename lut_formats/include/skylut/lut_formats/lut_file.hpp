@@ -5,11 +5,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "skylut/lut_formats/atomic_file.hpp"
 
 namespace skylut::lut_formats {
 
@@ -116,15 +119,25 @@ struct WriteOptions {
   // 0: std::thread::hardware_concurrency(). Chunks are compressed independently and written in
   // order, so the file's bytes do not depend on the count.
   int threads = 0;
+  // Whether the destination's directory is fsynced after the rename (atomic_file.hpp).
+  DirectorySync directory_sync = DirectorySync::after_rename;
+};
+
+// What was written to a file: its size and SHA-256 (hex, as file_sha256 gives it), computed
+// from the bytes as they were written, so that a manifest need not read the file back.
+struct WrittenFile {
+  std::uintmax_t bytes = 0;
+  std::string sha256;
 };
 
 // Writes atomically: to a temporary file in the same directory, then rename(). On any error
 // (invalid table, NaN/Inf texel, disk full, unwritable directory) the destination is left as
 // it was and the temporary file is removed. Byte-reproducible: identical tables give identical
 // files. Validates the table first (sizes, channel count, finiteness). Returns the content
-// hash written. A float16 table's pixels are rounded to half when written.
+// hash written; `written`, when given, receives the file's size and SHA-256. A float16 table's
+// pixels are rounded to half when written.
 std::string write_table(const std::filesystem::path& path, const Table& table,
-                        const WriteOptions& options = {});
+                        const WriteOptions& options = {}, WrittenFile* written = nullptr);
 
 // Reads and validates (docs/lut_format.md "Versioning rule"): rejects non-EXR or truncated
 // files, unknown schema/table/mapping, missing attributes or channels, sizes that disagree,
@@ -170,7 +183,10 @@ struct Manifest {
 // sizes (the "tables" and "sizes" fields; each table's metadata holds its own sizes): what the
 // tables of one directory and its manifest must agree on. Texts that do not parse compare as text.
 bool compatible_profiles(const std::string& json_a, const std::string& json_b);
-Manifest write_manifest(const std::filesystem::path& dir, const Manifest& base);
+// `written`: files of `dir` by name whose size and SHA-256 the caller has from writing them
+// (write_table's WrittenFile); the others are read and hashed.
+Manifest write_manifest(const std::filesystem::path& dir, const Manifest& base,
+                        const std::map<std::string, WrittenFile>& written = {});
 Manifest read_manifest(const std::filesystem::path& dir);  // parses and validates skylut.json
 
 // `skylut check DIR`: the manifest parses, every listed file exists with the listed size and
