@@ -134,6 +134,19 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake")
+# bake --verify / --max-error (test_cli_bake_verify.cpp). Labels "cli;opencl", set like the above.
+add_executable(skylut_cli_bake_verify_tests test_cli_bake_verify.cpp)
+target_link_libraries(skylut_cli_bake_verify_tests PRIVATE skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_bake_verify_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_bake_verify_tests skylut)
+gtest_discover_tests(skylut_cli_bake_verify_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_verify_tests_labels.cmake"
+  "if(skylut_cli_bake_verify_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_bake_verify_tests_TESTS} PROPERTIES LABELS \"cli;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_verify_tests_labels.cmake")
 # A bake never loses a table (test_cli_bake_atomic.cpp): faults injected at every write step,
 # the lock, sizes and memory refused before work. Labels "cli;opencl", set like the above.
 add_executable(skylut_cli_bake_atomic_tests test_cli_bake_atomic.cpp)

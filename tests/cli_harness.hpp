@@ -42,9 +42,10 @@ inline int shell(const std::string& command, const fs::path& out, const fs::path
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// Small earth tables: every option of a bake is exercised, a bake takes well under a second.
+// Small earth tables: every option of a bake is exercised, a bake takes well under a second
+// (its verification too: 100 geometries instead of the default 2,000; a later --verify wins).
 inline const std::string kSmallBake =
-    " --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 --transmittance-samples 32";
+    " --size-transmittance 64x16 --size-scattering 8x16x8x4 --samples 16 --transmittance-samples 32 --verify 100";
 
 // Whether `skylut devices` finds an OpenCL device (asked once per process).
 inline bool opencl_available() {

@@ -687,7 +687,8 @@ TEST_F(CliBake, InfoPrintsTheAtmosphereOnce) {
 }
 
 // Progress into a log (not a terminal): at most one line per tenth of the bake. 32 altitude
-// slices report 33 fractions; stderr holds at most 10 progress lines and the summary.
+// slices report 33 fractions; stderr holds at most 10 progress lines, the verification's line and
+// the summary.
 TEST_F(CliBake, ProgressIntoALogIsAtMostOneLinePerTenth) {
   REQUIRE_OPENCL();
   const CmdResult r = run("bake --preset earth --out '" + (dir_ / "a").string() +
@@ -697,8 +698,9 @@ TEST_F(CliBake, ProgressIntoALogIsAtMostOneLinePerTenth) {
   std::istringstream in(r.err);
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
-  EXPECT_LE(lines.size(), 11u) << r.err;
-  EXPECT_GE(lines.size(), 3u) << r.err;
+  EXPECT_LE(lines.size(), 12u) << r.err;
+  EXPECT_GE(lines.size(), 4u) << r.err;
+  EXPECT_TRUE(contains(lines[lines.size() - 2], "bake: verified 2000 geometries")) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
   EXPECT_TRUE(contains(lines.back(), "bake: wrote")) << r.err;
   EXPECT_TRUE(contains(r.err, "bake: scattering 100 %\n")) << r.err;  // the end is always reported
@@ -721,7 +723,7 @@ TEST_F(CliBake, ProgressOnATerminalIsOneSelfUpdatingLine) {
   EXPECT_EQ(rewrites, 32u) << r.out;  // every slice, on the same line
   std::size_t newlines = 0;
   for (char c : r.out) newlines += c == '\n' ? 1 : 0;
-  EXPECT_EQ(newlines, 2u) << r.out;  // the progress line ended, the summary
+  EXPECT_EQ(newlines, 3u) << r.out;  // the progress line ended, the verification, the summary
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include "bake_target.hpp"
+#include "skylut/accuracy/table_verification.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
 
 #include "skylut/generator/generator.hpp"
@@ -93,6 +95,52 @@ void carry_over(const fs::path& old_dir, const fs::path& fresh, const BakeOption
     detail::fault_point("file carried over from the old directory");
   }
 }
+// The tables the fresh directory holds, as a reader of its files sees them (a half table's
+// values rounded to half; kept tables read back), checked against the reference.
+lut_formats::Verification verify_fresh_tables(const atmosphere::Atmosphere& atmosphere, const fs::path& fresh,
+                                              BakedTables& baked, const DirectoryBakeOptions& directory,
+                                              const BakeProgress& progress) {
+  auto table = [&](std::optional<lut_formats::Table>& in_memory, const char* file) -> std::optional<lut_formats::Table> {
+    if (in_memory) {
+      lut_formats::Table t = std::move(*in_memory);
+      in_memory.reset();  // written already; the sampler holds the only copy
+      lut_formats::round_to_stored_precision(t);
+      return t;
+    }
+    std::error_code ec;
+    if (fs::exists(fresh / file, ec)) return lut_formats::read_table(fresh / file);
+    return std::nullopt;
+  };
+  std::optional<lut_formats::Table> transmittance = table(baked.transmittance, lut_formats::kTransmittanceFile);
+  std::optional<lut_formats::Table> scattering = table(baked.scattering, lut_formats::kScatteringFile);
+  const runtime_cpp::CpuSampler sampler(atmosphere, std::move(transmittance), std::move(scattering));
+  accuracy::VerificationOptions verify;
+  verify.samples = directory.verify_samples;
+  verify.seed = directory.verify_seed;
+  if (progress)
+    verify.progress = [&progress](std::size_t done, std::size_t total) {
+      progress("verification", total ? static_cast<double>(done) / static_cast<double>(total) : 1.0);
+    };
+  lut_formats::Verification v = accuracy::verify_tables(sampler, verify);
+  if (directory.max_error_pct) {
+    const bool radiance = v.radiance.has_value();
+    const double p99_pct = 100.0 * (radiance ? v.radiance->p99 : v.transmittance->p99);
+    if (!(p99_pct <= *directory.max_error_pct)) {
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "the verified %s p99 is %.4g %% over %llu geometries (%llu from the twilight set), above "
+                    "--max-error %.4g %%; worst %.4g %% at %.1f m, view zenith %.4f deg, sun zenith %.3f deg, "
+                    "azimuth %.1f deg: nothing was written",
+                    radiance ? "radiance" : "transmittance", p99_pct,
+                    static_cast<unsigned long long>(v.samples), static_cast<unsigned long long>(v.twilight_samples),
+                    *directory.max_error_pct, 100.0 * v.worst_error, v.worst_altitude_m, v.worst_view_zenith_deg,
+                    v.worst_sun_zenith_deg, v.worst_azimuth_deg);
+      throw VerificationFailed(text, std::move(v));
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
 BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
@@ -173,6 +221,11 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
       detail::fault_point("scattering.exr written");
     }
 
+    // The verification, before the manifest: a bake refused by --max-error writes nothing.
+    if (directory.verify_samples > 0)
+      baked.timing.verification = verify_fresh_tables(atmosphere, fresh, baked, directory, progress);
+    detail::fault_point("tables verified");
+
     lut_formats::Manifest base;
     base.generator_version = kVersion;
     base.atmosphere_json = atmosphere_json;
@@ -189,6 +242,7 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
     base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
     base.warnings = baked.timing.warnings;  // recorded, so that info and check can show them
+    base.verification = baked.timing.verification;
     detail::fault_point("writing skylut.json");
     lut_formats::write_manifest(fresh, base, written);
     detail::fault_point("skylut.json written");

@@ -1,6 +1,7 @@
 // describe_json / describe_text: what `skylut info PATH` prints for a table file or a baked
 // directory.
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 #include <string>
 
@@ -154,6 +155,28 @@ std::string describe_text(const fs::path& path) {
   if (const auto w = m.find("warnings"); w != m.end() && !w->empty()) {
     out << "  warnings           " << w->size() << " (recorded by the bake: the tables are known to be inaccurate)\n";
     for (const Json& text : *w) out << "    warning: " << text.get<std::string>() << "\n";
+  }
+  if (const auto v = m.find("verification"); v != m.end()) {
+    const Json& vj = *v;
+    out << "  verification       " << vj["samples"].dump() << " geometries against the reference ("
+        << vj["twilight_samples"].dump() << " from the twilight set, seed " << vj["seed"].dump()
+        << ", tolerance " << vj["reference_tolerance"].dump() << ")\n";
+    for (const char* key : {"transmittance", "radiance", "radiance_sun_up"}) {
+      if (!vj.contains(key)) continue;
+      const Json& e = vj[key];
+      char line[200];
+      std::snprintf(line, sizeof line, "    %-16s n=%-6s median %.3e  p99 %.3e  max %.3e\n", key,
+                    e["count"].dump().c_str(), e["median"].get<double>(), e["p99"].get<double>(),
+                    e["max"].get<double>());
+      out << line;
+    }
+    const Json& w = vj["worst"];
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "    worst            %s %.3e at %.1f m, view zenith %.4f deg, sun zenith %.3f deg, azimuth %.1f deg\n",
+                  w["quantity"].get<std::string>().c_str(), w["error"].get<double>(), w["altitude_m"].get<double>(),
+                  w["view_zenith_deg"].get<double>(), w["sun_zenith_deg"].get<double>(), w["azimuth_deg"].get<double>());
+    out << line;
   }
   out << "  atmosphere:\n";
   indent_lines(out, m["atmosphere"].dump(2), "    ");

@@ -422,6 +422,11 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   return hash;
 }
 
+void round_to_stored_precision(Table& table) {
+  if (table.meta.precision != Precision::float16) return;
+  for (float& v : table.pixels) v = static_cast<float>(Imath::half(v));
+}
+
 TableMetadata read_table_metadata(const std::filesystem::path& path) {
   check_exists(path);
   check_header_fits_file(path);

@@ -108,6 +108,33 @@ Json entry_to_json(const ManifestEntry& e) {
   return j;
 }
 
+Json verified_error_json(const VerifiedError& e) {
+  Json j = Json::object();
+  j["count"] = e.count;
+  j["median"] = e.median;
+  j["p99"] = e.p99;
+  j["max"] = e.max;
+  return j;
+}
+
+Json verification_to_json(const Verification& v) {
+  Json j = Json::object();
+  j["samples"] = v.samples;
+  j["seed"] = v.seed;
+  j["twilight_samples"] = v.twilight_samples;
+  j["reference_tolerance"] = v.reference_tolerance;
+  if (v.transmittance) j["transmittance"] = verified_error_json(*v.transmittance);
+  if (v.radiance) j["radiance"] = verified_error_json(*v.radiance);
+  if (v.radiance_sun_up) j["radiance_sun_up"] = verified_error_json(*v.radiance_sun_up);
+  j["worst"] = Json{{"quantity", v.worst_quantity},
+                    {"error", v.worst_error},
+                    {"altitude_m", v.worst_altitude_m},
+                    {"view_zenith_deg", v.worst_view_zenith_deg},
+                    {"sun_zenith_deg", v.worst_sun_zenith_deg},
+                    {"azimuth_deg", v.worst_azimuth_deg}};
+  return j;
+}
+
 std::string manifest_text(const Manifest& m, const std::string& where) {
   Json atmosphere;
   try {
@@ -134,6 +161,7 @@ std::string manifest_text(const Manifest& m, const std::string& where) {
                          {"transmittance_samples", m.transmittance_samples},
                          {"scattering_samples", m.scattering_samples}};
   if (!m.warnings.empty()) j["warnings"] = m.warnings;  // absent: the bake did not warn
+  if (m.verification) j["verification"] = verification_to_json(*m.verification);
   return j.dump(2) + "\n";
 }
 
@@ -184,6 +212,7 @@ class Fields {
     return v.get<double>();
   }
   const Json& json() const { return object_; }
+  const std::string& path() const { return path_; }
   std::string name(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
   }
@@ -203,6 +232,46 @@ class Fields {
 bool plain_file_name(const std::string& name) {
   return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos &&
          name.find('\0') == std::string::npos;
+}
+
+VerifiedError verified_error_from_json(const Fields& f, const std::string& where) {
+  only_fields(f.json(), f.path(), {"count", "median", "p99", "max"}, where);
+  VerifiedError e;
+  e.count = f.unsigned_integer("count");
+  e.median = f.number("median");
+  e.p99 = f.number("p99");
+  e.max = f.number("max");
+  if (!(e.median >= 0.0 && e.median <= e.p99 && e.p99 <= e.max))
+    f.wrong("p99", f.json().at("p99"), "0 <= median <= p99 <= max");
+  return e;
+}
+
+Verification verification_from_json(const Fields& f, const std::string& where) {
+  only_fields(f.json(), f.path(), {"samples", "seed", "twilight_samples", "reference_tolerance",
+                                   "transmittance", "radiance", "radiance_sun_up", "worst"}, where);
+  Verification v;
+  v.samples = f.unsigned_integer("samples");
+  v.seed = f.unsigned_integer("seed");
+  v.twilight_samples = f.unsigned_integer("twilight_samples");
+  if (v.twilight_samples > v.samples)
+    f.wrong("twilight_samples", f.json().at("twilight_samples"), "at most samples");
+  v.reference_tolerance = f.number("reference_tolerance");
+  if (f.json().contains("transmittance")) v.transmittance = verified_error_from_json(f.object("transmittance"), where);
+  if (f.json().contains("radiance")) v.radiance = verified_error_from_json(f.object("radiance"), where);
+  if (f.json().contains("radiance_sun_up"))
+    v.radiance_sun_up = verified_error_from_json(f.object("radiance_sun_up"), where);
+  const Fields worst = f.object("worst");
+  only_fields(worst.json(), worst.path(),
+              {"quantity", "error", "altitude_m", "view_zenith_deg", "sun_zenith_deg", "azimuth_deg"}, where);
+  v.worst_quantity = worst.string("quantity");
+  if (v.worst_quantity != "radiance" && v.worst_quantity != "transmittance")
+    worst.wrong("quantity", worst.json().at("quantity"), "\"radiance\" or \"transmittance\"");
+  v.worst_error = worst.number("error");
+  v.worst_altitude_m = worst.number("altitude_m");
+  v.worst_view_zenith_deg = worst.number("view_zenith_deg");
+  v.worst_sun_zenith_deg = worst.number("sun_zenith_deg");
+  v.worst_azimuth_deg = worst.number("azimuth_deg");
+  return v;
 }
 
 ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m,
@@ -411,7 +480,7 @@ Manifest read_manifest(const fs::path& dir) {
     fail(where, "top level: " + std::string(json.type_name()) + "; expected an object");
   const Fields top(json, "", where);
   only_fields(json, "", {"skylut_manifest_version", "generator_version", "atmosphere", "tables", "profile",
-                         "quadrature", "warnings"}, where);
+                         "quadrature", "warnings", "verification"}, where);
   Manifest m;
   m.manifest_version = top.integer("skylut_manifest_version");
   if (m.manifest_version != 1)
@@ -445,6 +514,9 @@ Manifest read_manifest(const fs::path& dir) {
       m.warnings.push_back(w.get<std::string>());
     }
   }
+
+  // Optional: absent when the bake skipped it, and in manifests written before the field existed.
+  if (json.contains("verification")) m.verification = verification_from_json(top.object("verification"), where);
 
   const Fields tables = top.object("tables");
   if (tables.json().empty())

@@ -74,7 +74,9 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   };
   range("--altitude-range", c.altitude_range, h0, h1, atm.thickness_m(), "m");
   range("--sun-zenith-range", c.sun_zenith_range, s0, s1, 180.0, "deg");
-  const auto set = reference::domain_geometry_set(atm.bottom_radius_m, h0, h1, s0, s1, c.count);
+  const std::optional<reference::GeometryFocus> focus = reference::parse_geometry_focus(c.focus);
+  if (!focus) reject_value("--focus", c.focus, "allowed: uniform, twilight, horizon");
+  const auto set = reference::focus_geometry_set(*focus, atm.bottom_radius_m, h0, h1, s0, s1, c.count);
   // Radiance against the components the table holds (a profile may leave one out).
   const bool with_rayleigh = !sampler.scattering_metadata() || sampler.scattering_metadata()->rayleigh;
   const bool with_mie = !sampler.scattering_metadata() || sampler.scattering_metadata()->mie;
@@ -140,6 +142,7 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   nlohmann::ordered_json j;
   j["lut"] = c.lut_dir.string();
   j["geometries"] = set.size();
+  j["focus"] = reference::to_string(*focus);
   j["domain"] = {{"altitude_m", {h0, h1}}, {"sun_zenith_deg", {s0, s1}}};
   j["reference_tolerance"] = c.tolerance;
   j["reference_max_error_estimate"] = ref_error;
@@ -196,7 +199,7 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
     out << '\n';
   };
   out << "relative error of " << c.lut_dir.string() << " against the reference (tolerance "
-      << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries, altitudes ["
+      << c.tolerance << ", largest estimate " << ref_error << "), " << set.size() << " geometries (" << reference::to_string(*focus) << " set), altitudes ["
       << h0 << ", " << h1 << "] m, sun zeniths [" << s0 << ", " << s1 << "] deg:\n";
   if (sampler.has_transmittance()) {
     line("transmittance", transmittance);

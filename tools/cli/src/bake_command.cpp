@@ -2,6 +2,7 @@
 // lut_formats libraries (option parsing of sizes and table lists lives here).
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -139,6 +140,10 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   generator::DirectoryBakeOptions directory;
   directory.wait = c.wait;
   directory.max_bytes = max_bytes_option(c.max_bytes);
+  directory.verify_samples = c.verify;
+  directory.verify_seed = c.verify_seed;
+  if (c.max_error_pct && c.verify == 0) throw InputError("--max-error needs a verification: drop --verify 0");
+  directory.max_error_pct = c.max_error_pct;
   const atmosphere::Atmosphere atmosphere = load_atmosphere(c.atmosphere);
   check_domain_flags(c, atmosphere);
   const scene_profiles::SceneProfile profile = bake_profile(c);
@@ -170,11 +175,23 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     t = generator::bake_to_directory(atmosphere, o, c.out_dir, bake_progress(reporter, o), directory);
   } catch (const std::invalid_argument& e) {  // the memory estimate, refused before any work
     throw InputError(e.what());
+  } catch (const generator::VerificationFailed& e) {
+    reporter.finish();
+    throw AccuracyError(c.out_dir.string() + ": " + e.what());
   }
   reporter.finish();
   for (const auto& w : t.warnings) err << "skylut: warning: " << w << '\n';  // even with -q
   if (!c.quiet) {
     char line[256];
+    if (const auto& v = t.verification) {
+      const bool radiance = v->radiance.has_value();
+      const lut_formats::VerifiedError& e = radiance ? *v->radiance : *v->transmittance;
+      std::snprintf(line, sizeof line,
+                    "bake: verified %llu geometries in %.2f s: %s error median %.3g %%, p99 %.3g %%, max %.3g %%\n",
+                    static_cast<unsigned long long>(v->samples), v->seconds, radiance ? "radiance" : "transmittance",
+                    100.0 * e.median, 100.0 * e.p99, 100.0 * e.max);
+      err << line;
+    }
     std::snprintf(line, sizeof line,
                   "bake: wrote %s on %s (build %.2f s, kernels %.3f + %.3f s, wall %.2f s)\n",
                   c.out_dir.string().c_str(), t.device.c_str(), t.build_s,
@@ -191,6 +208,13 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     j["bake_kernel_s"] = t.transmittance_kernel_s + t.scattering_kernel_s;
     j["wall_s"] = t.wall_s;
     j["warnings"] = t.warnings;
+    // The manifest's own record (docs/lut_format.md "verification"), so that both agree.
+    if (t.verification) {
+      std::ifstream in(c.out_dir / lut_formats::kManifestFile);
+      const auto manifest = nlohmann::ordered_json::parse(in);
+      j["verification"] = manifest.at("verification");
+      j["verification_s"] = t.verification->seconds;
+    }
     j["profile"] = nlohmann::ordered_json::parse(o.profile_json);
     out << j.dump() << '\n';
   }

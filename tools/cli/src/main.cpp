@@ -89,6 +89,10 @@ int main(int argc, char** argv) {
       ->default_val(120.0);
   set_cmd->add_option("--seed", set_options.seed, "Seed of the deterministic sequence")
       ->default_val(20261213);
+  set_cmd->add_option("--focus", set_options.focus,
+                      "Where the set concentrates: uniform (the fixed set), twilight (suns 85-100 deg, "
+                      "views near the horizon, 0-20 km), horizon (views near the horizon)")
+      ->default_val("uniform");
 
   BakeCommand bake;
   auto* bake_cmd = app.add_subcommand(
@@ -136,6 +140,16 @@ int main(int argc, char** argv) {
   bake_cmd->add_flag("--wait", bake.wait, "Wait for another bake of the same --out to finish (default: fail naming it)");
   bake_cmd->add_option("--max-bytes", bake.max_bytes,
                        "Refuse a bake whose memory estimate exceeds N bytes (suffix K, M, G: binary; default half the RAM)");
+  bake_cmd->add_option("--verify", bake.verify,
+                       "Geometries checked against the reference after the bake, half near sunset and the horizon "
+                       "(the manifest's verification; 0 skips)")
+      ->default_val(2000)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  bake_cmd->add_option("--verify-seed", bake.verify_seed, "Seed of the verification's geometries")
+      ->default_val(20261218);
+  bake_cmd->add_option("--max-error", bake.max_error_pct,
+                       "Fail (exit 4, nothing written or replaced) when the verified radiance p99 exceeds PCT per cent")
+      ->check(CLI::PositiveNumber);
 
   auto* profiles_cmd = app.add_subcommand("profiles", "List the built-in scene profiles (docs/profiles.md)");
   std::string profile_name;
@@ -173,6 +187,9 @@ int main(int argc, char** argv) {
                            "Altitudes MIN,MAX of the geometry set, m (default: the scattering table's domain)");
   accuracy_cmd->add_option("--sun-zenith-range", accuracy.sun_zenith_range,
                            "Sun zeniths MIN,MAX of the geometry set, deg (default: the table's domain, at most 0,120)");
+  accuracy_cmd->add_option("--focus", accuracy.focus,
+                           "Geometry set: uniform (the fixed set), twilight or horizon (see geometry-set)")
+      ->default_val("uniform");
   accuracy_cmd->add_flag("--quiet,-q", accuracy.quiet, "No progress on stderr");
   accuracy_cmd->add_option("--worst", accuracy.worst, "List the N worst geometries per statistic")
       ->default_val(0);
@@ -328,6 +345,9 @@ int main(int argc, char** argv) {
   } catch (const skylut::lut_formats::LutError& e) {
     std::cerr << "skylut: error: " << e.what() << '\n';
     return kExitInvalidInput;
+  } catch (const AccuracyError& e) {
+    std::cerr << "skylut: error: " << e.what() << '\n';
+    return kExitAccuracy;
   } catch (const skylut::generator::GeneratorError& e) {
     std::cerr << "skylut: OpenCL: " << e.what() << '\n';
     return kExitFailure;

@@ -73,6 +73,9 @@ struct BakeTiming {
   double scattering_kernel_s = 0;
   double wall_s = 0.0;               // whole bake() call
   std::vector<std::string> warnings; // conditions under which the tables are known to be poor
+  // The bake's check of its tables against the reference (bake_to_directory with
+  // verify_samples > 0; docs/lut_format.md "verification").
+  std::optional<lut_formats::Verification> verification;
 };
 
 // Warnings for an atmosphere the quadrature cannot resolve with these options: the shortest
@@ -128,6 +131,22 @@ std::uint64_t default_max_bake_bytes();
 struct DirectoryBakeOptions {
   bool wait = false;            // another bake holds the directory's lock: wait for it (else fail)
   std::uint64_t max_bytes = 0;  // refuse a bake whose estimate_bake_bytes exceeds this; 0: the default
+  // Geometries the bake checks against the reference before committing (accuracy::verify_tables,
+  // half from the twilight focus); 0 skips the verification.
+  std::size_t verify_samples = 2000;
+  std::uint64_t verify_seed = 20261218;
+  // Refuse the bake (VerificationFailed; nothing written or replaced) when the verified radiance
+  // p99 (all suns, floor 1e-4 x noon) exceeds this, in per cent; needs verify_samples > 0.
+  std::optional<double> max_error_pct;
+};
+
+// The bake's verification measured more error than DirectoryBakeOptions::max_error_pct allows
+// (`skylut bake --max-error` exits 4). `verification` holds what was measured.
+class VerificationFailed : public std::runtime_error {
+ public:
+  VerificationFailed(const std::string& what, lut_formats::Verification measured)
+      : std::runtime_error(what), verification(std::move(measured)) {}
+  lut_formats::Verification verification;
 };
 
 // Bakes DIR/{transmittance,scattering}.exr and DIR/skylut.json (docs/lut_format.md

@@ -139,6 +139,10 @@ struct WrittenFile {
 std::string write_table(const std::filesystem::path& path, const Table& table,
                         const WriteOptions& options = {}, WrittenFile* written = nullptr);
 
+// Rounds a float16 table's values to half as write_table stores them (Imath::half), so that
+// the table in memory holds what read_table of its file returns; float32 tables are unchanged.
+void round_to_stored_precision(Table& table);
+
 // Reads and validates (docs/lut_format.md "Versioning rule"): rejects non-EXR or truncated
 // files, unknown schema/table/mapping, missing attributes or channels, sizes that disagree,
 // NaN/Inf texels, and a content hash that does not match the pixels.
@@ -162,6 +166,32 @@ struct ManifestEntry {
   std::string sha256;     // whole file
 };
 
+// One error statistic of a bake's verification (dimensionless relative errors).
+struct VerifiedError {
+  std::uint64_t count = 0;  // geometries it is taken over
+  double median = 0.0, p99 = 0.0, max = 0.0;
+};
+
+// A bake's check of its own tables against the double-precision reference
+// (docs/lut_format.md "verification"): `samples` geometries inside the tables' domain, drawn
+// with `seed`, `twilight_samples` of them from the twilight focus and the rest from the uniform
+// set (reference::focus_geometry_set), the reference evaluated to `reference_tolerance`.
+struct Verification {
+  std::uint64_t samples = 0;
+  std::uint64_t seed = 0;
+  std::uint64_t twilight_samples = 0;
+  double reference_tolerance = 0.0;
+  double seconds = 0.0;  // wall time of the verification (not in the manifest, which stays reproducible)
+  std::optional<VerifiedError> transmittance;    // with a transmittance table
+  std::optional<VerifiedError> radiance;         // all suns, floor 1e-4 x noon zenith radiance
+  std::optional<VerifiedError> radiance_sun_up;  // sun zenith <= 90 deg, no floor
+  // The geometry with the largest radiance error (or transmittance error without scattering).
+  std::string worst_quantity;  // "radiance" or "transmittance"
+  double worst_error = 0.0;
+  double worst_altitude_m = 0.0, worst_view_zenith_deg = 0.0, worst_sun_zenith_deg = 0.0,
+         worst_azimuth_deg = 0.0;
+};
+
 struct Manifest {
   int manifest_version = 1;
   std::string generator_version;
@@ -175,6 +205,9 @@ struct Manifest {
   // same text the bake printed on stderr); empty when none, and in manifests written before
   // the field existed.
   std::vector<std::string> warnings;
+  // The bake's verification; absent when it was skipped (--verify 0) and in manifests written
+  // before the field existed.
+  std::optional<Verification> verification;
 };
 
 // Builds the manifest from the table files present in `dir` (reads their headers, hashes

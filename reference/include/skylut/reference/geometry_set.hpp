@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "skylut/reference/reference.hpp"
@@ -28,5 +30,29 @@ std::vector<Geometry> domain_geometry_set(double bottom_radius_m, double altitud
                                           double altitude_max_m, double sun_zenith_min_deg,
                                           double sun_zenith_max_deg, std::size_t count = 10000,
                                           std::uint64_t seed = 20261213);
+
+// Where a geometry set concentrates (`skylut geometry-set --focus`, docs/accuracy.md):
+// - uniform: accuracy_geometry_set / domain_geometry_set above;
+// - twilight: the golden hour and the blue hour near the ground: >= 85 % of the suns at zenith
+//   85-100 deg (the exact values 89, 90, 90.5, 91 and 92 deg recur), 55 % of the views within
+//   +-2 deg of the local horizon (a fifth of those exactly +-0.01 deg off it, three tenths within
+//   +-0.05 deg), altitudes 0-20 km as 20 km * u^3 (the exact altitudes 0, 1, 10 and 100 m
+//   recur), azimuths 0-180 deg with both ends recurring exactly;
+// - horizon: 85 % of the views within +-2 deg of the local horizon (split as for twilight),
+//   suns and altitudes as in the uniform set.
+enum class GeometryFocus { uniform, twilight, horizon };
+const char* to_string(GeometryFocus focus);                             // "uniform", ...
+std::optional<GeometryFocus> parse_geometry_focus(std::string_view text);  // the inverse
+
+// `count` geometries of `focus` inside a domain: altitudes [altitude_min_m, altitude_max_m],
+// sun zeniths [sun_zenith_min_deg, sun_zenith_max_deg]. Twilight's sun band and altitude cap
+// are intersected with the domain (a domain without sun zeniths in 85-100 deg keeps the
+// domain's); the recurring exact values appear when they lie inside it, each at least once for
+// count >= 100. uniform is exactly domain_geometry_set. Deterministic like it.
+std::vector<Geometry> focus_geometry_set(GeometryFocus focus, double bottom_radius_m,
+                                         double altitude_min_m, double altitude_max_m,
+                                         double sun_zenith_min_deg, double sun_zenith_max_deg,
+                                         std::size_t count = 10000,
+                                         std::uint64_t seed = 20261213);
 
 }  // namespace skylut::reference

@@ -26,6 +26,7 @@ class InputError : public std::runtime_error {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;       // the work itself failed
 inline constexpr int kExitInvalidInput = 2;  // an argument, file or field was rejected
+inline constexpr int kExitAccuracy = 4;      // bake --max-error: the verified error is too large
 
 // Where the atmosphere comes from: exactly one of the two.
 struct AtmosphereSource {
@@ -59,8 +60,10 @@ struct GeometrySetOptions {
   std::size_t count = 10000;
   double max_sun_zenith_deg = 120.0;
   std::uint64_t seed = 20261213;
+  std::string focus = "uniform";       // --focus uniform|twilight|horizon
 };
-// Writes the fixed accuracy geometry set (skylut::reference::accuracy_geometry_set) as an eval CSV.
+// Writes a fixed accuracy geometry set (skylut::reference::focus_geometry_set; uniform is
+// accuracy_geometry_set) as an eval CSV.
 void run_geometry_set(const GeometrySetOptions& options, std::ostream& out);
 
 struct BakeCommand {
@@ -87,6 +90,14 @@ struct BakeCommand {
   bool quiet = false;
   bool wait = false;                                // --wait: wait for another bake of --out
   std::optional<std::string> max_bytes;             // --max-bytes N[K|M|G] (absent: half the RAM)
+  std::size_t verify = 2000;                        // --verify N: geometries checked (0: none)
+  std::uint64_t verify_seed = 20261218;             // --verify-seed
+  std::optional<double> max_error_pct;              // --max-error PCT: exit 4 above this p99
+};
+// The bake's verification exceeded --max-error: nothing was written (exit kExitAccuracy).
+class AccuracyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 void run_bake(const BakeCommand& command, std::ostream& out, std::ostream& err);
 void run_list_devices(std::ostream& out);
@@ -111,6 +122,7 @@ struct AccuracyCommand {
   // deg), e.g. to measure the full table inside a profile's domain.
   std::string altitude_range;  // --altitude-range, m
   std::string sun_zenith_range;  // --sun-zenith-range, deg
+  std::string focus = "uniform";  // --focus uniform|twilight|horizon: the geometry set
 };
 void run_accuracy(const AccuracyCommand& command, std::ostream& out, std::ostream& err);
 

@@ -1,0 +1,41 @@
+// A bake's check of its own tables (`skylut bake --verify N`, docs/lut_format.md
+// "verification"): a random sample of geometries inside the tables' domain, half from the
+// uniform set and half from the twilight focus, sampled as an engine samples them (the CPU
+// sampler computes what the GLSL runtime computes) and compared with the double-precision
+// reference in the statistics of docs/accuracy.md.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+#include "skylut/lut_formats/lut_file.hpp"
+
+namespace skylut::runtime_cpp {
+class CpuSampler;
+}
+
+namespace skylut::accuracy {
+
+// The reference tolerance of a verification: 1e-5 relative is 100x below the tables' median
+// error (about 1e-3, docs/accuracy.md), so it moves no reported figure in its third digit,
+// at a third of the cost of the 1e-8 that `skylut accuracy` uses.
+inline constexpr double kVerificationTolerance = 1e-5;
+inline constexpr std::size_t kDefaultVerificationSamples = 2000;
+inline constexpr std::uint64_t kDefaultVerificationSeed = 20261218;
+
+struct VerificationOptions {
+  std::size_t samples = kDefaultVerificationSamples;  // >= 1
+  std::uint64_t seed = kDefaultVerificationSeed;
+  double tolerance = kVerificationTolerance;
+  unsigned threads = 0;  // reference threads, 0: all cores
+  std::function<void(std::size_t, std::size_t)> progress;  // (done, total) reference evaluations
+};
+
+// Verifies what `sampler` holds against the reference of its atmosphere. The domain is the
+// scattering table's (altitudes, sun zeniths capped at 120 deg), else the whole atmosphere.
+// Throws std::invalid_argument for 0 samples.
+lut_formats::Verification verify_tables(const runtime_cpp::CpuSampler& sampler,
+                                        const VerificationOptions& options = {});
+
+}  // namespace skylut::accuracy
