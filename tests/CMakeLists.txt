@@ -134,8 +134,8 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_bake_tests_labels.cmake")
-# bake --verify / --max-error (test_cli_bake_verify.cpp). Labels "cli;opencl", set like the above.
-add_executable(skylut_cli_bake_verify_tests test_cli_bake_verify.cpp)
+# bake --verify / --max-error / --error-budget (test_cli_bake_verify.cpp, test_cli_bake_budget.cpp). Labels "cli;opencl", set like the above.
+add_executable(skylut_cli_bake_verify_tests test_cli_bake_verify.cpp test_cli_bake_budget.cpp)
 target_link_libraries(skylut_cli_bake_verify_tests PRIVATE skylut_compile_options
   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(skylut_cli_bake_verify_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")

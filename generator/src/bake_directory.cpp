@@ -12,8 +12,7 @@
 #include <unistd.h>
 
 #include "bake_target.hpp"
-#include "skylut/accuracy/table_verification.hpp"
-#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "verify_baked.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
 
 #include "skylut/generator/generator.hpp"
@@ -100,11 +99,12 @@ void carry_over(const fs::path& old_dir, const fs::path& fresh, const BakeOption
 lut_formats::Verification verify_fresh_tables(const atmosphere::Atmosphere& atmosphere, const fs::path& fresh,
                                               BakedTables& baked, const DirectoryBakeOptions& directory,
                                               const BakeProgress& progress) {
+  // A table written now is taken from memory (the sampler holds the only copy); one kept from
+  // DIR (--tables) is read back from the fresh directory.
   auto table = [&](std::optional<lut_formats::Table>& in_memory, const char* file) -> std::optional<lut_formats::Table> {
     if (in_memory) {
       lut_formats::Table t = std::move(*in_memory);
-      in_memory.reset();  // written already; the sampler holds the only copy
-      lut_formats::round_to_stored_precision(t);
+      in_memory.reset();
       return t;
     }
     std::error_code ec;
@@ -113,18 +113,11 @@ lut_formats::Verification verify_fresh_tables(const atmosphere::Atmosphere& atmo
   };
   std::optional<lut_formats::Table> transmittance = table(baked.transmittance, lut_formats::kTransmittanceFile);
   std::optional<lut_formats::Table> scattering = table(baked.scattering, lut_formats::kScatteringFile);
-  const runtime_cpp::CpuSampler sampler(atmosphere, std::move(transmittance), std::move(scattering));
-  accuracy::VerificationOptions verify;
-  verify.samples = directory.verify_samples;
-  verify.seed = directory.verify_seed;
-  if (progress)
-    verify.progress = [&progress](std::size_t done, std::size_t total) {
-      progress("verification", total ? static_cast<double>(done) / static_cast<double>(total) : 1.0);
-    };
-  lut_formats::Verification v = accuracy::verify_tables(sampler, verify);
+  lut_formats::Verification v =
+      detail::verify_baked_tables(atmosphere, std::move(transmittance), std::move(scattering), directory, progress);
   if (directory.max_error_pct) {
     const bool radiance = v.radiance.has_value();
-    const double p99_pct = 100.0 * (radiance ? v.radiance->p99 : v.transmittance->p99);
+    const double p99_pct = 100.0 * detail::judged_p99(v);
     if (!(p99_pct <= *directory.max_error_pct)) {
       char text[400];
       std::snprintf(text, sizeof text,

@@ -85,6 +85,68 @@ void check_domain_flags(const BakeCommand& c, const atmosphere::Atmosphere& atmo
   }
 }
 
+std::string size_text(const generator::BakeOptions& o) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%dx%dx%dx%d", o.scattering_size_r, o.scattering_size_mu, o.scattering_size_mu_s,
+                o.scattering_size_nu);
+  return text;
+}
+
+// The error-budget search (generator::choose_error_budget_sizes), one stderr line per candidate.
+generator::ErrorBudgetChoice choose_budget_sizes(const atmosphere::Atmosphere& atmosphere, const generator::BakeOptions& o,
+                                                 const generator::DirectoryBakeOptions& directory, double pct, bool quiet,
+                                                 std::ostream& err) {
+  auto report = [&](const generator::SizeTrial& t) {
+    if (quiet) return;
+    char line[320];
+    if (t.verification)
+      std::snprintf(line, sizeof line,
+                    "bake: error budget %.4g %%: %s scattering, %dx%d transmittance, %d/%d nodes (%.2f MiB of texels): "
+                    "p99 %.3g %%, %s\n",
+                    pct, size_text(t.options).c_str(), t.options.transmittance_size_mu, t.options.transmittance_size_r,
+                    t.options.scattering_samples, t.options.transmittance_samples,
+                    static_cast<double>(t.texel_bytes) / 1048576.0, 100.0 * t.p99, t.meets ? "meets it" : "over it");
+    else
+      std::snprintf(line, sizeof line,
+                    "bake: error budget %.4g %%: %s scattering needs %llu bytes of memory, over --max-bytes: not tried\n",
+                    pct, size_text(t.options).c_str(), static_cast<unsigned long long>(t.estimate_bytes));
+    err << line;
+  };
+  try {
+    generator::ErrorBudgetChoice choice = generator::choose_error_budget_sizes(atmosphere, o, directory, pct, report);
+    if (!quiet)
+      err << "bake: error budget " << pct << " %: chose " << size_text(choice.chosen) << " after "
+          << choice.trials.size() << " candidates\n";
+    return choice;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  } catch (const generator::VerificationFailed& e) {
+    throw AccuracyError(e.what());
+  }
+}
+
+nlohmann::ordered_json budget_json(double pct, const generator::ErrorBudgetChoice& choice) {
+  nlohmann::ordered_json j;
+  j["p99_pct"] = pct;
+  j["chosen"] = size_text(choice.chosen);
+  j["tried"] = nlohmann::ordered_json::array();
+  for (const generator::SizeTrial& t : choice.trials) {
+    nlohmann::ordered_json r;
+    r["factor"] = t.factor;
+    r["size_scattering"] = size_text(t.options);
+    r["size_transmittance"] = std::to_string(t.options.transmittance_size_mu) + "x" + std::to_string(t.options.transmittance_size_r);
+    r["samples"] = t.options.scattering_samples;
+    r["transmittance_samples"] = t.options.transmittance_samples;
+    r["texel_bytes"] = t.texel_bytes;
+    r["estimate_bytes"] = t.estimate_bytes;
+    r["baked"] = t.verification.has_value();
+    if (t.verification) r["p99"] = t.p99;
+    r["meets"] = t.meets;
+    j["tried"].push_back(r);
+  }
+  return j;
+}
+
 }  // namespace
 
 scene_profiles::SceneProfile bake_profile(const BakeCommand& c) {
@@ -143,6 +205,14 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   directory.verify_samples = c.verify;
   directory.verify_seed = c.verify_seed;
   if (c.max_error_pct && c.verify == 0) throw InputError("--max-error needs a verification: drop --verify 0");
+  if (c.error_budget_pct) {
+    if (c.verify == 0) throw InputError("--error-budget needs a verification: drop --verify 0");
+    for (const auto& [flag, given] : {std::pair{"--size-scattering", !c.size_scattering.empty()},
+                                      std::pair{"--size-transmittance", !c.size_transmittance.empty()},
+                                      std::pair{"--samples", c.samples.has_value()},
+                                      std::pair{"--transmittance-samples", c.transmittance_samples.has_value()}})
+      if (given) throw InputError(std::string("--error-budget chooses the sizes and nodes itself: drop ") + flag);
+  }
   directory.max_error_pct = c.max_error_pct;
   const atmosphere::Atmosphere atmosphere = load_atmosphere(c.atmosphere);
   check_domain_flags(c, atmosphere);
@@ -167,6 +237,13 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     generator::validate_bake_options(o);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
+  }
+
+  std::optional<generator::ErrorBudgetChoice> budget;
+  if (c.error_budget_pct) {
+    budget = choose_budget_sizes(atmosphere, o, directory, *c.error_budget_pct, c.quiet, err);
+    o = budget->chosen;
+    if (!directory.max_error_pct) directory.max_error_pct = c.error_budget_pct;  // the same figure, checked again
   }
 
   ProgressReporter reporter(err, "bake: ", !c.quiet);
@@ -215,6 +292,7 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
       j["verification"] = manifest.at("verification");
       j["verification_s"] = t.verification->seconds;
     }
+    if (budget) j["error_budget"] = budget_json(*c.error_budget_pct, *budget);
     j["profile"] = nlohmann::ordered_json::parse(o.profile_json);
     out << j.dump() << '\n';
   }

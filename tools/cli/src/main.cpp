@@ -150,6 +150,10 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--max-error", bake.max_error_pct,
                        "Fail (exit 4, nothing written or replaced) when the verified radiance p99 exceeds PCT per cent")
       ->check(CLI::PositiveNumber);
+  bake_cmd->add_option("--error-budget", bake.error_budget_pct,
+                       "Bake the smallest tables whose verified radiance p99 is at most PCT per cent (candidates "
+                       "scaled from the profile's sizes, within --max-bytes; exit 4 when none meets it)")
+      ->check(CLI::PositiveNumber);
 
   auto* profiles_cmd = app.add_subcommand("profiles", "List the built-in scene profiles (docs/profiles.md)");
   std::string profile_name;

@@ -162,4 +162,37 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
                              const std::filesystem::path& dir, const BakeProgress& progress = {},
                              const DirectoryBakeOptions& directory = {});
 
+// `skylut bake --error-budget PCT`: the smallest tables (texel bytes) whose verified p99 meets a
+// budget. The candidates scale every axis of both tables (a fixed axis stays 1, view axes stay
+// even) by one factor from error_budget_factors(), and the quadrature nodes with it above 1;
+// they are baked in memory and verified exactly as bake_to_directory verifies (the same seed and
+// sample, so the chosen bake's manifest repeats the figure that chose it).
+struct SizeTrial {
+  double factor = 1.0;                 // the axes' scale against the options given
+  BakeOptions options;                 // sizes and nodes of this candidate
+  std::uint64_t texel_bytes = 0;       // both tables' texels as stored
+  std::uint64_t estimate_bytes = 0;    // estimate_bake_bytes
+  std::optional<lut_formats::Verification> verification;  // absent: over max_bytes, not baked
+  double p99 = 0.0;                    // the judged p99 (relative), when baked
+  bool meets = false;
+};
+struct ErrorBudgetChoice {
+  BakeOptions chosen;
+  std::vector<SizeTrial> trials;       // in the order tried
+};
+// Factors of the candidate ladder, ascending (1 is the options as given).
+const std::vector<double>& error_budget_factors();
+// The candidate for one factor.
+BakeOptions scaled_bake_options(const BakeOptions& options, double factor);
+// Bytes of the texels both tables hold with these options (what an engine uploads).
+std::uint64_t table_texel_bytes(const BakeOptions& options);
+// The budget is met or not yet found. Throws VerificationFailed (its verification the largest
+// candidate tried) when no candidate within max_bytes (DirectoryBakeOptions::max_bytes, 0: the
+// default) meets p99_pct; std::invalid_argument when verify_samples is 0.
+// Starts at factor 1 and walks down while the budget is met, or up until it is.
+ErrorBudgetChoice choose_error_budget_sizes(const atmosphere::Atmosphere& atmosphere, const BakeOptions& options,
+                                            const DirectoryBakeOptions& directory, double p99_pct,
+                                            const std::function<void(const SizeTrial&)>& on_trial = {},
+                                            const BakeProgress& progress = {});
+
 }  // namespace skylut::generator

@@ -93,6 +93,7 @@ struct BakeCommand {
   std::size_t verify = 2000;                        // --verify N: geometries checked (0: none)
   std::uint64_t verify_seed = 20261218;             // --verify-seed
   std::optional<double> max_error_pct;              // --max-error PCT: exit 4 above this p99
+  std::optional<double> error_budget_pct;           // --error-budget PCT: the smallest sizes meeting it
 };
 // The bake's verification exceeded --max-error: nothing was written (exit kExitAccuracy).
 class AccuracyError : public std::runtime_error {
