@@ -15,5 +15,6 @@
 #include "skylut_tables.glsl"
 #include "skylut_sky.glsl"
 #include "skylut_raymarch.glsl"
+#include "skylut_skyview.glsl"
 
 #endif  // SKYLUT_GLSL

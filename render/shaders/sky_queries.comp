@@ -4,6 +4,8 @@
 //   default                  the tables, hardware filtering
 //   SKYLUT_MANUAL_FILTERING  the tables, texelFetch + mix
 //   SKYLUT_QUERY_RAYMARCH    the ray-march, job.y view steps x job.z light steps
+//   SKYLUT_QUERY_SKYVIEW     the sky-view texture (skyview_build.comp) of the queries' one camera
+//                            altitude and sun; sky rays only
 layout(local_size_x = 64) in;
 
 layout(std140, binding = 0) uniform SkylutBlock { SkylutParams skylut_params; };
@@ -19,6 +21,10 @@ layout(std430, binding = 5) readonly buffer SkylutQueries { vec4 queries[]; };
 // Four vec4 per query: (transmittance, hits_ground), (radiance, 0), (rayleigh, 0), (mie, 0)
 // with phase and irradiance applied (0 for the ray-march); one (radiance) with flag 2.
 layout(std430, binding = 6) writeonly buffer SkylutResults { vec4 results[]; };
+#ifdef SKYLUT_QUERY_SKYVIEW
+layout(binding = 7) uniform sampler2D skyview_texture;
+layout(std140, binding = 8) uniform SkylutSkyViewBlock { SkylutSkyView skylut_skyview; };
+#endif
 
 void main()
 {
@@ -35,8 +41,16 @@ void main()
     vec3 mie = vec3(0.0);
     vec3 radiance;
     bool ground = false;
-#ifdef SKYLUT_QUERY_RAYMARCH
+#if defined(SKYLUT_QUERY_RAYMARCH)
     radiance = skylut_raymarch_radiance(skylut_params, h, mu, mu_s, nu, distance_m, job.y, job.z, transmittance);
+#elif defined(SKYLUT_QUERY_SKYVIEW)
+    // The frame's camera altitude and sun are skylut_skyview's (the host checks that every query
+    // has them); the sun disc is added analytically here, so the generic one below is skipped.
+    transmittance = vec3(0.0);
+    radiance = (job.w & 1) != 0
+                   ? skylut_skyview_radiance_with_sun(skylut_params, skylut_skyview, skyview_texture,
+                                                      transmittance_texture, mu, nu)
+                   : skylut_skyview_radiance(skylut_params, skylut_skyview, skyview_texture, mu, nu);
 #else
     if (distance_m < 1e29) {
         radiance = skylut_radiance_to_point(skylut_params, transmittance_texture, rayleigh_texture,
@@ -58,8 +72,10 @@ void main()
         }
     }
 #endif
+#ifndef SKYLUT_QUERY_SKYVIEW
     if ((job.w & 1) != 0 && distance_m >= 1e29 && !skylut_view_hits_ground(skylut_params, h, mu))
         radiance += skylut_sun_disc_radiance_through(skylut_params, nu, transmittance);
+#endif
     if ((job.w & 2) != 0) {
         results[i] = vec4(radiance, 1.0);
         return;

@@ -51,6 +51,7 @@ const char* to_string(Method method) {
     case Method::lut: return "lut";
     case Method::lut_manual: return "lut-manual";
     case Method::raymarch: return "raymarch";
+    case Method::skyview: return "skyview";
   }
   return "?";
 }
@@ -68,6 +69,7 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method) {
   std::vector<std::string> defines;
   if (method == Method::lut_manual) defines.push_back("SKYLUT_MANUAL_FILTERING");
   if (method == Method::raymarch) defines.push_back("SKYLUT_QUERY_RAYMARCH");
+  if (method == Method::skyview) defines.push_back("SKYLUT_QUERY_SKYVIEW");
   // The switches the tables allow (a scene profile's: fixed axes, a component left out).
   if (method != Method::raymarch)
     defines.insert(defines.end(), tables_.glsl_defines.begin(), tables_.glsl_defines.end());
@@ -76,6 +78,37 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method) {
                              embedded("sky_queries.comp");
   return programs_[method] = vulkan::compile_compute_shader(
              source, std::string("sky_queries.comp (") + to_string(method) + ")", {}, defines);
+}
+
+const std::vector<std::uint32_t>& GpuSky::skyview_build_program() {
+  if (skyview_build_program_.empty()) {
+    const std::string source = "#version 450\n" + embedded("skylut_glsl450.glsl") + "\n" +
+                               embedded("skyview_build.comp");
+    skyview_build_program_ =
+        vulkan::compile_compute_shader(source, "skyview_build.comp", {}, tables_.glsl_defines);
+  }
+  return skyview_build_program_;
+}
+
+void GpuSky::build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int repetitions, QueryRun& run) {
+  const int columns = static_cast<int>(block.size_nu), rows = static_cast<int>(block.size_mu);
+  std::vector<vulkan::Buffer> buffers(3);
+  buffers[0] = {0, vulkan::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
+  buffers[1] = {8, vulkan::BufferKind::uniform, bytes_of(&block, 1), false};
+  buffers[2] = {6, vulkan::BufferKind::storage,
+                std::vector<std::byte>(static_cast<std::size_t>(2 * columns) * rows * 16), true};
+  run.build_timing = context_.run(skyview_build_program(), textures_, buffers,
+                                  static_cast<std::uint32_t>((columns + 7) / 8),
+                                  static_cast<std::uint32_t>((rows + 7) / 8), 1, std::max(repetitions, 1));
+  run.skyview_built = true;
+  vulkan::Texture t;
+  t.binding = 7;
+  t.width = static_cast<std::uint32_t>(2 * columns);
+  t.height = static_cast<std::uint32_t>(rows);
+  t.rgba.resize(static_cast<std::size_t>(2 * columns) * rows * 4);
+  std::memcpy(t.rgba.data(), buffers[2].data.data(), buffers[2].data.size());
+  skyview_texture_ = std::move(t);
+  skyview_block_ = block;
 }
 
 QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options) {
@@ -90,6 +123,28 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
   if (options.method == Method::raymarch)
     if (const std::string why = raymarch_steps_problem(options.view_steps, options.light_steps); !why.empty())
       throw std::invalid_argument("GpuSky: " + why);
+  QueryRun run;
+  std::vector<vulkan::Buffer> skyview_buffers;
+  if (options.method == Method::skyview) {
+    // One camera and one sun: the texture is theirs.
+    const SkyQuery& first = queries.front();
+    for (const SkyQuery& q : queries) {
+      if (q.altitude_m != first.altitude_m || q.mu_s != first.mu_s)
+        throw std::invalid_argument("GpuSky: method 'skyview' needs one camera altitude and one sun for all "
+                                    "queries (got altitudes " + std::to_string(first.altitude_m) + " and " +
+                                    std::to_string(q.altitude_m) + " m, sun cosines " +
+                                    std::to_string(first.mu_s) + " and " + std::to_string(q.mu_s) + ")");
+      if (q.distance_m < kWholeRay)
+        throw std::invalid_argument("GpuSky: method 'skyview' evaluates whole view rays only (got distance " +
+                                    std::to_string(q.distance_m) + " m)");
+    }
+    run.skyview_size = runtime_cpp::skyview_size(tables_.params, options.skyview_refinement);
+    const runtime_cpp::SkylutSkyViewBlock block =
+        runtime_cpp::make_skyview_block(run.skyview_size, first.altitude_m, first.mu_s);
+    if (options.rebuild_skyview || !skyview_texture_ || std::memcmp(&block, &skyview_block_, sizeof block) != 0)
+      build_skyview(block, options.repetitions, run);
+    skyview_buffers.push_back({8, vulkan::BufferKind::uniform, bytes_of(&skyview_block_, 1), false});
+  }
   const std::size_t n = queries.size();
   std::vector<float> packed(n * 8, 0.0f);
   for (std::size_t i = 0; i < n; ++i) {
@@ -105,9 +160,13 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
   buffers[1] = {4, vulkan::BufferKind::uniform, bytes_of(job, 4), false};
   buffers[2] = {5, vulkan::BufferKind::storage, bytes_of(packed.data(), packed.size()), false};
   buffers[3] = {6, vulkan::BufferKind::storage, std::vector<std::byte>(n * out_vec4 * 16), true};
-  QueryRun run;
+  std::vector<vulkan::Texture> textures = textures_;
+  if (options.method == Method::skyview) {
+    textures.push_back(*skyview_texture_);
+    buffers.insert(buffers.end(), skyview_buffers.begin(), skyview_buffers.end());
+  }
   const auto groups = static_cast<std::uint32_t>((n + 63) / 64);
-  run.timing = context_.run(program(options.method), textures_, buffers, groups, 1, 1,
+  run.timing = context_.run(program(options.method), textures, buffers, groups, 1, 1,
                             std::max(options.repetitions, 1));
   const auto* out = reinterpret_cast<const float*>(buffers[3].data.data());
   run.results.resize(n);

@@ -16,8 +16,9 @@ namespace {
 constexpr std::size_t kChunkQueries = std::size_t{1} << 20;
 
 struct Timing {
-  double gpu_ms = 0.0, wall_ms = 0.0;
+  double gpu_ms = 0.0, wall_ms = 0.0, build_gpu_ms = 0.0;
   bool has_gpu_time = true;
+  runtime_cpp::SkyViewSize skyview_size;
 };
 
 // Evaluates the rays chunk by chunk into `image` (RGBA, alpha 1 at each ray's pixel).
@@ -29,7 +30,12 @@ Timing evaluate_into(render::GpuSky& sky, const Camera& camera, const Sun& sun, 
     const std::size_t end = std::min(rays.size(), begin + kChunkQueries);
     chunk.clear();
     for (std::size_t i = begin; i < end; ++i) chunk.push_back(sky_query(camera, sun, rays[i]));
-    const render::QueryRun run = sky.evaluate(chunk, options);
+    // The sky-view texture is built once per frame: with the first chunk, reused by the others.
+    render::QueryOptions o = options;
+    o.rebuild_skyview = begin == 0;
+    const render::QueryRun run = sky.evaluate(chunk, o);
+    if (run.skyview_built) t.build_gpu_ms += run.build_timing.gpu_ms_median;
+    t.skyview_size = run.skyview_size;
     for (std::size_t i = begin; i < end; ++i) {
       const auto& l = run.results[i - begin].radiance;
       float* p = image.at(rays[i].x_px, rays[i].y_px);
@@ -56,6 +62,8 @@ RenderedSky render_sky(render::GpuSky& sky, const Camera& camera, const Sun& sun
   const Timing t = evaluate_into(sky, camera, sun, out.rays, o, out.image);
   out.gpu_ms = t.gpu_ms;
   out.wall_ms = t.wall_ms;
+  out.build_gpu_ms = t.build_gpu_ms;
+  out.skyview_size = t.skyview_size;
   out.has_gpu_time = t.has_gpu_time && !out.rays.empty();
   if (want_sky && o.sun_disc) {
     o.sun_disc = false;

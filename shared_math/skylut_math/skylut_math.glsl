@@ -19,6 +19,7 @@
 #include "density.glsl"
 #include "mapping.glsl"
 #include "camera_entry.glsl"
+#include "skyview_mapping.glsl"
 #include "lookup.glsl"
 #include "display.glsl"
 

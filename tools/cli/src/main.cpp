@@ -201,7 +201,11 @@ int main(int argc, char** argv) {
                          "circle, (0, 360] fisheye (default 180)");
   render_cmd->add_option("--sun-zenith", render.sun_zenith_deg, "Sun zenith angle, deg, [0, 180]")->required();
   render_cmd->add_option("--sun-azimuth", render.sun_azimuth_deg, "Sun azimuth, deg, [-360, 360] (default 0)");
-  render_cmd->add_option("--method", render.method, "lut (the tables) | raymarch (no tables)")->default_val("lut");
+  render_cmd->add_option("--method", render.method,
+                         "lut (the tables per pixel) | raymarch (no tables) | skyview (a per-frame sky-view "
+                         "texture built from the tables, sampled per pixel)")->default_val("lut");
+  render_cmd->add_option("--skyview-refinement", render.skyview_refinement,
+                         "skyview: table intervals per sky-view interval, 1..16 (default 2)");
   render_cmd->add_option("--filtering", render.filtering,
                          "lut: hardware (texture filtering, default) | manual (texelFetch + mix, exact weights)");
   render_cmd->add_option("--steps", render.steps, "raymarch: VIEWxLIGHT steps per ray (default 16x8)");

@@ -20,6 +20,7 @@
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut/runtime_cpp/skyview.hpp"
 #include "skylut/generator/generator.hpp"
 #include "skylut/render/gpu_sky.hpp"
 #include "skylut/render/image_output.hpp"
@@ -134,6 +135,8 @@ Plan plan_of(const RenderOptions& o) {
     throw InputError(e.what());
   }
 
+  if (o.skyview_refinement && o.method != "skyview")
+    throw InputError("--skyview-refinement applies to --method skyview only (given with --method " + o.method + ")");
   if (o.method == "lut") {
     if (o.steps) throw InputError("--steps applies to --method raymarch only (given with --method lut)");
     const std::string f = o.filtering.value_or("hardware");
@@ -146,8 +149,14 @@ Plan plan_of(const RenderOptions& o) {
     const auto [view, light] = parse_steps(o.steps.value_or("16x8"));
     p.gpu.view_steps = view;
     p.gpu.light_steps = light;
+  } else if (o.method == "skyview") {
+    if (o.steps) throw InputError("--steps applies to --method raymarch only (given with --method skyview)");
+    if (o.filtering) throw InputError("--filtering applies to --method lut only (given with --method skyview)");
+    p.gpu.method = render::Method::skyview;
+    p.gpu.skyview_refinement = o.skyview_refinement.value_or(render::kDefaultSkyViewRefinement);
+    require_in("--skyview-refinement", p.gpu.skyview_refinement, 1, runtime_cpp::kMaxSkyViewRefinement);
   } else {
-    throw InputError("--method = " + quoted(o.method) + "; allowed: lut, raymarch");
+    throw InputError("--method = " + quoted(o.method) + "; allowed: lut, raymarch, skyview");
   }
   p.gpu.sun_disc = !o.no_sun_disc;
   p.gpu.radiance_only = true;
@@ -288,7 +297,12 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   const double pixels = static_cast<double>(rendered.rays.size());
   {
     char line[256];
-    if (rendered.has_gpu_time)
+    if (rendered.has_gpu_time && p.gpu.method == render::Method::skyview)
+      std::snprintf(line, sizeof line,
+                    "skyview: %d x %d texture built in %.3f ms, %zu rays in %.3f ms of GPU time (%.1f ns per pixel)",
+                    rendered.skyview_size.width(), rendered.skyview_size.height(), rendered.build_gpu_ms,
+                    rendered.rays.size(), rendered.gpu_ms, rendered.gpu_ms * 1e6 / pixels);
+    else if (rendered.has_gpu_time)
       std::snprintf(line, sizeof line, "%s: %zu rays in %.3f ms of GPU time (%.1f ns per pixel)",
                     render::to_string(p.gpu.method), rendered.rays.size(), rendered.gpu_ms,
                     rendered.gpu_ms * 1e6 / pixels);
@@ -389,6 +403,11 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     j["view_steps"] = p.gpu.view_steps;
     j["light_steps"] = p.gpu.light_steps;
   }
+  if (p.gpu.method == render::Method::skyview) {
+    j["skyview_refinement"] = p.gpu.skyview_refinement;
+    j["skyview_width"] = rendered.skyview_size.width();
+    j["skyview_height"] = rendered.skyview_size.height();
+  }
   j["projection"] = render::to_string(p.camera.projection);
   j["width"] = p.camera.width_px;
   j["height"] = p.camera.height_px;
@@ -397,6 +416,8 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   if (rendered.has_gpu_time) {
     j["gpu_ms"] = rendered.gpu_ms;
     j["ns_per_pixel"] = rendered.gpu_ms * 1e6 / pixels;
+    // skyview: gpu_ms is the per-pixel pass; the frame costs the build on top.
+    if (p.gpu.method == render::Method::skyview) j["build_gpu_ms"] = rendered.build_gpu_ms;
   } else {
     j["gpu_ms"] = nullptr;
     j["ns_per_pixel"] = nullptr;

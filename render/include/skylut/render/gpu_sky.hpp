@@ -5,9 +5,11 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "skylut/runtime_cpp/engine_tables.hpp"
+#include "skylut/runtime_cpp/skyview.hpp"
 #include "skylut/vulkan/vulkan_compute.hpp"
 
 namespace skylut::render {
@@ -16,8 +18,10 @@ enum class Method {
   lut,         // the tables, hardware filtering (8-bit weights on real GPUs, exact on lavapipe)
   lut_manual,  // the tables, SKYLUT_MANUAL_FILTERING (texelFetch + mix: exact weights anywhere)
   raymarch,    // skylut_raymarch_radiance, view_steps x light_steps
+  skyview,     // the sky-view texture (skylut_skyview.glsl): one build per camera altitude and sun,
+               // then skylut_skyview_radiance per ray; sky rays of one camera and sun only
 };
-const char* to_string(Method method);  // "lut", "lut-manual", "raymarch"
+const char* to_string(Method method);  // "lut", "lut-manual", "raymarch", "skyview"
 
 // A distance this large means the whole view ray (sky); smaller: aerial perspective.
 inline constexpr float kWholeRay = 1e30f;
@@ -37,17 +41,30 @@ struct SkyResult {
   bool hits_ground = false;              // sky rays with the tables only
 };
 
+// The sky-view size runtime_cpp::skyview_size(params, 2) gives: each of the table's intervals
+// cut in two (accuracy and cost of 1, 2, 4: docs/benchmarks.md "Whole frames").
+inline constexpr int kDefaultSkyViewRefinement = 2;
+
 struct QueryOptions {
   Method method = Method::lut;
   int view_steps = 16, light_steps = 8;  // ray-march only (Smutny 2021's 16 x 8)
   bool sun_disc = false;                 // add skylut_sun_disc_radiance to sky rays
   bool radiance_only = false;            // write only the radiance (what a renderer needs)
   int repetitions = 1;                   // timed dispatches (GPU cost benchmarks)
+  int skyview_refinement = kDefaultSkyViewRefinement;  // skyview only: runtime_cpp::skyview_size
+  // skyview only: build the texture even if the one held is for this camera and sun (each
+  // frame of a benchmark pays for its build); timed over `repetitions` like the per-ray pass.
+  bool rebuild_skyview = false;
 };
 
 struct QueryRun {
   std::vector<SkyResult> results;
   vulkan::DispatchResult timing;  // of the evaluation shader alone
+  // skyview: the build of the sky-view texture (skyview_build.comp), when this run built it
+  // (the first run for a camera altitude, sun and size; later runs reuse it: built false).
+  bool skyview_built = false;
+  vulkan::DispatchResult build_timing;
+  runtime_cpp::SkyViewSize skyview_size;
 };
 
 class GpuSky {
@@ -63,7 +80,13 @@ class GpuSky {
 
  private:
   const std::vector<std::uint32_t>& program(Method method);
+  const std::vector<std::uint32_t>& skyview_build_program();
+  // Builds the sky-view texture for `block` unless the one held is for the same block.
+  void build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int repetitions, QueryRun& run);
   vulkan::ComputeContext& context_;
+  std::optional<vulkan::Texture> skyview_texture_;  // binding 7, for skyview_block_
+  runtime_cpp::SkylutSkyViewBlock skyview_block_{};
+  std::vector<std::uint32_t> skyview_build_program_;
   runtime_cpp::EngineTables tables_;
   std::vector<vulkan::Texture> textures_;
   std::map<Method, std::vector<std::uint32_t>> programs_;

@@ -30,6 +30,10 @@ struct RenderedSky {
   double gpu_ms = 0.0;
   bool has_gpu_time = false;
   double wall_ms = 0.0;  // host wall time of the dispatches (submit to fence)
+  // Method::skyview: the GPU time of the frame's sky-view build (median over the repetitions;
+  // gpu_ms is then the per-pixel pass alone) and the texture's size; 0 for other methods.
+  double build_gpu_ms = 0.0;
+  runtime_cpp::SkyViewSize skyview_size;
 };
 
 // Evaluates every pixel's ray: radiance_only is forced on; with want_sky and options.sun_disc

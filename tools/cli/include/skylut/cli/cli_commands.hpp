@@ -127,7 +127,8 @@ struct RenderOptions {
   std::optional<double> fov_deg;             // default: 90 perspective, 180 fisheye
   std::optional<double> sun_zenith_deg;      // --sun-zenith
   double sun_azimuth_deg = 0.0;              // --sun-azimuth
-  std::string method = "lut";                // --method lut | raymarch
+  std::string method = "lut";                // --method lut | raymarch | skyview
+  std::optional<int> skyview_refinement;     // --skyview-refinement N (skyview only; 2)
   std::optional<std::string> filtering;      // --filtering hardware | manual (lut only)
   std::optional<std::string> steps;          // --steps VIEWxLIGHT (raymarch only; 16x8)
   double exposure_ev = 0.0;                  // --exposure, EV (PNG only)
