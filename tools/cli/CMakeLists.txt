@@ -8,6 +8,7 @@ add_library(skylut_cli
   src/accuracy_command.cpp
   src/render_command.cpp
   src/bench_command.cpp
+  src/frames_bench_command.cpp
   src/did_you_mean.cpp
   src/progress_reporter.cpp
   src/bake_progress.cpp)

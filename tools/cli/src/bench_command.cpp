@@ -9,6 +9,7 @@
 
 #include "skylut/bench/bench_suite.hpp"
 #include "skylut/bench/profile_bench.hpp"
+#include "frames_bench_command.hpp"
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
 #include "skylut/render/image_output.hpp"
@@ -140,6 +141,10 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   require_in("--bake-runs", bake_runs, 1, kMaxBakeRuns);
   require_in("--tolerance", o.tolerance, kMinTolerance, kMaxTolerance);
   if (o.out_dir.empty()) throw InputError("--out DIR is required (where results.json, results.csv and the plots go)");
+  if (o.frames) {
+    run_frames_bench(o, atmosphere, out, err);
+    return;
+  }
   if (o.profiles) {
     run_profiles_bench(o, atmosphere, repetitions, bake_runs, out, err);
     return;

@@ -256,6 +256,11 @@ int main(int argc, char** argv) {
                       "The scene-profile benchmark instead of the sweep: each built-in profile's bake time, bytes, "
                       "GPU cost and error inside its domain against the full tables (DIR/profiles.json, "
                       "profiles.csv; --docs rewrites the section between <!-- skylut bench profiles begin/end -->)");
+  bench_cmd->add_flag("--frames", bench.frames,
+                      "The whole-frame benchmark instead of the sweep: the sky pass of 1280x720 and 1920x1080 frames "
+                      "(noon, sunset, 10 km, space) with the sky-view texture, the per-pixel tables and the 16x8 "
+                      "ray-march, GPU-timed, errors against the reference (writes frames.json, frames_run.json, "
+                      "frames.md; --quick: one 320x180 size, two views)");
 
 #ifdef SKYLUT_HAVE_VIEWER
   skylut::viewer::ViewerOptions view;

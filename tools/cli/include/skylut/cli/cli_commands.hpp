@@ -163,6 +163,7 @@ struct BenchOptions {
   bool json = false;                    // --json: the summary on stdout
   bool quiet = false;                   // --quiet: no progress on stderr
   bool profiles = false;                // --profiles: the scene-profile benchmark instead
+  bool frames = false;                  // --frames: the whole-frame benchmark instead (frames.json)
 };
 void run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 
