@@ -194,6 +194,36 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake")
 
+# The sky-view stages (runtime_glsl/skylut_skyview.glsl) against the per-pixel tables and the
+# reference (labels "vulkan;opencl"; skip without either device).
+add_executable(skylut_skyview_vulkan_tests test_skyview_vulkan.cpp)
+target_link_libraries(skylut_skyview_vulkan_tests PRIVATE skylut_render skylut_generator skylut_reference
+  skylut_accuracy skylut_runtime_cpp skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_skyview_vulkan_tests PROPERTIES
+  TEST_LIST skylut_skyview_vulkan_tests_TESTS ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_skyview_vulkan_tests_labels.cmake"
+  "if(skylut_skyview_vulkan_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_skyview_vulkan_tests_TESTS} PROPERTIES LABELS \"vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_skyview_vulkan_tests_labels.cmake")
+
+# `skylut render --method skyview` and `skylut bench --frames --quick` as users run them
+# (test_cli_skyview.cpp): labels "cli;vulkan;opencl"; the tests skip without a device.
+add_executable(skylut_cli_skyview_tests test_cli_skyview.cpp)
+target_link_libraries(skylut_cli_skyview_tests PRIVATE skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_skyview_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_skyview_tests skylut)
+gtest_discover_tests(skylut_cli_skyview_tests PROPERTIES
+  TEST_LIST skylut_cli_skyview_tests_TESTS ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_skyview_tests_labels.cmake"
+  "if(skylut_cli_skyview_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_skyview_tests_TESTS} PROPERTIES LABELS \"cli;vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_skyview_tests_labels.cmake")
+
 # The built-in scene profiles baked, validated, sampled on the CPU and on Vulkan (labels
 # "opencl;vulkan"; each part skips without its device).
 add_executable(skylut_profile_bake_tests test_profiles_bake.cpp)
