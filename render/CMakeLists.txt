@@ -5,7 +5,8 @@ set(_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_render_shaders.cpp)
 skylut_embed_files(OUT ${_gen} HEADER render_shaders.hpp NAMESPACE skylut::render::detail
                    FUNCTION embedded_render_shaders KEY name
                    FILES ${SKYLUT_GLSL_FLAT_450} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky_queries.comp
-                         ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skyview_build.comp)
+                         ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skyview_build.comp
+                         ${CMAKE_CURRENT_SOURCE_DIR}/shaders/aerial_build.comp)
 # zlib for the PNG encoder (image_output.cpp); OpenEXR is the project's EXR library.
 find_package(ZLIB REQUIRED)
 

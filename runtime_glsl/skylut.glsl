@@ -16,5 +16,6 @@
 #include "skylut_sky.glsl"
 #include "skylut_raymarch.glsl"
 #include "skylut_skyview.glsl"
+#include "skylut_aerial.glsl"
 
 #endif  // SKYLUT_GLSL

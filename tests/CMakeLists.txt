@@ -208,6 +208,21 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_skyview_vulkan_tests_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_skyview_vulkan_tests_labels.cmake")
 
+# The aerial-perspective volume (runtime_glsl/skylut_aerial.glsl) against the reference and the
+# tables' aerial perspective; its mapping pairs on the CPU (labels "vulkan;opencl"; the device
+# tests skip without either device).
+add_executable(skylut_aerial_vulkan_tests test_aerial_vulkan.cpp)
+target_link_libraries(skylut_aerial_vulkan_tests PRIVATE skylut_render skylut_generator skylut_reference
+  skylut_accuracy skylut_runtime_cpp skylut_shared_math skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_aerial_vulkan_tests PROPERTIES
+  TEST_LIST skylut_aerial_vulkan_tests_TESTS ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_aerial_vulkan_tests_labels.cmake"
+  "if(skylut_aerial_vulkan_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_aerial_vulkan_tests_TESTS} PROPERTIES LABELS \"vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_aerial_vulkan_tests_labels.cmake")
+
 # `skylut render --method skyview` and `skylut bench --frames --quick` as users run them
 # (test_cli_skyview.cpp): labels "cli;vulkan;opencl"; the tests skip without a device.
 add_executable(skylut_cli_skyview_tests test_cli_skyview.cpp)

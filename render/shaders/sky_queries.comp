@@ -6,6 +6,8 @@
 //   SKYLUT_QUERY_RAYMARCH    the ray-march, job.y view steps x job.z light steps
 //   SKYLUT_QUERY_SKYVIEW     the sky-view texture (skyview_build.comp) of the queries' one camera
 //                            altitude and sun; sky rays only
+//   SKYLUT_QUERY_AERIAL      the aerial-perspective volume (aerial_build.comp) of the queries' one
+//                            camera altitude and sun; points at a distance only
 layout(local_size_x = 64) in;
 
 layout(std140, binding = 0) uniform SkylutBlock { SkylutParams skylut_params; };
@@ -24,6 +26,10 @@ layout(std430, binding = 6) writeonly buffer SkylutResults { vec4 results[]; };
 #ifdef SKYLUT_QUERY_SKYVIEW
 layout(binding = 7) uniform sampler2D skyview_texture;
 layout(std140, binding = 8) uniform SkylutSkyViewBlock { SkylutSkyView skylut_skyview; };
+#endif
+#ifdef SKYLUT_QUERY_AERIAL
+layout(binding = 9) uniform sampler3D aerial_texture;
+layout(std140, binding = 10) uniform SkylutAerialBlock { SkylutAerialVolume skylut_aerial; };
 #endif
 
 void main()
@@ -51,6 +57,11 @@ void main()
                    ? skylut_skyview_radiance_with_sun(skylut_params, skylut_skyview, skyview_texture,
                                                       transmittance_texture, mu, nu)
                    : skylut_skyview_radiance(skylut_params, skylut_skyview, skyview_texture, mu, nu);
+#elif defined(SKYLUT_QUERY_AERIAL)
+    // The frame's camera altitude and sun are skylut_aerial's (the host checks that every query
+    // has them and a distance).
+    radiance = skylut_aerial_radiance(skylut_params, skylut_aerial, aerial_texture, mu, nu, distance_m,
+                                      transmittance);
 #else
     if (distance_m < 1e29) {
         radiance = skylut_radiance_to_point(skylut_params, transmittance_texture, rayleigh_texture,

@@ -52,6 +52,7 @@ const char* to_string(Method method) {
     case Method::lut_manual: return "lut-manual";
     case Method::raymarch: return "raymarch";
     case Method::skyview: return "skyview";
+    case Method::aerial: return "aerial";
   }
   return "?";
 }
@@ -70,6 +71,7 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method) {
   if (method == Method::lut_manual) defines.push_back("SKYLUT_MANUAL_FILTERING");
   if (method == Method::raymarch) defines.push_back("SKYLUT_QUERY_RAYMARCH");
   if (method == Method::skyview) defines.push_back("SKYLUT_QUERY_SKYVIEW");
+  if (method == Method::aerial) defines.push_back("SKYLUT_QUERY_AERIAL");
   // The switches the tables allow (a scene profile's: fixed axes, a component left out).
   if (method != Method::raymarch)
     defines.insert(defines.end(), tables_.glsl_defines.begin(), tables_.glsl_defines.end());
@@ -111,6 +113,44 @@ void GpuSky::build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int rep
   skyview_block_ = block;
 }
 
+void GpuSky::set_aerial_shape(const runtime_cpp::AerialVolumeShape& shape) {
+  runtime_cpp::validate(shape);
+  aerial_shape_ = shape;
+}
+
+const std::vector<std::uint32_t>& GpuSky::aerial_build_program() {
+  if (aerial_build_program_.empty()) {
+    const std::string source = "#version 450\n" + embedded("skylut_glsl450.glsl") + "\n" +
+                               embedded("aerial_build.comp");
+    aerial_build_program_ = vulkan::compile_compute_shader(source, "aerial_build.comp", {}, tables_.glsl_defines);
+  }
+  return aerial_build_program_;
+}
+
+void GpuSky::build_aerial(const runtime_cpp::SkylutAerialBlock& block, int repetitions, QueryRun& run) {
+  const int columns = static_cast<int>(block.size_nu), rows = static_cast<int>(block.size_mu),
+            slices = static_cast<int>(block.slices);
+  const std::size_t texels = static_cast<std::size_t>(3 * columns) * rows * slices;
+  std::vector<vulkan::Buffer> buffers(3);
+  buffers[0] = {0, vulkan::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
+  buffers[1] = {10, vulkan::BufferKind::uniform, bytes_of(&block, 1), false};
+  buffers[2] = {6, vulkan::BufferKind::storage, std::vector<std::byte>(texels * 16), true};
+  run.aerial_build_timing = context_.run(aerial_build_program(), textures_, buffers,
+                                         static_cast<std::uint32_t>((columns + 7) / 8),
+                                         static_cast<std::uint32_t>((rows + 7) / 8), 1, std::max(repetitions, 1));
+  run.aerial_built = true;
+  vulkan::Texture t;
+  t.binding = 9;
+  t.is_3d = true;
+  t.width = static_cast<std::uint32_t>(3 * columns);
+  t.height = static_cast<std::uint32_t>(rows);
+  t.depth = static_cast<std::uint32_t>(slices);
+  t.rgba.resize(texels * 4);
+  std::memcpy(t.rgba.data(), buffers[2].data.data(), buffers[2].data.size());
+  aerial_texture_ = std::move(t);
+  aerial_block_ = block;
+}
+
 QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options) {
   if (queries.empty()) return {};
   const bool needs_tables = options.method != Method::raymarch;
@@ -124,7 +164,7 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
     if (const std::string why = raymarch_steps_problem(options.view_steps, options.light_steps); !why.empty())
       throw std::invalid_argument("GpuSky: " + why);
   QueryRun run;
-  std::vector<vulkan::Buffer> skyview_buffers;
+  std::vector<vulkan::Buffer> frame_buffers;
   if (options.method == Method::skyview) {
     // One camera and one sun: the texture is theirs.
     const SkyQuery& first = queries.front();
@@ -143,7 +183,30 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
         runtime_cpp::make_skyview_block(run.skyview_size, first.altitude_m, first.mu_s);
     if (options.rebuild_skyview || !skyview_texture_ || std::memcmp(&block, &skyview_block_, sizeof block) != 0)
       build_skyview(block, options.repetitions, run);
-    skyview_buffers.push_back({8, vulkan::BufferKind::uniform, bytes_of(&skyview_block_, 1), false});
+    frame_buffers.push_back({8, vulkan::BufferKind::uniform, bytes_of(&skyview_block_, 1), false});
+  }
+  if (options.method == Method::aerial) {
+    // One camera inside the atmosphere and one sun: the volume is theirs.
+    const SkyQuery& first = queries.front();
+    for (const SkyQuery& q : queries) {
+      if (q.altitude_m != first.altitude_m || q.mu_s != first.mu_s)
+        throw std::invalid_argument("GpuSky: method 'aerial' needs one camera altitude and one sun for all "
+                                    "queries (got altitudes " + std::to_string(first.altitude_m) + " and " +
+                                    std::to_string(q.altitude_m) + " m, sun cosines " +
+                                    std::to_string(first.mu_s) + " and " + std::to_string(q.mu_s) + ")");
+      if (!(q.distance_m < kWholeRay))
+        throw std::invalid_argument("GpuSky: method 'aerial' evaluates points at a distance only (got the "
+                                    "whole view ray)");
+    }
+    if (!(first.altitude_m >= 0.0f && first.altitude_m <= tables_.params.thickness_m))
+      throw std::invalid_argument("GpuSky: method 'aerial' needs a camera inside the atmosphere (altitude " +
+                                  std::to_string(first.altitude_m) + " m; allowed: 0.." +
+                                  std::to_string(tables_.params.thickness_m) + " m)");
+    const runtime_cpp::SkylutAerialBlock block =
+        runtime_cpp::make_aerial_block(aerial_shape_, first.altitude_m, first.mu_s);
+    if (!aerial_texture_ || std::memcmp(&block, &aerial_block_, sizeof block) != 0)
+      build_aerial(block, options.repetitions, run);
+    frame_buffers.push_back({10, vulkan::BufferKind::uniform, bytes_of(&aerial_block_, 1), false});
   }
   const std::size_t n = queries.size();
   std::vector<float> packed(n * 8, 0.0f);
@@ -161,10 +224,9 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
   buffers[2] = {5, vulkan::BufferKind::storage, bytes_of(packed.data(), packed.size()), false};
   buffers[3] = {6, vulkan::BufferKind::storage, std::vector<std::byte>(n * out_vec4 * 16), true};
   std::vector<vulkan::Texture> textures = textures_;
-  if (options.method == Method::skyview) {
-    textures.push_back(*skyview_texture_);
-    buffers.insert(buffers.end(), skyview_buffers.begin(), skyview_buffers.end());
-  }
+  if (options.method == Method::skyview) textures.push_back(*skyview_texture_);
+  if (options.method == Method::aerial) textures.push_back(*aerial_texture_);
+  buffers.insert(buffers.end(), frame_buffers.begin(), frame_buffers.end());
   const auto groups = static_cast<std::uint32_t>((n + 63) / 64);
   run.timing = context_.run(program(options.method), textures, buffers, groups, 1, 1,
                             std::max(options.repetitions, 1));

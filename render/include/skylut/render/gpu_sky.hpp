@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "skylut/runtime_cpp/aerial.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
 #include "skylut/runtime_cpp/skyview.hpp"
 #include "skylut/vulkan/vulkan_compute.hpp"
@@ -20,8 +21,11 @@ enum class Method {
   raymarch,    // skylut_raymarch_radiance, view_steps x light_steps
   skyview,     // the sky-view texture (skylut_skyview.glsl): one build per camera altitude and sun,
                // then skylut_skyview_radiance per ray; sky rays of one camera and sun only
+  aerial,      // the aerial-perspective volume (skylut_aerial.glsl): one build per camera
+               // altitude and sun, then skylut_aerial_radiance per point; points at a distance
+               // from one camera inside the atmosphere and one sun only
 };
-const char* to_string(Method method);  // "lut", "lut-manual", "raymarch", "skyview"
+const char* to_string(Method method);  // "lut", "lut-manual", "raymarch", "skyview", "aerial"
 
 // A distance this large means the whole view ray (sky); smaller: aerial perspective.
 inline constexpr float kWholeRay = 1e30f;
@@ -65,6 +69,10 @@ struct QueryRun {
   bool skyview_built = false;
   vulkan::DispatchResult build_timing;
   runtime_cpp::SkyViewSize skyview_size;
+  // aerial: the build of the aerial-perspective volume (aerial_build.comp), when this run built
+  // it (as for the sky-view: later runs for the same block reuse it).
+  bool aerial_built = false;
+  vulkan::DispatchResult aerial_build_timing;
 };
 
 class GpuSky {
@@ -75,6 +83,11 @@ class GpuSky {
 
   QueryRun evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options);
 
+  // The aerial-perspective volume's shape for Method::aerial (validated here; default
+  // runtime_cpp::AerialVolumeShape{}); the next aerial run builds the volume in it.
+  void set_aerial_shape(const runtime_cpp::AerialVolumeShape& shape);
+  const runtime_cpp::AerialVolumeShape& aerial_shape() const { return aerial_shape_; }
+
   const runtime_cpp::EngineTables& tables() const { return tables_; }
   vulkan::ComputeContext& context() { return context_; }
 
@@ -83,6 +96,13 @@ class GpuSky {
   const std::vector<std::uint32_t>& skyview_build_program();
   // Builds the sky-view texture for `block` unless the one held is for the same block.
   void build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int repetitions, QueryRun& run);
+  const std::vector<std::uint32_t>& aerial_build_program();
+  // Builds the aerial-perspective volume for `block` unless the one held is for the same block.
+  void build_aerial(const runtime_cpp::SkylutAerialBlock& block, int repetitions, QueryRun& run);
+  runtime_cpp::AerialVolumeShape aerial_shape_;
+  std::optional<vulkan::Texture> aerial_texture_;  // binding 9, for aerial_block_
+  runtime_cpp::SkylutAerialBlock aerial_block_{};
+  std::vector<std::uint32_t> aerial_build_program_;
   vulkan::ComputeContext& context_;
   std::optional<vulkan::Texture> skyview_texture_;  // binding 7, for skyview_block_
   runtime_cpp::SkylutSkyViewBlock skyview_block_{};
