@@ -308,6 +308,7 @@ TEST(ViewerParams, ViewParametersModesAndProfiles) {
   EXPECT_EQ(sv::render_mode_index("lut"), 0);
   EXPECT_EQ(sv::render_mode_index("raymarch"), 1);
   EXPECT_EQ(sv::render_mode_index("error"), 2);
+  EXPECT_EQ(sv::render_mode_index("skyview"), 3);
   EXPECT_FALSE(sv::render_mode_index("fast").has_value());
   // The built-in scene profiles that bake a sky: all but transmittance-only, "full" first.
   const auto profiles = sv::scene_profile_names();

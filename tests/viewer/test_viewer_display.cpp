@@ -322,6 +322,25 @@ TEST_F(ViewerDisplay, RaymarchAndErrorViews) {
   EXPECT_GT(mean_abs_difference(lut, err), 20.0);
 }
 
+// Mode "skyview": the same tables through the per-frame sky-view texture. Inside the
+// atmosphere its bilinear lookup reproduces the tables' to float rounding (max 4e-6 relative,
+// tests/test_skyview_vulkan.cpp), far below one level of 255 after the tone curve; the ground
+// and the sun disc come from the same transmittance lookups. Bound 0.5 (of 255) on the mean:
+// a wrong texel layout or a missing build pass is tens. The build's time is reported apart.
+TEST_F(ViewerDisplay, SkyViewModeMatchesTheTables) {
+  REQUIRE_DISPLAY(x);
+  write("s.json", R"({"events":[
+      {"frame":0,"set":"camera.pitch_deg","value":20},
+      {"frame":0,"action":"screenshot","path":"lut.png"},
+      {"frame":1,"set":"view.mode","value":3},
+      {"frame":2,"action":"screenshot","path":"skyview.png"}]})");
+  const ViewRun r = view("--sun-elevation 30 --frames 3 --script s.json" + kSmall, x.display());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  REQUIRE_BAKES(r);
+  EXPECT_LT(mean_abs_difference(read_png(dir_ / "lut.png"), read_png(dir_ / "skyview.png")), 0.5);
+  EXPECT_NE(r.output.find("median sky-view build"), std::string::npos) << r.output;
+}
+
 TEST_F(ViewerDisplay, SavesTheAtmosphereAndBakesADirectory) {
   REQUIRE_DISPLAY(x);
   write("s.json", R"({"events":[
@@ -352,7 +371,7 @@ TEST_F(ViewerDisplay, NoDisplayIsReportedNotCrashed) {
 TEST_F(ViewerDisplay, BadInputExitsTwoNamingTheProblem) {
   ViewRun r = view("--mode fast", "");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--mode = 'fast' is not one of lut, raymarch, error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--mode = 'fast' is not one of lut, raymarch, error, skyview"), std::string::npos) << r.output;
   write("bad.json", R"({"events":[{"frame":0,"set":"rayleigh.colour","value":1}]})");
   r = view("--script bad.json", "");
   EXPECT_EQ(r.exit_code, 2);

@@ -35,7 +35,8 @@ skylut_embed_files(OUT ${_gen} HEADER viewer_shaders.hpp NAMESPACE skylut::viewe
                    FUNCTION embedded_viewer_shaders KEY name
                    FILES ${SKYLUT_GLSL_DIR}/skylut_glsl330.glsl
                          ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky_view.vert
-                         ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky_view.frag)
+                         ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky_view.frag
+                         ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skyview_build.frag)
 
 # The display-free parts (parameters, script, camera): unit-tested without X.
 add_library(skylut_viewer_core src/params.cpp src/script.cpp src/camera.cpp src/options.cpp)
@@ -43,7 +44,7 @@ target_include_directories(skylut_viewer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(skylut_viewer_core PUBLIC skylut_atmosphere
   PRIVATE skylut_runtime_cpp nlohmann_json::nlohmann_json skylut_compile_options)  # scene profiles
 
-add_library(skylut_viewer src/viewer_app.cpp src/bake_worker.cpp ${_gen})
+add_library(skylut_viewer src/viewer_app.cpp src/bake_worker.cpp src/skyview_pass.cpp ${_gen})
 add_dependencies(skylut_viewer skylut_glsl)
 target_include_directories(skylut_viewer PRIVATE src ${CMAKE_CURRENT_BINARY_DIR})
 # ImGui's headers are third-party code: SYSTEM, so the project's warnings do not apply there.

@@ -2,7 +2,8 @@
 // the view ray from the camera frame, the sky by table sampling or by the runtime's ray-march,
 // a lit ground where the ray hits it, the sun disc, the PNG tone curve of `skylut render`
 // (1 - exp(-x), then sRGB). Mode 2 draws the tables' relative difference to the ray-march in
-// false colour (Turbo, log scale 1e-4 .. 1e-1, as `skylut render --compare`).
+// false colour (Turbo, log scale 1e-4 .. 1e-1, as `skylut render --compare`). Mode 3 samples the
+// frame's sky-view texture (built just before by skyview_build.frag) instead of the tables.
 
 // The tables' parameters (the atmosphere they were baked with) and the current atmosphere's
 // (the ray-march): they differ while a re-bake is in flight.
@@ -11,6 +12,8 @@ layout(std140) uniform SkylutMarchBlock { SkylutParams skylut_march_params; };
 uniform sampler2D transmittance_texture;
 uniform sampler3D rayleigh_texture;
 uniform sampler3D mie_texture;
+uniform sampler2D skyview_texture;  // mode 3: the frame's sky-view texture
+uniform SkylutSkyView skyview;      // its size, the camera altitude and the sun of this frame
 
 uniform vec3 camera_forward;
 uniform vec3 camera_right;
@@ -19,7 +22,7 @@ uniform vec2 tan_half_fov;       // x, y
 uniform float camera_altitude_m;
 uniform vec3 local_up;           // zenith at the camera (world frame)
 uniform vec3 sun_dir;
-uniform int mode;                // 0 tables, 1 ray-march, 2 error view
+uniform int mode;                // 0 tables, 1 ray-march, 2 error view, 3 sky-view
 uniform int have_tables;         // 0 until the first bake arrives: ray-march instead
 uniform int view_steps;
 uniform int light_steps;
@@ -74,6 +77,13 @@ void main()
         radiance = skylut_sky_radiance(skylut_params, transmittance_texture, rayleigh_texture, mie_texture,
                                        camera_altitude_m, local_up, v, sun_dir, transmittance);
         radiance += skylut_sun_disc_radiance(skylut_params, transmittance_texture, camera_altitude_m, local_up, v, sun_dir);
+        radiance += viewer_ground(skylut_params, v, transmittance, true);
+    } else if (m == 3) {
+        // Sky and sun disc from the sky-view texture; the ground still needs the view ray's
+        // transmittance, from the transmittance table.
+        radiance = skylut_skyview_radiance_with_sun(skylut_params, skyview, skyview_texture, transmittance_texture,
+                                                    local_up, v, sun_dir);
+        transmittance = skylut_transmittance(skylut_params, transmittance_texture, camera_altitude_m, dot(v, local_up));
         radiance += viewer_ground(skylut_params, v, transmittance, true);
     } else {
         radiance = skylut_raymarch_radiance(skylut_march_params, camera_altitude_m, local_up, v, sun_dir, 1e30,

@@ -50,7 +50,7 @@ void validate_viewer_options(const ViewerOptions& o) {
       throw ViewerInputError(std::string("--profile: ") + e.what());
     }
   }
-  if (!render_mode_index(o.mode)) throw ViewerInputError("--mode = '" + o.mode + "' is not one of lut, raymarch, error");
+  if (!render_mode_index(o.mode)) throw ViewerInputError("--mode = '" + o.mode + "' is not one of lut, raymarch, error, skyview");
   if (!o.screenshot.empty() && o.frames == 0)
     throw ViewerInputError("--screenshot needs --frames N (it is written after the last frame)");
   if (!o.screenshot.empty() && o.screenshot.extension() != ".png")

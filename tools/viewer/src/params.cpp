@@ -225,7 +225,7 @@ const std::vector<ViewParameter>& view_parameters() {
       {"camera.pitch_deg", "Camera view elevation, degrees", -90, 90},
       {"camera.speed_m_per_s", "WASD speed, m/s", 0.1, 1e7},
       {"camera.fov_deg", "Horizontal field of view, degrees", 5, 150},
-      {"view.mode", "0 tables, 1 ray-march, 2 error view (tables against the ray-march)", 0, 2},
+      {"view.mode", "0 tables, 1 ray-march, 2 error view (tables against the ray-march), 3 sky-view texture", 0, 3},
       {"raymarch.view_steps", "Ray-march steps along the view ray (Smutny 2021: 16)", 1, 512},
       {"raymarch.light_steps", "Ray-march steps towards the sun (Smutny 2021: 8)", 1, 256},
       {"ui.visible", "1 show the panels, 0 hide them", 0, 1},
@@ -240,7 +240,7 @@ const ViewParameter* find_view_parameter(std::string_view id) {
 }
 
 const std::vector<std::string>& render_mode_names() {
-  static const std::vector<std::string> names = {"lut", "raymarch", "error"};
+  static const std::vector<std::string> names = {"lut", "raymarch", "error", "skyview"};
   return names;
 }
 

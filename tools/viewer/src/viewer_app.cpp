@@ -24,7 +24,9 @@
 #include <unistd.h>
 
 #include "bake_worker.hpp"
+#include "skyview_pass.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
+#include "skylut/render/gpu_sky.hpp"
 #include "skylut/render/raymarch_limits.hpp"
 #include "skylut/accuracy/median.hpp"
 #include "skylut/atmosphere/atmosphere.hpp"
@@ -180,6 +182,7 @@ SkyProgram build_sky_program(const std::string& defines) {
   glUniform1i(loc("transmittance_texture"), 0);
   glUniform1i(loc("rayleigh_texture"), 1);
   glUniform1i(loc("mie_texture"), 2);
+  glUniform1i(loc("skyview_texture"), 3);
   glUseProgram(0);
   return p;
 }
@@ -270,6 +273,7 @@ class App {
   void switch_profile(const scene_profiles::SceneProfile& profile);
   void upload_params();
   void match_program_to_tables();
+  void build_skyview_program(const std::string& defines);
   void save_atmosphere(const std::filesystem::path& path);
   void bake_directory(const std::filesystem::path& path);
 
@@ -288,6 +292,7 @@ class App {
   std::vector<std::string> warnings_;
 
   SkyProgram prog_;
+  SkyViewPass skyview_;              // mode "skyview": the per-frame sky-view texture
   std::string program_defines_;      // the switches prog_ was compiled with
   GpuTables gpu_;
   GLuint ubo_[2] = {0, 0};
@@ -321,8 +326,8 @@ class App {
   bool quit_ = false;
 
   // metrics
-  std::vector<double> frame_ms_, gpu_ms_;
-  double last_frame_ms_ = 0, last_gpu_ms_ = 0, last_bake_s_ = 0;
+  std::vector<double> frame_ms_, gpu_ms_, build_ms_;  // build: the sky-view pass (mode skyview)
+  double last_frame_ms_ = 0, last_gpu_ms_ = 0, last_build_ms_ = 0, last_bake_s_ = 0;
   int bakes_done_ = 0;
 
   Dialog save_path_, bake_path_;
@@ -453,6 +458,7 @@ int App::run() {
   } imgui_guard;
 
   prog_ = build_sky_program(program_defines_);
+  build_skyview_program(program_defines_);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(2, ubo_);
 
@@ -530,7 +536,9 @@ int App::run() {
   std::ostringstream summary;
   summary << frame << " frames at " << opt_.width << "x" << opt_.height << ", mode " << render_mode_names()[mode_]
           << ": median frame " << ms(accuracy::median(steady)) << " ms, median sky pass " << ms(accuracy::median(gpu_ms_))
-          << " ms (draw + glFinish), " << bakes_done_ << " bakes, last bake " << fmt(last_bake_s_) << " s";
+          << " ms (draw + glFinish)";
+  if (!build_ms_.empty()) summary << ", median sky-view build " << ms(accuracy::median(build_ms_)) << " ms";
+  summary << ", " << bakes_done_ << " bakes, last bake " << fmt(last_bake_s_) << " s";
   log_.info("exit: " + summary.str());
   std::cerr << "skylut view: " << summary.str() << '\n';
 
@@ -538,6 +546,7 @@ int App::run() {
   glDeleteVertexArrays(1, &vao_);
   if (gpu_.tex[0]) glDeleteTextures(3, gpu_.tex);
   glDeleteProgram(prog_.program);
+  skyview_.release();
   glfwDestroyWindow(window_);
   return kViewerExitOk;
 }
@@ -578,10 +587,21 @@ void App::match_program_to_tables() {
   const std::string defines = tables_.glsl_define_lines();
   if (defines == program_defines_) return;
   SkyProgram p = build_sky_program(defines);  // throws before the old program is dropped
+  build_skyview_program(defines);
   glDeleteProgram(prog_.program);
   prog_ = p;
   program_defines_ = defines;
   log_.info("sky program rebuilt for the tables' runtime switches: " + (defines.empty() ? "none" : defines));
+}
+
+void App::build_skyview_program(const std::string& defines) {
+  std::string flat, vert, frag;
+  for (const auto& [name, text] : detail::embedded_viewer_shaders()) {
+    if (name == "skylut_glsl330.glsl") flat = text;
+    if (name == "sky_view.vert") vert = text;
+    if (name == "skyview_build.frag") frag = text;
+  }
+  skyview_.build_program(flat, vert, frag, defines);
 }
 
 void App::upload_params() {
@@ -828,9 +848,30 @@ void App::draw_sky(int fb_w, int fb_h) {
   // Timed on the CPU around the draw and a glFinish: GL timer queries on llvmpipe cover only
   // the command submission (measured: 4 ms of a 600 ms frame), not the deferred rasterisation.
   // The stall costs this viewer nothing (the frame is swapped right after).
+  // Mode skyview: the frame's sky-view texture first (its own pass, timed on its own), for
+  // the camera's altitude and the sun's zenith cosine there.
+  const bool skyview = mode_ == 3 && gpu_.present;
+  runtime_cpp::SkylutSkyViewBlock skyview_block{};
+  if (skyview) {
+    const DVec3 s = sun_direction(sun_elevation_deg_, sun_azimuth_deg_), up = camera_.local_up();
+    skyview_block = runtime_cpp::make_skyview_block(
+        runtime_cpp::skyview_size(tables_.params, render::kDefaultSkyViewRefinement), camera_.altitude_m(),
+        s[0] * up[0] + s[1] * up[1] + s[2] * up[2]);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, gpu_.tex[0]);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_3D, gpu_.tex[1]);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_3D, gpu_.tex[2]);
+    last_build_ms_ = skyview_.draw(skyview_block, vao_);
+    build_ms_.push_back(last_build_ms_);
+    glViewport(0, 0, fb_w, fb_h);
+  }
   glFinish();
   const double t0 = glfwGetTime();
   glUseProgram(prog_.program);
+  if (skyview) set_skyview_uniforms(prog_.program, skyview_block);
   const CameraFrame f = camera_.frame();
   auto v3 = [](GLint loc, const DVec3& v) {
     glUniform3f(loc, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
@@ -861,6 +902,8 @@ void App::draw_sky(int fb_w, int fb_h) {
   glBindTexture(GL_TEXTURE_3D, gpu_.present ? gpu_.tex[1] : 0);
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_3D, gpu_.present ? gpu_.tex[2] : 0);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_2D, skyview ? skyview_.texture() : 0);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -939,7 +982,12 @@ void App::draw_ui() {
   ImGui::Text("frame time  %.2f ms", last_frame_ms_);
   ImGui::Text("FPS         %.1f", last_frame_ms_ > 0 ? 1000.0 / last_frame_ms_ : 0.0);
   ImGui::Text("sky pass    %.2f ms", last_gpu_ms_);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The sky draw call to glFinish (GPU time, any driver)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The per-pixel sky draw call to glFinish (GPU time, any driver)");
+  if (mode_ == 3) {
+    ImGui::Text("LUT build   %.2f ms", last_build_ms_);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The sky-view texture's build pass to glFinish, once per frame (part of the frame's sky cost)");
+  }
   ImGui::Text("last bake   %.2f s", last_bake_s_);
   ImGui::Text("table bytes %.1f MiB", static_cast<double>(gpu_.bytes) / (1024.0 * 1024.0));
   ImGui::Text("altitude    %.1f m", camera_.altitude_m());
@@ -962,13 +1010,16 @@ void App::draw_ui() {
   for (const auto& w : warnings_) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning: %s", w.c_str());
 
   // Render mode, exposure, scene profile.
-  const char* modes[] = {"tables", "ray-march", "error: tables vs ray-march"};
-  ImGui::Combo("Mode (M)", &mode_, modes, 3);
+  const char* modes[] = {"tables", "ray-march", "error: tables vs ray-march", "sky-view"};
+  ImGui::Combo("Mode (M)", &mode_, modes, 4);
   help_marker("tables: the baked tables through the GLSL runtime (skylut_sky_radiance). ray-march: "
               "skylut_raymarch_radiance with the steps below, no tables (Smutny 2021's method). error: the "
               "relative difference |tables - ray-march| / ray-march in false colour, 0.01 % (blue) to "
-              "10 % (red) on a log scale; with few steps it shows mostly the ray-march's own error.");
-  if (mode_ != 0) {
+              "10 % (red) on a log scale; with few steps it shows mostly the ray-march's own error. sky-view: "
+              "the tables through a small texture built once per frame for the camera and the sun "
+              "(skylut_skyview.glsl), then one lookup per pixel; the metrics show its build and the per-pixel "
+              "pass apart.");
+  if (mode_ == 1 || mode_ == 2) {
     ImGui::SliderInt("View steps", &view_steps_, 1, 256);
     ImGui::SliderInt("Light steps", &light_steps_, 1, 64);
   }

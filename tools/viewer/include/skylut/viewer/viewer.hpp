@@ -54,7 +54,7 @@ struct ViewerOptions {
   double sun_elevation_deg = 10.0;    // [-90, 90]
   double sun_azimuth_deg = 0.0;       // compass bearing, [-360, 360]
   double exposure_ev = 0.0;           // [-16, 16]
-  std::string mode = "lut";           // lut | raymarch | error
+  std::string mode = "lut";           // lut | raymarch | error | skyview
   bool hide_ui = false;               // --no-ui: no panels (F1 toggles)
   bool vsync = true;                  // --no-vsync: swap without waiting (frame-time numbers)
 };

@@ -67,7 +67,8 @@ const std::vector<ViewParameter>& view_parameters();
 const ViewParameter* find_view_parameter(std::string_view id);
 
 // Render modes: "lut" (table sampling), "raymarch" (skylut_raymarch_radiance, no tables),
-// "error" (false-colour |tables - ray-march| / ray-march). Index = the shader's mode value.
+// "error" (false-colour |tables - ray-march| / ray-march), "skyview" (the tables through the
+// per-frame sky-view texture, runtime_glsl/skylut_skyview.glsl). Index = the shader's mode value.
 const std::vector<std::string>& render_mode_names();
 std::optional<int> render_mode_index(std::string_view name);
 
