@@ -18,8 +18,8 @@
 // depth (a mean per metre: the limit the point takes below the nearest slice) and stored as its
 // natural log, ln(max(q / t, 1e-30)). Filtering the log is linear interpolation of ln q in
 // ln t between slices, exact for any power law q ~ t^a: q ~ t on short segments, q ~ const
-// once the segment leaves the dense air; filtering q / t itself was measured 10x worse on
-// long segments (T error 4.4e-2 at 100 km). Within a block: the view-sun axis x_nu of
+// once the segment leaves the dense air; filtering q / t itself measured p99 1.32-1.52 %
+// instead of 0.71-1.14 % (32 rows, tests/test_aerial_vulkan.cpp). Within a block: the view-sun axis x_nu of
 // the tables (skylut_x_nu) at nodes i / (size_nu - 1). Rows: skylut_aerial_x_mu at nodes
 // j / (size_mu - 1). Slices: depth t_k = near (far / near)^(k / (slices - 1)).
 // A camera above the top of the atmosphere is outside this chart: use skylut_radiance_to_point.

@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--sun-azimuth", view.sun_azimuth_deg, "Sun azimuth at start, deg, [-360, 360]")
       ->default_val(0.0);
   view_cmd->add_option("--exposure", view.exposure_ev, "Exposure, EV, [-16, 16]")->default_val(0.0);
-  view_cmd->add_option("--mode", view.mode, "lut | raymarch | error")->default_val("lut");
+  view_cmd->add_option("--mode", view.mode, "lut | raymarch | error | skyview")->default_val("lut");
   view_cmd->add_flag("--no-ui", view.hide_ui, "Start with the panels hidden (F1 toggles)");
   bool view_no_vsync = false;
   view_cmd->add_flag("--no-vsync", view_no_vsync, "Swap without waiting for the display (frame-time measurements)");
