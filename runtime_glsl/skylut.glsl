@@ -15,5 +15,7 @@
 #include "skylut_tables.glsl"
 #include "skylut_sky.glsl"
 #include "skylut_raymarch.glsl"
+#include "skylut_skyview.glsl"
+#include "skylut_aerial.glsl"
 
 #endif  // SKYLUT_GLSL

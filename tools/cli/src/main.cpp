@@ -222,7 +222,11 @@ int main(int argc, char** argv) {
                          "circle, (0, 360] fisheye (default 180)");
   render_cmd->add_option("--sun-zenith", render.sun_zenith_deg, "Sun zenith angle, deg, [0, 180]")->required();
   render_cmd->add_option("--sun-azimuth", render.sun_azimuth_deg, "Sun azimuth, deg, [-360, 360] (default 0)");
-  render_cmd->add_option("--method", render.method, "lut (the tables) | raymarch (no tables)")->default_val("lut");
+  render_cmd->add_option("--method", render.method,
+                         "lut (the tables per pixel) | raymarch (no tables) | skyview (a per-frame sky-view "
+                         "texture built from the tables, sampled per pixel)")->default_val("lut");
+  render_cmd->add_option("--skyview-refinement", render.skyview_refinement,
+                         "skyview: table intervals per sky-view interval, 1..16 (default 2)");
   render_cmd->add_option("--filtering", render.filtering,
                          "lut: hardware (texture filtering, default) | manual (texelFetch + mix, exact weights)");
   render_cmd->add_option("--steps", render.steps, "raymarch: VIEWxLIGHT steps per ray (default 16x8)");
@@ -273,6 +277,11 @@ int main(int argc, char** argv) {
                       "The scene-profile benchmark instead of the sweep: each built-in profile's bake time, bytes, "
                       "GPU cost and error inside its domain against the full tables (DIR/profiles.json, "
                       "profiles.csv; --docs rewrites the section between <!-- skylut bench profiles begin/end -->)");
+  bench_cmd->add_flag("--frames", bench.frames,
+                      "The whole-frame benchmark instead of the sweep: the sky pass of 1280x720 and 1920x1080 frames "
+                      "(noon, sunset, 10 km, space) with the sky-view texture, the per-pixel tables and the 16x8 "
+                      "ray-march, GPU-timed, errors against the reference (writes frames.json, frames_run.json, "
+                      "frames.md; --quick: one 320x180 size, two views)");
 
 #ifdef SKYLUT_HAVE_VIEWER
   skylut::viewer::ViewerOptions view;
@@ -304,7 +313,7 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--sun-azimuth", view.sun_azimuth_deg, "Sun azimuth at start, deg, [-360, 360]")
       ->default_val(0.0);
   view_cmd->add_option("--exposure", view.exposure_ev, "Exposure, EV, [-16, 16]")->default_val(0.0);
-  view_cmd->add_option("--mode", view.mode, "lut | raymarch | error")->default_val("lut");
+  view_cmd->add_option("--mode", view.mode, "lut | raymarch | error | skyview")->default_val("lut");
   view_cmd->add_flag("--no-ui", view.hide_ui, "Start with the panels hidden (F1 toggles)");
   bool view_no_vsync = false;
   view_cmd->add_flag("--no-vsync", view_no_vsync, "Swap without waiting for the display (frame-time measurements)");

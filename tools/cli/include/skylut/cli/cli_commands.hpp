@@ -140,7 +140,8 @@ struct RenderOptions {
   std::optional<double> fov_deg;             // default: 90 perspective, 180 fisheye
   std::optional<double> sun_zenith_deg;      // --sun-zenith
   double sun_azimuth_deg = 0.0;              // --sun-azimuth
-  std::string method = "lut";                // --method lut | raymarch
+  std::string method = "lut";                // --method lut | raymarch | skyview
+  std::optional<int> skyview_refinement;     // --skyview-refinement N (skyview only; 2)
   std::optional<std::string> filtering;      // --filtering hardware | manual (lut only)
   std::optional<std::string> steps;          // --steps VIEWxLIGHT (raymarch only; 16x8)
   double exposure_ev = 0.0;                  // --exposure, EV (PNG only)
@@ -175,6 +176,7 @@ struct BenchOptions {
   bool json = false;                    // --json: the summary on stdout
   bool quiet = false;                   // --quiet: no progress on stderr
   bool profiles = false;                // --profiles: the scene-profile benchmark instead
+  bool frames = false;                  // --frames: the whole-frame benchmark instead (frames.json)
 };
 void run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 
