@@ -1,6 +1,6 @@
 // The parameter block: everything the runtime needs to know about the atmosphere and the
 // tables, filled by the engine from the baked files' metadata (lut_formats'
-// SkylutParamsBlock is the same struct in C++: upload its 160 bytes as they are). No table
+// SkylutParamsBlock is the same struct in C++: upload its 176 bytes as they are). No table
 // size or atmosphere constant is written in shader text.
 // Layout: each vec3 is followed by a float, so std140, std430 and scalar layouts coincide
 // and equal the C++ struct. Declare it, for example, as
@@ -41,7 +41,14 @@ struct SkylutParams {
     float scattering_has_mie;                   // 1 or 0: the scattering table holds it
     float scattering_rho_min_m;                 // skylut_rho(R, scattering_altitude_min_m)
     float scattering_rho_max_m;                 // skylut_rho(R, scattering_altitude_max_m)
-    float reserved;                             // 0 (pads to 160 bytes)
+    float reserved;                             // 0
+    // The sun disc, computed in double on the CPU so that the disc does not depend on the
+    // GPU's cos/sin (GLSL ES 3.00 allows an absolute error of 2^-11 in cos, which is 45 times
+    // 1 - cos(a) for the Sun seen from the Earth).
+    float sun_cos_angular_radius;               // cos(sun_angular_radius_rad)
+    float sun_disc_inverse_solid_angle_per_sr;  // 1 / (2 pi (1 - cos a)), 1/sr
+    float reserved_1;                           // 0
+    float reserved_2;                           // 0 (pads to 176 bytes)
 };
 
 #endif  // SKYLUT_PARAMS_GLSL

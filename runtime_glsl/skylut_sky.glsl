@@ -159,14 +159,14 @@ vec3 skylut_sun_irradiance(SkylutParams p, sampler2D transmittance_texture, floa
 
 // Radiance of the sun disc along a view ray that does not hit the ground and has the given
 // transmittance: E / solid angle * transmittance inside the disc of angular radius
-// sun_angular_radius_rad, else 0; solid angle 2 pi (1 - cos a) = 4 pi sin^2(a / 2) (uniform
-// disc, no limb darkening). For the ray-march, which has no transmittance table.
+// sun_angular_radius_rad, else 0; solid angle 2 pi (1 - cos a) (uniform disc, no limb
+// darkening). cos a and 1 / solid angle come from the block, computed in double on the CPU:
+// a float cos within GLSL's allowed 2^-11 would widen the Sun's disc several times.
+// For the ray-march, which has no transmittance table.
 vec3 skylut_sun_disc_radiance_through(SkylutParams p, float nu, vec3 view_transmittance)
 {
-    float a = p.sun_angular_radius_rad;
-    if (nu < cos(a)) return vec3(0.0);
-    float s = sin(0.5 * a);
-    return p.solar_irradiance / (4.0 * SKYLUT_PI * s * s) * view_transmittance;
+    if (nu < p.sun_cos_angular_radius) return vec3(0.0);
+    return p.solar_irradiance * p.sun_disc_inverse_solid_angle_per_sr * view_transmittance;
 }
 
 // Whether the view ray from a camera anywhere (below the ground: on it) hits the ground.

@@ -2,6 +2,9 @@
 // (docs/glsl_api.md "What the engine uploads").
 #include "skylut/runtime_cpp/engine_tables.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include "skylut/scene_profiles/scene_profile.hpp"
 #include "skylut_math/shared_math.hpp"
 
@@ -43,6 +46,12 @@ std::array<float, 2> scattering_altitude_axis_bounds(const TableMetadata& s) {
   return {sm::skylut_rho(R, f(s.altitude_min_m)), sm::skylut_rho(R, f(s.altitude_top_m()))};
 }
 
+SunDisc sun_disc(double angular_radius_rad) {
+  // 1 - cos a = 2 sin^2(a / 2), without the cancellation of 1 - cos a in double.
+  const double s = std::sin(0.5 * angular_radius_rad);
+  return {std::cos(angular_radius_rad), 1.0 / (4.0 * std::numbers::pi * s * s)};
+}
+
 SkylutParamsBlock make_params_block(const atmosphere::Atmosphere& a, const TableMetadata* t,
                                     const TableMetadata* s, double sun_angular_radius_rad) {
   SkylutParamsBlock p{};
@@ -58,6 +67,9 @@ SkylutParamsBlock make_params_block(const atmosphere::Atmosphere& a, const Table
   p.mie_g = f(a.mie_phase.g);
   p.mie_phase_model = a.mie_phase.type == atmosphere::PhaseType::henyey_greenstein ? 1.0f : 0.0f;
   p.sun_angular_radius_rad = f(sun_angular_radius_rad);
+  const SunDisc disc = sun_disc(sun_angular_radius_rad);
+  p.sun_cos_angular_radius = f(disc.cos_angular_radius);
+  p.sun_disc_inverse_solid_angle_per_sr = f(disc.inverse_solid_angle_per_sr);
   p.has_rayleigh = a.rayleigh.present ? 1.0f : 0.0f;
   p.has_mie = a.mie.present ? 1.0f : 0.0f;
   if (t) {

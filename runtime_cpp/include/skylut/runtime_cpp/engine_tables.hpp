@@ -49,9 +49,14 @@ struct SkylutParamsBlock {
   float scattering_has_mie;             // 1 if the scattering table holds Mie, else 0
   float scattering_rho_min_m;           // skylut_rho(R, scattering_altitude_min_m)
   float scattering_rho_max_m;           // skylut_rho(R, scattering_altitude_max_m)
-  float reserved;                       // 0; pads the block to a multiple of 16 bytes (std140)
+  float reserved;                       // 0
+  // The sun disc in double, rounded once (skylut_sun_disc_radiance_through never calls cos/sin).
+  float sun_cos_angular_radius;         // cos(sun_angular_radius_rad)
+  float sun_disc_inverse_solid_angle_per_sr;  // 1 / (2 pi (1 - cos a)), 1/sr
+  float reserved_1;                     // 0
+  float reserved_2;                     // 0; pads the block to a multiple of 16 bytes (std140)
 };
-static_assert(sizeof(SkylutParamsBlock) == 160, "must match runtime_glsl/skylut_params.glsl");
+static_assert(sizeof(SkylutParamsBlock) == 176, "must match runtime_glsl/skylut_params.glsl");
 
 // The Sun's mean angular radius seen from the Earth, 0.2666 deg (959.6 arcsec).
 inline constexpr double kSunAngularRadiusRad = 4.6524e-3;
@@ -87,6 +92,14 @@ std::array<float, 2> scattering_sun_axis_bounds(const lut_formats::TableMetadata
 // The altitude axis's bounds as horizon distances, rho(h_min) and rho(h_max), m, in float from
 // the float-rounded altitudes (skylut_x_r_from_rho_bounds takes them).
 std::array<float, 2> scattering_altitude_axis_bounds(const lut_formats::TableMetadata& scattering);
+
+// The sun disc of angular radius a in double: cos a and the inverse of its solid angle
+// 2 pi (1 - cos a) = 4 pi sin^2(a / 2) (a spherical cap), 1/sr.
+struct SunDisc {
+  double cos_angular_radius = 1.0;
+  double inverse_solid_angle_per_sr = 0.0;
+};
+SunDisc sun_disc(double angular_radius_rad);
 
 // Values of the parameter block for an atmosphere and the table sizes (0 for absent tables).
 SkylutParamsBlock make_params_block(const atmosphere::Atmosphere& atmosphere, const lut_formats::TableMetadata* transmittance,
