@@ -36,7 +36,7 @@ target_compile_definitions(skylut_generator PRIVATE
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 target_link_libraries(skylut_generator
   PUBLIC skylut_atmosphere skylut_lut_formats skylut_scene_profiles
-  PRIVATE skylut_shared_math skylut_version OpenCL::OpenCL $<BUILD_INTERFACE:skylut_compile_options>)
+  PRIVATE skylut_runtime_cpp skylut_shared_math skylut_version OpenCL::OpenCL $<BUILD_INTERFACE:skylut_compile_options>)
 # The C++ bindings header trips -Wconversion/-Wshadow; it is a system header here.
 target_compile_options(skylut_generator PRIVATE -Wno-ignored-attributes)
 # The package (cmake/SkylutInstall.cmake): skylut::generator, headers into include/skylut/.

@@ -306,3 +306,29 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmak
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmake")
+
+# The sun disc against a GPU whose cos and sin are only as precise as GLSL requires (label
+# `vulkan`; skipped where no Vulkan device exists).
+add_executable(skylut_sun_disc_tests test_sun_disc_precision.cpp)
+add_dependencies(skylut_sun_disc_tests skylut_glsl)
+target_compile_definitions(skylut_sun_disc_tests PRIVATE SKYLUT_TEST_GLSL450="${SKYLUT_GLSL_FLAT_450}")
+target_link_libraries(skylut_sun_disc_tests PRIVATE skylut_runtime_cpp skylut_vulkan skylut_atmosphere
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_sun_disc_tests PROPERTIES LABELS vulkan
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+
+# The parameter block in the manifest and `skylut info --params` (test_params_export.cpp):
+# labels "cli;opencl"; the tests that bake skip without an OpenCL device.
+add_executable(skylut_params_export_tests test_params_export.cpp)
+target_link_libraries(skylut_params_export_tests PRIVATE skylut_runtime_cpp skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_params_export_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>"
+  SKYLUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(skylut_params_export_tests skylut)
+gtest_discover_tests(skylut_params_export_tests PROPERTIES DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_params_export_tests_labels.cmake"
+  "if(skylut_params_export_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_params_export_tests_TESTS} PROPERTIES LABELS \"cli;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_params_export_tests_labels.cmake")

@@ -2,6 +2,7 @@
 // everything is validated and the directory locked before any work, the tables are written into
 // a fresh sibling directory, and that directory replaces the old one by one atomic swap.
 #include <cerrno>
+#include <optional>
 #include <cstdio>
 #include <cstring>
 #include <system_error>
@@ -11,6 +12,7 @@
 
 #include "bake_target.hpp"
 #include "skylut/lut_formats/atomic_file.hpp"
+#include "skylut/runtime_cpp/params_export.hpp"
 
 #include "skylut/generator/generator.hpp"
 #include "skylut/version.hpp"
@@ -182,6 +184,17 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     base.transmittance_samples = options.transmittance ? options.transmittance_samples : kept_transmittance_samples;
     base.scattering_samples = options.scattering ? options.scattering_samples : kept_scattering_samples;
     base.warnings = baked.timing.warnings;  // recorded, so that info and check can show them
+    // The parameter block of the tables the directory now holds (baked now or kept), as the
+    // engine-table loader computes it, for engines without C++.
+    {
+      std::optional<lut_formats::TableMetadata> t, s;
+      if (fs::exists(fresh / lut_formats::kTransmittanceFile))
+        t = lut_formats::read_table_metadata(fresh / lut_formats::kTransmittanceFile);
+      if (fs::exists(fresh / lut_formats::kScatteringFile))
+        s = lut_formats::read_table_metadata(fresh / lut_formats::kScatteringFile);
+      runtime_cpp::set_manifest_params(
+          base, runtime_cpp::make_params_block(atmosphere, t ? &*t : nullptr, s ? &*s : nullptr));
+    }
     detail::fault_point("writing skylut.json");
     lut_formats::write_manifest(fresh, base);
     detail::fault_point("skylut.json written");

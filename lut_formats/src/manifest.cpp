@@ -134,6 +134,13 @@ std::string manifest_text(const Manifest& m, const std::string& where) {
                          {"transmittance_samples", m.transmittance_samples},
                          {"scattering_samples", m.scattering_samples}};
   if (!m.warnings.empty()) j["warnings"] = m.warnings;  // absent: the bake did not warn
+  if (!m.params.empty()) {
+    Json params = Json::object();
+    for (const ParamsMember& p : m.params)
+      params[p.name] = p.values.size() == 1 ? Json(p.values[0]) : Json(p.values);
+    j["params"] = params;
+    j["params_std140_base64"] = m.params_std140_base64;
+  }
   return j.dump(2) + "\n";
 }
 
@@ -407,7 +414,7 @@ Manifest read_manifest(const fs::path& dir) {
     fail(where, "top level: " + std::string(json.type_name()) + "; expected an object");
   const Fields top(json, "", where);
   only_fields(json, "", {"skylut_manifest_version", "generator_version", "atmosphere", "tables", "profile",
-                         "quadrature", "warnings"}, where);
+                         "quadrature", "warnings", "params", "params_std140_base64"}, where);
   Manifest m;
   m.manifest_version = top.integer("skylut_manifest_version");
   if (m.manifest_version != 1)
@@ -440,6 +447,27 @@ Manifest read_manifest(const fs::path& dir) {
         top.wrong("warnings[" + std::to_string(i) + "]", w, "a string");
       m.warnings.push_back(w.get<std::string>());
     }
+  }
+
+  // Optional (manifests written before the fields existed): the parameter block.
+  if (const auto it = json.find("params"); it != json.end()) {
+    if (!it->is_object()) top.wrong("params", *it, "an object: each member of SkylutParams by its GLSL name");
+    for (auto p = it->begin(); p != it->end(); ++p) {
+      ParamsMember member{p.key(), {}};
+      const Json& v = p.value();
+      if (v.is_number()) member.values.push_back(v.get<double>());
+      else if (v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() && v[2].is_number())
+        for (const Json& x : v) member.values.push_back(x.get<double>());
+      else top.wrong("params." + p.key(), v, "a number (float member) or [x, y, z] (vec3 member)");
+      m.params.push_back(std::move(member));
+    }
+    m.params_std140_base64 = top.string("params_std140_base64");
+    const std::string& b = m.params_std140_base64;
+    if (b.empty() || b.size() % 4 != 0 ||
+        b.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=") != std::string::npos)
+      top.wrong("params_std140_base64", Json(b), "the block's bytes in base64 (RFC 4648)");
+  } else if (json.contains("params_std140_base64")) {
+    fail(where, "params_std140_base64: present without params; expected both or neither");
   }
 
   const Fields tables = top.object("tables");

@@ -10,7 +10,8 @@ add_library(skylut_cli
   src/bench_command.cpp
   src/did_you_mean.cpp
   src/progress_reporter.cpp
-  src/bake_progress.cpp)
+  src/bake_progress.cpp
+  src/params_command.cpp)
 target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
   PUBLIC skylut_reference skylut_atmosphere skylut_runtime_cpp skylut_generator skylut_version

@@ -150,6 +150,10 @@ int main(int argc, char** argv) {
   auto* info_cmd = app.add_subcommand("info", "Print a table's or a baked directory's metadata");
   info_cmd->add_option("path", info_path, "A .exr table or a baked directory")->required();
   info_cmd->add_flag("--json", info_json, "Machine-readable JSON");
+  bool info_params = false;
+  info_cmd->add_flag("--params", info_params,
+                     "Print the parameter block (every SkylutParams member by its GLSL name, and its std140 bytes "
+                     "in base64) of a baked directory");
 
   std::filesystem::path check_dir;
   auto* check_cmd = app.add_subcommand(
@@ -310,7 +314,8 @@ int main(int argc, char** argv) {
     if (*profiles_cmd) run_profiles(std::cout);
     if (*profile_cmd) run_profile(profile_name, std::cout);
     if (*devices_cmd) run_list_devices(std::cout);
-    if (*info_cmd) run_info(info_path, info_json, std::cout);
+    if (*info_cmd && info_params) run_info_params(info_path, info_json, std::cout);
+    else if (*info_cmd) run_info(info_path, info_json, std::cout);
     if (*check_cmd) run_check(check_dir, std::cout);
     if (*accuracy_cmd) run_accuracy(accuracy, std::cout, std::cerr);
     if (*render_cmd) run_render(render, std::cout, std::cerr);

@@ -149,6 +149,13 @@ struct ManifestEntry {
   std::string sha256;     // whole file
 };
 
+// One member of the runtime's parameter block (`struct SkylutParams`, runtime_glsl/
+// skylut_params.glsl) by its GLSL name: one value for a float, three for a vec3.
+struct ParamsMember {
+  std::string name;
+  std::vector<double> values;  // the block's float values, exactly
+};
+
 struct Manifest {
   int manifest_version = 1;
   std::string generator_version;
@@ -162,6 +169,12 @@ struct Manifest {
   // same text the bake printed on stderr); empty when none, and in manifests written before
   // the field existed.
   std::vector<std::string> warnings;
+  // The parameter block the engine-table loader computes for these tables (with the default
+  // sun angular radius), member by member in block order, and its exact std140 bytes in base64
+  // (docs/lut_format.md "Manifest"): an engine without C++ uploads these. Empty in manifests
+  // written before the fields existed; write_manifest writes what `base` holds.
+  std::vector<ParamsMember> params;
+  std::string params_std140_base64;
 };
 
 // Builds the manifest from the table files present in `dir` (reads their headers, hashes

@@ -96,6 +96,9 @@ void run_profiles(std::ostream& out);                          // `skylut profil
 void run_profile(const std::string& name, std::ostream& out);  // `skylut profile NAME|FILE`
 
 void run_info(const std::filesystem::path& path, bool json, std::ostream& out);
+// `skylut info DIR --params`: the parameter block by GLSL member name and its std140 bytes in
+// base64, as the engine-table loader computes them; refuses a manifest whose params disagree.
+void run_info_params(const std::filesystem::path& dir, bool json, std::ostream& out);
 // Prints "DIR: valid ..." and returns normally, or throws lut_formats::LutError with the reason.
 void run_check(const std::filesystem::path& dir, std::ostream& out);
 
