@@ -332,3 +332,22 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_params_export_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_params_export_tests_labels.cmake")
+
+# The baked files read as an integrator would, with PyPI's OpenEXR under three.js EXRLoader's
+# rules (tests/exr_loaders/): labels "cli;opencl"; skipped without an OpenCL device or without
+# the module (python3 -m venv build/pyenv && build/pyenv/bin/pip install OpenEXR numpy).
+if(NOT SKYLUT_TEST_PYTHON)
+  if(EXISTS ${CMAKE_BINARY_DIR}/pyenv/bin/python3)
+    set(_skylut_test_python ${CMAKE_BINARY_DIR}/pyenv/bin/python3)
+  else()
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)  # found in generator/, not in this scope
+    set(_skylut_test_python ${Python3_EXECUTABLE})
+  endif()
+  set(SKYLUT_TEST_PYTHON ${_skylut_test_python} CACHE FILEPATH
+    "Python with the PyPI OpenEXR module, for the plain-channel reading test" FORCE)
+endif()
+add_test(NAME cli.exr_plain_channels_python_openexr
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exr_loaders/run_check.sh $<TARGET_FILE:skylut>
+                 ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exr_loaders)
+set_tests_properties(cli.exr_plain_channels_python_openexr PROPERTIES LABELS "cli;opencl" SKIP_RETURN_CODE 77)
+

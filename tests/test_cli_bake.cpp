@@ -32,7 +32,8 @@ using skylut::test::slurp;
 
 const std::string& kSmall = skylut::test::kSmallBake;
 const std::string kGeometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 0";
-const std::set<std::string> kFullDirectory = {"scattering.exr", "skylut.json", "transmittance.exr"};
+const std::set<std::string> kFullDirectory = {"scattering_mie.exr", "scattering_rayleigh.exr", "skylut.json",
+                                               "transmittance.exr"};
 
 using skylut::test::contains;
 
@@ -74,7 +75,8 @@ TEST_F(CliBake, BakeWritesAValidDirectoryThatInfoDescribes) {
   const auto j = nlohmann::json::parse(info.out);
   EXPECT_EQ(j["kind"], "directory");
   ASSERT_TRUE(j["tables"].contains("transmittance")) << info.out;
-  ASSERT_TRUE(j["tables"].contains("scattering")) << info.out;
+  ASSERT_TRUE(j["tables"].contains("scattering_rayleigh")) << info.out;
+  ASSERT_TRUE(j["tables"].contains("scattering_mie")) << info.out;
   const auto& t = j["tables"]["transmittance"];
   EXPECT_EQ(t["table"], "transmittance");
   EXPECT_EQ(t["size_mu"], 64);
@@ -83,8 +85,8 @@ TEST_F(CliBake, BakeWritesAValidDirectoryThatInfoDescribes) {
   EXPECT_EQ(t["height"], 16);
   EXPECT_EQ(t["samples"], 32);
   EXPECT_EQ(t["channels"],
-            nlohmann::json::array({"optical_depth.R", "optical_depth.G", "optical_depth.B"}));
-  const auto& s = j["tables"]["scattering"];
+            nlohmann::json::array({"R", "G", "B"}));
+  const auto& s = j["tables"]["scattering_rayleigh"];
   EXPECT_EQ(s["table"], "scattering");
   EXPECT_EQ(s["size_r"], 8);
   EXPECT_EQ(s["size_mu"], 16);
@@ -95,9 +97,12 @@ TEST_F(CliBake, BakeWritesAValidDirectoryThatInfoDescribes) {
   EXPECT_EQ(s["samples"], 16);
   const auto& m = j["manifest"]["tables"];
   EXPECT_EQ(m["transmittance"]["sizes"], (nlohmann::json{{"r", 16}, {"mu", 64}}));
-  EXPECT_EQ(m["scattering"]["sizes"], (nlohmann::json{{"r", 8}, {"mu", 16}, {"mu_s", 8}, {"nu", 4}}));
+  EXPECT_EQ(m["scattering_rayleigh"]["sizes"], (nlohmann::json{{"r", 8}, {"mu", 16}, {"mu_s", 8}, {"nu", 4}}));
+  EXPECT_EQ(m["scattering_mie"]["sizes"], m["scattering_rayleigh"]["sizes"]);
+  EXPECT_EQ(m["scattering_rayleigh"]["components"], "rayleigh");
+  EXPECT_EQ(m["scattering_mie"]["components"], "mie");
 
-  const CmdResult table = run("info '" + (out / "scattering.exr").string() + "' --json");
+  const CmdResult table = run("info '" + (out / "scattering_mie.exr").string() + "' --json");
   ASSERT_EQ(table.exit_code, 0) << table.err;
   const auto tj = nlohmann::json::parse(table.out);
   EXPECT_EQ(tj["table"], "scattering");
@@ -105,12 +110,15 @@ TEST_F(CliBake, BakeWritesAValidDirectoryThatInfoDescribes) {
   EXPECT_EQ(tj["size_mu"], 16);
   EXPECT_EQ(tj["size_mu_s"], 8);
   EXPECT_EQ(tj["size_nu"], 4);
-  EXPECT_EQ(tj["schema_version"], 1);
+  EXPECT_EQ(tj["schema_version"], 2);
+  EXPECT_EQ(tj["components"], "mie");
+  EXPECT_EQ(tj["channels"], nlohmann::json::array({"R", "G", "B"}));
 
   const CmdResult text = run("info '" + out.string() + "'");
   EXPECT_EQ(text.exit_code, 0) << text.err;
   EXPECT_TRUE(contains(text.out, "transmittance.exr")) << text.out;
-  EXPECT_TRUE(contains(text.out, "scattering.exr")) << text.out;
+  EXPECT_TRUE(contains(text.out, "scattering_rayleigh.exr")) << text.out;
+  EXPECT_TRUE(contains(text.out, "scattering_mie.exr")) << text.out;
 
   // The metadata is plain EXR header attributes: other tools see it.
   if (std::system("command -v oiiotool >/dev/null 2>&1") == 0) {
@@ -218,7 +226,7 @@ TEST_F(CliBake, FailedBakeLeavesExistingTablesUntouched) {
        {"plainfile"}},
       {"partial bake of another atmosphere",
        "bake -q --preset seed --tables transmittance" + into,
-       {"scattering.exr", "another atmosphere"}},
+       {"scattering_rayleigh.exr", "another atmosphere"}},
   };
   for (const Case& c : cases) {
     const CmdResult r = run(c.args);
@@ -241,19 +249,20 @@ TEST_F(CliBake, FailedBakeLeavesExistingTablesUntouched) {
 // BUG (generator/src/bake_directory.cpp, bake_to_directory): a `--tables transmittance` bake
 // into a directory whose scattering table was baked with another --samples writes the new
 // transmittance.exr, then fails in write_manifest (base.scattering_samples is the option's
-// default, 32, while the existing scattering.exr says 16): exit 2,
+// default, 32, while the existing scattering files say 16): exit 2,
 // and the directory no longer passes `check` (transmittance.exr no longer matches the old
 // manifest). Expected: the manifest keeps the existing table's sample count and the bake
 // succeeds; at the very least a failure must leave the directory as it was.
 TEST_F(CliBake, PartialBakeIntoExistingDirectoryKeepsItConsistent) {
   REQUIRE_OPENCL();
   const fs::path out = bake("lut");  // scattering with --samples 16
-  const std::string scattering = slurp(out / "scattering.exr");
+  const std::string scattering = slurp(out / "scattering_rayleigh.exr") + slurp(out / "scattering_mie.exr");
   const auto before = snapshot(out);
   const CmdResult r = run("bake -q --preset earth --tables transmittance --size-transmittance 64x16 "
                           "--out '" + out.string() + "'");
   if (r.exit_code == 0) {
-    EXPECT_TRUE(slurp(out / "scattering.exr") == scattering) << "scattering.exr was not baked";
+    EXPECT_TRUE(slurp(out / "scattering_rayleigh.exr") + slurp(out / "scattering_mie.exr") == scattering)
+        << "the scattering files were not kept";
   } else {
     ADD_FAILURE() << "a transmittance-only bake into a directory of the same atmosphere should "
                      "succeed: " << r.err;
@@ -356,13 +365,13 @@ TEST_F(CliBake, CheckRejectsDamagedDirectories) {
   EXPECT_FALSE(contains(a.out, "valid")) << a.out;
 
   const fs::path truncated = copy("truncated");
-  fs::resize_file(truncated / "scattering.exr", fs::file_size(truncated / "scattering.exr") / 2);
+  fs::resize_file(truncated / "scattering_mie.exr", fs::file_size(truncated / "scattering_mie.exr") / 2);
   const CmdResult b = check(truncated);
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_TRUE(contains(b.err, "scattering.exr")) << b.err;
+  EXPECT_TRUE(contains(b.err, "scattering_mie.exr")) << b.err;
   EXPECT_FALSE(contains(b.out, "valid")) << b.out;
 
-  for (const char* table : {"transmittance.exr", "scattering.exr"}) {
+  for (const char* table : {"transmittance.exr", "scattering_rayleigh.exr", "scattering_mie.exr"}) {
     const fs::path flipped = copy(std::string("flipped_") + table);
     std::string bytes = slurp(flipped / table);
     bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
@@ -630,10 +639,11 @@ TEST_F(CliBake, ProfileFlagsBakeADomainThatEvalMarksOutside) {
   const auto timing = nlohmann::json::parse(r.out);
   EXPECT_EQ(timing["profile"]["sun_zenith_deg"], 40.0);
   ASSERT_EQ(check(out).exit_code, 0);
-  const auto info = nlohmann::json::parse(run("info --json '" + (out / "scattering.exr").string() + "'").out);
+  const auto info = nlohmann::json::parse(run("info --json '" + (out / "scattering_rayleigh.exr").string() + "'").out);
   EXPECT_EQ(info["size_r"], 1);
   EXPECT_EQ(info["components"], "rayleigh");
-  EXPECT_EQ(info["channels"], nlohmann::json::array({"rayleigh.R", "rayleigh.G", "rayleigh.B"}));
+  EXPECT_EQ(info["channels"], nlohmann::json::array({"R", "G", "B"}));
+  EXPECT_FALSE(fs::exists(out / "scattering_mie.exr"));  // a component left out has no file
   // Inside the domain no note about it; outside (another altitude, another sun) a lut_note.
   const auto inside = nlohmann::json::parse(run("eval --lut '" + out.string() + "' --altitude 0 --view-zenith 60 "
                                                 "--sun-zenith 40 --azimuth 10 -q").out);
@@ -680,9 +690,9 @@ TEST_F(CliBake, InfoPrintsTheAtmosphereOnce) {
   for (std::size_t at = r.out.find("the directory's, above"); at != std::string::npos;
        at = r.out.find("the directory's, above", at + 1))
     ++agree;
-  EXPECT_EQ(agree, 2u) << r.out;  // transmittance and scattering
+  EXPECT_EQ(agree, 3u) << r.out;  // transmittance and the two scattering files
   // A single table still prints its own.
-  const CmdResult table = run("info '" + (out / "scattering.exr").string() + "'");
+  const CmdResult table = run("info '" + (out / "scattering_rayleigh.exr").string() + "'");
   EXPECT_TRUE(contains(table.out, "\"bottom_radius_m\"")) << table.out;
 }
 

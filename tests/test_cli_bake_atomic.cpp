@@ -91,7 +91,7 @@ TEST_F(CliBakeAtomic, CrashAtEveryWriteStepLeavesTheOldOrTheNewDirectory) {
   EXPECT_EQ(around(out), (std::set<std::string>{".lut.lock", "lut"}));
 }
 
-// The same for a bake that keeps a table (--tables transmittance): the kept scattering.exr and
+// The same for a bake that keeps a table (--tables transmittance): the kept scattering files and
 // a user's own file are carried into the new directory, and a crash while carrying them
 // leaves the old directory whole.
 TEST_F(CliBakeAtomic, CrashWhileKeepingATableLeavesTheDirectoryValid) {
@@ -99,7 +99,7 @@ TEST_F(CliBakeAtomic, CrashWhileKeepingATableLeavesTheDirectoryValid) {
   const fs::path out = dir_ / "lut";
   ASSERT_EQ(bake(out, "--preset earth" + kSmall).exit_code, 0);
   std::ofstream(out / "notes.txt") << "the user's file\n";
-  const std::string scattering = slurp(out / "scattering.exr");
+  const std::string rayleigh = slurp(out / "scattering_rayleigh.exr"), mie = slurp(out / "scattering_mie.exr");
   int faults = 0;
   for (int n = 1; n <= 40; ++n) {
     const CmdResult r = bake(out, "--preset earth --tables transmittance --size-transmittance 32x16 --transmittance-samples 32",
@@ -107,12 +107,13 @@ TEST_F(CliBakeAtomic, CrashWhileKeepingATableLeavesTheDirectoryValid) {
     const CmdResult c = check(out);
     ASSERT_EQ(c.exit_code, 0) << "after a crash at write step " << n << ": " << c.err;
     EXPECT_EQ(slurp(out / "notes.txt"), "the user's file\n") << "step " << n;
-    EXPECT_TRUE(slurp(out / "scattering.exr") == scattering) << "step " << n;
+    EXPECT_TRUE(slurp(out / "scattering_rayleigh.exr") == rayleigh) << "step " << n;
+    EXPECT_TRUE(slurp(out / "scattering_mie.exr") == mie) << "step " << n;
     if (r.exit_code == 0) break;
     ++faults;
   }
-  // 2 carried files + fresh, transmittance, manifest (2), commit.
-  EXPECT_GE(faults, 7);
+  // 3 carried files + fresh, transmittance, manifest (2), commit.
+  EXPECT_GE(faults, 8);
   EXPECT_TRUE(contains(run("info '" + (out / "transmittance.exr").string() + "'").out, "32"));
 }
 
@@ -315,7 +316,7 @@ TEST_F(CliBakeAtomic, CheckReportsStaleTemporariesAndTheNextBakeRemovesThem) {
   REQUIRE_OPENCL();
   const fs::path out = dir_ / "lut";
   ASSERT_EQ(bake(out, "--preset earth" + kSmall).exit_code, 0);
-  const fs::path inside = out / ".scattering.exr.tmp-99999999-0";
+  const fs::path inside = out / ".scattering_mie.exr.tmp-99999999-0";
   const fs::path beside = dir_ / ".lut.tmp-99999999-3";
   const fs::path live = dir_ / (".lut.tmp-" + std::to_string(::getpid()) + "-0");
   std::ofstream(inside) << "partial";

@@ -41,7 +41,8 @@ TEST_F(CliCompression, EachCompressionReachesBothFiles) {
     fs::remove_all(out);
     const auto r = run("bake -q --preset earth --out '" + out.string() + "'" + kSmall + c.args);
     ASSERT_EQ(r.exit_code, 0) << c.args << "\n" << r.err;
-    for (const char* file : {skylut::lut_formats::kTransmittanceFile, skylut::lut_formats::kScatteringFile})
+    for (const char* file : {skylut::lut_formats::kTransmittanceFile, skylut::lut_formats::kScatteringRayleighFile,
+                              skylut::lut_formats::kScatteringMieFile})
       EXPECT_EQ(compression_of(out / file), c.want) << c.args << " " << file;
     const auto check = run("check '" + out.string() + "'");
     EXPECT_EQ(check.exit_code, 0) << c.args << "\n" << check.err;

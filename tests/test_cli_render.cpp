@@ -412,13 +412,13 @@ TEST_F(CliRender, ExistingOutputIsNotReplacedOnFailure) {
     const fs::path broken = dir_ / "broken";
     fs::copy(small_tables(), broken);
     {
-      std::string bytes = slurp(broken / "scattering.exr");
+      std::string bytes = slurp(broken / "scattering_mie.exr");
       bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5a);
-      std::ofstream(broken / "scattering.exr", std::ios::binary) << bytes;
+      std::ofstream(broken / "scattering_mie.exr", std::ios::binary) << bytes;
     }
     const CmdResult r = run("render -q --lut '" + broken.string() + "'" + view);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "scattering.exr")) << r.err;
+    EXPECT_TRUE(contains(r.err, "scattering_mie.exr")) << r.err;
     EXPECT_EQ(slurp(png), "old image");
     EXPECT_EQ(slurp(err_png), "old error map");
     EXPECT_EQ(outputs(dir_), (std::set<std::string>{"broken", "notlut", "sky.png", "sky_error.png"}));

@@ -93,6 +93,7 @@ TableMetadata base_meta(TableKind kind) {
     m.size_nu = 2;    // width = 10
     m.mu_s_min = -0.25;
     m.samples = 48;
+    m.mie = false;  // one component: what one file holds (schema 2)
   }
   return m;
 }
@@ -240,7 +241,7 @@ class LutFile : public ::testing::Test {
     const fs::path d = path("baked");
     fs::create_directories(d);
     write_table(d / kTransmittanceFile, make_table(TableKind::transmittance), {compression});
-    write_table(d / kScatteringFile, make_table(TableKind::scattering), {compression});
+    write_table(d / kScatteringRayleighFile, make_table(TableKind::scattering), {compression});
     write_manifest(d, base_manifest());
     return d;
   }
@@ -254,11 +255,13 @@ TEST(LutMetadata, SizesAndChannelsFollowTheSpec) {
   TableMetadata t = base_meta(TableKind::transmittance);
   EXPECT_EQ(t.width(), 8);   // size_mu
   EXPECT_EQ(t.height(), 5);  // size_r
-  EXPECT_EQ(t.channel_names(), (std::vector<std::string>{"optical_depth.R", "optical_depth.G",
-                                                         "optical_depth.B"}));
+  EXPECT_EQ(t.channel_names(), (std::vector<std::string>{"R", "G",
+                                                         "B"}));
   TableMetadata s = base_meta(TableKind::scattering);
   EXPECT_EQ(s.width(), 10);   // size_nu * size_mu_s
   EXPECT_EQ(s.height(), 12);  // size_r * size_mu
+  EXPECT_EQ(s.channel_names(), (std::vector<std::string>{"R", "G", "B"}));  // one component
+  s.mie = true;  // both components: a table in memory, never one file
   EXPECT_EQ(s.channel_names(), (std::vector<std::string>{"rayleigh.R", "rayleigh.G", "rayleigh.B",
                                                          "mie.R", "mie.G", "mie.B"}));
   EXPECT_STREQ(to_string(TableKind::scattering), "scattering");
@@ -316,7 +319,7 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
 
   const Table back = read_table(p);
   const TableMetadata& m = back.meta;
-  EXPECT_EQ(m.schema_version, 1);
+  EXPECT_EQ(m.schema_version, 2);
   EXPECT_EQ(m.kind, TableKind::transmittance);
   EXPECT_EQ(m.size_r, 5);
   EXPECT_EQ(m.size_mu, 8);
@@ -345,7 +348,7 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
   EXPECT_EQ(raw.header.compression(), Imf::NO_COMPRESSION);
   EXPECT_EQ(raw.header.displayWindow(), raw.header.dataWindow());
   EXPECT_EQ(raw.header.dataWindow().min, Imath::V2i(0, 0));
-  const char* names[] = {"optical_depth.R", "optical_depth.G", "optical_depth.B"};
+  const char* names[] = {"R", "G", "B"};
   EXPECT_EQ(raw.channels.size(), 3u);  // exactly these, no plain R, G, B
   for (int c = 0; c < 3; ++c) {
     ASSERT_NE(raw.header.channels().findChannel(names[c]), nullptr);
@@ -367,15 +370,15 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
   EXPECT_EQ(y0, 0);
   float b00 = 0.0f;
   std::memcpy(&b00, bytes.data() + first + 8, 4);
-  EXPECT_EQ(b00, pattern(0, 0, 2));  // channel optical_depth.B of texel (0, 0)
+  EXPECT_EQ(b00, pattern(0, 0, 2));  // channel B of texel (0, 0)
   float r_last = 0.0f;
   std::memcpy(&r_last, bytes.data() + bytes.size() - 4, 4);
-  EXPECT_EQ(r_last, pattern(7, 4, 0));  // channel optical_depth.R of texel (7, 4)
+  EXPECT_EQ(r_last, pattern(7, 4, 0));  // channel R of texel (7, 4)
 }
 
 TEST_F(LutFile, ScatteringRoundTripKeepsMetadataAndChannelMeaning) {
   const Table t = make_table(TableKind::scattering);
-  const fs::path p = path("scattering.exr");
+  const fs::path p = path("scattering_rayleigh.exr");
   const std::string hash = write_table(p, t);
   const Table back = read_table(p);
   const TableMetadata& m = back.meta;
@@ -395,9 +398,9 @@ TEST_F(LutFile, ScatteringRoundTripKeepsMetadataAndChannelMeaning) {
   EXPECT_EQ(raw.width, 10);
   EXPECT_EQ(raw.height, 12);
   EXPECT_EQ(raw.header.compression(), Imf::ZIP_COMPRESSION);
-  const auto names = t.meta.channel_names();
-  EXPECT_EQ(raw.channels.size(), 6u);
-  for (int c = 0; c < 6; ++c)
+  const auto names = t.meta.channel_names();  // R, G, B: one component (Rayleigh)
+  EXPECT_EQ(raw.channels.size(), 3u);
+  for (int c = 0; c < 3; ++c)
     for (int y = 0; y < 12; ++y)
       for (int x = 0; x < 10; ++x)
         ASSERT_EQ(raw.channels.at(names[c])[static_cast<std::size_t>(y) * 10 + x],
@@ -459,13 +462,13 @@ TEST_F(LutFile, HalfScatteringRoundTripRoundsToHalf) {
   EXPECT_GT(rounded, 0);  // the pattern really exercises rounding
   // The file holds HALF channels, and the half-rounded table hashes to the same value.
   const RawExr raw = read_raw(p);
-  EXPECT_EQ(raw.header.channels().findChannel("mie.B")->type, Imf::HALF);
+  EXPECT_EQ(raw.header.channels().findChannel("B")->type, Imf::HALF);
   EXPECT_EQ(content_hash(back), hash);
   // A value that overflows half is refused.
   Table big = t;
   big.pixels[7] = 70000.0f;
   expect_lut_error([&] { write_table(path("big.exr"), big); },
-                   {"big.exr", "x=1", "y=0", "rayleigh.G", "70000", "half"});
+                   {"big.exr", "x=2", "y=0", "channel G", "70000", "half"});
 }
 
 TEST_F(LutFile, HalfTransmittanceIsRefusedAndRejected) {
@@ -475,11 +478,11 @@ TEST_F(LutFile, HalfTransmittanceIsRefusedAndRejected) {
   EXPECT_FALSE(fs::exists(path("t.exr")));
   // HALF channels declared as float, and declared as half: both rejected.
   const fs::path bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
-    set_channels(raw, {"optical_depth.R", "optical_depth.G", "optical_depth.B"}, Imf::HALF);
+    set_channels(raw, {"R", "G", "B"}, Imf::HALF);
   });
   expect_lut_error([&] { read_table(bad); }, {"bad.exr", "channel", "HALF", "expected FLOAT"});
   const fs::path bad2 = rewritten(TableKind::transmittance, [](RawExr& raw) {
-    set_channels(raw, {"optical_depth.R", "optical_depth.G", "optical_depth.B"}, Imf::HALF);
+    set_channels(raw, {"R", "G", "B"}, Imf::HALF);
     set_attr<Imf::StringAttribute>(raw.header, "skylut:precision", std::string("half"));
   });
   expect_lut_error([&] { read_table_metadata(bad2); }, {"bad.exr", "skylut:precision", "half"});
@@ -517,16 +520,16 @@ TEST_F(LutFile, RejectsAFlippedPixelByteByContentHash) {
 
 TEST_F(LutFile, RejectsAChangedTexelUnderTheOldHash) {
   const fs::path bad = rewritten(TableKind::scattering, [](RawExr& raw) {
-    raw.channels["mie.G"][3] *= 2.0f;
+    raw.channels["G"][3] *= 2.0f;
   });
   expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:content_hash"});
 }
 
 TEST_F(LutFile, RejectsOtherSchemaVersions) {
   const fs::path bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
-    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 2);
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 3);
   });
-  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:schema_version: 2; expected 1"});
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:schema_version: 3; expected 2"});
   const fs::path bad2 = rewritten(TableKind::transmittance, [](RawExr& raw) {
     erase_attr(raw.header, "skylut:schema_version");
   });
@@ -613,26 +616,26 @@ TEST_F(LutFile, RejectsSizesThatDisagreeWithTheImage) {
 
 TEST_F(LutFile, RejectsMissingOrExtraChannels) {
   auto bad = rewritten(TableKind::scattering, [](RawExr& raw) {
-    set_channels(raw, {"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.B"}, Imf::FLOAT);
+    set_channels(raw, {"R", "B"}, Imf::FLOAT);
   });
-  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "channel mie.G: missing"});
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "channel G: missing"});
   bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
-    set_channels(raw, {"optical_depth.R", "optical_depth.G", "optical_depth.B", "A"}, Imf::FLOAT);
+    set_channels(raw, {"R", "G", "B", "A"}, Imf::FLOAT);
   });
   expect_lut_error([&] { read_table(bad); }, {"channel A: unexpected"});
 }
 
 TEST_F(LutFile, RejectsNanAndInfTexels) {
   auto bad = rewritten(TableKind::scattering, [](RawExr& raw) {
-    raw.channels["mie.G"][2 * 10 + 3] = std::numeric_limits<float>::quiet_NaN();  // (3, 2)
+    raw.channels["G"][2 * 10 + 3] = std::numeric_limits<float>::quiet_NaN();  // (3, 2)
   });
   expect_lut_error([&] { read_table(bad); },
-                   {"bad.exr", "x=3", "y=2", "channel mie.G", "nan", "expected a finite value"});
+                   {"bad.exr", "x=3", "y=2", "channel G", "nan", "expected a finite value"});
   bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
     // Texel (7, 4), the last one.
-    raw.channels["optical_depth.R"][4 * 8 + 7] = -std::numeric_limits<float>::infinity();
+    raw.channels["R"][4 * 8 + 7] = -std::numeric_limits<float>::infinity();
   });
-  expect_lut_error([&] { read_table(bad); }, {"x=7", "y=4", "channel optical_depth.R", "-inf"});
+  expect_lut_error([&] { read_table(bad); }, {"x=7", "y=4", "channel R", "-inf"});
 }
 
 TEST_F(LutFile, RejectsAnAtmosphereThatDoesNotParseOrDisagreesWithTheRadii) {
@@ -670,7 +673,7 @@ TEST_F(LutFile, WriteValidatesTheTable) {
   t.meta.samples = 0;
   expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:samples"});
   t = make_table(TableKind::transmittance);
-  t.meta.schema_version = 2;
+  t.meta.schema_version = 3;
   expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:schema_version"});
   EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{});
 }
@@ -720,7 +723,7 @@ TEST_F(LutFile, FailedWriteLeavesTheExistingFileAndNoTemporary) {
   Table nan = make_table(TableKind::transmittance);
   nan.pixels[(2 * 8 + 3) * 3 + 1] = std::numeric_limits<float>::quiet_NaN();  // (3, 2), channel 1
   expect_lut_error([&] { write_table(p, nan); },
-                   {"t.exr", "x=3", "y=2", "channel optical_depth.G", "nan"});
+                   {"t.exr", "x=3", "y=2", "channel G", "nan"});
   EXPECT_EQ(read_bytes(p), good);
   EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{"t.exr"});
   EXPECT_NO_THROW(read_table(p));
@@ -752,29 +755,29 @@ TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
   const std::string text = read_bytes(d / kManifestFile);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_EQ(text.rfind("{\n  \"skylut_manifest_version\": 1,\n", 0), 0u);  // 2-space indent
+  EXPECT_EQ(text.rfind("{\n  \"skylut_manifest_version\": 2,\n", 0), 0u);  // 2-space indent
   const Json j = Json::parse(text);
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"skylut_manifest_version", "generator_version",
                                             "atmosphere", "tables", "quadrature"}));
-  const Json& s = j["tables"]["scattering"];
+  const Json& s = j["tables"]["scattering_rayleigh"];
   keys.clear();
   for (auto it = s.begin(); it != s.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"file", "width", "height", "sizes", "mu_s_min", "domain",
                                             "components", "precision", "bytes", "sha256", "content_hash"}));
   EXPECT_EQ(s["domain"]["altitude_m"], Json::array({0.0, 100000.0}));  // the full domain
   EXPECT_EQ(s["domain"]["sun_zenith_deg"], Json::array({0.0, 180.0}));
-  EXPECT_EQ(s["components"], "rayleigh,mie");
-  EXPECT_EQ(s["file"], "scattering.exr");
+  EXPECT_EQ(s["components"], "rayleigh");
+  EXPECT_EQ(s["file"], "scattering_rayleigh.exr");
   EXPECT_EQ(s["width"], 10);
   EXPECT_EQ(s["height"], 12);
   EXPECT_EQ(s["sizes"], (Json{{"r", 3}, {"mu", 4}, {"mu_s", 5}, {"nu", 2}}));
   EXPECT_EQ(s["mu_s_min"], -0.25);
   EXPECT_EQ(s["precision"], "float");
-  EXPECT_EQ(s["bytes"], fs::file_size(d / kScatteringFile));
-  EXPECT_EQ(s["sha256"], file_sha256(d / kScatteringFile));
-  EXPECT_EQ(s["content_hash"], read_table_metadata(d / kScatteringFile).content_hash);
+  EXPECT_EQ(s["bytes"], fs::file_size(d / kScatteringRayleighFile));
+  EXPECT_EQ(s["sha256"], file_sha256(d / kScatteringRayleighFile));
+  EXPECT_EQ(s["content_hash"], read_table_metadata(d / kScatteringRayleighFile).content_hash);
   const Json& t = j["tables"]["transmittance"];
   EXPECT_EQ(t["sizes"], (Json{{"r", 5}, {"mu", 8}}));
   EXPECT_EQ(t["width"], 8);
@@ -786,7 +789,7 @@ TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
                                    {"scattering_samples", 48}}));
 
   const Manifest m = read_manifest(d);
-  EXPECT_EQ(m.manifest_version, 1);
+  EXPECT_EQ(m.manifest_version, 2);
   EXPECT_EQ(m.generator_version, "0.1.0");
   EXPECT_EQ(m.atmosphere_json, earth_json());
   EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
@@ -798,13 +801,13 @@ TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
   EXPECT_EQ(m.tables[0].bytes, fs::file_size(d / kTransmittanceFile));
   EXPECT_EQ(m.tables[1].meta.size_mu_s, 5);
   EXPECT_EQ(m.tables[1].meta.mu_s_min, -0.25);
-  EXPECT_EQ(m.tables[1].sha256, file_sha256(d / kScatteringFile));
+  EXPECT_EQ(m.tables[1].sha256, file_sha256(d / kScatteringRayleighFile));
 
   EXPECT_NO_THROW(check_directory(d));
   // Rewriting the manifest from the same files is byte-identical, leaves no temporary.
   write_manifest(d, base_manifest());
   EXPECT_EQ(read_bytes(d / kManifestFile), text);
-  EXPECT_EQ(directory_entries(d), (std::vector<std::string>{"scattering.exr", "skylut.json",
+  EXPECT_EQ(directory_entries(d), (std::vector<std::string>{"scattering_rayleigh.exr", "skylut.json",
                                                             "transmittance.exr"}));
 }
 
@@ -819,8 +822,8 @@ TEST_F(LutFile, ManifestOfAPartialBake) {
   EXPECT_EQ(m.generator_version, "0.1.0");
   EXPECT_NO_THROW(check_directory(d));
   // A table file the manifest does not list is stale.
-  write_table(d / kScatteringFile, make_table(TableKind::scattering));
-  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "not listed"});
+  write_table(d / kScatteringRayleighFile, make_table(TableKind::scattering));
+  expect_lut_error([&] { check_directory(d); }, {"scattering_rayleigh.exr", "not listed"});
   // No tables at all, or tables that disagree with the base: no manifest written.
   const fs::path empty = path("empty");
   fs::create_directories(empty);
@@ -843,14 +846,14 @@ TEST_F(LutFile, CheckCatchesAModifiedFile) {
 
 TEST_F(LutFile, CheckCatchesAResizedFile) {
   const fs::path d = baked_dir();
-  std::ofstream(d / kScatteringFile, std::ios::binary | std::ios::app) << "junk";
-  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "size", "bytes"});
+  std::ofstream(d / kScatteringRayleighFile, std::ios::binary | std::ios::app) << "junk";
+  expect_lut_error([&] { check_directory(d); }, {"scattering_rayleigh.exr", "size", "bytes"});
 }
 
 TEST_F(LutFile, CheckCatchesAMissingFileAndAMissingManifest) {
   const fs::path d = baked_dir();
-  fs::remove(d / kScatteringFile);
-  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "missing"});
+  fs::remove(d / kScatteringRayleighFile);
+  expect_lut_error([&] { check_directory(d); }, {"scattering_rayleigh.exr", "missing"});
   fs::remove(d / kManifestFile);
   try {
     check_directory(d);
@@ -879,14 +882,14 @@ TEST_F(LutFile, ReadManifestValidatesFieldsAndTypes) {
     edit(j);
     write_bytes(d / kManifestFile, j.dump(2) + "\n");
   };
-  with([](Json& j) { j["skylut_manifest_version"] = 2; });
+  with([](Json& j) { j["skylut_manifest_version"] = 3; });
   expect_lut_error([&] { read_manifest(d); },
-                   {"skylut.json", "skylut_manifest_version: 2; expected 1"});
+                   {"skylut.json", "skylut_manifest_version: 3; expected 2"});
   with([](Json& j) { j.erase("quadrature"); });
   expect_lut_error([&] { read_manifest(d); }, {"quadrature: missing; expected an object"});
-  with([](Json& j) { j["tables"]["scattering"]["sizes"]["mu"] = "128"; });
+  with([](Json& j) { j["tables"]["scattering_rayleigh"]["sizes"]["mu"] = "128"; });
   expect_lut_error([&] { read_manifest(d); },
-                   {"tables.scattering.sizes.mu: \"128\"; expected an int"});
+                   {"tables.scattering_rayleigh.sizes.mu: \"128\"; expected an int"});
   with([](Json& j) { j["tables"]["transmittance"]["width"] = 7; });
   expect_lut_error([&] { read_manifest(d); }, {"tables.transmittance.width: 7; expected 8"});
   with([](Json& j) { j["tables"]["transmittance"]["sha256"] = "abc"; });
@@ -895,8 +898,8 @@ TEST_F(LutFile, ReadManifestValidatesFieldsAndTypes) {
   expect_lut_error([&] { read_manifest(d); }, {"tables.irradiance: unknown table"});
   with([](Json& j) { j["atmosphere"]["top_radius_m"] = 1; });
   expect_lut_error([&] { read_manifest(d); }, {"atmosphere: does not parse"});
-  with([](Json& j) { j["tables"]["scattering"]["file"] = "../scattering.exr"; });
-  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.file"});
+  with([](Json& j) { j["tables"]["scattering_rayleigh"]["file"] = "../scattering.exr"; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering_rayleigh.file"});
   write_bytes(d / kManifestFile, "{ not json");
   expect_lut_error([&] { read_manifest(d); }, {"skylut.json", "not valid JSON"});
 }
@@ -916,14 +919,14 @@ TEST_F(LutFile, ReadManifestRejectsUnknownFieldsDuplicateKeysAndNul) {
   with([](Json& j) { j["generator_verison"] = "0.1.0"; });
   expect_lut_error([&] { read_manifest(d); },
                    {"skylut.json", "generator_verison: not a known field", "generator_version"});
-  with([](Json& j) { j["tables"]["scattering"]["byte"] = 1; });
-  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.byte: not a known field"});
+  with([](Json& j) { j["tables"]["scattering_rayleigh"]["byte"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering_rayleigh.byte: not a known field"});
   with([](Json& j) { j["tables"]["transmittance"]["mu_s_min"] = 0.0; });  // a scattering field
   expect_lut_error([&] { read_manifest(d); }, {"tables.transmittance.mu_s_min: not a known field"});
-  with([](Json& j) { j["tables"]["scattering"]["sizes"]["z"] = 1; });
-  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.sizes.z: not a known field"});
-  with([](Json& j) { j["tables"]["scattering"]["domain"]["x"] = 1; });
-  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering.domain.x: not a known field"});
+  with([](Json& j) { j["tables"]["scattering_rayleigh"]["sizes"]["z"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering_rayleigh.sizes.z: not a known field"});
+  with([](Json& j) { j["tables"]["scattering_rayleigh"]["domain"]["x"] = 1; });
+  expect_lut_error([&] { read_manifest(d); }, {"tables.scattering_rayleigh.domain.x: not a known field"});
   with([](Json& j) { j["quadrature"]["nodes"] = 8; });
   expect_lut_error([&] { read_manifest(d); }, {"quadrature.nodes: not a known field"});
   with([](Json& j) { j["warnings"] = Json::array({"a", 1}); });
@@ -933,13 +936,13 @@ TEST_F(LutFile, ReadManifestRejectsUnknownFieldsDuplicateKeysAndNul) {
 
   // Duplicates, written as text: the second "bytes" of the scattering entry, and at the top.
   const std::string bytes_key = "\"bytes\": ";
-  const std::size_t scattering = good.find("\"scattering\": {");
+  const std::size_t scattering = good.find("\"scattering_rayleigh\": {");
   ASSERT_NE(scattering, std::string::npos);
   const std::size_t at = good.find(bytes_key, scattering);
   ASSERT_NE(at, std::string::npos);
   write_bytes(d / kManifestFile, good.substr(0, at) + "\"bytes\": 1, " + good.substr(at));
   expect_lut_error([&] { read_manifest(d); },
-                   {"skylut.json", "tables.scattering.bytes appears twice"});
+                   {"skylut.json", "tables.scattering_rayleigh.bytes appears twice"});
   write_bytes(d / kManifestFile, "{\"generator_version\": \"x\", " + good.substr(good.find('{') + 1));
   expect_lut_error([&] { read_manifest(d); }, {"generator_version appears twice"});
   write_bytes(d / kManifestFile, good + std::string(1, '\0') + "junk");
@@ -980,10 +983,10 @@ TEST_F(LutFile, DescribeNamesATableWithADamagedProfile) {
 
 TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   const fs::path d = baked_dir();
-  const Json t = Json::parse(describe_json(d / kScatteringFile));
-  EXPECT_EQ(t["path"], (d / kScatteringFile).string());
+  const Json t = Json::parse(describe_json(d / kScatteringRayleighFile));
+  EXPECT_EQ(t["path"], (d / kScatteringRayleighFile).string());
   EXPECT_EQ(t["kind"], "table");
-  EXPECT_EQ(t["schema_version"], 1);
+  EXPECT_EQ(t["schema_version"], 2);
   EXPECT_EQ(t["table"], "scattering");
   EXPECT_EQ(t["size_r"], 3);
   EXPECT_EQ(t["size_mu"], 4);
@@ -1000,22 +1003,21 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   EXPECT_EQ(t["samples"], 48);
   EXPECT_EQ(t["precision"], "float");
   EXPECT_EQ(t["row_order"], "first-scanline-is-row-0");
-  EXPECT_EQ(t["content_hash"], read_table_metadata(d / kScatteringFile).content_hash);
+  EXPECT_EQ(t["content_hash"], read_table_metadata(d / kScatteringRayleighFile).content_hash);
 
   const Json dj = Json::parse(describe_json(d));
   EXPECT_EQ(dj["kind"], "directory");
   EXPECT_EQ(dj["path"], d.string());
-  EXPECT_EQ(dj["manifest"]["skylut_manifest_version"], 1);
+  EXPECT_EQ(dj["manifest"]["skylut_manifest_version"], 2);
   EXPECT_EQ(dj["manifest"]["tables"]["transmittance"]["sizes"]["mu"], 8);
   EXPECT_EQ(dj["tables"]["transmittance"]["table"], "transmittance");
   EXPECT_EQ(dj["tables"]["transmittance"]["size_mu"], 8);
   EXPECT_EQ(dj["tables"]["transmittance"]["width"], 8);
   EXPECT_EQ(dj["tables"]["transmittance"]["channels"],
-            (Json{"optical_depth.R", "optical_depth.G", "optical_depth.B"}));
-  EXPECT_EQ(t["channels"], (Json{"rayleigh.R", "rayleigh.G", "rayleigh.B", "mie.R", "mie.G",
-                                 "mie.B"}));
+            (Json{"R", "G", "B"}));
+  EXPECT_EQ(t["channels"], (Json{"R", "G", "B"}));
   EXPECT_FALSE(dj["tables"]["transmittance"].contains("size_nu"));
-  EXPECT_EQ(dj["tables"]["scattering"]["content_hash"], t["content_hash"]);
+  EXPECT_EQ(dj["tables"]["scattering_rayleigh"]["content_hash"], t["content_hash"]);
 
   const std::string text = describe_text(d);
   EXPECT_NE(text.find("generator_version"), std::string::npos);
@@ -1024,7 +1026,7 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   const std::string ttext = describe_text(d / kTransmittanceFile);
   EXPECT_NE(ttext.find("transmittance table"), std::string::npos);
   EXPECT_NE(ttext.find("samples"), std::string::npos);
-  EXPECT_NE(ttext.find("optical_depth.R, optical_depth.G, optical_depth.B"), std::string::npos)
+  EXPECT_NE(ttext.find("R, G, B"), std::string::npos)
       << ttext;
   expect_lut_error([&] { describe_json(path("nothing")); }, {"nothing"});
 }
@@ -1046,18 +1048,18 @@ TEST_F(LutFile, OiiotoolListsTheSkylutAttributes) {
     EXPECT_EQ(::pclose(pipe), 0) << out;
     return out;
   };
-  const fs::path s = path("scattering.exr");
+  const fs::path s = path("scattering_rayleigh.exr");
   write_table(s, make_table(TableKind::scattering));
   const std::string out = info(s);
   for (const char* attr : {"skylut:schema_version", "skylut:table", "skylut:size_mu_s",
                            "skylut:mu_s_min", "skylut:atmosphere", "skylut:content_hash",
-                           "skylut:row_order", "rayleigh.R", "mie.B"})
+                           "skylut:row_order", "R", "B"})
     EXPECT_NE(out.find(attr), std::string::npos) << attr << " not in:\n" << out;
   const fs::path t = path("transmittance.exr");
   write_table(t, make_table(TableKind::transmittance));
   const std::string tout = info(t);
-  for (const char* attr : {"skylut:table", "skylut:size_mu", "optical_depth.R",
-                           "optical_depth.G", "optical_depth.B"})
+  for (const char* attr : {"skylut:table", "skylut:size_mu", "R",
+                           "G", "B"})
     EXPECT_NE(tout.find(attr), std::string::npos) << attr << " not in:\n" << tout;
 }
 
@@ -1105,8 +1107,8 @@ TEST_F(LutFile, HeaderOnlyReaderRejectsWhatTheVersioningRuleRejects) {
     }
   };
   expect_error(rewritten(TableKind::scattering,
-                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:schema_version", 2); }),
-               "skylut:schema_version = 2");
+                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:schema_version", 3); }),
+               "skylut:schema_version = 3");
   expect_error(rewritten(TableKind::scattering,
                          [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:mapping_version", 1); }),
                "skylut:mapping");
@@ -1117,12 +1119,12 @@ TEST_F(LutFile, HeaderOnlyReaderRejectsWhatTheVersioningRuleRejects) {
                "data window");
   expect_error(rewritten(TableKind::transmittance,
                          [](RawExr& r) {
-                           set_channels(r, {"optical_depth.R", "optical_depth.G"}, Imf::FLOAT);
+                           set_channels(r, {"R", "G"}, Imf::FLOAT);
                          }),
-               "channel optical_depth.B: missing");
+               "channel B: missing");
   expect_error(rewritten(TableKind::transmittance,
-                         [](RawExr& r) { r.channels["optical_depth.G"][3] = std::nanf(""); }),
-               "channel optical_depth.G is not finite");
+                         [](RawExr& r) { r.channels["G"][3] = std::nanf(""); }),
+               "channel G is not finite");
   // Truncated and non-EXR files.
   const fs::path good = path("good.exr");
   write_table(good, make_table(TableKind::transmittance));
@@ -1235,4 +1237,80 @@ TEST_F(LutFile, BadZipLevelOrThreadCountIsRefusedAndKeepsTheFile) {
   w.compression = Compression::none;
   w.zip_level = 0;
   EXPECT_NO_THROW(write_table(p, t, w));
+}
+
+// --- schema 2: plain channels, one component per file ------------------------------------
+
+TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
+  Table both = make_table(TableKind::scattering);
+  both.meta.mie = true;
+  both.pixels.clear();
+  const int w = both.meta.width(), h = both.meta.height();
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 6; ++c) both.pixels.push_back(pattern(x, y, c));
+  // One file cannot hold six channels.
+  expect_lut_error([&] { write_table(path("both.exr"), both); },
+                   {"both.exr", "channels: 6 (rayleigh,mie)", "at most 3", "scattering_parts"});
+  const std::vector<Table> parts = scattering_parts(both);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_STREQ(scattering_part_file(parts[0].meta), "scattering_rayleigh.exr");
+  EXPECT_STREQ(scattering_part_file(parts[1].meta), "scattering_mie.exr");
+  for (const Table& part : parts) write_table(path(scattering_part_file(part.meta)), part);
+  const Table r = read_table(path("scattering_rayleigh.exr")), m = read_table(path("scattering_mie.exr"));
+  EXPECT_EQ(r.meta.components(), "rayleigh");
+  EXPECT_EQ(m.meta.components(), "mie");
+  // Plain channel names only (OpenEXR lists them sorted).
+  std::vector<std::string> names;
+  const RawExr raw = read_raw(path("scattering_mie.exr"));
+  for (auto it = raw.header.channels().begin(); it != raw.header.channels().end(); ++it) names.push_back(it.name());
+  EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R"}));
+  // Mie's G at texel (3, 2) is the table's channel 4 there.
+  EXPECT_EQ(m.at(3, 2, 1), pattern(3, 2, 4));
+  const Table merged = merge_scattering_parts(&r, &m, "dir");
+  EXPECT_EQ(merged.pixels, both.pixels);
+  EXPECT_TRUE(merged.meta.rayleigh && merged.meta.mie);
+  // Parts of different bakes are refused.
+  Table other = m;
+  other.meta.samples = 7;
+  expect_lut_error([&] { (void)merge_scattering_parts(&r, &other, "dir"); }, {"dir", "disagree"});
+}
+
+TEST_F(LutFile, SchemaOneFilesAndDirectoriesAreRefusedWithHowToRebake) {
+  const fs::path old = rewritten(TableKind::transmittance, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 1);
+  });
+  expect_lut_error([&] { read_table(old); }, {"bad.exr", "skylut:schema_version: 1", "previous layout", "re-bake",
+                                              "skylut bake"});
+  const fs::path d = baked_dir();
+  {
+    Json j = Json::parse(read_bytes(d / kManifestFile));
+    j["skylut_manifest_version"] = 1;
+    std::ofstream(d / kManifestFile) << j.dump(2);
+  }
+  expect_lut_error([&] { check_directory(d); }, {"skylut_manifest_version: 1", "previous layout", "re-bake"});
+  write_manifest(d, base_manifest());
+  check_directory(d);
+  fs::copy_file(d / kScatteringRayleighFile, d / kScatteringFile);
+  expect_lut_error([&] { check_directory(d); }, {"scattering.exr", "schema 1", "re-bake"});
+}
+
+TEST_F(LutFile, StringAttributeCarriesEveryDouble) {
+  const fs::path p = path("s.exr");
+  write_table(p, make_table(TableKind::scattering));
+  const RawExr raw = read_raw(p);
+  const auto* text = raw.header.findTypedAttribute<Imf::StringAttribute>("skylut:metadata_json");
+  ASSERT_NE(text, nullptr);
+  const Json j = Json::parse(text->value());
+  int doubles = 0;
+  for (auto it = raw.header.begin(); it != raw.header.end(); ++it) {
+    const auto* d = dynamic_cast<const Imf::DoubleAttribute*>(&it.attribute());
+    if (!d) continue;
+    ++doubles;
+    const std::string name = std::string(it.name()).substr(std::strlen("skylut:"));
+    ASSERT_TRUE(j.contains(name)) << name;
+    EXPECT_EQ(j[name].get<double>(), d->value()) << name;
+  }
+  EXPECT_EQ(doubles, 7);  // mu_s_min, the four domain bounds, the two radii
+  EXPECT_EQ(j["content_hash"], read_table(p).meta.content_hash);
 }

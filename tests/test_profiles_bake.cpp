@@ -129,22 +129,24 @@ TEST(ProfileTables, DroppedAxesAndChannelsAreAbsentFromTheFiles) {
   const Baked& noon = baked("static-noon");
   if (!noon.skip.empty()) GTEST_SKIP() << noon.skip;
   // Read with the header-only reader, as an engine would: a 2D table over view directions.
-  const auto s = lut_formats::exr_reader::read_table_file((noon.dir / lut_formats::kScatteringFile).string());
+  const auto s = lut_formats::exr_reader::read_table_file((noon.dir / lut_formats::kScatteringRayleighFile).string());
   EXPECT_EQ(s.size_r, 1);
   EXPECT_EQ(s.size_mu_s, 1);
   EXPECT_EQ(s.width, s.size_nu);
   EXPECT_EQ(s.height, s.size_mu);
   EXPECT_LT(s.pixels.size() * sizeof(float), std::size_t(1) << 20);  // under 1 MiB
   const Baked& no_mie = baked("no-mie");
-  const auto r = lut_formats::exr_reader::read_table_file((no_mie.dir / lut_formats::kScatteringFile).string());
-  EXPECT_EQ(r.channels, (std::vector<std::string>{"rayleigh.R", "rayleigh.G", "rayleigh.B"}));
+  const auto r = lut_formats::exr_reader::read_table_file((no_mie.dir / lut_formats::kScatteringRayleighFile).string());
+  EXPECT_EQ(r.channels, (std::vector<std::string>{"R", "G", "B"}));
   EXPECT_FALSE(r.mie);
+  EXPECT_FALSE(fs::exists(no_mie.dir / lut_formats::kScatteringMieFile));  // no empty Mie file
   const runtime_cpp::EngineTables t = runtime_cpp::load_engine_tables(no_mie.dir);
   EXPECT_FALSE(t.scattering_mie.has_value());
   EXPECT_NE(std::find(t.glsl_defines.begin(), t.glsl_defines.end(), "SKYLUT_NO_MIE"), t.glsl_defines.end());
   const Baked& only_t = baked("transmittance-only");
   EXPECT_TRUE(fs::exists(only_t.dir / lut_formats::kTransmittanceFile));
-  EXPECT_FALSE(fs::exists(only_t.dir / lut_formats::kScatteringFile));
+  EXPECT_FALSE(fs::exists(only_t.dir / lut_formats::kScatteringRayleighFile));
+  EXPECT_FALSE(fs::exists(only_t.dir / lut_formats::kScatteringMieFile));
   const auto defines = runtime_cpp::load_engine_tables(noon.dir).glsl_defines;
   for (const char* d : {"SKYLUT_FIXED_ALTITUDE", "SKYLUT_FIXED_SUN", "SKYLUT_CAMERA_INSIDE"})
     EXPECT_NE(std::find(defines.begin(), defines.end(), d), defines.end()) << d;

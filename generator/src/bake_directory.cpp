@@ -47,6 +47,22 @@ int kept_table_samples(const fs::path& dir, const char* file, const std::string&
                         "; remove it or bake it too (--tables) so the directory stays consistent");
   return meta.samples;
 }
+
+// The kept scattering files' sample count (Rayleigh's first, then Mie's: the first error named is
+// always the same file). A schema 1 scattering.exr cannot be kept beside new tables: refused.
+int kept_scattering_samples_of(const fs::path& dir, const std::string& atmosphere_json,
+                               const std::string& profile_json) {
+  std::error_code ec;
+  if (fs::exists(dir / lut_formats::kScatteringFile, ec))
+    throw lut_formats::LutError((dir / lut_formats::kScatteringFile).string() +
+                                " is a schema 1 table (Rayleigh and Mie in one file), which this version cannot keep "
+                                "beside new tables; bake it too (--tables transmittance,scattering)");
+  const int rayleigh = kept_table_samples(dir, lut_formats::kScatteringRayleighFile, atmosphere_json,
+                                          kQuadratureRule, profile_json);
+  const int mie = kept_table_samples(dir, lut_formats::kScatteringMieFile, atmosphere_json, kQuadratureRule,
+                                     profile_json);
+  return rayleigh ? rayleigh : mie;
+}
 }  // namespace
 
 namespace {
@@ -58,17 +74,6 @@ std::string bytes_text(std::uint64_t bytes) {
 
 // DIR as the swap needs it: no trailing separator, a symbolic link replaced by what it names
 // (the swap must replace the directory, not the link).
-fs::path target_path(const fs::path& dir) {
-  std::error_code ec;
-  fs::path target = fs::absolute(dir, ec).lexically_normal();
-  if (target.filename().empty()) target = target.parent_path();
-  if (fs::is_symlink(target, ec)) target = fs::canonical(target, ec);
-  if (ec || target.empty() || target.filename() == "." || target.filename() == "..")
-    target = fs::weakly_canonical(fs::absolute(dir), ec);
-  if (target.filename().empty() || target == target.root_path())
-    throw lut_formats::LutError(dir.string() + ": not a directory a bake can replace; name a directory DIR (its parent holds the swap)");
-  return target;
-}
 
 // The files of DIR the new directory keeps: kept tables (--tables), and whatever else the user
 // stored there (a bake replaces the tables, not the user's files). Hard links, since files in a
@@ -80,7 +85,9 @@ void carry_over(const fs::path& old_dir, const fs::path& fresh, const BakeOption
     const std::string name = entry.path().filename().string();
     if (name == lut_formats::kManifestFile || lut_formats::temporary_owner_pid(name) > 0) continue;
     if ((name == lut_formats::kTransmittanceFile && options.transmittance) ||
-        (name == lut_formats::kScatteringFile && options.scattering))
+        ((name == lut_formats::kScatteringRayleighFile || name == lut_formats::kScatteringMieFile) &&
+         options.scattering) ||
+        name == lut_formats::kScatteringFile)  // schema 1's: not part of this layout
       continue;
     if (!entry.is_regular_file(ec) || entry.is_symlink(ec)) {
       if (entry.is_symlink(ec)) fs::copy_symlink(entry.path(), fresh / name);
@@ -118,7 +125,7 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
   const std::string atmosphere_json = atmosphere::atmosphere_to_json(atmosphere);
 
   // 2. The target: its parent created, locked, cleared of dead bakes' temporaries.
-  const fs::path target = target_path(dir);
+  const fs::path target = detail::target_path(dir);
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   if (ec) throw lut_formats::LutError(dir.string() + ": cannot create the output directory's parent: " + ec.message());
@@ -129,25 +136,11 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
   const int kept_transmittance_samples =
       options.transmittance ? 0 : kept_table_samples(target, lut_formats::kTransmittanceFile, atmosphere_json, kQuadratureRule, options.profile_json);
   const int kept_scattering_samples =
-      options.scattering ? 0 : kept_table_samples(target, lut_formats::kScatteringFile, atmosphere_json, kQuadratureRule, options.profile_json);
+      options.scattering ? 0 : kept_scattering_samples_of(target, atmosphere_json, options.profile_json);
 
   // 3. The fresh directory: creating it is the writability check, before the kernels run.
-  fs::path fresh;
-  for (int attempt = 0; fresh.empty(); ++attempt) {
-    const fs::path candidate = lut_formats::temporary_path_for(target);
-    if (::mkdir(candidate.c_str(), 0755) == 0) fresh = candidate;
-    else if (errno != EEXIST || attempt > 100)
-      throw lut_formats::LutError(dir.string() + ": cannot write the output directory (creating " +
-                                  candidate.string() + "): " + std::strerror(errno));
-  }
-  struct RemoveUnlessCommitted {
-    const fs::path& path;
-    bool committed = false;
-    ~RemoveUnlessCommitted() {
-      std::error_code ignored;
-      if (!committed) fs::remove_all(path, ignored);
-    }
-  } cleanup{fresh};
+  const fs::path fresh = detail::create_fresh_directory(target, dir);
+  detail::RemoveUnlessCommitted cleanup{fresh};
 
   BakedTables baked;
   // 4. The write phase, into the fresh directory; a fault at any step leaves DIR as it was.
@@ -163,9 +156,11 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
       detail::fault_point("transmittance.exr written");
     }
     if (baked.scattering) {
-      detail::fault_point("writing scattering.exr");
-      lut_formats::write_table(fresh / lut_formats::kScatteringFile, *baked.scattering, write);
-      detail::fault_point("scattering.exr written");
+      // One file per component, plain R, G, B (docs/lut_format.md "Files of a baked directory").
+      detail::fault_point("writing the scattering files");
+      for (const lut_formats::Table& part : lut_formats::scattering_parts(*baked.scattering))
+        lut_formats::write_table(fresh / lut_formats::scattering_part_file(part.meta), part, write);
+      detail::fault_point("scattering files written");
     }
 
     lut_formats::Manifest base;
@@ -190,8 +185,14 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
       std::optional<lut_formats::TableMetadata> t, s;
       if (fs::exists(fresh / lut_formats::kTransmittanceFile))
         t = lut_formats::read_table_metadata(fresh / lut_formats::kTransmittanceFile);
-      if (fs::exists(fresh / lut_formats::kScatteringFile))
-        s = lut_formats::read_table_metadata(fresh / lut_formats::kScatteringFile);
+      for (const char* file : {lut_formats::kScatteringRayleighFile, lut_formats::kScatteringMieFile}) {
+        if (!fs::exists(fresh / file)) continue;
+        const lut_formats::TableMetadata part = lut_formats::read_table_metadata(fresh / file);
+        const bool rayleigh = (s && s->rayleigh) || part.rayleigh, mie = (s && s->mie) || part.mie;
+        s = part;
+        s->rayleigh = rayleigh;
+        s->mie = mie;
+      }
       runtime_cpp::set_manifest_params(
           base, runtime_cpp::make_params_block(atmosphere, t ? &*t : nullptr, s ? &*s : nullptr));
     }
@@ -210,4 +211,34 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
   return baked.timing;
 }
 
+namespace detail {
+
+fs::path target_path(const fs::path& dir) {
+  std::error_code ec;
+  fs::path target = fs::absolute(dir, ec).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  if (fs::is_symlink(target, ec)) target = fs::canonical(target, ec);
+  if (ec || target.empty() || target.filename() == "." || target.filename() == "..")
+    target = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (target.filename().empty() || target == target.root_path())
+    throw lut_formats::LutError(dir.string() + ": not a directory a bake can replace; name a directory DIR (its parent holds the swap)");
+  return target;
+}
+
+fs::path create_fresh_directory(const fs::path& target, const fs::path& dir) {
+  for (int attempt = 0;; ++attempt) {
+    const fs::path candidate = lut_formats::temporary_path_for(target);
+    if (::mkdir(candidate.c_str(), 0755) == 0) return candidate;
+    if (errno != EEXIST || attempt > 100)
+      throw lut_formats::LutError(dir.string() + ": cannot write the output directory (creating " +
+                                  candidate.string() + "): " + std::strerror(errno));
+  }
+}
+
+RemoveUnlessCommitted::~RemoveUnlessCommitted() {
+  std::error_code ignored;
+  if (!committed) fs::remove_all(path, ignored);
+}
+
+}  // namespace detail
 }  // namespace skylut::generator

@@ -37,6 +37,19 @@ void commit_directory(const std::filesystem::path& fresh, const std::filesystem:
 // missing target (a fallback commit killed between its two renames). Returns what it removed.
 std::vector<std::filesystem::path> clean_stale_temporaries(const std::filesystem::path& target);
 
+// The absolute path a bake or an export of `dir` replaces (a symlink's target); throws
+// lut_formats::LutError for a path with no parent to hold the swap ("/", ".").
+std::filesystem::path target_path(const std::filesystem::path& dir);
+// A fresh empty PARENT/.NAME.tmp-PID-N next to `target` (creating it is the writability
+// check); throws lut_formats::LutError naming `dir`.
+std::filesystem::path create_fresh_directory(const std::filesystem::path& target, const std::filesystem::path& dir);
+// Removes the fresh directory on the way out unless the commit happened.
+struct RemoveUnlessCommitted {
+  const std::filesystem::path& path;
+  bool committed = false;
+  ~RemoveUnlessCommitted();
+};
+
 // The name the fallback commit gives the old directory while it swaps.
 std::filesystem::path aside_path_for(const std::filesystem::path& target);
 

@@ -1,4 +1,5 @@
 // `skylut check DIR`: the manifest, the files it lists and the tables in them agree.
+#include <optional>
 #include <string>
 
 #include "lut_internal.hpp"
@@ -25,10 +26,11 @@ BakedDirectory load_directory(const fs::path& dir) {
   BakedDirectory out;
   out.manifest = read_manifest(dir);
   const Manifest& manifest = out.manifest;
+  std::optional<Table> rayleigh, mie;  // the scattering table's files
   for (const ManifestEntry& entry : manifest.tables) {
     const fs::path file = dir / entry.file;
     const std::string where = file.string();
-    const std::string listed = std::string("tables.") + to_string(entry.kind);
+    const std::string listed = std::string("tables.") + fs::path(entry.file).stem().string();
     std::error_code ec;
     if (!fs::exists(file, ec))
       fail(where, "missing; expected the file listed in skylut.json " + listed);
@@ -79,17 +81,22 @@ BakedDirectory load_directory(const fs::path& dir) {
       fail(where, "skylut:content_hash: " + meta.content_hash + "; expected " +
                       entry.meta.content_hash + " (skylut.json " + listed + ".content_hash)");
     detail::check_agrees_with_manifest(manifest, meta, where);
-    (entry.kind == TableKind::transmittance ? out.transmittance : out.scattering) = std::move(table);
+    if (entry.kind == TableKind::transmittance) out.transmittance = std::move(table);
+    else (meta.rayleigh ? rayleigh : mie) = std::move(table);
   }
+  if (rayleigh || mie)
+    out.scattering = merge_scattering_parts(rayleigh ? &*rayleigh : nullptr, mie ? &*mie : nullptr, dir.string());
   // "The manifest lists what is there": a table file it does not list is stale.
-  for (const TableKind kind : {TableKind::transmittance, TableKind::scattering}) {
-    const std::string name = detail::table_file_name(kind);
+  std::error_code ec;
+  if (fs::exists(dir / kScatteringFile, ec))
+    fail(dir / kScatteringFile, "a schema 1 table (Rayleigh and Mie in one file), not part of this layout; "
+                                "re-bake the directory with this version's `skylut bake` (or remove the file)");
+  for (const auto& name : detail::table_file_names()) {
     bool listed = false;
-    for (const ManifestEntry& entry : manifest.tables) listed = listed || entry.file == name;
-    std::error_code ec;
-    if (!listed && fs::exists(dir / name, ec))
-      fail(dir / name, std::string("present but not listed in skylut.json; expected tables.") +
-                           to_string(kind) + " to list it (or no such file)");
+    for (const ManifestEntry& entry : manifest.tables) listed = listed || entry.file == name.file;
+    if (!listed && fs::exists(dir / name.file, ec))
+      fail(dir / name.file, std::string("present but not listed in skylut.json; expected tables.") + name.key +
+                                " to list it (or no such file)");
   }
   return out;
 }

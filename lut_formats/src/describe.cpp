@@ -76,7 +76,7 @@ Json directory_json(const fs::path& dir) {
   j["manifest"] = detail::load_manifest_json(dir);
   Json tables = Json::object();
   for (const ManifestEntry& e : manifest.tables)
-    tables[to_string(e.kind)] = table_json(dir / e.file, read_table_metadata(dir / e.file));
+    tables[fs::path(e.file).stem().string()] = table_json(dir / e.file, read_table_metadata(dir / e.file));
   j["tables"] = tables;
   return j;
 }

@@ -92,6 +92,12 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
   TableMetadata meta;
   // Versioning rule first: a file of another schema may lack or redefine anything below.
   meta.schema_version = attrs.get_int("skylut:schema_version");
+  if (meta.schema_version == 1)
+    fail(where, "skylut:schema_version: 1 (the previous layout: layered channel names, Rayleigh and Mie in "
+                "one scattering.exr); this reader implements " + std::to_string(kSchemaVersion) +
+                " (plain R, G, B channels, one component per file): re-bake the directory with this "
+                "version's `skylut bake ... --out DIR` (the same atmosphere and options; docs/lut_format.md "
+                "\"Versioning rule\")");
   if (meta.schema_version != kSchemaVersion)
     fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) +
                     "; expected " + std::to_string(kSchemaVersion) +
@@ -284,6 +290,10 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   detail::check_finite(meta, table.pixels.data(), where);
   if (options.compression != Compression::none && (options.zip_level < 1 || options.zip_level > 9))
     fail(where, "zip level: " + std::to_string(options.zip_level) + "; expected 1 to 9 (zlib)");
+  if (table.channels() > 3)
+    fail(where, "channels: " + std::to_string(table.channels()) + " (" + meta.components() +
+                    "); expected at most 3 per file (plain R, G, B): write each component of a scattering "
+                    "table to its own file (scattering_parts)");
   const int threads = writer_threads(options, where);
   const std::string hash = content_hash(table);
 
@@ -334,6 +344,9 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     header.insert("skylut:row_order", Imf::StringAttribute(kRowOrder));
     header.insert("skylut:profile", Imf::StringAttribute(meta.profile_json));
     header.insert("skylut:content_hash", Imf::StringAttribute(hash));
+    // Every attribute above again as one JSON string: loaders that drop double attributes
+    // (three.js's EXRLoader) keep strings.
+    header.insert("skylut:metadata_json", Imf::StringAttribute(detail::metadata_json(meta, hash)));
 
     Imf::FrameBuffer frame;
     const std::size_t value_size = half ? sizeof(Imath::half) : sizeof(float);

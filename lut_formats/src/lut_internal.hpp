@@ -63,7 +63,16 @@ nlohmann::ordered_json load_manifest_json(const std::filesystem::path& dir);
 void check_agrees_with_manifest(const Manifest& manifest, const TableMetadata& meta,
                                 const std::string& where);
 
-// The table file name a manifest uses for a kind (transmittance.exr / scattering.exr).
-const char* table_file_name(TableKind kind);
+// The table files of a directory, in manifest order: transmittance.exr, scattering_rayleigh.exr,
+// scattering_mie.exr; `key` is the manifest's tables key (the file name without .exr).
+struct TableFileName {
+  TableKind kind;
+  const char* file;
+  const char* key;
+  const char* component;  // "" for transmittance, else "rayleigh" / "mie"
+};
+const std::vector<TableFileName>& table_file_names();
+// The skylut: attributes of a table as one JSON object text (skylut:metadata_json).
+std::string metadata_json(const TableMetadata& meta, const std::string& content_hash);
 
 }  // namespace skylut::lut_formats::detail

@@ -23,8 +23,12 @@ using detail::fail;
 using detail::quote;
 using Json = nlohmann::ordered_json;
 
-
-constexpr TableKind kKinds[] = {TableKind::transmittance, TableKind::scattering};
+// The manifest's key of an entry: its file name without ".exr".
+std::string entry_key(const ManifestEntry& e) {
+  for (const auto& f : detail::table_file_names())
+    if (e.file == f.file) return f.key;
+  return to_string(e.kind);
+}
 
 // A parser callback that refuses a key given twice in one object, as atmosphere files do:
 // nlohmann would keep the last value silently. "FILE: tables.scattering.bytes appears twice".
@@ -117,7 +121,7 @@ std::string manifest_text(const Manifest& m, const std::string& where) {
                     "); expected an atmosphere JSON");
   }
   Json tables = Json::object();
-  for (const ManifestEntry& e : m.tables) tables[to_string(e.kind)] = entry_to_json(e);
+  for (const ManifestEntry& e : m.tables) tables[entry_key(e)] = entry_to_json(e);
   Json j = Json::object();
   j["skylut_manifest_version"] = m.manifest_version;
   j["generator_version"] = m.generator_version;
@@ -300,10 +304,6 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
 
 namespace detail {
 
-const char* table_file_name(TableKind kind) {
-  return kind == TableKind::transmittance ? kTransmittanceFile : kScatteringFile;
-}
-
 nlohmann::ordered_json load_manifest_json(const fs::path& dir) {
   std::error_code ec;
   const auto status = fs::status(dir, ec);
@@ -354,26 +354,32 @@ Manifest write_manifest(const fs::path& dir, const Manifest& base) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fail(dir, "not a directory; expected a baked directory");
   Manifest m = base;
-  m.manifest_version = 1;
+  m.manifest_version = kManifestVersion;
   m.tables.clear();
-  for (const TableKind kind : kKinds) {
-    const fs::path file = dir / detail::table_file_name(kind);
+  if (fs::exists(dir / kScatteringFile, ec))
+    fail(dir / kScatteringFile, "a schema 1 table (Rayleigh and Mie in one file); expected scattering_rayleigh.exr "
+                                "and scattering_mie.exr: re-bake the directory with this version's `skylut bake`");
+  for (const auto& name : detail::table_file_names()) {
+    const TableKind kind = name.kind;
+    const fs::path file = dir / name.file;
     if (!fs::exists(file, ec)) continue;
     ManifestEntry e;
     e.kind = kind;
-    e.file = detail::table_file_name(kind);
+    e.file = name.file;
     e.meta = read_table_metadata(file);
-    if (e.meta.kind != kind)
-      fail(file, std::string("skylut:table: ") + to_string(e.meta.kind) + "; expected " +
-                     to_string(kind) + " (from the file name)");
+    if (e.meta.kind != kind || (kind == TableKind::scattering && e.meta.components() != name.component))
+      fail(file, std::string("skylut:table: ") + to_string(e.meta.kind) + ", skylut:components: " +
+                     quote(e.meta.kind == TableKind::scattering ? e.meta.components() : "") + "; expected " +
+                     to_string(kind) + (*name.component ? std::string(", ") + quote(name.component) : "") +
+                     " (from the file name)");
     e.bytes = fs::file_size(file, ec);
     if (ec) fail(file, "cannot read the file size: " + ec.message());
     e.sha256 = file_sha256(file);
     m.tables.push_back(std::move(e));
   }
   if (m.tables.empty())
-    fail(dir, std::string("no table files; expected ") + kTransmittanceFile + " and/or " +
-                  kScatteringFile);
+    fail(dir, std::string("no table files; expected ") + kTransmittanceFile + ", " + kScatteringRayleighFile +
+                  " and/or " + kScatteringMieFile);
 
   // Fields left empty in `base` come from the tables; the rest must agree with them.
   const TableMetadata& first = m.tables.front().meta;
@@ -417,9 +423,13 @@ Manifest read_manifest(const fs::path& dir) {
                          "quadrature", "warnings", "params", "params_std140_base64"}, where);
   Manifest m;
   m.manifest_version = top.integer("skylut_manifest_version");
-  if (m.manifest_version != 1)
+  if (m.manifest_version == 1)
+    fail(where, "skylut_manifest_version: 1 (the previous layout: layered channel names, Rayleigh and Mie in one "
+                "scattering.exr); expected " + std::to_string(kManifestVersion) +
+                " (plain R, G, B files): re-bake the directory with this version's `skylut bake ... --out DIR`");
+  if (m.manifest_version != kManifestVersion)
     fail(where, "skylut_manifest_version: " + std::to_string(m.manifest_version) +
-                    "; expected 1");
+                    "; expected " + std::to_string(kManifestVersion));
   m.generator_version = top.string("generator_version");
   const Fields atmosphere = top.object("atmosphere");
   try {
@@ -474,11 +484,17 @@ Manifest read_manifest(const fs::path& dir) {
   if (tables.json().empty())
     fail(where, "tables: {}; expected at least one of \"transmittance\", \"scattering\"");
   for (auto it = tables.json().begin(); it != tables.json().end(); ++it) {
-    const auto kind = detail::parse_table_kind(it.key());
-    if (!kind)
-      fail(where, "tables." + it.key() + ": unknown table; expected \"transmittance\" or "
-                  "\"scattering\"");
-    m.tables.push_back(entry_from_json(*kind, tables.object(it.key().c_str()), m, where));
+    const detail::TableFileName* name = nullptr;
+    for (const auto& n : detail::table_file_names())
+      if (it.key() == n.key) name = &n;
+    if (!name)
+      fail(where, "tables." + it.key() + ": unknown table; expected \"transmittance\", "
+                  "\"scattering_rayleigh\" or \"scattering_mie\"");
+    ManifestEntry e = entry_from_json(name->kind, tables.object(it.key().c_str()), m, where);
+    if (e.file != name->file) tables.object(it.key().c_str()).wrong("file", Json(e.file), quote(name->file));
+    if (name->kind == TableKind::scattering && e.meta.components() != name->component)
+      tables.object(it.key().c_str()).wrong("components", Json(e.meta.components()), quote(name->component));
+    m.tables.push_back(std::move(e));
   }
   return m;
 }

@@ -45,8 +45,7 @@ int TableMetadata::height() const {
 }
 
 std::vector<std::string> TableMetadata::channel_names() const {
-  if (kind == TableKind::transmittance)
-    return {"optical_depth.R", "optical_depth.G", "optical_depth.B"};
+  if (kind == TableKind::transmittance || rayleigh != mie) return {"R", "G", "B"};
   std::vector<std::string> names;
   if (rayleigh) names.insert(names.end(), {"rayleigh.R", "rayleigh.G", "rayleigh.B"});
   if (mie) names.insert(names.end(), {"mie.R", "mie.G", "mie.B"});

@@ -52,7 +52,8 @@ def main():
             acc = json.loads(run([args.skylut, "accuracy", "--lut", out, "--count",
                                   str(args.count), "--json", "-q"]))
             size = sum(os.path.getsize(os.path.join(out, f))
-                       for f in ("transmittance.exr", "scattering.exr"))
+                       for f in ("transmittance.exr", "scattering_rayleigh.exr", "scattering_mie.exr")
+                       if os.path.exists(os.path.join(out, f)))
             rows.append((label, size, bake, acc))
     print("| configuration | file MiB | kernel s | T median | T p99 | T max | "
           "L day median | L day p99 | L all p99 (floor) |")

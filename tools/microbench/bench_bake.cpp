@@ -109,9 +109,11 @@ void BM_WriteEarthTables(benchmark::State& state) {
   double bytes = 0.0, texel_bytes = 0.0;
   for (auto _ : state) {
     bytes = texel_bytes = 0.0;
-    for (const auto* table : {&*baked.transmittance, &*baked.scattering}) {
+    std::vector<lut_formats::Table> files = lut_formats::scattering_parts(*baked.scattering);
+    files.push_back(*baked.transmittance);
+    for (const auto* table = files.data(); table != files.data() + files.size(); ++table) {
       const auto path = dir / (table->meta.kind == lut_formats::TableKind::scattering
-                                   ? lut_formats::kScatteringFile
+                                   ? lut_formats::scattering_part_file(table->meta)
                                    : lut_formats::kTransmittanceFile);
       lut_formats::write_table(path, *table, w);
       benchmark::DoNotOptimize(lut_formats::file_sha256(path));

@@ -1048,8 +1048,8 @@ void App::draw_ui() {
                 "skylut view --atmosphere FILE or skylut bake --atmosphere FILE.");
     ImGui::InputText("Directory", bake_path_.text, sizeof bake_path_.text);
     if (ImGui::Button("Bake to directory")) bake_directory(bake_path_.text);
-    help_marker("skylut::generator::bake_to_directory in the background: transmittance.exr, scattering.exr and "
-                "skylut.json, each written atomically (the manifest last), as skylut bake does.");
+    help_marker("skylut::generator::bake_to_directory in the background: transmittance.exr, scattering_rayleigh.exr, "
+                "scattering_mie.exr and skylut.json, each written atomically (the manifest last), as skylut bake does.");
     ImGui::TextDisabled("F12 / P: screenshot to %s", opt_.screenshot_dir.string().c_str());
     ImGui::TextDisabled("log: %s", log_.path().string().c_str());
   }

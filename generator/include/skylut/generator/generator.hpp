@@ -30,7 +30,7 @@ class GeneratorError : public std::runtime_error {
 
 struct BakeOptions {
   bool transmittance = true;                 // write transmittance.exr
-  bool scattering = true;                    // write scattering.exr
+  bool scattering = true;                    // write scattering_rayleigh.exr / scattering_mie.exr
   int transmittance_size_mu = 512;           // view zenith texels (two halves)
   int transmittance_size_r = 128;            // altitude texels
   int scattering_size_r = 32;

@@ -1,4 +1,4 @@
-// Header-only reader of skylut table files (docs/lut_format.md, schema 1) for engines that want
+// Header-only reader of skylut table files (docs/lut_format.md, schema 2) for engines that want
 // the tables with OpenEXR alone: no skylut library, no OpenCL, OIIO, OpenSSL or GPU code.
 // Include it in one translation unit and link OpenEXR (CMake: OpenEXR::OpenEXR).
 //
@@ -29,7 +29,7 @@
 
 namespace skylut::lut_formats::exr_reader {
 
-inline constexpr int kSchemaVersion = 1;          // = skylut::lut_formats::kSchemaVersion
+inline constexpr int kSchemaVersion = 2;          // = skylut::lut_formats::kSchemaVersion
 inline constexpr const char* kMapping = "skylut-bruneton-split-horizon";
 inline constexpr int kMappingVersion = 3;         // = skylut::lut_formats::kMappingVersion
 // Largest size of one axis this reader accepts: 2^15 keeps width and height (products of two
@@ -50,9 +50,10 @@ struct TableFile {
   double bottom_radius_m = 0.0, top_radius_m = 0.0;
   std::string atmosphere_json;        // the full atmosphere (docs/atmosphere_format.md)
   int width = 0, height = 0;          // image size: see docs/lut_format.md for the packing
-  std::vector<std::string> channels;  // in spec order
+  std::vector<std::string> channels;  // R, G, B (schema 2: one table or component per file)
   // width * height * channels floats, row 0 (first scanline) first, channels interleaved in
-  // `channels` order: optical depth (transmittance) or ln(S H / d) (scattering).
+  // `channels` order: optical depth (transmittance) or ln(S H / d) of the file's one scattering
+  // component (scattering_rayleigh.exr / scattering_mie.exr: `rayleigh` or `mie` says which).
   std::vector<float> pixels;
 };
 
@@ -215,7 +216,8 @@ inline std::string header_structure_problem(const std::string& path) {
 
 }  // namespace detail
 
-// Reads and checks one table file (transmittance.exr or scattering.exr).
+// Reads and checks one table file (transmittance.exr, scattering_rayleigh.exr or
+// scattering_mie.exr). Channels are looked up by name (OpenEXR stores them sorted: B, G, R).
 inline TableFile read_table_file(const std::string& path) {
   using detail::fail;
   TableFile t;
@@ -226,6 +228,9 @@ inline TableFile read_table_file(const std::string& path) {
     Imf::InputFile file(path.c_str());
     const Imf::Header& h = file.header();
     const int schema = detail::int_attr(h, path, "skylut:schema_version");
+    if (schema == 1)
+      fail(path, "skylut:schema_version = 1 (the previous layout: layered channels, Rayleigh and Mie in one "
+                 "file); this reader implements 2 (plain R, G, B): re-bake with this version's `skylut bake`");
     if (schema != kSchemaVersion)
       fail(path, "skylut:schema_version = " + std::to_string(schema) + "; this reader implements " +
                      std::to_string(kSchemaVersion));
@@ -256,7 +261,7 @@ inline TableFile read_table_file(const std::string& path) {
         fail(path, "skylut:size_r = " + std::to_string(t.size_r) + "; a transmittance table has >= 2 altitudes");
       t.width = t.size_mu;
       t.height = t.size_r;
-      t.channels = {"optical_depth.R", "optical_depth.G", "optical_depth.B"};
+      t.channels = {"R", "G", "B"};
     } else if (t.table == "scattering") {
       t.size_mu_s = detail::int_attr(h, path, "skylut:size_mu_s");
       t.size_nu = detail::int_attr(h, path, "skylut:size_nu");
@@ -274,15 +279,13 @@ inline TableFile read_table_file(const std::string& path) {
         fail(path, "skylut:size_r / skylut:size_mu_s: an axis has one texel exactly when its range "
                    "(skylut:altitude_*_m, skylut:sun_zenith_*_deg) is one value");
       const std::string components = detail::string_attr(h, path, "skylut:components");
-      t.rayleigh = components == "rayleigh,mie" || components == "rayleigh";
-      t.mie = components == "rayleigh,mie" || components == "mie";
+      t.rayleigh = components == "rayleigh";
+      t.mie = components == "mie";
       if (!t.rayleigh && !t.mie)
-        fail(path, "skylut:components = \"" + components + "\"; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
+        fail(path, "skylut:components = \"" + components + "\"; expected \"rayleigh\" or \"mie\" (one component per file)");
       t.width = t.size_nu * t.size_mu_s;
       t.height = t.size_r * t.size_mu;
-      t.channels.clear();
-      if (t.rayleigh) t.channels.insert(t.channels.end(), {"rayleigh.R", "rayleigh.G", "rayleigh.B"});
-      if (t.mie) t.channels.insert(t.channels.end(), {"mie.R", "mie.G", "mie.B"});
+      t.channels = {"R", "G", "B"};
     } else {
       fail(path, "skylut:table = \"" + t.table + "\"; expected \"transmittance\" or \"scattering\"");
     }

@@ -1,4 +1,4 @@
-// Reading, writing and validating skylut table files (docs/lut_format.md, schema 1) and the
+// Reading, writing and validating skylut table files (docs/lut_format.md, schema 2) and the
 // manifest of a baked directory. OpenEXR only: engines that read tables need no OpenCL, OIIO
 // or GPU code.
 #pragma once
@@ -13,15 +13,23 @@
 
 namespace skylut::lut_formats {
 
-inline constexpr int kSchemaVersion = 1;
+// Schema 2: every file's channels are plain R, G, B, one scattering component per file (what
+// three.js's EXRLoader, OpenImageIO, OpenEXR and Blender decode). Schema 1 (layered channel
+// names, Rayleigh and Mie in one scattering.exr) is refused with a message to re-bake.
+inline constexpr int kSchemaVersion = 2;
 inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
 // Version 3: the scattering table's altitude and sun axes cover a scene profile's domain
 // (docs/lut_format.md "Domain"); the full domain is version 2's mapping.
 inline constexpr int kMappingVersion = 3;
 inline constexpr const char* kRowOrder = "first-scanline-is-row-0";
 inline constexpr const char* kTransmittanceFile = "transmittance.exr";
+inline constexpr const char* kScatteringRayleighFile = "scattering_rayleigh.exr";
+inline constexpr const char* kScatteringMieFile = "scattering_mie.exr";
+// Schema 1's scattering file (both components): refused, named in the message to re-bake.
 inline constexpr const char* kScatteringFile = "scattering.exr";
 inline constexpr const char* kManifestFile = "skylut.json";
+// Manifest version 2: one entry per file (tables.scattering_rayleigh / .scattering_mie).
+inline constexpr int kManifestVersion = 2;
 
 // Scattering texels are ln(max(S H / d, kScatteringFloor)) (docs/lut_format.md); decoded
 // values below kScatteringZero are exact zeros (fully shadowed rays).
@@ -77,7 +85,9 @@ struct TableMetadata {
 
   int width() const;   // transmittance: size_mu;  scattering: size_nu * size_mu_s
   int height() const;  // transmittance: size_r;   scattering: size_r * size_mu
-  std::vector<std::string> channel_names() const;  // in spec order
+  // In spec order: R, G, B for a file (transmittance, or one scattering component); a
+  // scattering table in memory with both components has rayleigh.R .. mie.B (never a file).
+  std::vector<std::string> channel_names() const;
   double altitude_top_m() const;  // altitude_max_m, or the thickness when it is below 0
   std::string components() const;  // "rayleigh,mie", "rayleigh" or "mie" (skylut:components)
   double mu_s_lo() const { return sun_cosine(sun_zenith_max_deg); }  // sun cosines of the domain
@@ -118,11 +128,23 @@ struct WriteOptions {
   int threads = 0;
 };
 
+// The files of a scattering table (docs/lut_format.md "Files of a baked directory"): one table
+// per component, each with channels R, G, B and skylut:components naming its component.
+std::vector<Table> scattering_parts(const Table& scattering);
+// The file name of a scattering part (scattering_rayleigh.exr / scattering_mie.exr).
+const char* scattering_part_file(const TableMetadata& part);
+// The inverse: the parts of one bake (either may be absent, not both) as one table in memory,
+// Rayleigh channels first. Throws LutError naming `where` when they disagree on anything but
+// the component and the content hash.
+Table merge_scattering_parts(const Table* rayleigh, const Table* mie, const std::string& where);
+
 // Writes atomically: to a temporary file in the same directory, then rename(). On any error
 // (invalid table, NaN/Inf texel, disk full, unwritable directory) the destination is left as
 // it was and the temporary file is removed. Byte-reproducible: identical tables give identical
 // files. Validates the table first (sizes, channel count, finiteness). Returns the content
-// hash written. A float16 table's pixels are rounded to half when written.
+// hash written. A float16 table's pixels are rounded to half when written. A table of more than
+// three channels (a scattering table with both components) is refused: write its
+// scattering_parts.
 std::string write_table(const std::filesystem::path& path, const Table& table,
                         const WriteOptions& options = {});
 
@@ -157,7 +179,7 @@ struct ParamsMember {
 };
 
 struct Manifest {
-  int manifest_version = 1;
+  int manifest_version = 2;  // kManifestVersion
   std::string generator_version;
   std::string atmosphere_json;
   std::vector<ManifestEntry> tables;
