@@ -26,6 +26,7 @@ add_library(skylut_generator
   src/kernel_source.cpp
   src/opencl_generator.cpp
   src/bake_directory.cpp
+  src/export_directory.cpp
   src/bake_lock.cpp
   src/bake_memory.cpp
   src/directory_commit.cpp

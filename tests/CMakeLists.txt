@@ -351,3 +351,17 @@ add_test(NAME cli.exr_plain_channels_python_openexr
                  ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exr_loaders)
 set_tests_properties(cli.exr_plain_channels_python_openexr PROPERTIES LABELS "cli;opencl" SKIP_RETURN_CODE 77)
 
+# skylut export (test_cli_export.cpp): raw and exr-rgb against the engine-table loader; labels
+# "cli;opencl" (the tests bake; they skip without an OpenCL device).
+add_executable(skylut_cli_export_tests test_cli_export.cpp)
+target_link_libraries(skylut_cli_export_tests PRIVATE skylut_runtime_cpp skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_export_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_export_tests skylut)
+gtest_discover_tests(skylut_cli_export_tests PROPERTIES DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_export_tests_labels.cmake"
+  "if(skylut_cli_export_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_export_tests_TESTS} PROPERTIES LABELS \"cli;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_export_tests_labels.cmake")

@@ -11,7 +11,8 @@ add_library(skylut_cli
   src/did_you_mean.cpp
   src/progress_reporter.cpp
   src/bake_progress.cpp
-  src/params_command.cpp)
+  src/params_command.cpp
+  src/export_command.cpp)
 target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
   PUBLIC skylut_reference skylut_atmosphere skylut_runtime_cpp skylut_generator skylut_version

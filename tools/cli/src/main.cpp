@@ -155,6 +155,20 @@ int main(int argc, char** argv) {
                      "Print the parameter block (every SkylutParams member by its GLSL name, and its std140 bytes "
                      "in base64) of a baked directory");
 
+  ExportCommand export_options;
+  auto* export_cmd = app.add_subcommand(
+      "export", "Write a baked directory's tables for engines without skylut's C++: raw .bin textures as the "
+                "runtime uploads them, or plain R, G, B EXR files; OUT/skylut.json lists sizes, formats, params, "
+                "hashes (docs/cli.md)");
+  export_cmd->add_option("dir", export_options.dir, "Baked directory")->required();
+  export_cmd->add_option("--format", export_options.format, "raw | exr-rgb")->required();
+  export_cmd->add_option("--out", export_options.out, "Output directory, replaced as a whole (atomically)")->required();
+  export_cmd->add_flag("--half", export_options.half,
+                       "raw: float16 textures instead of float32; exr-rgb: HALF scattering files");
+  export_cmd->add_flag("--json", export_options.json, "Print the written files as JSON");
+  export_cmd->add_flag("-q,--quiet", export_options.quiet, "No progress on stderr");
+  export_cmd->add_flag("--wait", export_options.wait, "Wait for another export or bake of OUT instead of failing");
+
   std::filesystem::path check_dir;
   auto* check_cmd = app.add_subcommand(
       "check", "Validate a baked directory (exit 0 valid, 2 with the reason)");
@@ -317,6 +331,7 @@ int main(int argc, char** argv) {
     if (*info_cmd && info_params) run_info_params(info_path, info_json, std::cout);
     else if (*info_cmd) run_info(info_path, info_json, std::cout);
     if (*check_cmd) run_check(check_dir, std::cout);
+    if (*export_cmd) run_export(export_options, std::cout, std::cerr);
     if (*accuracy_cmd) run_accuracy(accuracy, std::cout, std::cerr);
     if (*render_cmd) run_render(render, std::cout, std::cerr);
     if (*bench_cmd) run_bench(bench, std::cout, std::cerr);

@@ -99,6 +99,14 @@ void run_info(const std::filesystem::path& path, bool json, std::ostream& out);
 // `skylut info DIR --params`: the parameter block by GLSL member name and its std140 bytes in
 // base64, as the engine-table loader computes them; refuses a manifest whose params disagree.
 void run_info_params(const std::filesystem::path& dir, bool json, std::ostream& out);
+// `skylut export DIR --format raw|exr-rgb --out OUT [--half]` (docs/cli.md "export").
+struct ExportCommand {
+  std::filesystem::path dir, out;
+  std::string format;
+  bool half = false, json = false, quiet = false, wait = false;
+};
+// Prints one line per written file (or, with json, the list as JSON) on `out`; progress on `err`.
+void run_export(const ExportCommand& command, std::ostream& out, std::ostream& err);
 // Prints "DIR: valid ..." and returns normally, or throws lut_formats::LutError with the reason.
 void run_check(const std::filesystem::path& dir, std::ostream& out);
 
