@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-15 libclang-common-15-dev  # .ci/fuzz.sh: clang and its libFuzzer runtime
   libglfw3-dev libimgui-dev libstb-dev libgl-dev xvfb  # skylut view (tools/viewer/) and its display tests
+  chromium  # the WebGL2 example's browser test (examples/webgl/, CTest label web)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -365,3 +365,12 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_export_tests_labels.cmake"
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_export_tests_labels.cmake")
+
+# The WebGL2 example (examples/webgl/) in headless Debian chromium (SwiftShader) against
+# `skylut render` of the same view, sun disc included (tests/web/webgl_matches_render.py):
+# label "web;vulkan;opencl"; skipped with a message without chromium, an OpenCL or Vulkan
+# device, or the PyPI OpenEXR module. Leaves webgl_screenshot.png in build/tests/.
+add_test(NAME web.webgl_matches_render
+         COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
+                 $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl)
+set_tests_properties(web.webgl_matches_render PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)
