@@ -197,6 +197,7 @@ void warn_outside_domain(const Plan& p, const lut_formats::Manifest& m, double t
       err << "skylut: warning: --sun-zenith " << atmosphere::number_text(p.sun.zenith_deg)
           << " lies outside the scattering table's domain [" << atmosphere::number_text(t.sun_zenith_min_deg) << ", "
           << atmosphere::number_text(t.sun_zenith_max_deg) << "] deg: the tables clamp the sun there\n";
+    break;  // the scattering files (one per component) share one domain: warn once
   }
 }
 
