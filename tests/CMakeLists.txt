@@ -374,3 +374,9 @@ add_test(NAME web.webgl_matches_render
          COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
                  $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl)
 set_tests_properties(web.webgl_matches_render PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The same with float16 textures (skylut export --half): what half floats cost, within the
+# bound the script derives (labels as above).
+add_test(NAME web.webgl_half_textures
+         COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
+                 $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl --half)
+set_tests_properties(web.webgl_half_textures PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)

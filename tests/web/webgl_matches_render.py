@@ -8,7 +8,10 @@ Saves the page's screenshot as webgl_screenshot.png in the working directory.
 Standard library only (exr_stdlib.py reads render's EXR). Exit 0 pass, 1 fail, 77 skipped (no
 chromium, no OpenCL device, no Vulkan device).
 
-usage: webgl_matches_render.py SKYLUT_EXE GLSL_300ES_FILE EXAMPLE_DIR"""
+With --half the export is float16 (`skylut export --half`, RGBA16F textures): the same
+comparison measures what half-float textures cost, against HALF_MEDIAN_TOLERANCE.
+
+usage: webgl_matches_render.py SKYLUT_EXE GLSL_300ES_FILE EXAMPLE_DIR [--half]"""
 import array
 import http.server
 import math
@@ -39,6 +42,9 @@ VIEW = {"altitude": 1000, "view_zenith": 85, "view_azimuth": 0, "fov": 20, "sun_
 # Median relative difference allowed (docs: the runtime on two float32 GPUs; the issue's
 # ANGLE measurement was 1.3e-7): 1e-4, the contract of the test.
 MEDIAN_TOLERANCE = 1e-4
+# float16 keeps 11 significant bits: a log texel ln(S H / d) of magnitude up to ~16 on a day sky
+# is off by up to 16 x 2^-11 ~ 8e-3 in the log, i.e. relative 8e-3 in the radiance: the bound.
+HALF_MEDIAN_TOLERANCE = 8e-3
 
 
 def run(cmd):
@@ -85,10 +91,12 @@ def serve(site, reports):
 
 
 def main():
-    if len(sys.argv) != 4:
+    half = sys.argv[4:] == ["--half"]
+    if len(sys.argv) != 4 and not half:
         print(__doc__, file=sys.stderr)
         return 2
-    skylut, glsl, example = sys.argv[1:]
+    skylut, glsl, example = sys.argv[1:4]
+    tolerance = HALF_MEDIAN_TOLERANCE if half else MEDIAN_TOLERANCE
     if not CHROMIUM:
         skip("chromium is not installed (scripts/install_deps.sh installs it)")
     if run([skylut, "devices"]).returncode != 0:
@@ -113,7 +121,8 @@ def main():
             return 1
         shutil.copytree(example, site)
         shutil.copy(glsl, os.path.join(site, "skylut_glsl300es.glsl"))
-        e = run([skylut, "export", "-q", lut, "--format", "raw", "--out", os.path.join(site, "export")])
+        e = run([skylut, "export", "-q", lut, "--format", "raw", "--out", os.path.join(site, "export")] +
+                (["--half"] if half else []))
         if e.returncode != 0:
             print(e.stderr, file=sys.stderr)
             return 1
@@ -143,7 +152,7 @@ def main():
         if reports.error:
             print(f"the page failed: {reports.error}", file=sys.stderr)
             return 1
-        with open("webgl_screenshot.png", "wb") as f:
+        with open("webgl_screenshot_half.png" if half else "webgl_screenshot.png", "wb") as f:
             f.write(reports.screenshot)
 
         values = array.array("f")
@@ -175,10 +184,10 @@ def main():
               f"{rel[int(0.99 * (len(rel) - 1))]:.3g}, max {rel[-1]:.3g}; sun disc {disc_pixels} pixels, "
               f"median {median_disc:.3g}, {differing} pixels with the disc in one image only")
         ok = True
-        if not median_all <= MEDIAN_TOLERANCE:
-            print(f"FAIL: median relative difference {median_all:.3g} > {MEDIAN_TOLERANCE}", file=sys.stderr)
+        if not median_all <= tolerance:
+            print(f"FAIL: median relative difference {median_all:.3g} > {tolerance}", file=sys.stderr)
             ok = False
-        if not disc_pixels or not median_disc <= MEDIAN_TOLERANCE:
+        if not disc_pixels or not median_disc <= tolerance:
             print(f"FAIL: sun disc median relative difference {median_disc:.3g} ({disc_pixels} pixels)",
                   file=sys.stderr)
             ok = False
