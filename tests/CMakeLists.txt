@@ -380,3 +380,8 @@ add_test(NAME web.webgl_half_textures
          COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
                  $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl --half)
 set_tests_properties(web.webgl_half_textures PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# And the fallback without OES_texture_float_linear: NEAREST textures, SKYLUT_MANUAL_FILTERING.
+add_test(NAME web.webgl_manual_filtering
+         COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
+                 $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl --manual)
+set_tests_properties(web.webgl_manual_filtering PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -1,7 +1,8 @@
 // skylut's GLSL ES 3.00 runtime in plain WebGL2: loads a `skylut export --format raw` directory
 // (export/skylut.json and its .bin textures) and draws the sky of a perspective camera.
 // URL parameters (all optional): export=DIR (default "export"), glsl=FILE (default
-// "skylut_glsl300es.glsl"); a fixed view for tests: width, height, altitude (m), view_zenith,
+// "skylut_glsl300es.glsl"), filtering=manual (NEAREST textures and the runtime's
+// SKYLUT_MANUAL_FILTERING even where the hardware could filter); a fixed view for tests: width, height, altitude (m), view_zenith,
 // view_azimuth, fov (horizontal, deg), sun_zenith, sun_azimuth (deg); report=URL makes the page
 // POST the linear radiance (float32 RGBA, top row first) to URL/pixels and a PNG to
 // URL/screenshot, as `skylut render --out FILE.exr` writes the same view (docs/cli.md).
@@ -20,6 +21,7 @@ if (!gl) fail("WebGL2 is not available in this browser");
 // clamped to [0, 1] before the exposure.
 if (!gl.getExtension("EXT_color_buffer_float")) fail("EXT_color_buffer_float is missing: no float render target");
 const floatLinear = gl.getExtension("OES_texture_float_linear") !== null;
+const forceManual = query.get("filtering") === "manual";
 
 async function fetchOk(url, as) {
   const r = await fetch(url);
@@ -102,7 +104,7 @@ function texture(unit, entry, bytes) {
   // float32 textures are filterable only with OES_texture_float_linear; without it the
   // runtime's SKYLUT_MANUAL_FILTERING interpolates from texelFetch, and NEAREST keeps the
   // textures complete (a LINEAR float texture without the extension samples as black).
-  const filter = half || floatLinear ? gl.LINEAR : gl.NEAREST;
+  const filter = !forceManual && (half || floatLinear) ? gl.LINEAR : gl.NEAREST;
   gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, filter);
   gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, filter);
   for (const wrap of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R])
@@ -122,7 +124,7 @@ async function main() {
   const runtime = await fetchOk(query.get("glsl") || "skylut_glsl300es.glsl", "text");
   const defines = manifest.glsl_defines.slice();
   const anyFloat32 = Object.values(manifest.textures).some(t => t.type === "float32");
-  if (anyFloat32 && !floatLinear) defines.push("SKYLUT_MANUAL_FILTERING");
+  if (forceManual || (anyFloat32 && !floatLinear)) defines.push("SKYLUT_MANUAL_FILTERING");
   const sky = program(vertexShader, skyShader(runtime, defines));
   const display = program(vertexShader, displayShader);
 

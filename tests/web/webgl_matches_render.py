@@ -9,9 +9,11 @@ Standard library only (exr_stdlib.py reads render's EXR). Exit 0 pass, 1 fail, 7
 chromium, no OpenCL device, no Vulkan device).
 
 With --half the export is float16 (`skylut export --half`, RGBA16F textures): the same
-comparison measures what half-float textures cost, against HALF_MEDIAN_TOLERANCE.
+comparison measures what half-float textures cost, against HALF_MEDIAN_TOLERANCE. With
+--manual the page uses NEAREST textures and SKYLUT_MANUAL_FILTERING (the fallback without
+OES_texture_float_linear), against the same 1e-4.
 
-usage: webgl_matches_render.py SKYLUT_EXE GLSL_300ES_FILE EXAMPLE_DIR [--half]"""
+usage: webgl_matches_render.py SKYLUT_EXE GLSL_300ES_FILE EXAMPLE_DIR [--half] [--manual]"""
 import array
 import http.server
 import math
@@ -91,8 +93,9 @@ def serve(site, reports):
 
 
 def main():
-    half = sys.argv[4:] == ["--half"]
-    if len(sys.argv) != 4 and not half:
+    flags = sys.argv[4:]
+    half, manual = "--half" in flags, "--manual" in flags
+    if len(sys.argv) < 4 or any(f not in ("--half", "--manual") for f in flags):
         print(__doc__, file=sys.stderr)
         return 2
     skylut, glsl, example = sys.argv[1:4]
@@ -131,6 +134,7 @@ def main():
         server = serve(site, reports)
         base = f"http://127.0.0.1:{server.server_address[1]}"
         url = (f"{base}/index.html?width={WIDTH}&height={HEIGHT}&report={base}/report&" +
+               ("filtering=manual&" if manual else "") +
                "&".join(f"{k}={v}" for k, v in VIEW.items()))
         browser = subprocess.Popen(
             [CHROMIUM, "--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
@@ -152,7 +156,8 @@ def main():
         if reports.error:
             print(f"the page failed: {reports.error}", file=sys.stderr)
             return 1
-        with open("webgl_screenshot_half.png" if half else "webgl_screenshot.png", "wb") as f:
+        name = "webgl_screenshot" + ("_half" if half else "") + ("_manual" if manual else "") + ".png"
+        with open(name, "wb") as f:
             f.write(reports.screenshot)
 
         values = array.array("f")
