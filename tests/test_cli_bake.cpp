@@ -735,3 +735,31 @@ TEST_F(CliBake, ProgressOnATerminalIsOneSelfUpdatingLine) {
 }
 
 }  // namespace
+
+namespace skylut::test {
+namespace {
+
+// A schema 1 directory (scattering.exr, both components in one file) cannot keep its table
+// beside a new one: a partial bake is refused before any work, naming the file and what to do;
+// `check` refuses the directory with how to re-bake.
+class CliBakeSchemaOne : public CliTest {};
+
+TEST_F(CliBakeSchemaOne, PartialBakeAndCheckRefuseTheOldLayout) {
+  REQUIRE_OPENCL();
+  const fs::path out = dir_ / "lut";
+  ASSERT_EQ(run("bake -q --preset earth --out '" + out.string() + "'" + kSmallBake).exit_code, 0);
+  fs::copy_file(out / "scattering_rayleigh.exr", out / "scattering.exr");
+  const auto before = snapshot(out);
+  const CmdResult r = run("bake -q --preset earth --tables transmittance --out '" + out.string() + "'" + kSmallBake);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "scattering.exr")) << r.err;
+  EXPECT_TRUE(contains(r.err, "schema 1")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--tables transmittance,scattering")) << r.err;
+  EXPECT_TRUE(snapshot(out) == before);
+  const CmdResult c = run("check '" + out.string() + "'");
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_TRUE(contains(c.err, "re-bake")) << c.err;
+}
+
+}  // namespace
+}  // namespace skylut::test
