@@ -289,6 +289,7 @@ TEST(LutHash, MatchesIndependentlyComputedSha256) {
   s.meta.size_mu = 4;
   s.meta.size_mu_s = 1;
   s.meta.size_nu = 2;
+  s.meta.mie = true;  // both components: six channels, as a table in memory holds them
   for (int i = 0; i < 48; ++i) s.pixels.push_back(static_cast<float>(i - 24) * 0.5f);
   EXPECT_EQ(content_hash(s),
             "sha256:47e142906a91554c99dea8794079ef774f627b5102b1f21bd37c367238c2c074");
