@@ -28,6 +28,7 @@ add_library(skylut_generator
   src/bake_directory.cpp
   src/error_budget.cpp
   src/verify_baked.cpp
+  src/export_directory.cpp
   src/bake_lock.cpp
   src/bake_memory.cpp
   src/directory_commit.cpp

@@ -364,3 +364,82 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmak
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmake")
+
+# The sun disc against a GPU whose cos and sin are only as precise as GLSL requires (label
+# `vulkan`; skipped where no Vulkan device exists).
+add_executable(skylut_sun_disc_tests test_sun_disc_precision.cpp)
+add_dependencies(skylut_sun_disc_tests skylut_glsl)
+target_compile_definitions(skylut_sun_disc_tests PRIVATE SKYLUT_TEST_GLSL450="${SKYLUT_GLSL_FLAT_450}")
+target_link_libraries(skylut_sun_disc_tests PRIVATE skylut_runtime_cpp skylut_vulkan skylut_atmosphere
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_sun_disc_tests PROPERTIES LABELS vulkan
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+
+# The parameter block in the manifest and `skylut info --params` (test_params_export.cpp):
+# labels "cli;opencl"; the tests that bake skip without an OpenCL device.
+add_executable(skylut_params_export_tests test_params_export.cpp)
+target_link_libraries(skylut_params_export_tests PRIVATE skylut_runtime_cpp skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_params_export_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>"
+  SKYLUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(skylut_params_export_tests skylut)
+gtest_discover_tests(skylut_params_export_tests PROPERTIES DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_params_export_tests_labels.cmake"
+  "if(skylut_params_export_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_params_export_tests_TESTS} PROPERTIES LABELS \"cli;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_params_export_tests_labels.cmake")
+
+# The baked files read as an integrator would, with PyPI's OpenEXR under three.js EXRLoader's
+# rules (tests/exr_loaders/): labels "cli;opencl"; skipped without an OpenCL device or without
+# the module (python3 -m venv build/pyenv && build/pyenv/bin/pip install OpenEXR numpy).
+if(NOT SKYLUT_TEST_PYTHON)
+  if(EXISTS ${CMAKE_BINARY_DIR}/pyenv/bin/python3)
+    set(_skylut_test_python ${CMAKE_BINARY_DIR}/pyenv/bin/python3)
+  else()
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)  # found in generator/, not in this scope
+    set(_skylut_test_python ${Python3_EXECUTABLE})
+  endif()
+  set(SKYLUT_TEST_PYTHON ${_skylut_test_python} CACHE FILEPATH
+    "Python with the PyPI OpenEXR module, for the plain-channel reading test" FORCE)
+endif()
+add_test(NAME cli.exr_plain_channels_python_openexr
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exr_loaders/run_check.sh $<TARGET_FILE:skylut>
+                 ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exr_loaders)
+set_tests_properties(cli.exr_plain_channels_python_openexr PROPERTIES LABELS "cli;opencl" SKIP_RETURN_CODE 77)
+
+# skylut export (test_cli_export.cpp): raw and exr-rgb against the engine-table loader; labels
+# "cli;opencl" (the tests bake; they skip without an OpenCL device).
+add_executable(skylut_cli_export_tests test_cli_export.cpp)
+target_link_libraries(skylut_cli_export_tests PRIVATE skylut_runtime_cpp skylut_compile_options
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(skylut_cli_export_tests PRIVATE SKYLUT_EXE="$<TARGET_FILE:skylut>")
+add_dependencies(skylut_cli_export_tests skylut)
+gtest_discover_tests(skylut_cli_export_tests PROPERTIES DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_export_tests_labels.cmake"
+  "if(skylut_cli_export_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_cli_export_tests_TESTS} PROPERTIES LABELS \"cli;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_cli_export_tests_labels.cmake")
+
+# The WebGL2 example (examples/webgl/) in headless Debian chromium (SwiftShader) against
+# `skylut render` of the same view, sun disc included (tests/web/webgl_matches_render.py):
+# label "web;vulkan;opencl"; skipped with a message without chromium, an OpenCL or Vulkan
+# device, or the PyPI OpenEXR module. Leaves webgl_screenshot.png in build/tests/.
+add_test(NAME web.webgl_matches_render
+         COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
+                 $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl)
+set_tests_properties(web.webgl_matches_render PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The same with float16 textures (skylut export --half): what half floats cost, within the
+# bound the script derives (labels as above).
+add_test(NAME web.webgl_half_textures
+         COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
+                 $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl --half)
+set_tests_properties(web.webgl_half_textures PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# And the fallback without OES_texture_float_linear: NEAREST textures, SKYLUT_MANUAL_FILTERING.
+add_test(NAME web.webgl_manual_filtering
+         COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
+                 $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl --manual)
+set_tests_properties(web.webgl_manual_filtering PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -95,6 +95,12 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
   TableMetadata meta;
   // Versioning rule first: a file of another schema may lack or redefine anything below.
   meta.schema_version = attrs.get_int("skylut:schema_version");
+  if (meta.schema_version == 1)
+    fail(where, "skylut:schema_version: 1 (the previous layout: layered channel names, Rayleigh and Mie in "
+                "one scattering.exr); this reader implements " + std::to_string(kSchemaVersion) +
+                " (plain R, G, B channels, one component per file): re-bake the directory with this "
+                "version's `skylut bake ... --out DIR` (the same atmosphere and options; docs/lut_format.md "
+                "\"Versioning rule\")");
   if (meta.schema_version != kSchemaVersion)
     fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) +
                     "; expected " + std::to_string(kSchemaVersion) +
@@ -286,6 +292,32 @@ void patch_string_attribute(std::vector<char>& bytes, const std::string& name,
   std::copy(value.begin(), value.end(), at + static_cast<std::ptrdiff_t>(key.size() - value.size()));
 }
 
+// The same for a placeholder inside a longer string attribute's value (the content hash in
+// skylut:metadata_json): its one occurrence within that value is overwritten.
+void patch_inside_string_attribute(std::vector<char>& bytes, const std::string& name,
+                                   const std::string& placeholder, const std::string& value,
+                                   const std::string& where) {
+  if (value.size() != placeholder.size())
+    fail(where, "internal: attribute value length changed while patching " + name);
+  std::string key = name;
+  key.push_back('\0');
+  key += "string";
+  key.push_back('\0');
+  const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
+  if (at == bytes.end() || bytes.end() - at < static_cast<std::ptrdiff_t>(key.size() + 4))
+    fail(where, "internal: attribute " + name + " not found in the header");
+  std::uint32_t size = 0;
+  for (int i = 0; i < 4; ++i)
+    size |= static_cast<std::uint32_t>(static_cast<unsigned char>(at[static_cast<std::ptrdiff_t>(key.size()) + i])) << (8 * i);
+  const auto begin = at + static_cast<std::ptrdiff_t>(key.size() + 4);
+  if (bytes.end() - begin < static_cast<std::ptrdiff_t>(size))
+    fail(where, "internal: attribute " + name + " runs past the header");
+  const auto end = begin + static_cast<std::ptrdiff_t>(size);
+  const auto found = std::search(begin, end, placeholder.begin(), placeholder.end());
+  if (found == end) fail(where, "internal: no placeholder in attribute " + name);
+  std::copy(value.begin(), value.end(), found);
+}
+
 int writer_threads(const WriteOptions& options, const std::string& where) {
   if (options.threads < 0 || options.threads > 256)
     fail(where, "write threads: " + std::to_string(options.threads) +
@@ -332,6 +364,10 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   detail::check_finite(meta, table.pixels.data(), where);
   if (options.compression != Compression::none && (options.zip_level < 1 || options.zip_level > 9))
     fail(where, "zip level: " + std::to_string(options.zip_level) + "; expected 1 to 9 (zlib)");
+  if (table.channels() > 3)
+    fail(where, "channels: " + std::to_string(table.channels()) + " (" + meta.components() +
+                    "); expected at most 3 per file (plain R, G, B): write each component of a scattering "
+                    "table to its own file (scattering_parts)");
   const int threads = writer_threads(options, where);
   // The pixel hash goes into the header, and hashing 27 MiB takes as long as encoding it: it
   // runs on a second thread while the file is encoded with a placeholder of the same length,
@@ -389,6 +425,10 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
     header.insert("skylut:row_order", Imf::StringAttribute(kRowOrder));
     header.insert("skylut:profile", Imf::StringAttribute(meta.profile_json));
     header.insert("skylut:content_hash", Imf::StringAttribute(kContentHashPlaceholder));
+    // Every attribute above again as one JSON string: loaders that drop double attributes
+    // (three.js's EXRLoader) keep strings. Its hash is the placeholder too, patched below.
+    header.insert("skylut:metadata_json",
+                  Imf::StringAttribute(detail::metadata_json(meta, kContentHashPlaceholder)));
 
     Imf::FrameBuffer frame;
     const std::size_t value_size = half ? sizeof(Imath::half) : sizeof(float);
@@ -407,6 +447,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   const std::string hash = hash_job.get();
   std::vector<char>& bytes = encoded.bytes();
   patch_string_attribute(bytes, "skylut:content_hash", kContentHashPlaceholder, hash, where);
+  patch_inside_string_attribute(bytes, "skylut:metadata_json", kContentHashPlaceholder, hash, where);
 
   // The file's SHA-256 (for the manifest) is computed while the bytes go to disk and are fsynced.
   std::future<std::string> file_hash_job;
