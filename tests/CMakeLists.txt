@@ -8,6 +8,7 @@ include(GoogleTest)
 # Later suites add `opencl`, `vulkan` and `stress`; select with `ctest -L unit` etc.
 add_executable(skylut_unit_tests
   test_atmosphere_json.cpp
+  test_atmosphere_absorption.cpp
   test_shared_math.cpp
   test_mapping.cpp
   test_quadrature.cpp

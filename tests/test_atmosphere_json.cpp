@@ -75,7 +75,8 @@ bool contains(const std::string& text, std::string_view part) {
 // Presets
 
 TEST(AtmospherePresets, NamesAreSorted) {
-  EXPECT_EQ(skylut::atmosphere::preset_names(), (std::vector<std::string>{"earth", "seed"}));
+  EXPECT_EQ(skylut::atmosphere::preset_names(),
+            (std::vector<std::string>{"earth", "earth-single", "seed"}));
 }
 
 TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
@@ -98,6 +99,26 @@ TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
   EXPECT_EQ(a.mie.density.scale_height_m, 1200.0);
   EXPECT_EQ(a.mie_phase.type, PhaseType::cornette_shanks);
   EXPECT_EQ(a.mie_phase.g, 0.8);
+  // Ozone of Bruneton 2017 / Hillaire 2020 and the ground albedo of Bruneton 2017's demo.
+  ASSERT_TRUE(a.absorption.present);
+  EXPECT_EQ(a.absorption.extinction_per_m, (skylut::atmosphere::Rgb{0.650e-6, 1.881e-6, 0.085e-6}));
+  EXPECT_EQ(a.absorption.density.type, DensityType::tent);
+  EXPECT_EQ(a.absorption.density.center_altitude_m, 25000.0);
+  EXPECT_EQ(a.absorption.density.half_width_m, 15000.0);
+  EXPECT_EQ(a.ground_albedo, (skylut::atmosphere::Rgb{0.1, 0.1, 0.1}));
+}
+
+// earth-single is earth without the ozone layer and with a black ground (its figures' air).
+TEST(AtmospherePresets, EarthSingleIsEarthWithoutOzoneAndGround) {
+  Atmosphere earth = skylut::atmosphere::preset_atmosphere("earth");
+  const Atmosphere single = skylut::atmosphere::preset_atmosphere("earth-single");
+  EXPECT_FALSE(single.absorption.present);
+  EXPECT_EQ(single.ground_albedo, (skylut::atmosphere::Rgb{0, 0, 0}));
+  earth.absorption = {};
+  earth.ground_albedo = {0, 0, 0};
+  earth.name = single.name;
+  earth.description = single.description;
+  EXPECT_EQ(earth, single);
 }
 
 TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
@@ -140,7 +161,7 @@ TEST(AtmospherePresets, UnknownPresetListsTheKnownOnes) {
        {error_of([] { skylut::atmosphere::preset_json("mars"); }),
         error_of([] { skylut::atmosphere::preset_atmosphere("mars"); })}) {
     EXPECT_TRUE(contains(message, "unknown preset 'mars'")) << message;
-    EXPECT_TRUE(contains(message, "earth, seed")) << message;
+    EXPECT_TRUE(contains(message, "earth, earth-single, seed")) << message;
   }
 }
 

@@ -47,7 +47,7 @@ std::vector<nlohmann::json> lines(const std::string& text) {
 TEST_F(Cli, PresetsAreListedAndPrinted) {
   const CmdResult r = run("presets");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "earth\nseed\n");
+  EXPECT_EQ(r.out, "earth\nearth-single\nseed\n");
   const CmdResult e = run("preset earth");
   EXPECT_EQ(e.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(e.out)["top_radius_m"], 6460000);
@@ -372,6 +372,8 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
   const std::string geometry = " --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0";
   const std::string earth = run("preset earth").out;
   ASSERT_FALSE(earth.empty());
+  // The NUL byte follows the preset's last line: "nul.json:LINE:1".
+  const std::string nul_at = "nul.json:" + std::to_string(std::count(earth.begin(), earth.end(), '\n') + 1) + ":1: a NUL byte";
   const fs::path fifo = dir_ / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const fs::path nul = write("nul.json", earth + std::string(1, '\0') + "junk");
@@ -389,7 +391,7 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
   for (const Case& c : std::vector<Case>{
            {"eval --atmosphere /dev/zero" + geometry, "/dev/zero: the atmosphere file is a character device, not a regular file"},
            {"eval --atmosphere '" + fifo.string() + "'" + geometry, "fifo: the atmosphere file is a FIFO, not a regular file"},
-           {"eval --atmosphere '" + nul.string() + "'" + geometry, "nul.json:18:1: a NUL byte"},
+           {"eval --atmosphere '" + nul.string() + "'" + geometry, nul_at},
            {"eval --atmosphere '" + big.string() + "'" + geometry, "big.json: the atmosphere file is 1048577 bytes; at most 1048576"},
            {"eval --atmosphere '" + described.string() + "'" + geometry, "description is 65537 bytes long; allowed: at most 65536"},
            {"eval --preset earth --input /dev/zero", "/dev/zero: not a regular file"},
@@ -398,7 +400,7 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
            {"eval --preset earth --input '" + csv_long.string() + "'", "long.csv:2: line longer than 1024 bytes"},
            {"bake --preset earth --out '" + (dir_ / "never").string() + "' --profile '" + fifo.string() + "'",
             "fifo: the profile file is a FIFO, not a regular file"},
-           {"profile '" + nul.string() + "'", "nul.json:18:1: a NUL byte"},
+           {"profile '" + nul.string() + "'", nul_at},
            {"profile '" + big.string() + "'", "big.json: the profile file is 1048577 bytes; at most 1048576"},
            {"check '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},
            {"info '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},

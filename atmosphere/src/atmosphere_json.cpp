@@ -126,25 +126,61 @@ class Reader {
     return text;
   }
 
-  DensityProfile density(const json& value, const std::string& path) const {
+  // `allow_tent`: only an absorbing layer may have the tent profile (the scattering paths
+  // evaluate exponential and constant densities only).
+  DensityProfile density(const json& value, const std::string& path, bool allow_tent = false) const {
     object(value, path);
-    only_fields(value, path, {"type", "scale_height_m"});
     const std::string type_path = join_path(path, "type");
-    const std::string type = string(
-        require(value, path, "type", "\"exponential\" or \"constant\""), type_path);
+    // A tent where only the absorbing layer may have one: say so before its fields are refused.
+    if (const json* t = find(value, "type"); !allow_tent && t && t->is_string() && *t == "tent")
+      fail(type_path + " = \"tent\" is not allowed here; allowed: \"exponential\", \"constant\" "
+           "(a tent profile is allowed in absorption.density only)");
+    if (allow_tent) {
+      only_fields(value, path, {"type", "scale_height_m", "center_altitude_m", "half_width_m"});
+    } else {
+      only_fields(value, path, {"type", "scale_height_m"});
+    }
+    const std::string types = allow_tent ? "\"exponential\", \"constant\" or \"tent\""
+                                         : "\"exponential\" or \"constant\"";
+    const std::string type = string(require(value, path, "type", types), type_path);
     DensityProfile out;
     if (type == "exponential") {
       out.type = DensityType::exponential;
+      if (allow_tent) only_fields(value, path, {"type", "scale_height_m"}, " for density type \"exponential\"");
       const std::string h_path = join_path(path, "scale_height_m");
       out.scale_height_m =
           number(require(value, path, "scale_height_m", "a number > 0, metres"), h_path);
     } else if (type == "constant") {
       out.type = DensityType::constant;
       only_fields(value, path, {"type"}, " for density type \"constant\"");
+    } else if (type == "tent" && allow_tent) {
+      out.type = DensityType::tent;
+      only_fields(value, path, {"type", "center_altitude_m", "half_width_m"},
+                  " for density type \"tent\"");
+      out.center_altitude_m = number(
+          require(value, path, "center_altitude_m", "a number, metres above the ground"),
+          join_path(path, "center_altitude_m"));
+      out.half_width_m = number(require(value, path, "half_width_m", "a number > 0, metres"),
+                                join_path(path, "half_width_m"));
+    } else if (type == "tent") {
+      fail(type_path + " = \"tent\" is not allowed here; allowed: \"exponential\", \"constant\" "
+           "(a tent profile is allowed in absorption.density only)");
     } else {
-      fail(type_path + " = " + show(value["type"]) +
-           " is not a known density type; allowed: \"exponential\", \"constant\"");
+      fail(type_path + " = " + show(value["type"]) + " is not a known density type; allowed: " +
+           (allow_tent ? "\"exponential\", \"constant\", \"tent\"" : "\"exponential\", \"constant\""));
     }
+    return out;
+  }
+
+  AbsorptionComponent absorption(const json& value, const std::string& path) const {
+    object(value, path);
+    only_fields(value, path, {"extinction_per_m", "density"});
+    AbsorptionComponent out;
+    out.present = true;
+    out.extinction_per_m = rgb(require(value, path, "extinction_per_m", "3 numbers >= 0, per metre"),
+                               join_path(path, "extinction_per_m"));
+    out.density = density(require(value, path, "density", "an object"), join_path(path, "density"),
+                          true);
     return out;
   }
 
@@ -199,7 +235,8 @@ class Reader {
            "); expected an object");
     }
     only_fields(document, "", {"name", "description", "bottom_radius_m", "top_radius_m",
-                               "solar_irradiance", "rayleigh", "mie"});
+                               "solar_irradiance", "rayleigh", "mie", "absorption",
+                               "ground_albedo"});
     Atmosphere out;
     if (const json* v = find(document, "name")) out.name = string(*v, "name");
     if (const json* v = find(document, "description")) out.description = string(*v, "description");
@@ -213,6 +250,8 @@ class Reader {
     }
     if (const json* v = find(document, "rayleigh")) out.rayleigh = component(*v, "rayleigh", nullptr);
     if (const json* v = find(document, "mie")) out.mie = component(*v, "mie", &out.mie_phase);
+    if (const json* v = find(document, "absorption")) out.absorption = absorption(*v, "absorption");
+    if (const json* v = find(document, "ground_albedo")) out.ground_albedo = rgb(*v, "ground_albedo");
     return out;
   }
 
@@ -227,6 +266,10 @@ ordered density_json(const DensityProfile& d) {
   ordered out;
   if (d.type == DensityType::constant) {
     out["type"] = "constant";
+  } else if (d.type == DensityType::tent) {
+    out["type"] = "tent";
+    out["center_altitude_m"] = d.center_altitude_m;
+    out["half_width_m"] = d.half_width_m;
   } else {
     out["type"] = "exponential";
     out["scale_height_m"] = d.scale_height_m;
@@ -269,6 +312,15 @@ std::string atmosphere_to_json(const Atmosphere& a) {
     mie["phase"]["g"] = a.mie_phase.g;
     out["mie"] = std::move(mie);
   }
+  if (a.absorption.present) {
+    ordered absorption;
+    absorption["extinction_per_m"] = a.absorption.extinction_per_m;
+    absorption["density"] = density_json(a.absorption.density);
+    out["absorption"] = std::move(absorption);
+  }
+  // A black ground (the default) is left out, so files written before the field existed keep
+  // their canonical text byte for byte.
+  if (a.ground_albedo != Rgb{0, 0, 0}) out["ground_albedo"] = a.ground_albedo;
   try {
     return out.dump(2) + "\n";
   } catch (const nlohmann::json::exception& e) {  // a name or description that is not UTF-8

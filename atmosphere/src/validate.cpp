@@ -115,9 +115,52 @@ class Checker {
         break;
       case DensityType::constant:
         break;  // scale_height_m is not used
+      case DensityType::tent:  // the parser refuses it; a struct built in code is refused here
+        out_of_range(density + ".type", "\"tent\"",
+                     "\"exponential\", \"constant\" (a tent profile is allowed in "
+                     "absorption.density only)");
       default:
         out_of_range(density + ".type", std::to_string(static_cast<int>(c.density.type)),
                      "\"exponential\", \"constant\"");
+    }
+  }
+
+  // An absorbing-only layer: extinction >= 0 with the same float32 bound as the scatterers'.
+  void absorption(const AbsorptionComponent& c, double chord_m) const {
+    if (!c.present) return;
+    rgb_non_negative("absorption.extinction_per_m", c.extinction_per_m, "per metre");
+    rgb_at_most("absorption.extinction_per_m", c.extinction_per_m, kMaxOpticalDepth / chord_m,
+                "per metre: optical depth <= 2^64 along the longest chord of the shell, " +
+                    format_number(chord_m) + " m, so that it stays finite in float32");
+    const std::string density = "absorption.density";
+    switch (c.density.type) {
+      case DensityType::exponential:
+        length(density + ".scale_height_m", c.density.scale_height_m);
+        break;
+      case DensityType::constant:
+        break;
+      case DensityType::tent: {
+        const double center = c.density.center_altitude_m;
+        if (!(std::isfinite(center) && std::abs(center) <= kMaxLengthM)) {
+          out_of_range(density + ".center_altitude_m", format_number(center),
+                       "finite number of metres, |center_altitude_m| <= 2^60 (" +
+                           format_number(kMaxLengthM) + ")");
+        }
+        length(density + ".half_width_m", c.density.half_width_m);
+        break;
+      }
+      default:
+        out_of_range(density + ".type", std::to_string(static_cast<int>(c.density.type)),
+                     "\"exponential\", \"constant\", \"tent\"");
+    }
+  }
+
+  void albedo(const Rgb& values) const {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!(std::isfinite(values[i]) && values[i] >= 0 && values[i] <= 1)) {
+        out_of_range(index_path("ground_albedo", i), format_number(values[i]),
+                     "0 <= ground_albedo <= 1 (Lambertian reflectance, dimensionless)");
+      }
     }
   }
 
@@ -169,6 +212,8 @@ void validate_atmosphere(const Atmosphere& a, std::string_view source) {
   check.component("rayleigh", a.rayleigh, chord_m);
   check.component("mie", a.mie, chord_m);
   if (a.mie.present) check.phase(a.mie_phase);
+  check.absorption(a.absorption, chord_m);
+  check.albedo(a.ground_albedo);
 }
 
 }  // namespace skylut::atmosphere

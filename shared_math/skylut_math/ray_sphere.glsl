@@ -197,3 +197,24 @@ SKYLUT_FN skylut_real skylut_scattering_start(skylut_real bottom_radius_m, skylu
     bool camera_in_shadow = hi > lo && lo <= SKYLUT_R(0.0) && hi > SKYLUT_R(0.0);
     return camera_in_shadow ? min(hi, length_m) : SKYLUT_R(0.0);
 }
+
+// Distance along the ray (h, mu) to where it crosses the sphere at altitude a (the near root
+// if `far` is false, else the far one), or -1 if the ray's line does not meet that sphere.
+// Where the density has a kink (a tent's feet and peak) a quadrature cuts its interval here.
+// t^2 + 2 b t + c = 0, b = r mu, c = r^2 - (R + a)^2 = (h - a)(2R + h + a); the roots are
+// q and c / q with q = -(b + sign(b) sqrt(b^2 - c)) (the stable quadratic formula).
+SKYLUT_FN skylut_real skylut_distance_to_altitude(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                                  skylut_real mu, skylut_real crossing_altitude_m, bool far)
+{
+    SKYLUT_PRECISE skylut_real b = (bottom_radius_m + altitude_m) * mu;
+    SKYLUT_PRECISE skylut_real c = (altitude_m - crossing_altitude_m)
+                                   * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m + crossing_altitude_m);
+    SKYLUT_PRECISE skylut_real disc = b * b - c;
+    if (disc < SKYLUT_R(0.0)) return SKYLUT_R(-1.0);
+    skylut_real root = sqrt(disc);
+    skylut_real q = -(b + (b >= SKYLUT_R(0.0) ? root : -root));
+    if (q == SKYLUT_R(0.0)) return SKYLUT_R(0.0);  // b = 0 and c = 0: the origin is on the sphere
+    skylut_real t1 = q;
+    skylut_real t2 = c / q;
+    return far ? max(t1, t2) : min(t1, t2);
+}

@@ -18,18 +18,35 @@ using Rgb = std::array<double, 3>;
 enum class DensityType {
   exponential,  // rho(h) = exp(-h / scale_height_m)   (Nishita et al. 1993)
   constant,     // rho(h) = 1 everywhere in the shell
+  tent,         // rho(h) = max(0, 1 - |h - center| / half_width) (Bruneton 2017's ozone layer);
+                // allowed for `absorption` only
 };
 
 // Relative number density of a scatterer as a function of altitude, dimensionless, 1 at the
-// ground. Scattering and extinction coefficients are multiplied by it.
+// ground (exponential, constant) or at the centre (tent). Coefficients are multiplied by it.
 struct DensityProfile {
   DensityType type = DensityType::exponential;
-  double scale_height_m = 8000.0;  // used by `exponential` only
+  double scale_height_m = 8000.0;        // used by `exponential` only
+  double center_altitude_m = 25000.0;    // used by `tent` only: altitude of the peak, m
+  double half_width_m = 15000.0;         // used by `tent` only: peak to zero, m
 
-  // 1/H in 1/m, 0 for `constant`: rho(h) = exp(-h * inverse_scale_height_per_m()) covers both
-  // types, which is the form the shared math and the kernels use.
+  // 1/H in 1/m, 0 for `constant` and `tent`. With the two tent values below,
+  // rho(h) = exp(-h / H) * clamp(1 - |h - c| / w, 0, 1) covers every type
+  // (shared_math's skylut_profile_density), which is the form the kernels use.
   double inverse_scale_height_per_m() const {
     return type == DensityType::exponential ? 1.0 / scale_height_m : 0.0;
+  }
+  // The tent's centre c, m (0 unless `tent`).
+  double tent_center_altitude_m() const { return type == DensityType::tent ? center_altitude_m : 0.0; }
+  // 1/w in 1/m, 0 unless `tent` (then the tent factor is 1 everywhere).
+  double tent_inverse_half_width_per_m() const {
+    return type == DensityType::tent ? 1.0 / half_width_m : 0.0;
+  }
+  // Altitudes (m) where rho has a kink (the tent's lower foot, peak and upper foot), where a
+  // quadrature must cut its interval; none for the smooth types.
+  std::vector<double> kink_altitudes_m() const {
+    if (type != DensityType::tent) return {};
+    return {center_altitude_m - half_width_m, center_altitude_m, center_altitude_m + half_width_m};
   }
 
   bool operator==(const DensityProfile&) const = default;
@@ -58,6 +75,16 @@ struct ScatteringComponent {
   bool operator==(const ScatteringComponent&) const = default;
 };
 
+// An absorbing-only component (ozone): extinction without scattering. `present == false`
+// means the file has no `absorption`.
+struct AbsorptionComponent {
+  bool present = false;
+  Rgb extinction_per_m{};  // absorption coefficient at density 1, 1/m
+  DensityProfile density{DensityType::tent};
+
+  bool operator==(const AbsorptionComponent&) const = default;
+};
+
 struct Atmosphere {
   std::string name;                 // optional, informational
   std::string description;          // optional, informational
@@ -68,6 +95,8 @@ struct Atmosphere {
   ScatteringComponent rayleigh{};   // phase: Rayleigh, 3/(16 pi) (1 + nu^2)
   ScatteringComponent mie{};
   MiePhase mie_phase{};
+  AbsorptionComponent absorption{};  // e.g. ozone (Bruneton 2017, Hillaire 2020)
+  Rgb ground_albedo{0, 0, 0};        // Lambertian ground reflectance, dimensionless, [0, 1]
 
   double thickness_m() const { return top_radius_m - bottom_radius_m; }
 
@@ -99,7 +128,8 @@ void validate_atmosphere(const Atmosphere& atmosphere, std::string_view source);
 // Throws AtmosphereError if `atmosphere` fails validate_atmosphere (NaN would not round-trip).
 std::string atmosphere_to_json(const Atmosphere& atmosphere);
 
-// Embedded presets: `earth` (Hillaire 2020 / Bruneton 2017) and `seed` (the student project).
+// Embedded presets: `earth` (Hillaire 2020 / Bruneton 2017, with ozone and a ground albedo),
+// `earth-single` (the same air without ozone and ground) and `seed` (the student project).
 std::vector<std::string> preset_names();
 // The preset's JSON text exactly as embedded (atmosphere/presets/NAME.json).
 const std::string& preset_json(std::string_view name);  // throws AtmosphereError if unknown
