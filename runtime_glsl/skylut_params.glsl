@@ -1,6 +1,6 @@
 // The parameter block: everything the runtime needs to know about the atmosphere and the
 // tables, filled by the engine from the baked files' metadata (lut_formats'
-// SkylutParamsBlock is the same struct in C++: upload its 160 bytes as they are). No table
+// SkylutParamsBlock is the same struct in C++: upload its 192 bytes as they are). No table
 // size or atmosphere constant is written in shader text.
 // Layout: each vec3 is followed by a float, so std140, std430 and scalar layouts coincide
 // and equal the C++ struct. Declare it, for example, as
@@ -41,7 +41,14 @@ struct SkylutParams {
     float scattering_has_mie;                   // 1 or 0: the scattering table holds it
     float scattering_rho_min_m;                 // skylut_rho(R, scattering_altitude_min_m)
     float scattering_rho_max_m;                 // skylut_rho(R, scattering_altitude_max_m)
-    float reserved;                             // 0 (pads to 160 bytes)
+    float absorption_inverse_scale_height_per_m;  // the absorbing layer's profile (ozone), in
+                                                // skylut_profile_density's form (ray-march only)
+    vec3  absorption_extinction_per_m;          // its extinction at density 1 (ray-march only)
+    float absorption_tent_center_m;             // tent centre, m; 0 unless a tent (ray-march only)
+    float absorption_tent_inverse_half_width_per_m;  // 1/w; 0 unless a tent (ray-march only)
+    float has_absorption;                       // 1 or 0: the atmosphere has the layer
+    float reserved;                             // 0
+    float reserved2;                            // 0 (pads to 192 bytes)
 };
 
 #endif  // SKYLUT_PARAMS_GLSL

@@ -17,13 +17,18 @@
 #ifndef SKYLUT_RAYMARCH_GLSL
 #define SKYLUT_RAYMARCH_GLSL
 
-// Extinction coefficient (1/m, per channel) at an altitude, and the two densities.
+// Extinction coefficient (1/m, per channel) at an altitude, and the two scatterers' densities;
+// the absorbing layer (ozone) only attenuates.
 vec3 skylut_extinction_per_m(SkylutParams p, float altitude_m, out float rayleigh_density,
                              out float mie_density)
 {
     rayleigh_density = p.has_rayleigh * skylut_density(p.rayleigh_inverse_scale_height_per_m, altitude_m);
     mie_density = p.has_mie * skylut_density(p.mie_inverse_scale_height_per_m, altitude_m);
-    return rayleigh_density * p.rayleigh_extinction_per_m + mie_density * p.mie_extinction_per_m;
+    float absorption_density = p.has_absorption
+        * skylut_profile_density(p.absorption_inverse_scale_height_per_m, p.absorption_tent_center_m,
+                                 p.absorption_tent_inverse_half_width_per_m, altitude_m);
+    return rayleigh_density * p.rayleigh_extinction_per_m + mie_density * p.mie_extinction_per_m
+           + absorption_density * p.absorption_extinction_per_m;
 }
 
 // Optical depth from altitude h towards zenith cosine mu to the top, light_steps midpoints;

@@ -13,7 +13,8 @@ add_executable(skylut_unit_tests
   test_mapping.cpp
   test_quadrature.cpp
   test_reference_closed_forms.cpp
-  test_reference_properties.cpp)
+  test_reference_properties.cpp
+  test_reference_absorption.cpp)
 target_compile_definitions(skylut_unit_tests PRIVATE SKYLUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(skylut_unit_tests PRIVATE
   skylut_reference skylut_atmosphere skylut_shared_math skylut_compile_options
@@ -307,3 +308,17 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmak
   "endif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
   "${CMAKE_CURRENT_BINARY_DIR}/skylut_raymarch_limits_tests_labels.cmake")
+
+# The absorbing layer (ozone) in the OpenCL tables and the GLSL ray-march against the reference
+# (labels `opencl` and `vulkan`; skipped where a device is missing).
+add_executable(skylut_absorption_runtime_tests test_absorption_runtime.cpp)
+target_link_libraries(skylut_absorption_runtime_tests PRIVATE skylut_render skylut_generator skylut_reference
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_absorption_runtime_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_absorption_runtime_tests_labels.cmake"
+  "if(skylut_absorption_runtime_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_absorption_runtime_tests_TESTS} PROPERTIES LABELS \"vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_absorption_runtime_tests_labels.cmake")

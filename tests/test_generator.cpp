@@ -31,8 +31,10 @@ reference::Geometry texel_geometry(double h, double mu, double mu_s, double nu) 
 }
 
 // A small earth bake at the test's node count and what comparing it needs.
+// earth-single: the tolerances below were measured on its smooth (exponential) profiles; the
+// ozone layer's tables are measured in tests/test_absorption_runtime.cpp.
 struct SmallBake {
-  atmosphere::Atmosphere atm = atmosphere::preset_atmosphere("earth");
+  atmosphere::Atmosphere atm = atmosphere::preset_atmosphere("earth-single");
   generator::BakeOptions options;
   generator::BakedTables baked;
   std::vector<lut_formats::ViewTexel> rows;
@@ -161,7 +163,8 @@ TEST(Generator, TransmittanceTexelsMatchReference) {
       const auto col = ref.column_density(t.altitude_m, t.mu, length);
       for (int c = 0; c < 3; ++c) {
         const double want = atm.rayleigh.extinction_per_m[c] * col.rayleigh_m +
-                            atm.mie.extinction_per_m[c] * col.mie_m;
+                            atm.mie.extinction_per_m[c] * col.mie_m +
+                            atm.absorption.extinction_per_m[c] * col.absorption_m;  // ozone
         worst = std::max(worst, std::abs(baked.transmittance->at(x, y, c) - want));
       }
     }

@@ -28,7 +28,8 @@ void expect_close_and_honest(const Rgb& got, const Rgb& want, double estimate, c
   }
 }
 
-Atmosphere earth() { return skylut::atmosphere::preset_atmosphere("earth"); }
+// The closed forms below are of Rayleigh and Mie alone: the air of earth-single (no ozone layer).
+Atmosphere earth() { return skylut::atmosphere::preset_atmosphere("earth-single"); }
 
 // tau of an exponential column between altitudes h0 < h1 climbing vertically:
 // integral of exp(-h/H) dh = H (exp(-h0/H) - exp(-h1/H)).
@@ -74,7 +75,7 @@ TEST(ClosedForm, HorizontalTransmittanceInConstantDensity) {
 // View and sun both at the zenith: T(camera, X) T(X, sun) = T(ground, top) for every X, so
 // L_i = E P_i(1) beta_s,i D_i(ground, top) T(ground, top).
 TEST(ClosedForm, ZenithSkyWithZenithSunFromTheGround) {
-  for (const char* name : {"earth", "seed"}) {
+  for (const char* name : {"earth-single", "seed"}) {
     const Atmosphere a = skylut::atmosphere::preset_atmosphere(name);
     const ReferenceIntegrator ref(a);
     const double top = a.thickness_m();

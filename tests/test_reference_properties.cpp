@@ -100,7 +100,8 @@ TEST(Reference, PlanetShadowMatchesBruteForce) {
       const auto ts = ref.column_density(ht, mus, l_sun);
       for (int c = 0; c < 3; ++c) {
         const double tau = atm.rayleigh.extinction_per_m[c] * (tc.rayleigh_m + ts.rayleigh_m) +
-                           atm.mie.extinction_per_m[c] * (tc.mie_m + ts.mie_m);
+                           atm.mie.extinction_per_m[c] * (tc.mie_m + ts.mie_m) +
+                           atm.absorption.extinction_per_m[c] * (tc.absorption_m + ts.absorption_m);  // ozone
         sum[c] += std::exp(-ht / atm.rayleigh.density.scale_height_m) * std::exp(-tau);
       }
     }

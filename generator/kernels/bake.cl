@@ -31,6 +31,11 @@ typedef struct {
     float thickness_m;                          // H = top radius - R
     float rayleigh_inverse_scale_height_per_m;  // 1/H_R, 0 for constant density
     float mie_inverse_scale_height_per_m;       // 1/H_M, 0 for constant density
+    float4 absorption_extinction_per_m;         // absorbing layer (ozone) at density 1 (.w = 0)
+    float absorption_inverse_scale_height_per_m;  // the layer's profile, skylut_profile_density
+    float absorption_tent_center_m;
+    float absorption_tent_inverse_half_width_per_m;
+    int has_absorption;                         // 0: no layer (its density is not evaluated)
 } skylut_shell;
 
 // One view ray of a table texel (a row of the scattering table): computed by the host in
@@ -66,6 +71,7 @@ typedef struct {
     float mie_density;
     float rayleigh_column_m;  // column density camera -> node, m (density-weighted length)
     float mie_column_m;
+    float absorption_column_m;
 } skylut_ray_node;
 
 // The optical-depth (transmittance) table in device memory: size_mu x size_r texels, row-major.
@@ -94,12 +100,87 @@ float skylut_segment_length(float unit, int j, int segments, int dense_at_start)
     return unit * exp2(SKYLUT_SEGMENT_RANGE_LOG2 * k / (float)segments);
 }
 
-// Column densities (Rayleigh, Mie) in m along the ray (h, mu) over [a, b], `segments`
-// geometric segments dense at `a` (dense_at_start) or at `b`.
-float2 skylut_column_density(skylut_shell s, float h, float mu, float a, float b,
+// Relative density of the absorbing layer at an altitude (0 without one).
+float skylut_absorption_density(skylut_shell s, float altitude_m)
+{
+    if (!s.has_absorption) return 0.0f;
+    return skylut_profile_density(s.absorption_inverse_scale_height_per_m, s.absorption_tent_center_m,
+                                  s.absorption_tent_inverse_half_width_per_m, altitude_m);
+}
+
+// Whether the layer is a tent: its column is then integrated by skylut_tent_column, cut at
+// its kinks, and the geometric segments (made for exponential air) leave it out.
+int skylut_layer_is_tent(skylut_shell s)
+{
+    return s.has_absorption && s.absorption_tent_inverse_half_width_per_m > 0.0f;
+}
+
+// The smooth-profile part of the layer's density for the geometric segments: 0 for a tent.
+float skylut_smooth_absorption_density(skylut_shell s, float altitude_m)
+{
+    return skylut_layer_is_tent(s) ? 0.0f : skylut_absorption_density(s, altitude_m);
+}
+
+// Where the ray (h, mu) crosses a tent layer's feet and peak (skylut_distance_to_altitude),
+// and its perigee: at most 7 distances, sorted, into `cuts`; returns how many.
+int skylut_tent_cuts(skylut_shell s, float h, float mu, float* cuts)
+{
+    float R = s.bottom_radius_m;
+    int n = 0;
+    cuts[n++] = skylut_perigee_distance(R + h, mu);
+    float w = 1.0f / s.absorption_tent_inverse_half_width_per_m;
+    for (int k = -1; k <= 1; ++k)
+        for (int far = 0; far < 2; ++far) {
+            float t = skylut_distance_to_altitude(R, h, mu, s.absorption_tent_center_m + (float)k * w, far != 0);
+            if (t >= 0.0f) cuts[n++] = t;
+        }
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) {
+            float tmp = cuts[j]; cuts[j] = cuts[j - 1]; cuts[j - 1] = tmp;
+        }
+    return n;
+}
+
+// Column density (m) of a tent layer along the ray (h, mu) over [a, b], given its cuts
+// (skylut_tent_cuts). A Gauss rule across a kink of the density falls to second order, so
+// [a, b] is cut there; each piece is one 8-node Gauss-Legendre segment, exact to float32 (the
+// density is linear in altitude between the kinks and the altitude smooth along the ray).
+float skylut_tent_column_cut(skylut_shell s, float h, float mu, float a, float b, const float* cuts, int n_cuts,
+                             __constant float* gl)
+{
+    float total = 0.0f;
+    float lo = a;
+    for (int k = 0; k <= n_cuts; ++k) {
+        float hi = k < n_cuts ? min(cuts[k], b) : b;
+        float c = 0.5f * (lo + hi), hw = 0.5f * (hi - lo);
+        // Between two cuts the density is zero throughout or nowhere: test the middle once.
+        if (hi > lo && skylut_absorption_density(s, skylut_altitude_along_ray(s.bottom_radius_m, h, mu, c)) > 0.0f) {
+            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+                float ht = skylut_altitude_along_ray(s.bottom_radius_m, h, mu, c + hw * gl[m]);
+                total += hw * gl[SKYLUT_GL_NODES + m] * skylut_absorption_density(s, ht);
+            }
+        }
+        lo = max(lo, hi);
+        if (lo >= b) break;
+    }
+    return total;
+}
+
+// The same, computing the cuts; 0 without a tent layer.
+float skylut_tent_column(skylut_shell s, float h, float mu, float a, float b, __constant float* gl)
+{
+    if (!skylut_layer_is_tent(s) || !(b > a)) return 0.0f;
+    float cuts[7];
+    int n = skylut_tent_cuts(s, h, mu, cuts);
+    return skylut_tent_column_cut(s, h, mu, a, b, cuts, n, gl);
+}
+
+// Column densities (.x Rayleigh, .y Mie, .z the absorbing layer) in m along the ray (h, mu)
+// over [a, b], `segments` geometric segments dense at `a` (dense_at_start) or at `b`.
+float4 skylut_column_density(skylut_shell s, float h, float mu, float a, float b,
                              int dense_at_start, int segments, __constant float* gl)
 {
-    float2 total = (float2)(0.0f, 0.0f);
+    float4 total = (float4)(0.0f);
     float len = b - a;
     if (len <= 0.0f) return total;
     float unit = skylut_segment_unit(len, segments);
@@ -113,6 +194,7 @@ float2 skylut_column_density(skylut_shell s, float h, float mu, float a, float b
             float w = hw * gl[SKYLUT_GL_NODES + m];
             total.x += w * skylut_density(s.rayleigh_inverse_scale_height_per_m, ht);
             total.y += w * skylut_density(s.mie_inverse_scale_height_per_m, ht);
+            total.z += w * skylut_smooth_absorption_density(s, ht);
         }
         sa = sb;
     }
@@ -120,15 +202,16 @@ float2 skylut_column_density(skylut_shell s, float h, float mu, float a, float b
 }
 
 // Column densities along the ray (h, mu) from the camera to t_end, cut at the perigee.
-float2 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end, int segments,
+float4 skylut_column_density_ray(skylut_shell s, float h, float mu, float t_end, int segments,
                                  __constant float* gl)
 {
+    float4 tent = (float4)(0.0f, 0.0f, skylut_tent_column(s, h, mu, 0.0f, t_end, gl), 0.0f);
     float t_p = clamp(skylut_perigee_distance(s.bottom_radius_m + h, mu), 0.0f, t_end);
-    if (t_p <= 0.0f) return skylut_column_density(s, h, mu, 0.0f, t_end, 1, segments, gl);
-    if (t_p >= t_end) return skylut_column_density(s, h, mu, 0.0f, t_end, 0, segments, gl);
+    if (t_p <= 0.0f) return skylut_column_density(s, h, mu, 0.0f, t_end, 1, segments, gl) + tent;
+    if (t_p >= t_end) return skylut_column_density(s, h, mu, 0.0f, t_end, 0, segments, gl) + tent;
     int first = max(segments / 2, 1);
     return skylut_column_density(s, h, mu, 0.0f, t_p, 0, first, gl)
-         + skylut_column_density(s, h, mu, t_p, t_end, 1, max(segments - first, 1), gl);
+         + skylut_column_density(s, h, mu, t_p, t_end, 1, max(segments - first, 1), gl) + tent;
 }
 
 // Optical depth per texel of the transmittance table: to the top for the sky half, to the
@@ -138,8 +221,9 @@ __kernel void skylut_optical_depth(__global const skylut_view_ray* rays, skylut_
 {
     size_t i = get_global_id(0);
     skylut_view_ray ray = rays[i];
-    float2 column_m = skylut_column_density_ray(s, ray.altitude_m, ray.mu, ray.length_m, segments, gl);
-    float4 tau = s.rayleigh_extinction_per_m * column_m.x + s.mie_extinction_per_m * column_m.y;
+    float4 column_m = skylut_column_density_ray(s, ray.altitude_m, ray.mu, ray.length_m, segments, gl);
+    float4 tau = s.rayleigh_extinction_per_m * column_m.x + s.mie_extinction_per_m * column_m.y
+               + s.absorption_extinction_per_m * column_m.z;
     tau.w = 0.0f;
     tau_out[i] = tau;
 }
@@ -164,17 +248,19 @@ float4 skylut_tau_lookup(skylut_shell s, skylut_tau_table tau, float h, float mu
 }
 
 // The 8 Gauss-Legendre nodes of segment [sa, sb] of the view ray (h, mu), with the column
-// densities from the camera to each node (`column` holds camera -> sa; the integration matrix
-// gives the partial sums inside). Returns the column densities camera -> sb, m.
+// densities from the camera to each node (`column` holds camera -> sa: .x Rayleigh, .y Mie,
+// .z the absorbing layer; the integration matrix gives the partial sums inside). Returns the
+// column densities camera -> sb, m.
 typedef struct {
     skylut_ray_node node[SKYLUT_GL_NODES];
 } skylut_segment;
 
-float2 skylut_segment_nodes(skylut_shell s, float h, float mu, float sa, float sb, float2 column,
+float4 skylut_segment_nodes(skylut_shell s, float h, float mu, float sa, float sb, float4 column,
                             __constant float* gl, skylut_segment* seg)
 {
     float c = 0.5f * (sa + sb), hw = 0.5f * (sb - sa);
-    float2 total = column;
+    float4 total = column;
+    float absorption_density[SKYLUT_GL_NODES];
     for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
         skylut_ray_node* n = &seg->node[m];
         float t = c + hw * gl[m];
@@ -184,18 +270,35 @@ float2 skylut_segment_nodes(skylut_shell s, float h, float mu, float sa, float s
         n->weight_m = hw * gl[SKYLUT_GL_NODES + m];
         n->rayleigh_density = skylut_density(s.rayleigh_inverse_scale_height_per_m, n->altitude_m);
         n->mie_density = skylut_density(s.mie_inverse_scale_height_per_m, n->altitude_m);
+        absorption_density[m] = skylut_smooth_absorption_density(s, n->altitude_m);
         total.x += n->weight_m * n->rayleigh_density;
         total.y += n->weight_m * n->mie_density;
+        total.z += n->weight_m * absorption_density[m];
     }
     for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
-        float2 col = column;
+        float4 col = column;
         for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
             float wm = hw * gl[2 * SKYLUT_GL_NODES + i * SKYLUT_GL_NODES + m];
             col.x += wm * seg->node[m].rayleigh_density;
             col.y += wm * seg->node[m].mie_density;
+            col.z += wm * absorption_density[m];
         }
         seg->node[i].rayleigh_column_m = col.x;
         seg->node[i].mie_column_m = col.y;
+        seg->node[i].absorption_column_m = col.z;
+    }
+    // A tent layer's column camera -> each node, node to node (the nodes ascend in t), cut
+    // at its kinks.
+    if (skylut_layer_is_tent(s)) {
+        float cuts[7];
+        int n_cuts = skylut_tent_cuts(s, h, mu, cuts);
+        float running = 0.0f, from = sa;
+        for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
+            running += skylut_tent_column_cut(s, h, mu, from, seg->node[i].t_m, cuts, n_cuts, gl);
+            from = seg->node[i].t_m;
+            seg->node[i].absorption_column_m += running;
+        }
+        total.z += running + skylut_tent_column_cut(s, h, mu, from, sb, cuts, n_cuts, gl);
     }
     return total;  // camera -> sb
 }
@@ -217,7 +320,9 @@ void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu_s, float n
     float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, node.t_m, node.radius_m);
     float4 tau_sun = skylut_tau_lookup(s, tau, node.altitude_m, mu_s_t);
     float3 transmit = exp(-(s.rayleigh_extinction_per_m.xyz * node.rayleigh_column_m
-                            + s.mie_extinction_per_m.xyz * node.mie_column_m + tau_sun.xyz));  // 3 exp, not 4
+                            + s.mie_extinction_per_m.xyz * node.mie_column_m
+                            + s.absorption_extinction_per_m.xyz * node.absorption_column_m
+                            + tau_sun.xyz));  // 3 exp, not 4
     if (components & 1) (*acc_r).xyz += (node.weight_m * node.rayleigh_density) * transmit;
     if (components & 2) (*acc_m).xyz += (node.weight_m * node.mie_density) * transmit;
 }
@@ -236,7 +341,7 @@ __kernel void skylut_view_ray_nodes(__global const skylut_view_ray* rows, skylut
     float t_end = ray.length_m;
     float t_p = clamp(skylut_perigee_distance(R + h, mu), 0.0f, t_end);
     float cuts[3] = {0.0f, t_p, t_end};
-    float2 column = (float2)(0.0f, 0.0f);
+    float4 column = (float4)(0.0f);
     int n = 0;
     skylut_segment seg;
     for (int k = 0; k < 2; ++k) {
@@ -309,7 +414,7 @@ __kernel void skylut_single_scattering(
             for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) {
                 float tmp = cuts[j]; cuts[j] = cuts[j - 1]; cuts[j - 1] = tmp;
             }
-        float2 column = (float2)(0.0f, 0.0f);  // camera -> current position, m
+        float4 column = (float4)(0.0f);  // camera -> current position, m
         skylut_segment seg;
         for (int k = 0; k + 1 < n; ++k) {
             float a = cuts[k], b = cuts[k + 1];
@@ -322,7 +427,7 @@ __kernel void skylut_single_scattering(
             // Segments in increasing t: `column` must always hold camera -> segment start.
             for (int j = 0; j < segs; ++j) {
                 float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
-                float2 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
+                float4 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
                 if (lit)
                     for (int i = 0; i < SKYLUT_GL_NODES; ++i)
                         skylut_add_node(s, tau, r_mu_s, nu, seg.node[i], launch.components, &acc_r, &acc_m);

@@ -12,7 +12,7 @@ namespace skylut::generator {
 
 std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   using u64 = std::uint64_t;
-  constexpr u64 kFloat4 = 16, kFloat = 4, kViewRay = 16, kRayNode = 32, kNodesPerSegment = 8;
+  constexpr u64 kFloat4 = 16, kFloat = 4, kViewRay = 16, kRayNode = 36, kNodesPerSegment = 8;
   // OpenClGenerator::bake: the transmittance grid is always computed (the scattering kernel
   // looks the sun's transmittance up in it): its texel geometry (ViewTexel, then ViewRay on the
   // host and on the device), the optical depth (device and host float4) and the table (RGB float).

@@ -100,8 +100,17 @@ struct Shell {  // skylut_shell
   cl_float4 mie_extinction_per_m;
   cl_float bottom_radius_m, thickness_m;
   cl_float rayleigh_inverse_scale_height_per_m, mie_inverse_scale_height_per_m;  // 0: constant
+  cl_float4 absorption_extinction_per_m;  // the absorbing layer (ozone), .w = 0
+  cl_float absorption_inverse_scale_height_per_m, absorption_tent_center_m,
+      absorption_tent_inverse_half_width_per_m;  // skylut_profile_density's arguments
+  cl_int has_absorption;
 };
-static_assert(sizeof(Shell) == 48 && alignof(Shell) == 16);
+static_assert(sizeof(Shell) == 80 && alignof(Shell) == 16);
+static_assert(offsetof(Shell, absorption_extinction_per_m) == 48 &&
+              offsetof(Shell, absorption_inverse_scale_height_per_m) == 64 &&
+              offsetof(Shell, absorption_tent_center_m) == 68 &&
+              offsetof(Shell, absorption_tent_inverse_half_width_per_m) == 72 &&
+              offsetof(Shell, has_absorption) == 76);
 static_assert(offsetof(Shell, rayleigh_extinction_per_m) == 0 && offsetof(Shell, mie_extinction_per_m) == 16 &&
               offsetof(Shell, bottom_radius_m) == 32 && offsetof(Shell, thickness_m) == 36 &&
               offsetof(Shell, rayleigh_inverse_scale_height_per_m) == 40 &&
@@ -126,9 +135,10 @@ static_assert(sizeof(ScatteringLaunch) == 36 && offsetof(ScatteringLaunch, size_
 
 struct RayNode {  // skylut_ray_node: written and read by the kernels only; sizes the buffer
   cl_float t_m, radius_m, altitude_m, weight_m;
-  cl_float rayleigh_density, mie_density, rayleigh_column_m, mie_column_m;
+  cl_float rayleigh_density, mie_density, rayleigh_column_m, mie_column_m, absorption_column_m;
 };
-static_assert(sizeof(RayNode) == 32 && offsetof(RayNode, weight_m) == 12 && offsetof(RayNode, mie_column_m) == 28);
+static_assert(sizeof(RayNode) == 36 && offsetof(RayNode, weight_m) == 12 && offsetof(RayNode, mie_column_m) == 28 &&
+              offsetof(RayNode, absorption_column_m) == 32);
 
 std::vector<ViewRay> view_rays(const std::vector<lut_formats::ViewTexel>& texels) {
   std::vector<ViewRay> out;
@@ -367,7 +377,12 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
   const Shell shell{float4(ext_r), float4(ext_m), static_cast<cl_float>(atmosphere.bottom_radius_m),
                     static_cast<cl_float>(atmosphere.thickness_m()),
                     static_cast<cl_float>(atmosphere.rayleigh.density.inverse_scale_height_per_m()),
-                    static_cast<cl_float>(atmosphere.mie.density.inverse_scale_height_per_m())};
+                    static_cast<cl_float>(atmosphere.mie.density.inverse_scale_height_per_m()),
+                    float4(atmosphere.absorption.present ? atmosphere.absorption.extinction_per_m : zero),
+                    static_cast<cl_float>(atmosphere.absorption.density.inverse_scale_height_per_m()),
+                    static_cast<cl_float>(atmosphere.absorption.density.tent_center_altitude_m()),
+                    static_cast<cl_float>(atmosphere.absorption.density.tent_inverse_half_width_per_m()),
+                    atmosphere.absorption.present ? 1 : 0};
   const atmosphere::Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
   const atmosphere::Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
 

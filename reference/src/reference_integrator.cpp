@@ -1,7 +1,8 @@
 // Reference single scattering (Nishita et al. 1993):
 //   L_i(c) = E(c) P_i(nu) beta_s,i(c) * integral over the lit part of the view ray of
 //            rho_i(h(t)) exp(-tau_c(camera -> X(t)) - tau_c(X(t) -> sun)) dt,  i in {R, M},
-// with tau_c = sum_j beta_e,j(c) D_j and D_j the column density of component j.
+// with tau_c = sum_j beta_e,j(c) D_j and D_j the column density of component j (Rayleigh,
+// Mie and the absorbing layer, which only attenuates: Bruneton 2017's ozone).
 // Both inner column densities are adaptive integrals themselves; their absolute error in tau
 // is budgeted (kInnerShare of the tolerance each) and added to the reported error estimate,
 // because an error delta in tau is a relative error delta in exp(-tau).
@@ -81,6 +82,10 @@ ReferenceIntegrator::ReferenceIntegrator(const atmosphere::Atmosphere& atmospher
   require_range("tolerance", options_.tolerance, 1e-12, 0.1);
   inv_scale_height_rayleigh_ = atmosphere_.rayleigh.density.inverse_scale_height_per_m();
   inv_scale_height_mie_ = atmosphere_.mie.density.inverse_scale_height_per_m();
+  const atmosphere::DensityProfile& layer = atmosphere_.absorption.density;
+  absorption_inv_scale_height_per_m_ = layer.inverse_scale_height_per_m();
+  absorption_tent_center_m_ = layer.tent_center_altitude_m();
+  absorption_tent_inv_half_width_per_m_ = layer.tent_inverse_half_width_per_m();
   // |delta tau| = beta_e * |delta D| <= kInnerShare * tolerance for the largest channel.
   auto budget = [&](const atmosphere::ScatteringComponent& c) {
     const double beta = c.present ? max_component(c.extinction_per_m) : 0.0;
@@ -89,6 +94,27 @@ ReferenceIntegrator::ReferenceIntegrator(const atmosphere::Atmosphere& atmospher
   };
   inner_abs_tol_rayleigh_m_ = budget(atmosphere_.rayleigh);
   inner_abs_tol_mie_m_ = budget(atmosphere_.mie);
+  const double beta_a =
+      atmosphere_.absorption.present ? max_component(atmosphere_.absorption.extinction_per_m) : 0.0;
+  inner_abs_tol_absorption_m_ = beta_a > 0.0 ? kInnerShare * options_.tolerance / beta_a
+                                             : std::numeric_limits<double>::infinity();
+}
+
+double ReferenceIntegrator::absorption_density(double altitude_m) const {
+  return sm::skylut_profile_density(absorption_inv_scale_height_per_m_, absorption_tent_center_m_,
+                                    absorption_tent_inv_half_width_per_m_, altitude_m);
+}
+
+void ReferenceIntegrator::add_kink_cuts(double altitude_m, double mu, double length_m,
+                                        std::vector<double>& cuts) const {
+  if (!atmosphere_.absorption.present) return;
+  const double R = atmosphere_.bottom_radius_m;
+  for (double a : atmosphere_.absorption.density.kink_altitudes_m()) {
+    for (bool far : {false, true}) {
+      const double t = sm::skylut_distance_to_altitude(R, altitude_m, mu, a, far);
+      if (t > 0.0 && t < length_m) cuts.push_back(t);
+    }
+  }
 }
 
 ColumnDensity ReferenceIntegrator::column_density(double altitude_m, double mu, double length_m,
@@ -96,33 +122,40 @@ ColumnDensity ReferenceIntegrator::column_density(double altitude_m, double mu, 
   ColumnDensity out;
   if (!(length_m > 0.0)) return out;
   const double R = atmosphere_.bottom_radius_m;
-  auto density = [&](double t) -> Vec<2> {
+  const bool layer = atmosphere_.absorption.present;
+  auto density = [&](double t) -> Vec<3> {
     const double h = sm::skylut_altitude_along_ray(R, altitude_m, mu, t);
     return {sm::skylut_density(inv_scale_height_rayleigh_, h),
-            sm::skylut_density(inv_scale_height_mie_, h)};
+            sm::skylut_density(inv_scale_height_mie_, h), layer ? absorption_density(h) : 0.0};
   };
-  // The density peaks where the ray is lowest (its perigee, t = -r mu): split there.
+  // The density peaks where the ray is lowest (its perigee, t = -r mu): split there, and
+  // where the absorbing layer's profile has a kink (Gauss rules lose their order across one).
+  std::vector<double> cuts{0.0, length_m};
   const double t_perigee = sm::skylut_perigee_distance(R + altitude_m, mu);
+  if (t_perigee > 0.0 && t_perigee < length_m) cuts.push_back(t_perigee);
+  add_kink_cuts(altitude_m, mu, length_m, cuts);
+  std::sort(cuts.begin(), cuts.end());
   std::vector<std::pair<double, double>> intervals;
-  if (t_perigee > 0.0 && t_perigee < length_m) {
-    intervals = {{0.0, t_perigee}, {t_perigee, length_m}};
-  } else {
-    intervals = {{0.0, length_m}};
-  }
-  quadrature::Tolerance<2> tol;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    if (cuts[i + 1] > cuts[i]) intervals.emplace_back(cuts[i], cuts[i + 1]);
+  quadrature::Tolerance<3> tol;
   tol.relative = kRoundoffRelative;
   tol.absolute = {abs_tolerance_m > 0.0 ? abs_tolerance_m : inner_abs_tol_rayleigh_m_,
-                  abs_tolerance_m > 0.0 ? abs_tolerance_m : inner_abs_tol_mie_m_};
+                  abs_tolerance_m > 0.0 ? abs_tolerance_m : inner_abs_tol_mie_m_,
+                  abs_tolerance_m > 0.0 ? abs_tolerance_m : inner_abs_tol_absorption_m_};
   // A component that does not exist never limits the integration.
   if (!atmosphere_.rayleigh.present) tol.absolute[0] = std::numeric_limits<double>::infinity();
   if (!atmosphere_.mie.present) tol.absolute[1] = std::numeric_limits<double>::infinity();
+  if (!layer) tol.absolute[2] = std::numeric_limits<double>::infinity();
   tol.max_intervals = kMaxInnerIntervals;
-  const auto r = quadrature::integrate<2>(density, intervals, tol);
+  const auto r = quadrature::integrate<3>(density, intervals, tol);
   out.rayleigh_m = r.value[0];
   out.mie_m = r.value[1];
   out.abs_error_rayleigh_m = r.error[0];
   out.abs_error_mie_m = r.error[1];
   out.evaluations = r.evaluations;
+  out.absorption_m = r.value[2];
+  out.abs_error_absorption_m = r.error[2];
   return out;
 }
 
@@ -138,8 +171,10 @@ OpticalDepth optical_depth(const atmosphere::Atmosphere& a, const ColumnDensity&
   for (int c = 0; c < 3; ++c) {
     const double br = a.rayleigh.present ? a.rayleigh.extinction_per_m[c] : 0.0;
     const double bm = a.mie.present ? a.mie.extinction_per_m[c] : 0.0;
-    od.tau[c] = br * d.rayleigh_m + bm * d.mie_m;
-    od.abs_error = std::max(od.abs_error, br * d.abs_error_rayleigh_m + bm * d.abs_error_mie_m);
+    const double ba = a.absorption.present ? a.absorption.extinction_per_m[c] : 0.0;
+    od.tau[c] = br * d.rayleigh_m + bm * d.mie_m + ba * d.absorption_m;
+    od.abs_error = std::max(od.abs_error, br * d.abs_error_rayleigh_m + bm * d.abs_error_mie_m +
+                                              ba * d.abs_error_absorption_m);
   }
   return od;
 }
@@ -194,6 +229,7 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
   std::vector<double> cuts{0.0, t_end};
   const double t_perigee = sm::skylut_perigee_distance(r0, mu);
   if (t_perigee > 0.0 && t_perigee < t_end) cuts.push_back(t_perigee);
+  add_kink_cuts(h, mu, t_end, cuts);  // the camera -> X column's second derivative jumps there
   const double shadow_lo = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, false);
   const double shadow_hi = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, true);
   for (double t : {shadow_lo, shadow_hi})
@@ -220,7 +256,9 @@ SkySample ReferenceIntegrator::evaluate(const Geometry& g) const {
                             to_camera.mie_m + to_sun.mie_m,
                             to_camera.abs_error_rayleigh_m + to_sun.abs_error_rayleigh_m,
                             to_camera.abs_error_mie_m + to_sun.abs_error_mie_m,
-                            to_camera.evaluations + to_sun.evaluations};
+                            to_camera.evaluations + to_sun.evaluations,
+                            to_camera.absorption_m + to_sun.absorption_m,
+                            to_camera.abs_error_absorption_m + to_sun.abs_error_absorption_m};
     const OpticalDepth od = optical_depth(atm, sum);
     inner_error = std::max(inner_error, od.abs_error);
     inner_evaluations += sum.evaluations;

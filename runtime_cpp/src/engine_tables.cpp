@@ -60,6 +60,13 @@ SkylutParamsBlock make_params_block(const atmosphere::Atmosphere& a, const Table
   p.sun_angular_radius_rad = f(sun_angular_radius_rad);
   p.has_rayleigh = a.rayleigh.present ? 1.0f : 0.0f;
   p.has_mie = a.mie.present ? 1.0f : 0.0f;
+  if (a.absorption.present) {
+    copy_rgb(p.absorption_extinction_per_m, a.absorption.extinction_per_m);
+    p.absorption_inverse_scale_height_per_m = f(a.absorption.density.inverse_scale_height_per_m());
+    p.absorption_tent_center_m = f(a.absorption.density.tent_center_altitude_m());
+    p.absorption_tent_inverse_half_width_per_m = f(a.absorption.density.tent_inverse_half_width_per_m());
+    p.has_absorption = 1.0f;
+  }
   if (t) {
     p.transmittance_size_mu = f(t->size_mu);
     p.transmittance_size_r = f(t->size_r);

@@ -67,7 +67,7 @@ export PKG_CONFIG_PATH="$libdir/pkgconfig"
 "$cxx" -std=c++20 -O1 $flags -o "$work/pkgconfig_reader" "$source_dir/tests/consumer/pkgconfig_reader.cpp" \
   $(pkg-config --cflags --libs skylut)
 got=$("$work/pkgconfig_reader" "$lut")
-want="transmittance 64x16 scattering 128x16x8 params 160 schema 1"
+want="transmittance 64x16 scattering 128x16x8 params 192 schema 1"
 [[ $got == "$want" ]] || fail "pkgconfig_reader printed '$got', expected '$want'"
 
 # The view: the low sun from 2 m, ground rays in the lower part of the image. Odd sizes put a

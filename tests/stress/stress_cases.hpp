@@ -73,6 +73,7 @@ inline std::vector<ParameterSet> parameter_sets() {
     atmosphere::Atmosphere a = earth;  // a vacuum shell: valid, no extinction and no scattering at all
     a.rayleigh = {};
     a.mie = {};
+    a.absorption = {};  // nor the earth's ozone layer
     add("vacuum", a);
   }
   {

@@ -48,6 +48,8 @@ struct ColumnDensity {
   double abs_error_rayleigh_m = 0.0;
   double abs_error_mie_m = 0.0;
   long evaluations = 0;  // density evaluations spent
+  double absorption_m = 0.0;            // of the absorbing layer (atmosphere `absorption`)
+  double abs_error_absorption_m = 0.0;
 };
 
 struct ReferenceOptions {
@@ -74,11 +76,23 @@ class ReferenceIntegrator {
   const atmosphere::Atmosphere& atmosphere() const { return atmosphere_; }
   const ReferenceOptions& options() const { return options_; }
 
+  // Relative density of the absorbing layer at an altitude (0 without one), dimensionless.
+  double absorption_density(double altitude_m) const;
+
  private:
+  // Appends the distances in (0, length_m) where the ray crosses a kink of the absorbing
+  // layer's profile.
+  void add_kink_cuts(double altitude_m, double mu, double length_m, std::vector<double>& cuts) const;
+
   atmosphere::Atmosphere atmosphere_;
   ReferenceOptions options_;
   double inv_scale_height_rayleigh_ = 0.0;  // 1/m
   double inv_scale_height_mie_ = 0.0;       // 1/m
+  // The absorbing layer's profile in shared_math's skylut_profile_density form.
+  double absorption_inv_scale_height_per_m_ = 0.0;
+  double absorption_tent_center_m_ = 0.0;
+  double absorption_tent_inv_half_width_per_m_ = 0.0;
+  double inner_abs_tol_absorption_m_ = 0.0;
   // Absolute column-density tolerance (m) per component for inner integrals, chosen so that
   // each inner integral contributes at most kInnerShare * tolerance to any optical depth.
   double inner_abs_tol_rayleigh_m_ = 0.0;

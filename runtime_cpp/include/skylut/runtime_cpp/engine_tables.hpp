@@ -49,9 +49,16 @@ struct SkylutParamsBlock {
   float scattering_has_mie;             // 1 if the scattering table holds Mie, else 0
   float scattering_rho_min_m;           // skylut_rho(R, scattering_altitude_min_m)
   float scattering_rho_max_m;           // skylut_rho(R, scattering_altitude_max_m)
-  float reserved;                       // 0; pads the block to a multiple of 16 bytes (std140)
+  // The absorbing layer (ozone), in shared_math's skylut_profile_density form; ray-march only.
+  float absorption_inverse_scale_height_per_m;
+  float absorption_extinction_per_m[3]; // at density 1, 1/m
+  float absorption_tent_center_m;       // 0 unless the layer is a tent
+  float absorption_tent_inverse_half_width_per_m;  // 1/w, 0 unless the layer is a tent
+  float has_absorption;                 // 1 if the atmosphere has an absorbing layer, else 0
+  float reserved;                       // 0
+  float reserved2;                      // 0; pads the block to a multiple of 16 bytes (std140)
 };
-static_assert(sizeof(SkylutParamsBlock) == 160, "must match runtime_glsl/skylut_params.glsl");
+static_assert(sizeof(SkylutParamsBlock) == 192, "must match runtime_glsl/skylut_params.glsl");
 
 // The Sun's mean angular radius seen from the Earth, 0.2666 deg (959.6 arcsec).
 inline constexpr double kSunAngularRadiusRad = 4.6524e-3;
