@@ -14,6 +14,7 @@ add_executable(skylut_unit_tests
   test_quadrature.cpp
   test_reference_closed_forms.cpp
   test_reference_properties.cpp
+  test_multiple_scattering.cpp
   test_reference_absorption.cpp)
 target_compile_definitions(skylut_unit_tests PRIVATE SKYLUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(skylut_unit_tests PRIVATE

@@ -87,6 +87,33 @@ TEST_F(Cli, EvalSingleGeometryContract) {
   EXPECT_LE(j[0]["error_estimate"].get<double>(), 1e-6);
 }
 
+// --multiple adds the Monte Carlo fields and keeps the single-scattering ones as they were.
+TEST_F(Cli, EvalMultipleAddsTheMonteCarloFields) {
+  const std::string geometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 0";
+  const CmdResult single = run("eval --preset earth" + geometry);
+  const CmdResult r = run("eval -q --preset earth --multiple --paths 4096 --seed 3" + geometry);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = lines(r.out);
+  const auto s = lines(single.out);
+  ASSERT_EQ(j.size(), 1u);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(j[0]["radiance"], s[0]["radiance"]);  // single scattering's meaning unchanged
+  for (const char* key : {"multiple", "multiple_standard_error", "multiple_error_estimate", "total_radiance",
+                          "order_radiance", "order_standard_error", "multiple_paths"})
+    EXPECT_TRUE(j[0].contains(key)) << key;
+  EXPECT_EQ(j[0]["multiple_paths"], 4096);
+  for (int c = 0; c < 3; ++c) {
+    const double m = j[0]["multiple"][c].get<double>();
+    EXPECT_GT(m, 0.0);
+    EXPECT_DOUBLE_EQ(j[0]["total_radiance"][c].get<double>(),
+                     j[0]["rayleigh"][c].get<double>() + j[0]["mie"][c].get<double>() + m);
+  }
+  EXPECT_GT(j[0]["multiple_error_estimate"].get<double>(), 0.0);
+  const CmdResult bad = run("eval --preset earth --multiple --max-order 1" + geometry);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--max-order"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, EvalBatchFromCsvKeepsOrder) {
   const fs::path csv = write("g.csv",
                              "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n"

@@ -18,6 +18,7 @@
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/cli/progress_reporter.hpp"
 #include "skylut/atmosphere/number_text.hpp"
+#include "skylut/reference/multiple_scattering.hpp"
 
 namespace skylut::cli {
 namespace {
@@ -72,6 +73,30 @@ void require_finite_values(const reference::Geometry& g, const reference::SkySam
       " gave a NaN or Inf value at altitude_m " + atmosphere::number_text(g.altitude_m) + ", view_zenith_deg " +
       atmosphere::number_text(g.view_zenith_deg) + ", sun_zenith_deg " + atmosphere::number_text(g.sun_zenith_deg) +
       ", azimuth_deg " + atmosphere::number_text(g.azimuth_deg) + "; no output written");
+}
+
+// The Monte Carlo fields (docs/cli.md): orders >= 2 with their error, the total radiance, and
+// each order's radiance with its standard error up to the last non-zero one.
+void add_multiple_fields(nlohmann::ordered_json& j, const reference::SkySample& ref,
+                         const reference::MultipleScatteringSample& m) {
+  atmosphere::Rgb total{};
+  for (int c = 0; c < 3; ++c) total[c] = ref.rayleigh[c] + ref.mie[c] + m.multiple.radiance[c];
+  j["multiple"] = rgb(m.multiple.radiance);
+  j["multiple_standard_error"] = rgb(m.multiple.standard_error);
+  j["multiple_error_estimate"] = m.multiple_error_estimate;
+  j["total_radiance"] = rgb(total);
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < m.orders.size(); ++k)
+    if (m.orders[k].radiance != atmosphere::Rgb{0, 0, 0}) last = k + 1;
+  nlohmann::ordered_json orders = nlohmann::ordered_json::array(), errors = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < last; ++k) {
+    orders.push_back(rgb(m.orders[k].radiance));
+    errors.push_back(rgb(m.orders[k].standard_error));
+  }
+  j["order_radiance"] = std::move(orders);
+  j["order_standard_error"] = std::move(errors);
+  j["multiple_truncated_fraction"] = m.truncated_fraction;
+  j["multiple_paths"] = m.paths;
 }
 
 void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, const runtime_cpp::SampledSky& s,
@@ -159,7 +184,24 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     throw InputError(std::string("--") + e.what());
   }
 
-  ProgressReporter reporter(err, "eval: ", !options.quiet && total > 1);
+  std::optional<reference::MultipleScatteringTracer> tracer;
+  if (options.multiple) {
+    reference::MultipleScatteringOptions mo;
+    mo.paths = options.paths;
+    mo.target_relative_error = options.target_error;
+    mo.max_paths = std::max(options.max_paths, options.paths);
+    mo.seed = options.seed;
+    mo.max_order = options.max_order;
+    mo.threads = options.threads;
+    if (options.paths < 1) throw InputError("--paths = " + std::to_string(options.paths) + " is out of range; allowed: >= 1");
+    try {
+      tracer.emplace(atmosphere, mo);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--") + e.what());
+    }
+  }
+
+  ProgressReporter reporter(err, "eval: ", !options.quiet && (total > 1 || options.multiple));
   std::size_t done_before = 0;  // geometries of the chunks already written
   std::function<void(std::size_t, std::size_t)> progress;
   if (reporter.enabled())
@@ -176,6 +218,10 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     for (std::size_t i = 0; i < samples.size(); ++i) {
       auto j = to_json(geometries[i], samples[i]);
       const reference::Geometry& g = geometries[i];
+      if (tracer) {
+        add_multiple_fields(j, samples[i], tracer->evaluate(g));
+        if (reporter.enabled()) reporter.items(done_before + i + 1, total, "geometries (multiple scattering)");
+      }
       if (sampler) {
         const runtime_cpp::SampledSky lut =
             sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);

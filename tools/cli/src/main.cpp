@@ -71,6 +71,25 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--threads", eval.threads, "Worker threads (0: all cores)")
       ->default_val(0);
   eval_cmd->add_flag("--quiet,-q", eval.quiet, "No progress on stderr");
+  eval_cmd->add_flag("--multiple", eval.multiple,
+                     "Add multiple scattering (Monte Carlo reference): multiple, multiple_error_estimate, "
+                     "total_radiance, each order's radiance and standard error");
+  eval_cmd->add_option("--paths", eval.paths, "--multiple: paths per colour channel (the start with --target-error)")
+      ->default_val(100000)
+      ->check(CLI::Range(1L, 1000000000L));
+  eval_cmd->add_option("--target-error", eval.target_error,
+                       "--multiple: double the paths until the standard error of `multiple` is at most this "
+                       "fraction of it in every channel, [0, 1) (0: off)")
+      ->default_val(0.0)
+      ->check(CLI::Range(0.0, 0.999999));
+  eval_cmd->add_option("--max-paths", eval.max_paths, "--multiple --target-error: most paths per channel")
+      ->default_val(100000000)
+      ->check(CLI::Range(1L, 10000000000L));
+  eval_cmd->add_option("--seed", eval.seed, "--multiple: seed of the random sequence (same seed, same result)")
+      ->default_val(1);
+  eval_cmd->add_option("--max-order", eval.max_order, "--multiple: highest scattering order counted, [2, 1000]")
+      ->default_val(64)
+      ->check(CLI::Range(2, 1000));
   eval_cmd->add_option("--lut", eval.lut_dir,
                        "Baked directory: add the table-sampled lut_* fields (without --preset or "
                        "--atmosphere, the tables' own atmosphere is used)");

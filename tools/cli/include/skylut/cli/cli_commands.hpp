@@ -47,6 +47,13 @@ struct EvalOptions {
   unsigned threads = 0;                // 0: all cores
   bool quiet = false;                  // no progress on stderr
   std::filesystem::path lut_dir;       // --lut DIR: add the table-sampled values (lut_*)
+  // --multiple: add the Monte Carlo multiple-scattering reference (multiple, total_radiance, ...)
+  bool multiple = false;
+  long paths = 100000;                 // --paths: per colour channel (the starting count with --target-error)
+  double target_error = 0.0;           // --target-error: relative standard error of `multiple` to reach (0: off)
+  long max_paths = 100000000;          // --max-paths: the cap for --target-error
+  std::uint64_t seed = 1;              // --seed
+  int max_order = 64;                  // --max-order
 };
 // Writes one JSON object per line per geometry to `out`, progress to `err`. Nothing is
 // written to `out` unless every input is valid and every geometry was evaluated.
