@@ -310,21 +310,161 @@ int skylut_segments_for(int segments, float a, float b, float t_end)
     return max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
 }
 
-// Adds one lit node's in-scattering to the accumulators of the components baked
+// Multiple scattering, the fast approximation of Hillaire 2020 (A Scalable and Production Ready
+// Sky and Atmosphere Rendering Technique, section 5.5 and equations 5-10). Per unit solar
+// irradiance, at a point of altitude h with the sun at zenith cosine mu_s:
+//   G_2nd  = integral over the sphere of L'(x, w) / (4 pi) dw       (second order, isotropic)
+//   f_ms   = integral over the sphere of L_f(x, w) / (4 pi) dw      (the transfer of one order)
+//   Psi_ms = G_2nd / (1 - f_ms)                                      (the geometric series, eq. 9)
+// with, along the ray from x in direction w ending at distance d (ground point g or the top),
+//   L'  = int_0^d T(x, y) sigma_s(y) T_sun(y) / (4 pi) dt + T(x, g) T_sun(g) mu_s(g) albedo / pi,
+//   L_f = int_0^d T(x, y) sigma_s(y) dt.
+// A point y then scatters sigma_s(y) Psi_ms(h(y), mu_s(y)) E towards the camera (eq. 10): an
+// isotropic source term that the scattering kernel adds to the single-scattering integral.
+// The table: size_h x size_mu_s values at h = i / (size_h - 1) H, mu_s = -1 + 2 j / (size_mu_s - 1)
+// (vertex-centred, bilinear between them), row-major over mu_s.
+
+typedef struct {
+    __global const float4* psi;  // Psi_ms, 1/sr (.w = 0); NULL-free: a one-texel placeholder when off
+    int size_h;                  // 0: no multiple scattering
+    int size_mu_s;
+    float4 rayleigh_scattering_per_m;  // beta_s at density 1 (.w = 0)
+    float4 mie_scattering_per_m;
+} skylut_ms_table;
+
+// Bilinear lookup of Psi_ms at (h, mu_s), clamped to the table.
+float4 skylut_ms_lookup(skylut_shell s, skylut_ms_table ms, float h, float mu_s)
+{
+    float x = clamp(h / s.thickness_m, 0.0f, 1.0f) * (float)(ms.size_h - 1);
+    float y = clamp(0.5f * (mu_s + 1.0f), 0.0f, 1.0f) * (float)(ms.size_mu_s - 1);
+    int x0 = min((int)x, ms.size_h - 2), y0 = min((int)y, ms.size_mu_s - 2);
+    float ax = x - (float)x0, ay = y - (float)y0;
+    __global const float4* p = ms.psi;
+    float4 a = mix(p[x0 * ms.size_mu_s + y0], p[x0 * ms.size_mu_s + y0 + 1], ay);
+    float4 b = mix(p[(x0 + 1) * ms.size_mu_s + y0], p[(x0 + 1) * ms.size_mu_s + y0 + 1], ay);
+    return mix(a, b, ax);
+}
+
+// The scattering coefficient sigma_s (1/m, per channel) at a node.
+float4 skylut_node_scattering(skylut_ms_table ms, skylut_ray_node node)
+{
+    return ms.rayleigh_scattering_per_m * node.rayleigh_density + ms.mie_scattering_per_m * node.mie_density;
+}
+
+// One texel (i_h, i_mu_s) of Psi_ms per work item. Directions: `mu_segments` 8-node
+// Gauss-Legendre segments in the view zenith cosine on each of [-1, mu_horizon] and
+// [mu_horizon, 1] (the ground's edge is a step of the integrand),
+// `phi_count` midpoints in azimuth over [0, pi] (the integrand is symmetric about the sun's
+// plane); along each direction the view-ray quadrature of the bake (cut at the perigee,
+// `segments` geometric segments of 8 Gauss-Legendre nodes).
+__kernel void skylut_multiple_scattering_approx(skylut_shell s, float4 rayleigh_scattering_per_m,
+                                                float4 mie_scattering_per_m, float4 ground_albedo,
+                                                __global const float4* optical_depth, int tau_size_mu,
+                                                int tau_size_r, __constant float* gl, int size_h,
+                                                int size_mu_s, int segments, int mu_segments, int phi_count,
+                                                __global float4* psi_out)
+{
+    int i_h = (int)get_global_id(0), i_mu_s = (int)get_global_id(1);
+    if (i_h >= size_h || i_mu_s >= size_mu_s) return;
+    skylut_tau_table tau = {optical_depth, tau_size_mu, tau_size_r};
+    skylut_ms_table ms = {optical_depth, 0, 0, rayleigh_scattering_per_m, mie_scattering_per_m};
+    float R = s.bottom_radius_m, H = s.thickness_m;
+    // The top texel sits a metre below the top, where rays upwards still have a length.
+    float h = min((float)i_h / (float)(size_h - 1) * H, H - 1.0f);
+    float mu_s = -1.0f + 2.0f * (float)i_mu_s / (float)(size_mu_s - 1);
+    float r = R + h;
+    float sin_s = sqrt(max(0.0f, 1.0f - mu_s * mu_s));
+    float mu_hz = skylut_horizon_mu(R, h);
+    float4 g2 = (float4)(0.0f), f_ms = (float4)(0.0f);
+    const float inv_4pi = 0.25f / M_PI_F;
+    for (int half_ = 0; half_ < 2; ++half_) {
+        float lo = half_ == 0 ? -1.0f : mu_hz, hi = half_ == 0 ? mu_hz : 1.0f;
+        for (int sub = 0; sub < mu_segments; ++sub) {  // Gauss-Legendre segments per half
+            float a = lo + (hi - lo) * (float)sub / (float)mu_segments, b = a + (hi - lo) / (float)mu_segments;
+            float c = 0.5f * (a + b), hw = 0.5f * (b - a);
+            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
+                float mu = c + hw * gl[m], w_mu = hw * gl[SKYLUT_GL_NODES + m];
+                bool ground = half_ == 0;
+                float t_end = skylut_distance_to_end(R, H, h, mu, ground);
+                float t_p = clamp(skylut_perigee_distance(r, mu), 0.0f, t_end);
+                float sin_v = sqrt(max(0.0f, 1.0f - mu * mu));
+                for (int k_phi = 0; k_phi < phi_count; ++k_phi) {
+                    float phi = M_PI_F * ((float)k_phi + 0.5f) / (float)phi_count;
+                    float nu = clamp(mu * mu_s + sin_v * sin_s * cos(phi), -1.0f, 1.0f);
+                    float w = w_mu * (2.0f * M_PI_F / (float)phi_count) * inv_4pi;  // d omega / (4 pi)
+                    float cuts[3] = {0.0f, t_p, t_end};
+                    float4 column = (float4)(0.0f);
+                    float4 lp = (float4)(0.0f), lf = (float4)(0.0f);
+                    skylut_segment seg;
+                    for (int k = 0; k < 2; ++k) {
+                        float sa = cuts[k], sb_end = cuts[k + 1];
+                        if (sb_end <= sa) continue;
+                        int segs = skylut_segments_for(segments, sa, sb_end, t_end);
+                        float unit = skylut_segment_unit(sb_end - sa, segs);
+                        for (int j = 0; j < segs; ++j) {
+                            float sb = j == segs - 1 ? sb_end : sa + skylut_segment_length(unit, j, segs, cuts[k] >= t_p);
+                            float4 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
+                            for (int i = 0; i < SKYLUT_GL_NODES; ++i) {
+                                skylut_ray_node node = seg.node[i];
+                                float4 transmit = exp(-(s.rayleigh_extinction_per_m * node.rayleigh_column_m
+                                                        + s.mie_extinction_per_m * node.mie_column_m
+                                                        + s.absorption_extinction_per_m * node.absorption_column_m));
+                                float4 sigma_s = skylut_node_scattering(ms, node);
+                                lf += (node.weight_m * sigma_s) * transmit;
+                                float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r * mu_s, nu, node.t_m, node.radius_m);
+                                if (!skylut_ray_hits_ground(R, node.altitude_m, mu_s_t)) {
+                                    float4 sun = exp(-skylut_tau_lookup(s, tau, node.altitude_m, mu_s_t));
+                                    lp += (node.weight_m * inv_4pi) * sigma_s * transmit * sun;
+                                }
+                            }
+                            column = next;
+                            sa = sb;
+                        }
+                    }
+                    if (ground) {  // Lambertian ground: radiance albedo / pi times its irradiance
+                        float4 transmit = exp(-(s.rayleigh_extinction_per_m * column.x + s.mie_extinction_per_m * column.y
+                                                + s.absorption_extinction_per_m * column.z));
+                        float mu_s_g = skylut_zenith_cosine_along_ray(1.0f, r * mu_s, nu, t_end, R);
+                        if (mu_s_g > 0.0f) {
+                            float4 sun = exp(-skylut_tau_lookup(s, tau, 0.0f, mu_s_g));
+                            lp += transmit * sun * (mu_s_g / M_PI_F) * ground_albedo;
+                        }
+                    }
+                    g2 += w * lp;
+                    f_ms += w * lf;
+                }
+            }
+        }
+    }
+    float4 out = g2 / (1.0f - f_ms);
+    out.w = 0.0f;
+    psi_out[i_h * size_mu_s + i_mu_s] = out;
+}
+
+// Adds one node's in-scattering to the accumulators of the components baked
 // (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out). The
-// transmittance is the whole atmosphere's either way.
+// transmittance is the whole atmosphere's either way. `lit`: the sun is above the node's
+// horizon (single scattering); the multiple-scattering source (ms.size_h > 0) lights every node,
+// shadowed or not, and goes to `acc_ms` with its scattering coefficient already applied.
 // r_mu_s = r mu_s at the camera, m: the sun's zenith cosine at the node is (r mu_s + t nu) / r(t).
 void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu_s, float nu,
-                     skylut_ray_node node, int components, float4* acc_r, float4* acc_m)
+                     skylut_ray_node node, int components, int lit, skylut_ms_table ms,
+                     float4* acc_r, float4* acc_m, float4* acc_ms)
 {
     float mu_s_t = skylut_zenith_cosine_along_ray(1.0f, r_mu_s, nu, node.t_m, node.radius_m);
-    float4 tau_sun = skylut_tau_lookup(s, tau, node.altitude_m, mu_s_t);
-    float3 transmit = exp(-(s.rayleigh_extinction_per_m.xyz * node.rayleigh_column_m
-                            + s.mie_extinction_per_m.xyz * node.mie_column_m
-                            + s.absorption_extinction_per_m.xyz * node.absorption_column_m
-                            + tau_sun.xyz));  // 3 exp, not 4
-    if (components & 1) (*acc_r).xyz += (node.weight_m * node.rayleigh_density) * transmit;
-    if (components & 2) (*acc_m).xyz += (node.weight_m * node.mie_density) * transmit;
+    float3 tau_camera = s.rayleigh_extinction_per_m.xyz * node.rayleigh_column_m
+                      + s.mie_extinction_per_m.xyz * node.mie_column_m
+                      + s.absorption_extinction_per_m.xyz * node.absorption_column_m;
+    if (lit) {
+        float4 tau_sun = skylut_tau_lookup(s, tau, node.altitude_m, mu_s_t);
+        float3 transmit = exp(-(tau_camera + tau_sun.xyz));  // 3 exp, not 4
+        if (components & 1) (*acc_r).xyz += (node.weight_m * node.rayleigh_density) * transmit;
+        if (components & 2) (*acc_m).xyz += (node.weight_m * node.mie_density) * transmit;
+    }
+    if (ms.size_h > 0) {
+        float4 psi = skylut_ms_lookup(s, ms, node.altitude_m, mu_s_t);
+        (*acc_ms).xyz += node.weight_m * skylut_node_scattering(ms, node).xyz * psi.xyz * exp(-tau_camera);
+    }
 }
 
 // Per view-ray row of the scattering table (i_r, i_mu): the quadrature nodes of the whole ray
@@ -372,13 +512,20 @@ __kernel void skylut_single_scattering(
     __global const float4* optical_depth,  // the transmittance table, launch.transmittance_size_mu x _r
     __constant float* gl,
     __global const skylut_ray_node* nodes, __global const int* node_count,
-    __global float4* rayleigh_out, __global float4* mie_out)
+    __global float4* rayleigh_out, __global float4* mie_out,
+    // Multiple scattering (Hillaire 2020, skylut_multiple_scattering_approx): its table
+    // (ms_size_h = 0: none), the scattering coefficients, and the output: the source term's
+    // integral divided by the Rayleigh phase at the texel's nu (docs/lut_format.md), which the
+    // host adds to the Rayleigh value so that a sampler's Rayleigh phase gives it back.
+    __global const float4* ms_psi, int ms_size_h, int ms_size_mu_s,
+    float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out)
 {
     int x = (int)get_global_id(0);
     int y = (int)get_global_id(1) + launch.r_first * launch.size_mu;
     int width = launch.size_nu * launch.size_mu_s;
     int i_nu = x / launch.size_mu_s, i_mu_s = x % launch.size_mu_s;
     skylut_tau_table tau = {optical_depth, launch.transmittance_size_mu, launch.transmittance_size_r};
+    skylut_ms_table ms = {ms_psi, ms_size_h, ms_size_mu_s, rayleigh_scattering_per_m, mie_scattering_per_m};
 
     skylut_view_ray ray = rows[y];
     float h = ray.altitude_m, mu = ray.mu;
@@ -395,12 +542,13 @@ __kernel void skylut_single_scattering(
     float lo = max(skylut_shadow_bound(R, h, mu, mu_s, nu, false), 0.0f);
     float hi = min(skylut_shadow_bound(R, h, mu, mu_s, nu, true), t_end);
 
-    float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f);
+    float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f), acc_ms = (float4)(0.0f);
     if (!(hi > lo)) {
         // No shadow on this ray: the row's shared nodes.
         int n = node_count[y];
         for (int k = 0; k < n; ++k)
-            skylut_add_node(s, tau, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, &acc_r, &acc_m);
+            skylut_add_node(s, tau, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, 1, ms,
+                            &acc_r, &acc_m, &acc_ms);
     } else {
         // The shadow cuts the ray: own nodes, with the shadow ends as extra cut points.
         float cuts[5];
@@ -428,9 +576,10 @@ __kernel void skylut_single_scattering(
             for (int j = 0; j < segs; ++j) {
                 float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
                 float4 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
-                if (lit)
+                if (lit || ms.size_h > 0)
                     for (int i = 0; i < SKYLUT_GL_NODES; ++i)
-                        skylut_add_node(s, tau, r_mu_s, nu, seg.node[i], launch.components, &acc_r, &acc_m);
+                        skylut_add_node(s, tau, r_mu_s, nu, seg.node[i], launch.components, lit, ms,
+                                        &acc_r, &acc_m, &acc_ms);
                 column = next;
                 sa = sb;
             }
@@ -445,16 +594,27 @@ __kernel void skylut_single_scattering(
     if (t_end > 0.0f) {
         acc_r *= s.thickness_m / t_end;
         acc_m *= s.thickness_m / t_end;
+        acc_ms *= s.thickness_m / t_end;
     } else {
         int lit0 = !(hi > lo && lo <= 0.0f && hi > 0.0f);
         float4 transmit = lit0 ? exp(-skylut_tau_lookup(s, tau, h, mu_s))
                                : (float4)(0.0f);
         acc_r = (s.thickness_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)) * transmit;
         acc_m = (s.thickness_m * skylut_density(s.mie_inverse_scale_height_per_m, h)) * transmit;
+        if (ms.size_h > 0) {
+            float4 sigma_s = ms.rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
+                           + ms.mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
+            acc_ms = s.thickness_m * sigma_s * skylut_ms_lookup(s, ms, h, mu_s);
+        }
     }
     int out = y * width + x;
     acc_r.w = 0.0f;
     acc_m.w = 0.0f;
     if (launch.components & 1) rayleigh_out[out] = acc_r;
     if (launch.components & 2) mie_out[out] = acc_m;
+    if (ms.size_h > 0) {
+        acc_ms /= skylut_rayleigh_phase(nu);  // >= 3 / (16 pi) > 0
+        acc_ms.w = 0.0f;
+        ms_out[out] = acc_ms;
+    }
 }

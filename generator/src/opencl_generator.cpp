@@ -25,6 +25,13 @@ namespace skylut::generator {
 namespace {
 
 constexpr int kNodesPerSegment = 8;
+// The Hillaire 2020 table's quadrature per texel (skylut_multiple_scattering_approx): this many
+// 8-node Gauss-Legendre segments of view zenith cosine below and above the horizon, this many
+// azimuths over [0, pi], and this many geometric segments of 8 nodes along each direction
+// (Hillaire 2020 uses 64 directions; 2 x 8 x 8 = 128 here).
+constexpr int kMultipleScatteringMuSegments = 1;
+constexpr int kMultipleScatteringAzimuths = 8;
+constexpr int kMultipleScatteringSegments = 3;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -151,6 +158,21 @@ std::vector<ViewRay> view_rays(const std::vector<lut_formats::ViewTexel>& texels
 
 }  // namespace
 
+const char* to_string(MultipleScattering method) {
+  switch (method) {
+    case MultipleScattering::approx: return "approx";
+    case MultipleScattering::orders: return "orders";
+    case MultipleScattering::none: break;
+  }
+  return "none";
+}
+
+std::optional<MultipleScattering> parse_multiple_scattering(const std::string& text) {
+  for (MultipleScattering m : {MultipleScattering::none, MultipleScattering::approx, MultipleScattering::orders})
+    if (text == to_string(m)) return m;
+  return std::nullopt;
+}
+
 void validate_bake_options(const BakeOptions& o) {
   auto size = [](const char* name, int v, int lo) {
     require(v >= lo && v <= 16384, name, std::to_string(v), std::to_string(lo) + " <= n <= 16384");
@@ -165,6 +187,15 @@ void validate_bake_options(const BakeOptions& o) {
           std::to_string(o.scattering_size_mu), "an even number (two halves split at the horizon)");
   size("--size-scattering (mu_s)", o.scattering_size_mu_s, 1);
   size("--size-scattering (nu)", o.scattering_size_nu, 2);
+  if (o.multiple_scattering == MultipleScattering::orders)
+    throw std::invalid_argument(
+        "--multiple-scattering orders: not implemented yet; use approx (Hillaire 2020) or none");
+  if (o.multiple_scattering == MultipleScattering::approx && o.scattering && !o.rayleigh)
+    throw std::invalid_argument(
+        "--multiple-scattering approx: the scattering table must hold the Rayleigh component (the "
+        "source term is stored in it); bake --components rayleigh,mie or --multiple-scattering none");
+  size("multiple-scattering table (altitudes)", o.multiple_scattering_size_h, 2);
+  size("multiple-scattering table (sun zenith cosines)", o.multiple_scattering_size_mu_s, 2);
   require(o.max_sun_zenith_deg > 90.0 && o.max_sun_zenith_deg < 180.0, "--max-sun-zenith",
           std::to_string(o.max_sun_zenith_deg), "90 < degrees < 180");
   for (auto [name, v] : {std::pair{"--transmittance-samples", o.transmittance_samples},
@@ -474,6 +505,36 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       r_event.wait();
       out.timing.scattering_kernel_s += event_seconds(r_event);
 
+      // Multiple scattering (Hillaire 2020): the table Psi_ms over altitude x sun zenith cosine,
+      // from the transmittance table just computed; the scattering kernel folds it in.
+      const bool with_ms = o.multiple_scattering == MultipleScattering::approx;
+      const int ms_h = with_ms ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
+      cl::Buffer psi_buf(ctx, CL_MEM_READ_WRITE, std::size_t(std::max(1, ms_h * ms_mu_s)) * sizeof(cl_float4));
+      cl::Buffer ms_out_buf(ctx, CL_MEM_WRITE_ONLY, (with_ms ? count : 1) * sizeof(cl_float4));
+      const atmosphere::Rgb albedo = atmosphere.ground_albedo;
+      if (with_ms) {
+        cl::Kernel mk(impl_->program, "skylut_multiple_scattering_approx");
+        mk.setArg(0, shell);
+        mk.setArg(1, float4(sca_r));
+        mk.setArg(2, float4(sca_m));
+        mk.setArg(3, float4(albedo));
+        mk.setArg(4, tau_buf);
+        mk.setArg(5, static_cast<cl_int>(tw));
+        mk.setArg(6, static_cast<cl_int>(th));
+        mk.setArg(7, gl_buf);
+        mk.setArg(8, static_cast<cl_int>(ms_h));
+        mk.setArg(9, static_cast<cl_int>(ms_mu_s));
+        mk.setArg(10, static_cast<cl_int>(kMultipleScatteringSegments));
+        mk.setArg(11, static_cast<cl_int>(kMultipleScatteringMuSegments));
+        mk.setArg(12, static_cast<cl_int>(kMultipleScatteringAzimuths));
+        mk.setArg(13, psi_buf);
+        cl::Event m_event;
+        q.enqueueNDRangeKernel(mk, cl::NullRange, cl::NDRange(ms_h, ms_mu_s), cl::NullRange, nullptr, &m_event);
+        m_event.wait();
+        out.timing.multiple_scattering_kernel_s = event_seconds(m_event);
+        if (progress) progress("multiple scattering", 1.0);
+      }
+
       cl::Kernel sk(impl_->program, "skylut_single_scattering");
       ScatteringLaunch launch{nmu, nmus, nnu, 0, tw, th, segments, max_nodes, (o.rayleigh ? 1 : 0) | (o.mie ? 2 : 0)};
       constexpr int kLaunchArg = 2;
@@ -487,6 +548,12 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       sk.setArg(7, node_count);
       sk.setArg(8, ray_buf);
       sk.setArg(9, mie_buf);
+      sk.setArg(10, psi_buf);
+      sk.setArg(11, static_cast<cl_int>(ms_h));
+      sk.setArg(12, static_cast<cl_int>(ms_mu_s));
+      sk.setArg(13, float4(sca_r));
+      sk.setArg(14, float4(sca_m));
+      sk.setArg(15, ms_out_buf);
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       for (int i_r = 0; i_r < nr; ++i_r) {
         launch.r_first = i_r;
@@ -497,8 +564,9 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         out.timing.scattering_kernel_s += event_seconds(e);
         if (progress) progress("scattering", double(i_r + 1) / nr);
       }
-      std::vector<cl_float4> ray(count), mie(count);
+      std::vector<cl_float4> ray(count), mie(count), ms_source(with_ms ? count : 0);
       if (o.rayleigh) q.enqueueReadBuffer(ray_buf, CL_TRUE, 0, count * sizeof(cl_float4), ray.data());
+      if (with_ms) q.enqueueReadBuffer(ms_out_buf, CL_TRUE, 0, count * sizeof(cl_float4), ms_source.data());
       if (o.mie) q.enqueueReadBuffer(mie_buf, CL_TRUE, 0, count * sizeof(cl_float4), mie.data());
 
       lut_formats::Table table;
@@ -516,13 +584,15 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       table.meta.sun_zenith_max_deg = o.sun_zenith_max_deg;
       table.meta.rayleigh = o.rayleigh;
       table.meta.mie = o.mie;
+      table.meta.multiple_scattering = to_string(o.multiple_scattering);
       table.pixels.reserve(count * table.meta.channel_names().size());
       // Log-encoded: filtering ln S interpolates geometrically, exact for the exponential
       // fall-off with altitude and far better at the shadow's edge (docs/accuracy.md).
       auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, lut_formats::kScatteringFloor))); };
       for (std::size_t i = 0; i < count; ++i) {
         if (o.rayleigh)
-          for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
+          for (int c = 0; c < 3; ++c)
+            table.pixels.push_back(encode(sca_r[c] * ray[i].s[c] + (with_ms ? ms_source[i].s[c] : 0.0)));
         if (o.mie)
           for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_m[c] * mie[i].s[c]));
       }

@@ -70,6 +70,7 @@ class AttributeReader {
                        "; expected " + type);
     return typed;
   }
+  bool has(const char* name) const { return header_.find(name) != header_.end(); }
   int get_int(const char* name) const { return find<Imf::IntAttribute>(name, "int")->value(); }
   double get_double(const char* name) const {
     return find<Imf::DoubleAttribute>(name, "double")->value();
@@ -125,6 +126,16 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
     if (!meta.rayleigh && !meta.mie)
       fail(where, "skylut:components: " + quote(components) +
                       "; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
+    // Optional: tables baked before multiple scattering existed hold single scattering.
+    if (attrs.has("skylut:multiple_scattering")) {
+      meta.multiple_scattering = attrs.get_string("skylut:multiple_scattering");
+      if (meta.multiple_scattering != "none" && meta.multiple_scattering != "approx")
+        fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) +
+                        "; expected \"none\" or \"approx\"");
+      if (meta.multiple_scattering == "approx" && !meta.rayleigh)
+        fail(where, "skylut:multiple_scattering: \"approx\" needs the Rayleigh component, which holds it; "
+                    "skylut:components is " + quote(components));
+    }
   }
   meta.profile_json = attrs.get_string("skylut:profile");
   meta.bottom_radius_m = attrs.get_double("skylut:bottom_radius_m");
@@ -321,6 +332,9 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
       header.insert("skylut:sun_zenith_min_deg", Imf::DoubleAttribute(meta.sun_zenith_min_deg));
       header.insert("skylut:sun_zenith_max_deg", Imf::DoubleAttribute(meta.sun_zenith_max_deg));
       header.insert("skylut:components", Imf::StringAttribute(meta.components()));
+      // Written only with multiple scattering, so single-scattering tables keep their bytes.
+      if (meta.multiple_scattering != "none")
+        header.insert("skylut:multiple_scattering", Imf::StringAttribute(meta.multiple_scattering));
     }
     header.insert("skylut:bottom_radius_m", Imf::DoubleAttribute(meta.bottom_radius_m));
     header.insert("skylut:top_radius_m", Imf::DoubleAttribute(meta.top_radius_m));

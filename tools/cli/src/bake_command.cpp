@@ -158,6 +158,11 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   if (const auto z = lut_formats::parse_compression(c.compression)) o.compression = *z;
   if (c.no_compression) o.compression = lut_formats::Compression::none;
   o.device = c.device;
+  if (const auto m = generator::parse_multiple_scattering(c.multiple_scattering)) {
+    o.multiple_scattering = *m;
+  } else {
+    throw InputError("--multiple-scattering " + c.multiple_scattering + ": not a method; allowed: orders, approx, none");
+  }
   try {
     generator::validate_bake_options(o);
   } catch (const std::invalid_argument& e) {
@@ -176,9 +181,9 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   if (!c.quiet) {
     char line[256];
     std::snprintf(line, sizeof line,
-                  "bake: wrote %s on %s (build %.2f s, kernels %.3f + %.3f s, wall %.2f s)\n",
+                  "bake: wrote %s on %s (build %.2f s, kernels %.3f + %.3f + %.3f s, wall %.2f s)\n",
                   c.out_dir.string().c_str(), t.device.c_str(), t.build_s,
-                  t.transmittance_kernel_s, t.scattering_kernel_s, t.wall_s);
+                  t.transmittance_kernel_s, t.multiple_scattering_kernel_s, t.scattering_kernel_s, t.wall_s);
     err << line;
   }
   if (c.json) {
@@ -188,7 +193,9 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     j["build_s"] = t.build_s;
     j["transmittance_kernel_s"] = t.transmittance_kernel_s;
     j["scattering_kernel_s"] = t.scattering_kernel_s;
-    j["bake_kernel_s"] = t.transmittance_kernel_s + t.scattering_kernel_s;
+    j["multiple_scattering"] = generator::to_string(o.multiple_scattering);
+    j["multiple_scattering_kernel_s"] = t.multiple_scattering_kernel_s;
+    j["bake_kernel_s"] = t.transmittance_kernel_s + t.multiple_scattering_kernel_s + t.scattering_kernel_s;
     j["wall_s"] = t.wall_s;
     j["warnings"] = t.warnings;
     j["profile"] = nlohmann::ordered_json::parse(o.profile_json);

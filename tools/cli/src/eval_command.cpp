@@ -99,8 +99,9 @@ void add_multiple_fields(nlohmann::ordered_json& j, const reference::SkySample& 
   j["multiple_paths"] = m.paths;
 }
 
+// `total`: the reference's total radiance (single + multiple) when --multiple gave it.
 void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, const runtime_cpp::SampledSky& s,
-                    const runtime_cpp::CpuSampler& sampler) {
+                    const runtime_cpp::CpuSampler& sampler, const std::optional<atmosphere::Rgb>& total) {
   if (sampler.has_transmittance()) {
     j["lut_transmittance"] = rgb(s.transmittance);
     j["lut_transmittance_rel_error"] = max_rel_error(s.transmittance, ref.transmittance);
@@ -113,8 +114,20 @@ void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, 
     const lut_formats::TableMetadata& m = *sampler.scattering_metadata();
     atmosphere::Rgb want{};
     for (int c = 0; c < 3; ++c) want[c] = (m.rayleigh ? ref.rayleigh[c] : 0.0) + (m.mie ? ref.mie[c] : 0.0);
-    j["lut_rel_error"] = max_rel_error(s.radiance, want);
+    // A table with multiple scattering folded in (skylut:multiple_scattering "approx") holds
+    // the whole sky: lut_total_radiance, measured against the reference's total_radiance.
+    const bool table_multiple = m.multiple_scattering != "none";
     std::vector<std::string> notes;
+    if (table_multiple) {
+      j["lut_total_radiance"] = rgb(s.radiance);
+      if (total) {
+        j["lut_total_rel_error"] = max_rel_error(s.radiance, *total);
+      } else {
+        notes.push_back("table holds multiple scattering (" + m.multiple_scattering +
+                        "): lut_rel_error is against single scattering; add --multiple for lut_total_rel_error");
+      }
+    }
+    j["lut_rel_error"] = max_rel_error(s.radiance, want);
     if (s.altitude_outside_domain)
       notes.push_back("altitude outside the table's domain [" + atmosphere::number_text(m.altitude_min_m) + ", " +
                       atmosphere::number_text(m.altitude_top_m()) + "] m: clamped");
@@ -218,15 +231,20 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     for (std::size_t i = 0; i < samples.size(); ++i) {
       auto j = to_json(geometries[i], samples[i]);
       const reference::Geometry& g = geometries[i];
+      std::optional<atmosphere::Rgb> total_radiance;
       if (tracer) {
-        add_multiple_fields(j, samples[i], tracer->evaluate(g));
+        const reference::MultipleScatteringSample m = tracer->evaluate(g);
+        add_multiple_fields(j, samples[i], m);
+        total_radiance = atmosphere::Rgb{};
+        for (int c = 0; c < 3; ++c)
+          (*total_radiance)[c] = samples[i].rayleigh[c] + samples[i].mie[c] + m.multiple.radiance[c];
         if (reporter.enabled()) reporter.items(done_before + i + 1, total, "geometries (multiple scattering)");
       }
       if (sampler) {
         const runtime_cpp::SampledSky lut =
             sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
         require_finite_values(g, samples[i], &lut);
-        add_lut_fields(j, samples[i], lut, *sampler);
+        add_lut_fields(j, samples[i], lut, *sampler, total_radiance);
       } else {
         require_finite_values(g, samples[i], nullptr);
       }

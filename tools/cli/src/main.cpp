@@ -150,6 +150,10 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--compression", bake.compression, "EXR compression: none (default), zip or zips (docs/benchmarks.md)")->check(CLI::IsMember({"none", "zip", "zips"}));
   bake_cmd->add_option("--device", bake.device,
                        "OpenCL device: index or name substring (see `skylut devices`)");
+  bake_cmd->add_option("--multiple-scattering", bake.multiple_scattering,
+                       "Multiple scattering in the scattering table: approx (Hillaire 2020), none (single "
+                       "scattering, the default) or orders (not implemented yet)")
+      ->default_val("none");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
   bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");
   bake_cmd->add_flag("--wait", bake.wait, "Wait for another bake of the same --out to finish (default: fail naming it)");

@@ -28,6 +28,16 @@ class GeneratorError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Multiple scattering in the scattering table (skylut bake --multiple-scattering):
+// `none` single scattering only; `approx` the fast approximation of Hillaire 2020 (a table
+// over altitude x sun zenith folded into the scattering integral as an isotropic source term,
+// docs/lut_format.md "Multiple scattering"); `orders` Bruneton 2017's iterated orders (not
+// implemented yet: refused by validate_bake_options).
+enum class MultipleScattering { none, approx, orders };
+const char* to_string(MultipleScattering method);
+// "none", "approx" or "orders"; nullopt for anything else.
+std::optional<MultipleScattering> parse_multiple_scattering(const std::string& text);
+
 struct BakeOptions {
   bool transmittance = true;                 // write transmittance.exr
   bool scattering = true;                    // write scattering.exr
@@ -56,6 +66,11 @@ struct BakeOptions {
   bool rayleigh = true;                      // components of the scattering table
   bool mie = true;
   std::string profile_json;                  // recorded in the tables and the manifest
+  // Single scattering only by default: the accuracy figures and tests of the single-scattering
+  // tables compare them with the single-scattering reference.
+  MultipleScattering multiple_scattering = MultipleScattering::none;
+  int multiple_scattering_size_h = 32;       // the Hillaire table: altitudes, ground to top
+  int multiple_scattering_size_mu_s = 64;    // sun zenith cosines, -1 to 1
 };
 
 // `base` with a scene profile applied: validates the profile against the atmosphere
@@ -71,6 +86,7 @@ struct BakeTiming {
   double build_s = 0.0;              // program build (PoCL caches compiled kernels)
   double transmittance_kernel_s = 0; // device time from OpenCL profiling events
   double scattering_kernel_s = 0;
+  double multiple_scattering_kernel_s = 0;  // the Hillaire table (0 without multiple scattering)
   double wall_s = 0.0;               // whole bake() call
   std::vector<std::string> warnings; // conditions under which the tables are known to be poor
 };

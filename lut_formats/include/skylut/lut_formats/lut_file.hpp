@@ -64,6 +64,10 @@ struct TableMetadata {
   bool mie = true;
   // Both tables: the scene profile that baked them (docs/profiles.md), as JSON; "" for none.
   std::string profile_json;
+  // Scattering only: "none" (single scattering) or "approx" (the Rayleigh values hold Hillaire
+  // 2020's multiple-scattering source divided by the Rayleigh phase, docs/lut_format.md);
+  // skylut:multiple_scattering, absent in older tables (read as "none").
+  std::string multiple_scattering = "none";
   double bottom_radius_m = 0.0;
   double top_radius_m = 0.0;
   std::string atmosphere_json;  // canonical atmosphere JSON

@@ -94,6 +94,7 @@ struct BakeCommand {
   bool quiet = false;
   bool wait = false;                                // --wait: wait for another bake of --out
   std::optional<std::string> max_bytes;             // --max-bytes N[K|M|G] (absent: half the RAM)
+  std::string multiple_scattering = "none";         // --multiple-scattering orders|approx|none
 };
 void run_bake(const BakeCommand& command, std::ostream& out, std::ostream& err);
 void run_list_devices(std::ostream& out);

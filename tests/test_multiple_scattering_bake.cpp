@@ -1,0 +1,176 @@
+// The fast multiple-scattering approximation of Hillaire 2020 in the OpenCL bake
+// (`--multiple-scattering approx`), measured against the Monte Carlo reference
+// (reference/multiple_scattering.hpp): the whole sky, single + multiple, on the earth preset.
+// Labels "opencl": the tests skip without an OpenCL device.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/generator/generator.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
+#include "skylut/reference/multiple_scattering.hpp"
+#include "skylut/reference/reference.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+
+namespace {
+using namespace skylut;
+
+double quantile(std::vector<double> e, double q) {
+  std::sort(e.begin(), e.end());
+  return e.empty() ? 0.0 : e[std::min(e.size() - 1, static_cast<std::size_t>(q * double(e.size())))];
+}
+
+// Sun-up views from the ground, a mountain, the stratosphere and orbit: zenith, mid-sky, near
+// the horizon and down to the ground, towards and away from the sun.
+std::vector<reference::Geometry> sun_up_geometries() {
+  std::vector<reference::Geometry> out;
+  for (double h : {0.0, 3000.0, 20000.0})
+    for (double sun : {0.0, 45.0, 75.0, 88.0})
+      for (double view : {0.0, 60.0, 85.0, 120.0})
+        for (double azimuth : {0.0, 150.0}) out.push_back({h, view, sun, azimuth});
+  return out;
+}
+
+struct MsCase {
+  atmosphere::Atmosphere atmosphere = atmosphere::preset_atmosphere("earth");
+  std::string skip;
+  generator::BakedTables approx;
+  std::vector<reference::Geometry> set = sun_up_geometries();
+  std::vector<reference::SkySample> single;
+  std::vector<reference::MultipleScatteringSample> multiple;
+};
+
+MsCase& ms_case() {
+  static MsCase s = [] {
+    MsCase x;
+    generator::BakeOptions o;
+    o.multiple_scattering = generator::MultipleScattering::approx;
+    try {
+      x.approx = generator::OpenClGenerator().bake(x.atmosphere, o);
+    } catch (const generator::GeneratorError& e) {
+      x.skip = std::string("no OpenCL device: ") + e.what();
+      return x;
+    }
+    const reference::ReferenceIntegrator ref(x.atmosphere);
+    reference::MultipleScatteringOptions mo;
+    mo.paths = 1 << 16;  // its 3-sigma error: median ~1 % of the total, below the approximation's
+    const reference::MultipleScatteringTracer tracer(x.atmosphere, mo);
+    for (const auto& g : x.set) {
+      x.single.push_back(ref.evaluate(g));
+      x.multiple.push_back(tracer.evaluate(g));
+    }
+    return x;
+  }();
+  return s;
+}
+
+// Every Rayleigh texel of the approx table holds at least the single scattering (the source
+// term is >= 0), and the sun-lit ones more: the term is there.
+TEST(MultipleScatteringBake, ApproxAddsANonNegativeSourceToTheRayleighValues) {
+  MsCase& s = ms_case();
+  if (!s.skip.empty()) GTEST_SKIP() << s.skip;
+  const generator::BakedTables none = generator::OpenClGenerator().bake(s.atmosphere, generator::BakeOptions{});
+  const auto& a = s.approx.scattering->pixels;
+  const auto& b = none.scattering->pixels;
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(s.approx.scattering->meta.multiple_scattering, "approx");
+  EXPECT_EQ(none.scattering->meta.multiple_scattering, "none");
+  std::size_t larger = 0, rayleigh = 0;
+  for (std::size_t i = 0; i < a.size(); i += 6) {  // Rayleigh RGB, Mie RGB per texel (log-encoded)
+    for (int c = 0; c < 3; ++c) {
+      ++rayleigh;
+      // ln values: the single scattering is the same kernel's, bit for bit but for the sum
+      EXPECT_GE(a[i + c], b[i + c] - 1e-6f) << "texel " << i / 6 << " channel " << c;
+      if (a[i + c] > b[i + c]) ++larger;
+    }
+    for (int c = 3; c < 6; ++c) ASSERT_EQ(a[i + c], b[i + c]) << "the Mie values do not change";
+  }
+  EXPECT_GT(larger, rayleigh / 2);
+  EXPECT_GT(s.approx.timing.multiple_scattering_kernel_s, 0.0);
+  std::printf("kernel time (one run): single scattering %.3f s; approx: its table %.3f s + scattering %.3f s "
+              "(ratio %.2f)\n",
+              none.timing.transmittance_kernel_s + none.timing.scattering_kernel_s,
+              s.approx.timing.multiple_scattering_kernel_s,
+              s.approx.timing.transmittance_kernel_s + s.approx.timing.scattering_kernel_s,
+              (s.approx.timing.transmittance_kernel_s + s.approx.timing.multiple_scattering_kernel_s +
+               s.approx.timing.scattering_kernel_s) /
+                  (none.timing.transmittance_kernel_s + none.timing.scattering_kernel_s));
+}
+
+// The approx tables are far closer to the full sky (single + Monte Carlo multiple) than single
+// scattering is, on every statistic; the bounds are the measured values rounded up (printed),
+// so a regression of the approximation fails.
+TEST(MultipleScatteringBake, ApproxTablesAgainstTheMonteCarloReference) {
+  MsCase& s = ms_case();
+  if (!s.skip.empty()) GTEST_SKIP() << s.skip;
+  const runtime_cpp::CpuSampler sampler(s.atmosphere, s.approx.transmittance, s.approx.scattering);
+  std::vector<double> e_approx, e_single, mc_error;
+  for (std::size_t i = 0; i < s.set.size(); ++i) {
+    const auto& g = s.set[i];
+    const auto lut = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    double worst_a = 0.0, worst_s = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double total = s.single[i].rayleigh[c] + s.single[i].mie[c] + s.multiple[i].multiple.radiance[c];
+      worst_a = std::max(worst_a, std::abs(lut.radiance[c] / total - 1.0));
+      worst_s = std::max(worst_s, std::abs(s.single[i].radiance[c] / total - 1.0));
+    }
+    e_approx.push_back(worst_a);
+    e_single.push_back(worst_s);
+    // The reference's own error relative to the total: 3 standard errors of `multiple`.
+    double m = 0.0, t = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      m = std::max(m, 3.0 * s.multiple[i].multiple.standard_error[c]);
+      t = std::max(t, s.single[i].radiance[c] + s.multiple[i].multiple.radiance[c]);
+    }
+    mc_error.push_back(m / t);
+  }
+  std::printf("earth, %zu sun-up geometries, against single + Monte Carlo multiple (2^16 paths, its 3-sigma error "
+              "median %.3g %%, max %.3g %% of the total):\n"
+              "  approx tables: median %.3g %%, p90 %.3g %%, max %.3g %%\n"
+              "  single scattering alone: median %.3g %%, p90 %.3g %%, max %.3g %%\n",
+              s.set.size(), 100 * quantile(mc_error, 0.5), 100 * quantile(mc_error, 1.0),
+              100 * quantile(e_approx, 0.5), 100 * quantile(e_approx, 0.9), 100 * quantile(e_approx, 1.0),
+              100 * quantile(e_single, 0.5), 100 * quantile(e_single, 0.9), 100 * quantile(e_single, 1.0));
+  EXPECT_LT(quantile(e_approx, 0.5), 0.25 * quantile(e_single, 0.5));
+  EXPECT_LT(quantile(e_approx, 1.0), 0.5 * quantile(e_single, 1.0));
+  // Measured (2^16 paths, one run): median 1.94 %, p90 4.8 %, max 12.4 %; bounds rounded up.
+  EXPECT_LE(quantile(e_approx, 0.5), 0.03);
+  EXPECT_LE(quantile(e_approx, 0.9), 0.07);
+  EXPECT_LE(quantile(e_approx, 1.0), 0.15);
+  EXPECT_LT(quantile(mc_error, 0.5), quantile(e_approx, 0.5));  // the reference resolves it
+}
+
+TEST(MultipleScatteringBake, OrdersIsRefusedAsNotImplementedYet) {
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::orders;
+  try {
+    generator::validate_bake_options(o);
+    ADD_FAILURE() << "orders accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--multiple-scattering orders: not implemented yet"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(generator::parse_multiple_scattering("approx"), generator::MultipleScattering::approx);
+  EXPECT_EQ(generator::parse_multiple_scattering("Approx"), std::nullopt);
+}
+
+// The method is recorded in the scattering table (skylut:multiple_scattering) and read back.
+TEST(MultipleScatteringBake, TheTableRecordsItsMethod) {
+  MsCase& s = ms_case();
+  if (!s.skip.empty()) GTEST_SKIP() << s.skip;
+  const auto path = std::filesystem::temp_directory_path() / ("skylut_ms_" + std::to_string(::getpid()) + ".exr");
+  lut_formats::write_table(path, *s.approx.scattering);
+  const lut_formats::Table back = lut_formats::read_table(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.meta.multiple_scattering, "approx");
+}
+
+}  // namespace
