@@ -114,6 +114,22 @@ TEST_F(Cli, EvalMultipleAddsTheMonteCarloFields) {
   EXPECT_NE(bad.err.find("--max-order"), std::string::npos) << bad.err;
 }
 
+// --multiple-scattering: orders is refused as not implemented yet, an unknown method by name;
+// both before any device is opened or anything is written.
+TEST_F(Cli, BakeMultipleScatteringMethodsAreCheckedFirst) {
+  const fs::path out = dir_ / "never";
+  const CmdResult orders = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering orders");
+  EXPECT_NE(orders.exit_code, 0);
+  EXPECT_NE(orders.err.find("--multiple-scattering orders: not implemented yet; use approx (Hillaire 2020) or none"),
+            std::string::npos)
+      << orders.err;
+  const CmdResult bogus = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering full");
+  EXPECT_NE(bogus.exit_code, 0);
+  EXPECT_NE(bogus.err.find("--multiple-scattering full: not a method; allowed: orders, approx, none"), std::string::npos)
+      << bogus.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(Cli, EvalBatchFromCsvKeepsOrder) {
   const fs::path csv = write("g.csv",
                              "altitude_m,view_zenith_deg,sun_zenith_deg,azimuth_deg\n"

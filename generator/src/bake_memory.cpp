@@ -35,7 +35,12 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   const u64 max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
   const u64 scattering = s * (components * (kFloat4 + 3 * kFloat + half) + 2 * kFloat4) +
                          rows * (max_nodes * kRayNode + 2 * kViewRay + sizeof(lut_formats::ViewTexel));
-  return kProcessBytes + transmittance + scattering;
+  // Multiple scattering (approx): its source term per texel on the device and read back (two
+  // float4), and the Hillaire table (float4 per value).
+  const u64 multiple = o.multiple_scattering == MultipleScattering::approx
+                           ? s * 2 * kFloat4 + u64(o.multiple_scattering_size_h) * u64(o.multiple_scattering_size_mu_s) * kFloat4
+                           : 0;
+  return kProcessBytes + transmittance + scattering + multiple;
 }
 
 std::uint64_t default_max_bake_bytes() {

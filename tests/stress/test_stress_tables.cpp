@@ -74,7 +74,14 @@ TEST_P(StressTables, TexelsFiniteInRangeAndMonotone) {
   double worst_order = 0.0;
   for (int y = 0; y < T.meta.size_r; ++y)
     for (int c = 0; c < 3; ++c) {
-      for (int x = 0; x + 1 < n; ++x) {  // sky: non-decreasing
+      // The sky half's rule needs densities that never rise with altitude: a tent layer (ozone)
+      // denser above the camera than below makes the column fall past the horizontal, where the
+      // ray's impact parameter shrinks (the reference itself, earth without Rayleigh, camera at
+      // 7.1 km, green: tau 0.3965 at view zenith 90.6 deg, 0.3881 at 91.2 deg). The ground half's
+      // rule holds for any density.
+      const bool density_never_rises =
+          !a.absorption.present || a.absorption.density.type != atmosphere::DensityType::tent;
+      for (int x = 0; density_never_rises && x + 1 < n; ++x) {  // sky: non-decreasing
         const double lo = T.at(x, y, c), hi = T.at(x + 1, y, c);
         worst_order = std::max(worst_order, (lo - hi) / std::max(std::max(lo, hi), 1e-30));
         EXPECT_GE(hi, lo - (1e-5 * std::max(lo, hi) + 1e-7)) << "sky texel " << x << " row " << y << " channel " << c;
@@ -223,7 +230,8 @@ TEST_P(StressTables, HorizonSeamHasNoJumpBeyondTheTablesError) {
   auto tau_ref = [&](double h, double mu, double length, int c) {
     const reference::ColumnDensity col = ref.column_density(h, mu, length);
     return (a.rayleigh.present ? a.rayleigh.extinction_per_m[c] * col.rayleigh_m : 0.0) +
-           (a.mie.present ? a.mie.extinction_per_m[c] * col.mie_m : 0.0);
+           (a.mie.present ? a.mie.extinction_per_m[c] * col.mie_m : 0.0) +
+           (a.absorption.present ? a.absorption.extinction_per_m[c] * col.absorption_m : 0.0);  // ozone
   };
 
   // --- transmittance ---
