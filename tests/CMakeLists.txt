@@ -8,11 +8,14 @@ include(GoogleTest)
 # Later suites add `opencl`, `vulkan` and `stress`; select with `ctest -L unit` etc.
 add_executable(skylut_unit_tests
   test_atmosphere_json.cpp
+  test_atmosphere_absorption.cpp
   test_shared_math.cpp
   test_mapping.cpp
   test_quadrature.cpp
   test_reference_closed_forms.cpp
-  test_reference_properties.cpp)
+  test_reference_properties.cpp
+  test_multiple_scattering.cpp
+  test_reference_absorption.cpp)
 target_compile_definitions(skylut_unit_tests PRIVATE SKYLUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(skylut_unit_tests PRIVATE
   skylut_reference skylut_atmosphere skylut_shared_math skylut_compile_options
@@ -443,3 +446,24 @@ add_test(NAME web.webgl_manual_filtering
          COMMAND ${SKYLUT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/web/webgl_matches_render.py
                  $<TARGET_FILE:skylut> ${SKYLUT_GLSL_DIR}/skylut_glsl300es.glsl ${PROJECT_SOURCE_DIR}/examples/webgl --manual)
 set_tests_properties(web.webgl_manual_filtering PROPERTIES LABELS "web;vulkan;opencl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The absorbing layer (ozone) in the OpenCL tables and the GLSL ray-march against the reference
+# (labels `opencl` and `vulkan`; skipped where a device is missing).
+add_executable(skylut_absorption_runtime_tests test_absorption_runtime.cpp)
+target_link_libraries(skylut_absorption_runtime_tests PRIVATE skylut_render skylut_generator skylut_reference
+  skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_absorption_runtime_tests PROPERTIES
+  ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_absorption_runtime_tests_labels.cmake"
+  "if(skylut_absorption_runtime_tests_TESTS)\n"
+  "  set_tests_properties(\${skylut_absorption_runtime_tests_TESTS} PROPERTIES LABELS \"vulkan;opencl\")\n"
+  "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/skylut_absorption_runtime_tests_labels.cmake")
+
+# The multiple-scattering approximation of Hillaire 2020 in the OpenCL bake against the Monte
+# Carlo reference (label `opencl`; skipped without a device).
+add_executable(skylut_multiple_scattering_bake_tests test_multiple_scattering_bake.cpp)
+target_link_libraries(skylut_multiple_scattering_bake_tests PRIVATE skylut_generator skylut_reference
+  skylut_runtime_cpp skylut_lut_formats skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_multiple_scattering_bake_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)

@@ -47,7 +47,7 @@ std::vector<nlohmann::json> lines(const std::string& text) {
 TEST_F(Cli, PresetsAreListedAndPrinted) {
   const CmdResult r = run("presets");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "earth\nseed\n");
+  EXPECT_EQ(r.out, "earth\nearth-single\nseed\n");
   const CmdResult e = run("preset earth");
   EXPECT_EQ(e.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(e.out)["top_radius_m"], 6460000);
@@ -85,6 +85,49 @@ TEST_F(Cli, EvalSingleGeometryContract) {
   // A clear-day sky is blue: Rayleigh blue > green > red.
   EXPECT_GT(j[0]["radiance"][2].get<double>(), j[0]["radiance"][0].get<double>());
   EXPECT_LE(j[0]["error_estimate"].get<double>(), 1e-6);
+}
+
+// --multiple adds the Monte Carlo fields and keeps the single-scattering ones as they were.
+TEST_F(Cli, EvalMultipleAddsTheMonteCarloFields) {
+  const std::string geometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 0";
+  const CmdResult single = run("eval --preset earth" + geometry);
+  const CmdResult r = run("eval -q --preset earth --multiple --paths 4096 --seed 3" + geometry);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = lines(r.out);
+  const auto s = lines(single.out);
+  ASSERT_EQ(j.size(), 1u);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(j[0]["radiance"], s[0]["radiance"]);  // single scattering's meaning unchanged
+  for (const char* key : {"multiple", "multiple_standard_error", "multiple_error_estimate", "total_radiance",
+                          "order_radiance", "order_standard_error", "multiple_paths"})
+    EXPECT_TRUE(j[0].contains(key)) << key;
+  EXPECT_EQ(j[0]["multiple_paths"], 4096);
+  for (int c = 0; c < 3; ++c) {
+    const double m = j[0]["multiple"][c].get<double>();
+    EXPECT_GT(m, 0.0);
+    EXPECT_DOUBLE_EQ(j[0]["total_radiance"][c].get<double>(),
+                     j[0]["rayleigh"][c].get<double>() + j[0]["mie"][c].get<double>() + m);
+  }
+  EXPECT_GT(j[0]["multiple_error_estimate"].get<double>(), 0.0);
+  const CmdResult bad = run("eval --preset earth --multiple --max-order 1" + geometry);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--max-order"), std::string::npos) << bad.err;
+}
+
+// --multiple-scattering: orders is refused as not implemented yet, an unknown method by name;
+// both before any device is opened or anything is written.
+TEST_F(Cli, BakeMultipleScatteringMethodsAreCheckedFirst) {
+  const fs::path out = dir_ / "never";
+  const CmdResult orders = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering orders");
+  EXPECT_NE(orders.exit_code, 0);
+  EXPECT_NE(orders.err.find("--multiple-scattering orders: not implemented yet; use approx (Hillaire 2020) or none"),
+            std::string::npos)
+      << orders.err;
+  const CmdResult bogus = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering full");
+  EXPECT_NE(bogus.exit_code, 0);
+  EXPECT_NE(bogus.err.find("--multiple-scattering full: not a method; allowed: orders, approx, none"), std::string::npos)
+      << bogus.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(Cli, EvalBatchFromCsvKeepsOrder) {
@@ -372,6 +415,8 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
   const std::string geometry = " --altitude 0 --view-zenith 0 --sun-zenith 0 --azimuth 0";
   const std::string earth = run("preset earth").out;
   ASSERT_FALSE(earth.empty());
+  // The NUL byte follows the preset's last line: "nul.json:LINE:1".
+  const std::string nul_at = "nul.json:" + std::to_string(std::count(earth.begin(), earth.end(), '\n') + 1) + ":1: a NUL byte";
   const fs::path fifo = dir_ / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const fs::path nul = write("nul.json", earth + std::string(1, '\0') + "junk");
@@ -389,7 +434,7 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
   for (const Case& c : std::vector<Case>{
            {"eval --atmosphere /dev/zero" + geometry, "/dev/zero: the atmosphere file is a character device, not a regular file"},
            {"eval --atmosphere '" + fifo.string() + "'" + geometry, "fifo: the atmosphere file is a FIFO, not a regular file"},
-           {"eval --atmosphere '" + nul.string() + "'" + geometry, "nul.json:18:1: a NUL byte"},
+           {"eval --atmosphere '" + nul.string() + "'" + geometry, nul_at},
            {"eval --atmosphere '" + big.string() + "'" + geometry, "big.json: the atmosphere file is 1048577 bytes; at most 1048576"},
            {"eval --atmosphere '" + described.string() + "'" + geometry, "description is 65537 bytes long; allowed: at most 65536"},
            {"eval --preset earth --input /dev/zero", "/dev/zero: not a regular file"},
@@ -398,7 +443,7 @@ TEST_F(Cli, InputFilesAreRegularBoundedAndFreeOfNul) {
            {"eval --preset earth --input '" + csv_long.string() + "'", "long.csv:2: line longer than 1024 bytes"},
            {"bake --preset earth --out '" + (dir_ / "never").string() + "' --profile '" + fifo.string() + "'",
             "fifo: the profile file is a FIFO, not a regular file"},
-           {"profile '" + nul.string() + "'", "nul.json:18:1: a NUL byte"},
+           {"profile '" + nul.string() + "'", nul_at},
            {"profile '" + big.string() + "'", "big.json: the profile file is 1048577 bytes; at most 1048576"},
            {"check '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},
            {"info '" + dir_.string() + "'", "skylut.json: the manifest is a FIFO"},

@@ -12,7 +12,7 @@ namespace skylut::generator {
 
 std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   using u64 = std::uint64_t;
-  constexpr u64 kFloat4 = 16, kFloat = 4, kViewRay = 16, kRayNode = 32, kNodesPerSegment = 8;
+  constexpr u64 kFloat4 = 16, kFloat = 4, kViewRay = 16, kRayNode = 36, kNodesPerSegment = 8;
   // OpenClGenerator::bake: the transmittance grid is always computed (the scattering kernel
   // looks the sun's transmittance up in it): its texel geometry (ViewTexel, then ViewRay on the
   // host and on the device), the optical depth (device and host float4) and the table (RGB float).
@@ -35,7 +35,12 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   const u64 max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
   const u64 scattering = s * (components * (kFloat4 + 3 * kFloat + half) + 2 * kFloat4) +
                          rows * (max_nodes * kRayNode + 2 * kViewRay + sizeof(lut_formats::ViewTexel));
-  return kProcessBytes + transmittance + scattering;
+  // Multiple scattering (approx): its source term per texel on the device and read back (two
+  // float4), and the Hillaire table (float4 per value).
+  const u64 multiple = o.multiple_scattering == MultipleScattering::approx
+                           ? s * 2 * kFloat4 + u64(o.multiple_scattering_size_h) * u64(o.multiple_scattering_size_mu_s) * kFloat4
+                           : 0;
+  return kProcessBytes + transmittance + scattering + multiple;
 }
 
 std::uint64_t default_max_bake_bytes() {

@@ -18,6 +18,8 @@ std::vector<Table> scattering_parts(const Table& s) {
     part.meta = s.meta;
     part.meta.rayleigh = rayleigh;
     part.meta.mie = !rayleigh;
+    // The folded multiple scattering lives in the Rayleigh values (docs/lut_format.md).
+    if (!rayleigh) part.meta.multiple_scattering = "none";
     part.meta.content_hash.clear();
     part.pixels.resize(texels * 3);
     for (std::size_t i = 0; i < texels; ++i)
@@ -92,6 +94,7 @@ std::string metadata_json(const TableMetadata& m, const std::string& content_has
     j["sun_zenith_min_deg"] = m.sun_zenith_min_deg;
     j["sun_zenith_max_deg"] = m.sun_zenith_max_deg;
     j["components"] = m.components();
+    if (m.multiple_scattering != "none") j["multiple_scattering"] = m.multiple_scattering;
   }
   j["bottom_radius_m"] = m.bottom_radius_m;
   j["top_radius_m"] = m.top_radius_m;

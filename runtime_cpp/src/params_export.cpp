@@ -42,11 +42,13 @@ const std::vector<ParamsMemberLayout>& params_layout() {
       SKYLUT_MEMBER(scattering_has_mie, 1),
       SKYLUT_MEMBER(scattering_rho_min_m, 1),
       SKYLUT_MEMBER(scattering_rho_max_m, 1),
-      SKYLUT_MEMBER(reserved, 1),
+      SKYLUT_MEMBER(absorption_inverse_scale_height_per_m, 1),
       SKYLUT_MEMBER(sun_cos_angular_radius, 1),
       SKYLUT_MEMBER(sun_disc_inverse_solid_angle_per_sr, 1),
-      SKYLUT_MEMBER(reserved_1, 1),
-      SKYLUT_MEMBER(reserved_2, 1),
+      SKYLUT_MEMBER(absorption_tent_center_m, 1),
+      SKYLUT_MEMBER(absorption_tent_inverse_half_width_per_m, 1),
+      SKYLUT_MEMBER(absorption_extinction_per_m, 3),
+      SKYLUT_MEMBER(has_absorption, 1),
   };
 #undef SKYLUT_MEMBER
   return layout;

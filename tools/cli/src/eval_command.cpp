@@ -18,6 +18,7 @@
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/cli/progress_reporter.hpp"
 #include "skylut/atmosphere/number_text.hpp"
+#include "skylut/reference/multiple_scattering.hpp"
 
 namespace skylut::cli {
 namespace {
@@ -74,8 +75,33 @@ void require_finite_values(const reference::Geometry& g, const reference::SkySam
       ", azimuth_deg " + atmosphere::number_text(g.azimuth_deg) + "; no output written");
 }
 
+// The Monte Carlo fields (docs/cli.md): orders >= 2 with their error, the total radiance, and
+// each order's radiance with its standard error up to the last non-zero one.
+void add_multiple_fields(nlohmann::ordered_json& j, const reference::SkySample& ref,
+                         const reference::MultipleScatteringSample& m) {
+  atmosphere::Rgb total{};
+  for (int c = 0; c < 3; ++c) total[c] = ref.rayleigh[c] + ref.mie[c] + m.multiple.radiance[c];
+  j["multiple"] = rgb(m.multiple.radiance);
+  j["multiple_standard_error"] = rgb(m.multiple.standard_error);
+  j["multiple_error_estimate"] = m.multiple_error_estimate;
+  j["total_radiance"] = rgb(total);
+  std::size_t last = 0;
+  for (std::size_t k = 0; k < m.orders.size(); ++k)
+    if (m.orders[k].radiance != atmosphere::Rgb{0, 0, 0}) last = k + 1;
+  nlohmann::ordered_json orders = nlohmann::ordered_json::array(), errors = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < last; ++k) {
+    orders.push_back(rgb(m.orders[k].radiance));
+    errors.push_back(rgb(m.orders[k].standard_error));
+  }
+  j["order_radiance"] = std::move(orders);
+  j["order_standard_error"] = std::move(errors);
+  j["multiple_truncated_fraction"] = m.truncated_fraction;
+  j["multiple_paths"] = m.paths;
+}
+
+// `total`: the reference's total radiance (single + multiple) when --multiple gave it.
 void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, const runtime_cpp::SampledSky& s,
-                    const runtime_cpp::CpuSampler& sampler) {
+                    const runtime_cpp::CpuSampler& sampler, const std::optional<atmosphere::Rgb>& total) {
   if (sampler.has_transmittance()) {
     j["lut_transmittance"] = rgb(s.transmittance);
     j["lut_transmittance_rel_error"] = max_rel_error(s.transmittance, ref.transmittance);
@@ -88,8 +114,20 @@ void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, 
     const lut_formats::TableMetadata& m = *sampler.scattering_metadata();
     atmosphere::Rgb want{};
     for (int c = 0; c < 3; ++c) want[c] = (m.rayleigh ? ref.rayleigh[c] : 0.0) + (m.mie ? ref.mie[c] : 0.0);
-    j["lut_rel_error"] = max_rel_error(s.radiance, want);
+    // A table with multiple scattering folded in (skylut:multiple_scattering "approx") holds
+    // the whole sky: lut_total_radiance, measured against the reference's total_radiance.
+    const bool table_multiple = m.multiple_scattering != "none";
     std::vector<std::string> notes;
+    if (table_multiple) {
+      j["lut_total_radiance"] = rgb(s.radiance);
+      if (total) {
+        j["lut_total_rel_error"] = max_rel_error(s.radiance, *total);
+      } else {
+        notes.push_back("table holds multiple scattering (" + m.multiple_scattering +
+                        "): lut_rel_error is against single scattering; add --multiple for lut_total_rel_error");
+      }
+    }
+    j["lut_rel_error"] = max_rel_error(s.radiance, want);
     if (s.altitude_outside_domain)
       notes.push_back("altitude outside the table's domain [" + atmosphere::number_text(m.altitude_min_m) + ", " +
                       atmosphere::number_text(m.altitude_top_m()) + "] m: clamped");
@@ -159,7 +197,24 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     throw InputError(std::string("--") + e.what());
   }
 
-  ProgressReporter reporter(err, "eval: ", !options.quiet && total > 1);
+  std::optional<reference::MultipleScatteringTracer> tracer;
+  if (options.multiple) {
+    reference::MultipleScatteringOptions mo;
+    mo.paths = options.paths;
+    mo.target_relative_error = options.target_error;
+    mo.max_paths = std::max(options.max_paths, options.paths);
+    mo.seed = options.seed;
+    mo.max_order = options.max_order;
+    mo.threads = options.threads;
+    if (options.paths < 1) throw InputError("--paths = " + std::to_string(options.paths) + " is out of range; allowed: >= 1");
+    try {
+      tracer.emplace(atmosphere, mo);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--") + e.what());
+    }
+  }
+
+  ProgressReporter reporter(err, "eval: ", !options.quiet && (total > 1 || options.multiple));
   std::size_t done_before = 0;  // geometries of the chunks already written
   std::function<void(std::size_t, std::size_t)> progress;
   if (reporter.enabled())
@@ -176,11 +231,20 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) 
     for (std::size_t i = 0; i < samples.size(); ++i) {
       auto j = to_json(geometries[i], samples[i]);
       const reference::Geometry& g = geometries[i];
+      std::optional<atmosphere::Rgb> total_radiance;
+      if (tracer) {
+        const reference::MultipleScatteringSample m = tracer->evaluate(g);
+        add_multiple_fields(j, samples[i], m);
+        total_radiance = atmosphere::Rgb{};
+        for (int c = 0; c < 3; ++c)
+          (*total_radiance)[c] = samples[i].rayleigh[c] + samples[i].mie[c] + m.multiple.radiance[c];
+        if (reporter.enabled()) reporter.items(done_before + i + 1, total, "geometries (multiple scattering)");
+      }
       if (sampler) {
         const runtime_cpp::SampledSky lut =
             sampler->sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
         require_finite_values(g, samples[i], &lut);
-        add_lut_fields(j, samples[i], lut, *sampler);
+        add_lut_fields(j, samples[i], lut, *sampler, total_radiance);
       } else {
         require_finite_values(g, samples[i], nullptr);
       }

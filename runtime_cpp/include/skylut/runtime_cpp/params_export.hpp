@@ -22,7 +22,7 @@ struct ParamsMemberLayout {
   int floats;
   int offset_floats;
 };
-// Every member in block order, padding (`reserved*`) included.
+// Every member in block order.
 const std::vector<ParamsMemberLayout>& params_layout();
 
 // The block's members with their values, in block order (lut_formats::Manifest::params).
