@@ -81,11 +81,55 @@ vec3 skylut_segment_transmittance(SkylutParams p, sampler2D transmittance_textur
     return exp(-max(tau, vec3(0.0)));
 }
 
-// Single scattering along the whole view ray from a camera inside the atmosphere (no phase):
+// The twilight march (docs/lut_format.md "A sampler, step by step"): single scattering (no
+// phase) integrated over the lit part of the view ray of length d, 16 Gauss-Legendre nodes per
+// lit interval (skylut_math/lit_march.glsl), both transmittances from the transmittance table,
+// for the components the scattering table holds: where the tables cannot resolve the planet's
+// shadow (skylut_lit_march_weight > 0). S = integral of beta_s rho(h_t) T(camera, t) T_sun(t) dt
+// (Nishita et al. 1993).
+void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu,
+                                 float mu_s, float nu, float length_m, bool hits_ground,
+                                 out vec3 rayleigh, out vec3 mie)
+{
+    float R = p.bottom_radius_m;
+    float with_rayleigh = p.has_rayleigh * p.scattering_has_rayleigh;
+    float with_mie = p.has_mie * p.scattering_has_mie;
+    // Bilinear lookups (one fetch each): the march's 64 lookups stay cheap, and its
+    // transmittances cancel the same filter's error between the camera and each node.
+    vec3 tau_camera = skylut_optical_depth_bilinear(p, transmittance_texture, altitude_m, mu, hits_ground);
+    vec3 sum_r = vec3(0.0);
+    vec3 sum_m = vec3(0.0);
+    for (int k = 0; k < 2; ++k) {
+        float a = skylut_lit_start(R, altitude_m, mu, mu_s, nu, length_m, k);
+        float b = skylut_lit_end(R, altitude_m, mu, mu_s, nu, length_m, k);
+        if (!(b > a)) continue;
+        for (int sub = 0; sub < SKYLUT_LIT_MARCH_SUBINTERVALS; ++sub) {
+            for (int i = 0; i < 8; ++i) {
+                float t = skylut_lit_node_distance(a, b, float(sub), i);
+                float w = skylut_lit_node_weight_m(a, b, i);
+                float h_t;
+                float mu_t;
+                float mu_s_t;
+                skylut_point_on_ray(p, altitude_m, mu, mu_s, nu, t, h_t, mu_t, mu_s_t);
+                h_t = clamp(h_t, 0.0, p.thickness_m);
+                if (skylut_ray_hits_ground(R, h_t, mu_s_t)) continue;  // a node on the shadow's edge
+                vec3 tau_t = skylut_optical_depth_bilinear(p, transmittance_texture, h_t, mu_t, hits_ground);
+                vec3 tau_sun = skylut_optical_depth_bilinear(p, transmittance_texture, h_t, mu_s_t, false);
+                vec3 light = w * exp(-max(tau_camera - tau_t, vec3(0.0)) - tau_sun);
+                sum_r += with_rayleigh * skylut_density(p.rayleigh_inverse_scale_height_per_m, h_t) * light;
+                sum_m += with_mie * skylut_density(p.mie_inverse_scale_height_per_m, h_t) * light;
+            }
+        }
+    }
+    rayleigh = p.rayleigh_scattering_per_m * sum_r;
+    mie = p.mie_scattering_per_m * sum_m;
+}
+
+// Single scattering along the whole view ray from the tables alone (no phase):
 // the table at the camera, or, for a camera in the planet's shadow, at the shadow's exit x
 // times the transmittance to x: S(camera -> end) = T(camera, x) S(x -> end), since nothing
 // before x is lit (skylut_scattering_start; docs/lut_format.md "A sampler, step by step").
-void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+void skylut_table_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
                                 sampler3D mie_texture, float altitude_m, float mu, float mu_s, float nu,
                                 bool hits_ground, out vec3 rayleigh, out vec3 mie)
 {
@@ -108,6 +152,39 @@ void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture,
     vec3 t = skylut_segment_transmittance(p, transmittance_texture, altitude_m, mu, h_x, mu_x, hits_ground);
     rayleigh *= t;
     mie *= t;
+}
+
+// Single scattering along the whole view ray from a camera inside the atmosphere (no phase):
+// the tables (skylut_table_view_ray_scattering) or, where they cannot resolve the planet's
+// shadow, the twilight march, blended at the band's edge (skylut_lit_march_weight; docs/
+// lut_format.md "A sampler, step by step"). SKYLUT_NO_TWILIGHT_MARCH compiles the march out
+// (EngineTables::glsl_defines lists it for tables with a folded multiple-scattering term).
+void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
+                                sampler3D mie_texture, float altitude_m, float mu, float mu_s, float nu,
+                                bool hits_ground, out vec3 rayleigh, out vec3 mie)
+{
+#ifndef SKYLUT_NO_TWILIGHT_MARCH
+    float d = skylut_ray_length_m(p, altitude_m, mu, hits_ground);
+    float w = skylut_lit_march_needless(p.bottom_radius_m, p.thickness_m, mu_s)
+                  ? 0.0
+                  : skylut_lit_march_weight(p.bottom_radius_m, altitude_m, mu, mu_s, nu, d, hits_ground);
+    if (w > 0.0) {
+        vec3 march_rayleigh;
+        vec3 march_mie;
+        skylut_lit_march_scattering(p, transmittance_texture, altitude_m, mu, mu_s, nu, d, hits_ground,
+                                    march_rayleigh, march_mie);
+        rayleigh = march_rayleigh;
+        mie = march_mie;
+        if (w >= 1.0) return;
+        skylut_table_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu,
+                                         mu_s, nu, hits_ground, rayleigh, mie);
+        rayleigh = mix(rayleigh, march_rayleigh, w);
+        mie = mix(mie, march_mie, w);
+        return;
+    }
+#endif
+    skylut_table_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu, mu_s,
+                                     nu, hits_ground, rayleigh, mie);
 }
 
 // Transmittance from the camera to the end of its view ray (the ground or space).

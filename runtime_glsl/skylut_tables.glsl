@@ -103,6 +103,17 @@ vec3 skylut_optical_depth(SkylutParams p, sampler2D transmittance_texture, float
     return skylut_filter_2d(transmittance_texture, uv, vec2(p.transmittance_size_mu, p.transmittance_size_r));
 }
 
+// The same, bilinear always (one hardware fetch): the twilight march's lookups.
+vec3 skylut_optical_depth_bilinear(SkylutParams p, sampler2D transmittance_texture, float altitude_m,
+                                   float mu, bool hits_ground)
+{
+    float x_r = skylut_x_r(p.bottom_radius_m, p.thickness_m, altitude_m);
+    float x_mu = skylut_view_x(p, altitude_m, mu, hits_ground);
+    vec2 uv = vec2(skylut_v_mu(x_mu, p.transmittance_size_mu, hits_ground),
+                   skylut_tc_from_unit(x_r, p.transmittance_size_r));
+    return skylut_filter_2d(transmittance_texture, uv, vec2(p.transmittance_size_mu, p.transmittance_size_r));
+}
+
 // Length of the view ray inside the atmosphere (to the ground or the top), m.
 float skylut_ray_length_m(SkylutParams p, float altitude_m, float mu, bool hits_ground)
 {

@@ -214,7 +214,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 # reference (labels "vulkan;opencl"; skip without either device).
 add_executable(skylut_skyview_vulkan_tests test_skyview_vulkan.cpp)
 target_link_libraries(skylut_skyview_vulkan_tests PRIVATE skylut_render skylut_generator skylut_reference
-  skylut_accuracy skylut_runtime_cpp skylut_compile_options GTest::gtest_main)
+  skylut_accuracy skylut_runtime_cpp skylut_shared_math skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_skyview_vulkan_tests PROPERTIES
   TEST_LIST skylut_skyview_vulkan_tests_TESTS ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_skyview_vulkan_tests_labels.cmake"
@@ -467,3 +467,10 @@ add_executable(skylut_multiple_scattering_bake_tests test_multiple_scattering_ba
 target_link_libraries(skylut_multiple_scattering_bake_tests PRIVATE skylut_generator skylut_reference
   skylut_runtime_cpp skylut_lut_formats skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_multiple_scattering_bake_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)
+
+# The twilight march (test_twilight_march.cpp): its weight and rule, and the default tables
+# against the reference on the twilight focus (label `opencl`; the bake skips without a device).
+add_executable(skylut_twilight_march_tests test_twilight_march.cpp)
+target_link_libraries(skylut_twilight_march_tests PRIVATE skylut_generator skylut_reference skylut_accuracy
+  skylut_runtime_cpp skylut_shared_math skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_twilight_march_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)

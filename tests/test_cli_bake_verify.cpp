@@ -54,11 +54,13 @@ TEST_F(CliBakeVerify, TheManifestJsonAndInfoCarryTheVerification) {
   const auto& worst = v.at("worst");
   EXPECT_EQ(worst.at("quantity"), "radiance");
   EXPECT_DOUBLE_EQ(worst.at("error").get<double>(), v.at("radiance").at("max").get<double>());
-  // Inside the table's domain (earth: 0-100 km, suns 0-120 deg, azimuth 0-180 deg).
+  // Inside the table's domain (earth: 0-100 km, suns 0-120 deg; azimuths 0-360 deg in the
+  // uniform half, 0-180 deg in the twilight half).
   EXPECT_GE(worst.at("altitude_m").get<double>(), 0.0);
   EXPECT_LE(worst.at("altitude_m").get<double>(), 100000.0);
   EXPECT_LE(worst.at("sun_zenith_deg").get<double>(), 120.0);
-  EXPECT_LE(worst.at("azimuth_deg").get<double>(), 180.0);
+  EXPECT_GE(worst.at("azimuth_deg").get<double>(), 0.0);
+  EXPECT_LE(worst.at("azimuth_deg").get<double>(), 360.0);
 
   // --json prints the manifest's own record.
   const auto printed = nlohmann::json::parse(r.out);

@@ -238,8 +238,8 @@ TEST(CpuSampler, ViewRayScatteringStartsAtTheShadowExit) {
   const runtime_cpp::CpuSampler s(a, t, scattering(a, 4, 16, 8, 4));
   auto run = [&](double h, double mu, double mu_s, double nu, bool view_ray) {
     std::array<float, 3> ray{}, mie{};
-    if (view_ray)
-      s.view_ray_scattering(float(h), float(mu), float(mu_s), float(nu), false, ray, mie);
+    if (view_ray)  // the tables' own path (view_ray_scattering marches where they are weak)
+      s.table_view_ray_scattering(float(h), float(mu), float(mu_s), float(nu), false, ray, mie);
     else
       s.scattering(float(h), float(mu), float(mu_s), float(nu), false, ray, mie);
     return std::pair{ray, mie};

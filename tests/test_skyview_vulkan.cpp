@@ -18,6 +18,7 @@
 #include "skylut/reference/reference.hpp"
 #include "skylut/render/gpu_sky.hpp"
 #include "skylut/runtime_cpp/skyview.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace {
 using namespace skylut;
@@ -142,35 +143,63 @@ void print(const char* what, const char* camera, const accuracy::ErrorStatistics
 
 bool inside_and_sun_up(const Camera& c) { return c.altitude_m < 100000.0 && c.sun_zenith_deg <= 90.0; }
 
+// The twilight march's weight for a ray from a camera inside the atmosphere (shared math, in
+// float as the runtime computes it): where it is above 0 the per-pixel sky is the march's.
+float march_weight(const reference::Geometry& g, double bottom_radius_m, double thickness_m) {
+  namespace sm = shared_math::f32;
+  const double vz = g.view_zenith_deg * std::numbers::pi / 180.0, sz = g.sun_zenith_deg * std::numbers::pi / 180.0;
+  const double az = g.azimuth_deg * std::numbers::pi / 180.0;
+  const float R = float(bottom_radius_m), H = float(thickness_m), h = float(g.altitude_m);
+  const float mu = float(std::cos(vz)), mu_s = float(std::cos(sz));
+  const float nu = float(std::cos(vz) * std::cos(sz) + std::sin(vz) * std::sin(sz) * std::cos(az));
+  const bool ground = sm::skylut_ray_hits_ground(R, h, mu);
+  return sm::skylut_lit_march_weight(R, h, mu, mu_s, nu, sm::skylut_distance_to_end(R, H, h, mu, ground), ground);
+}
+
 // For a camera inside the atmosphere the texture's nodes include the table's (the view axis is
 // the table's at the camera's altitude, the azimuth axis its view-sun axis, the values its log
 // encoding), so bilinear filtering of the texture reproduces the table's trilinear lookup at
 // every refinement. What is left is float32 rounding of the mapping's round trip and of the
 // re-encoding: measured max 3.9e-6 (noon, 1555 rays); bound 2e-5. From space the sun's zenith
 // cosine at the entry point varies across a node's cell (the table's sun axis is not one of the
-// texture's): measured max 9.1e-4 at refinement 2; bound 2e-3.
+// texture's): measured max 9.1e-4 at refinement 2; bound 2e-3. Where the twilight march runs
+// (march weight > 0) the per-pixel sky is the march's, which the texture's nodes sample but do
+// not interpolate exactly: measured max 5.9e-3 at refinement 1, 2.9e-3 at 4 (sunset); bound 1e-2.
 TEST(SkyView, ReproducesThePerPixelTablesWithTheSunUp) {
   SKIP_IF_UNAVAILABLE();
   render::GpuSky sky = gpu_sky();
+  const double R = fixture().atmosphere.bottom_radius_m, H = fixture().atmosphere.thickness_m();
   for (const Camera& c : kCameras) {
     if (c.sun_zenith_deg > 90.0) continue;
-    const auto set = rays_of(c, fixture().atmosphere.bottom_radius_m);
+    const auto set = rays_of(c, R);
     const auto q = queries_of(set);
     const auto tables = radiance(sky, q, Method::lut);
     for (int k : {1, 2, 4}) {
       if (!inside_and_sun_up(c) && k != 2) continue;
-      const auto s = compare(radiance(sky, q, Method::skyview, k), tables, set);
+      const auto sv = radiance(sky, q, Method::skyview, k);
+      const auto s = compare(sv, tables, set);
       print(("sky-view x" + std::to_string(k) + " vs tables").c_str(), c.name, s);
       EXPECT_EQ(s.non_finite, 0u) << c.name;
-      EXPECT_LE(s.max, inside_and_sun_up(c) ? 2e-5 : 2e-3) << c.name << " refinement " << k;
+      std::size_t over = 0, marched = 0;
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        const bool march = inside_and_sun_up(c) && march_weight(set[i], R, H) > 0.0f;
+        marched += march ? 1 : 0;
+        const double bound = march ? 1e-2 : inside_and_sun_up(c) ? 2e-5 : 2e-3;
+        over += accuracy::floored_error(sv[i], tables[i], fixture().floor).error > bound ? 1 : 0;
+      }
+      std::printf("  %zu of %zu rays marched\n", marched, set.size());
+      EXPECT_EQ(over, 0u) << c.name << " refinement " << k;
     }
   }
 }
 
 // Against the reference: the sun-up target (p99 <= 1 %) and no loss against the tables (measured:
-// the same p99 inside, +1e-4 from space at refinement 2; bound 1e-3). In the planet's shadow
-// (sun 96 deg) both inherit the shadow-exit lookup's error (tables p99 11.8 %, sky-view 12.6 %
-// measured): bound 1.25 x the tables' p99.
+// the same p99 inside, +1e-4 from space at refinement 2; bound 1e-3) where the twilight march
+// does not run. At sunset it runs for every ray and the texture interpolates it over the
+// table's axes: measured p99 3.85e-3 against the per-pixel 1.09e-3; bound +4e-3. In the
+// planet's shadow (sun 96 deg) the per-pixel march is at p99 0.31 %, and the texture, whose
+// nodes are too far apart for the shadow's edge, at 8.2 % (11.1 % if its nodes took the tables
+// alone, 12.6 % before the march): bound 10 %.
 TEST(SkyView, MatchesTheReferenceAsTheTablesDo) {
   SKIP_IF_UNAVAILABLE();
   render::GpuSky sky = gpu_sky();
@@ -184,11 +213,14 @@ TEST(SkyView, MatchesTheReferenceAsTheTablesDo) {
     print("tables vs reference", c.name, lut);
     print("sky-view vs reference", c.name, sv);
     EXPECT_EQ(sv.non_finite, 0u) << c.name;
+    bool march = false;
+    for (const auto& g : set)
+      march = march || march_weight(g, fixture().atmosphere.bottom_radius_m, fixture().atmosphere.thickness_m()) > 0.0f;
     if (c.sun_zenith_deg <= 90.0) {
       EXPECT_LE(sv.p99, 0.01) << c.name;
-      EXPECT_LE(sv.p99, lut.p99 + 1e-3) << c.name;
+      EXPECT_LE(sv.p99, lut.p99 + (march && inside_and_sun_up(c) ? 4e-3 : 1e-3)) << c.name;
     } else {
-      EXPECT_LE(sv.p99, 1.25 * lut.p99) << c.name;
+      EXPECT_LE(sv.p99, 0.1) << c.name;
     }
   }
 }

@@ -70,6 +70,10 @@ CpuSampler CpuSampler::load(const std::filesystem::path& dir, Filtering filterin
 // "A sampler, step by step" / "Transmittance filtering": cubic from 4 x 4 texels by default,
 // or bilinear at u = v_mu(x_mu, size_mu, ground), v = tc(x_r, size_r) (hardware filtering).
 std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) const {
+  return optical_depth(h, mu, ground, transmittance_filter_);
+}
+
+std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground, TransmittanceFilter filter) const {
   const Table& t = *transmittance_;
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
@@ -77,7 +81,7 @@ std::array<float, 3> CpuSampler::optical_depth(float h, float mu, bool ground) c
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
   const float x_r = sm::skylut_x_r(R, H, h);
   std::array<float, 3> out{};
-  if (transmittance_filter_ == TransmittanceFilter::cubic && n >= 4 && hgt >= 4) {
+  if (filter == TransmittanceFilter::cubic && n >= 4 && hgt >= 4) {
     // "Transmittance filtering": texel-space positions straight from the unit coordinates,
     // x (m - 1) inside the half (offset by the half's first texel) and along the altitude axis.
     const float s_mu = sm::skylut_stencil_position(x_mu, float(ground ? n : 0), float(n));
@@ -190,6 +194,35 @@ bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
   const float d = sm::skylut_distance_to_end(R, H, h, mu, ground);  // ray length, m
+  // The twilight march where the table cannot resolve the shadow, blended into the table's
+  // value at the band's edge (skylut_lit_march_weight). Not with a folded multiple-scattering
+  // source term, which the march cannot add (docs/lut_format.md).
+  const bool march = transmittance_ && (!scattering_ || scattering_->meta.multiple_scattering == "none");
+  const float w = march && !sm::skylut_lit_march_needless(R, H, mu_s) ? sm::skylut_lit_march_weight(R, h, mu, mu_s, nu, d, ground)
+                                                                       : 0.0f;
+  if (w > 0.0f) {
+    std::array<float, 3> march_r{}, march_m{};
+    lit_march_scattering(h, mu, mu_s, nu, d, ground, march_r, march_m);
+    if (w >= 1.0f) {
+      rayleigh = march_r;
+      mie = march_m;
+      return true;
+    }
+    const bool inside = table_view_ray_scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
+    for (int c = 0; c < 3; ++c) {
+      rayleigh[c] = w * march_r[c] + (1.0f - w) * rayleigh[c];
+      mie[c] = w * march_m[c] + (1.0f - w) * mie[c];
+    }
+    return inside;
+  }
+  return table_view_ray_scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
+}
+
+bool CpuSampler::table_view_ray_scattering(float h, float mu, float mu_s, float nu, bool ground,
+                                           std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const float d = sm::skylut_distance_to_end(R, H, h, mu, ground);  // ray length, m
   const float t0 = sm::skylut_scattering_start(R, h, mu, mu_s, nu, d);
   if (!(t0 > 0.0f) || !transmittance_) {
     scattering(h, mu, mu_s, nu, ground, rayleigh, mie);
@@ -214,6 +247,51 @@ bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
   // Slack 1e-5 on the cosine: the exit point's float geometry (a few ulps of terms ~1).
   return h_x >= float(m.altitude_min_m) && h_x <= float(m.altitude_top_m()) &&
          mu_s_x >= float(m.mu_s_lo()) - 1e-5f && mu_s_x <= float(m.mu_s_hi()) + 1e-5f;
+}
+
+void CpuSampler::lit_march_scattering(float h, float mu, float mu_s, float nu, float d, bool ground,
+                                      std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  const float R = static_cast<float>(atmosphere_.bottom_radius_m);
+  const float H = static_cast<float>(atmosphere_.thickness_m());
+  const TableMetadata* m = scattering_ ? &scattering_->meta : nullptr;
+  const bool with_rayleigh = atmosphere_.rayleigh.present && (!m || m->rayleigh);
+  const bool with_mie = atmosphere_.mie.present && (!m || m->mie);
+  const float inv_h_r = static_cast<float>(atmosphere_.rayleigh.density.inverse_scale_height_per_m());
+  const float inv_h_m = static_cast<float>(atmosphere_.mie.density.inverse_scale_height_per_m());
+  // Bilinear lookups (one hardware fetch each on a GPU): the march's 64 lookups stay cheap, and
+  // its transmittances cancel the same filter's error between the camera and each node.
+  const TransmittanceFilter bilinear = TransmittanceFilter::bilinear;
+  const auto tau_camera = optical_depth(h, mu, ground, bilinear);
+  // S = integral over the lit part of beta_s rho(h_t) T(camera, t) T_sun(t) dt (Nishita et al.
+  // 1993), T(camera, t) from the optical depths of the camera and of t along the same ray.
+  std::array<float, 3> sum_r{}, sum_m{};
+  for (int k = 0; k < 2; ++k) {
+    const float a = sm::skylut_lit_start(R, h, mu, mu_s, nu, d, k);
+    const float b = sm::skylut_lit_end(R, h, mu, mu_s, nu, d, k);
+    if (!(b > a)) continue;
+    for (int sub = 0; sub < SKYLUT_LIT_MARCH_SUBINTERVALS; ++sub)
+      for (int i = 0; i < 8; ++i) {
+        const float t = sm::skylut_lit_node_distance(a, b, static_cast<float>(sub), i);
+        const float w = sm::skylut_lit_node_weight_m(a, b, i);
+        const float h_t = std::clamp(sm::skylut_altitude_along_ray(R, h, mu, t), 0.0f, H);
+        const float mu_t = sm::skylut_zenith_cosine_at_distance(R, h, mu, mu, 1.0f, t);
+        const float mu_s_t = sm::skylut_zenith_cosine_at_distance(R, h, mu, mu_s, nu, t);
+        if (sm::skylut_ray_hits_ground(R, h_t, mu_s_t)) continue;  // a node on the shadow's edge
+        const auto tau_t = optical_depth(h_t, mu_t, ground, bilinear);
+        const auto tau_sun = optical_depth(h_t, mu_s_t, false, bilinear);
+        const float rho_r = with_rayleigh ? sm::skylut_density(inv_h_r, h_t) : 0.0f;
+        const float rho_m = with_mie ? sm::skylut_density(inv_h_m, h_t) : 0.0f;
+        for (int c = 0; c < 3; ++c) {
+          const float light = w * std::exp(-std::max(tau_camera[c] - tau_t[c], 0.0f) - tau_sun[c]);
+          sum_r[c] += rho_r * light;
+          sum_m[c] += rho_m * light;
+        }
+      }
+  }
+  for (int c = 0; c < 3; ++c) {
+    rayleigh[c] = with_rayleigh ? static_cast<float>(atmosphere_.rayleigh.scattering_per_m[c]) * sum_r[c] : 0.0f;
+    mie[c] = with_mie ? static_cast<float>(atmosphere_.mie.scattering_per_m[c]) * sum_m[c] : 0.0f;
+  }
 }
 
 SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,

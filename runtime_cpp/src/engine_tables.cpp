@@ -123,6 +123,9 @@ EngineTables make_engine_tables(const atmosphere::Atmosphere& atmosphere, const 
     if (!m.rayleigh) out.glsl_defines.push_back("SKYLUT_NO_RAYLEIGH");
     if (m.size_r == 1) out.glsl_defines.push_back("SKYLUT_FIXED_ALTITUDE");
     if (m.size_mu_s == 1) out.glsl_defines.push_back("SKYLUT_FIXED_SUN");
+    // The twilight march integrates single scattering only: a folded multiple-scattering term
+    // (skylut:multiple_scattering "approx") would be lost where it runs.
+    if (m.multiple_scattering != "none") out.glsl_defines.push_back("SKYLUT_NO_TWILIGHT_MARCH");
     if (!m.profile_json.empty()) {
       try {
         if (!scene_profiles::parse_profile_json(m.profile_json, "skylut:profile").camera_leaves_atmosphere)

@@ -23,6 +23,11 @@ using std::max;
 using std::min;
 using std::pow;
 using std::sqrt;
+// GLSL's smoothstep (GLSL 4.60 section 8.3; OpenCL C has the same built-in).
+inline skylut_real smoothstep(skylut_real e0, skylut_real e1, skylut_real x) {
+  const skylut_real t = std::clamp((x - e0) / (e1 - e0), skylut_real(0), skylut_real(1));
+  return t * t * (skylut_real(3) - skylut_real(2) * t);
+}
 #include "skylut_math.glsl"
 // The zero threshold of decoded scattering as a C++ constant, for lut_formats to check its own
 // against (lut_formats::kScatteringZero).
@@ -41,6 +46,11 @@ using std::max;
 using std::min;
 using std::pow;
 using std::sqrt;
+// GLSL's smoothstep (GLSL 4.60 section 8.3; OpenCL C has the same built-in).
+inline skylut_real smoothstep(skylut_real e0, skylut_real e1, skylut_real x) {
+  const skylut_real t = std::clamp((x - e0) / (e1 - e0), skylut_real(0), skylut_real(1));
+  return t * t * (skylut_real(3) - skylut_real(2) * t);
+}
 #include "skylut_math.glsl"
 }  // namespace skylut::shared_math::f32
 

@@ -22,6 +22,7 @@
 #include "skyview_mapping.glsl"
 #include "aerial_mapping.glsl"
 #include "lookup.glsl"
+#include "lit_march.glsl"
 #include "display.glsl"
 
 #endif  // SKYLUT_MATH_GLSL

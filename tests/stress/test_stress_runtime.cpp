@@ -146,7 +146,32 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
       worst_t = std::max(worst_t, t);
       worst_l = std::max(worst_l, l);
       EXPECT_LT(t, 1e-4);
-      EXPECT_LT(l, 1e-4);
+      // Where the twilight march runs (its weight > 0) the radiance is a sum of 32 exponentials
+      // of optical-depth differences, each float rounding of an optical depth tau becoming a
+      // relative error of about tau x 2^-24 on either side: measured max 2.0e-3 on coefficients
+      // x1000 (optical depths ~1e3), 1e-4 elsewhere; bound 4e-3 there (also where the two may
+      // choose the method apart, below).
+      namespace sm = skylut::shared_math::f32;
+      const float R = float(a.bottom_radius_m), H = float(a.thickness_m());
+      bool marched = false;
+      // The ray as the sampler sees it: from a camera above the top, at its entry point.
+      const float entry_m = sm::skylut_entry_distance(R, H, h_in, queries[i].mu);
+      const float mu_s = entry_m >= 0.0f ? sm::skylut_entry_mu_s(R, h_in, queries[i].mu, queries[i].mu_s,
+                                                                 queries[i].nu, entry_m)
+                                         : queries[i].mu_s;
+      if (entry_m >= 0.0f && !sm::skylut_lit_march_needless(R, H, mu_s)) {
+        const float nu = queries[i].nu;
+        const float mu = sm::skylut_entry_mu(R, h_in, queries[i].mu, entry_m);
+        const float h = sm::skylut_entry_altitude(H, h_in);
+        const float d = sm::skylut_distance_to_end(R, H, h, mu, c.hits_ground);
+        marched = sm::skylut_lit_march_weight(R, h, mu, mu_s, nu, d, c.hits_ground) > 0.0f;
+        // A ray whose shadow interval ends within rounding of its ends: the GPU and the CPU may
+        // decide the crossing (march or tables) apart, and then differ by the tables' error.
+        const float lo = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, false);
+        const float hi = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, true);
+        marched = marched || (hi > lo && (std::abs(lo - d) <= 1e-3f * d || std::abs(hi) <= 1e-3f * d));
+      }
+      EXPECT_LT(l, marched ? 4e-3 : 1e-4) << what[i] << " h " << h_in << " mu " << queries[i].mu << " mu_s " << queries[i].mu_s;
       checks += 2;
     }
     std::printf("%s %s: %zu queries; vs CPU sampler: transmittance max %.2e, radiance max %.2e (%s); %zu ground "

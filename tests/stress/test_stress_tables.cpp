@@ -523,7 +523,10 @@ TEST(StressTablesEarth, DefaultTablesWithinDocumentedErrorAtGeometryExtremes) {
       EXPECT_LE(e_l, kDocSunUpMax + spread_l) << "radiance, sun up";
     } else {
       if (e_l - spread_l > worst_all) worst_all = e_l - spread_l, at_all = c.what;
-      EXPECT_LE(e_l, kDocAllSunsMax + spread_l) << "radiance, sun low or down";
+      // The twilight march evaluates the ray in float at its nodes, each with the input rounding
+      // that the spread measures: measured 6e-5 of the spread beyond it (h = 1 mm, grazing
+      // views, spread 2.8e4); bound 1e-3 of the spread.
+      EXPECT_LE(e_l, kDocAllSunsMax + spread_l * (1.0 + 1e-3)) << "radiance, sun low or down";
     }
   }
   auto pct = [](std::vector<double> v, double q) {

@@ -169,6 +169,11 @@ def main():
             return 1
         want, sky_only = read_exr_rgb(ref), read_exr_rgb(no_disc)
         rel, rel_disc, disc_pixels, differing = [], [], 0, 0
+        # A pixel shows the disc where it is brighter than the sky without it by more than the
+        # sky's own difference can explain: 1e-3 for float textures (10x their median bound),
+        # the half bound for half textures, whose sky alone differs by up to ~2e-3 (measured);
+        # the disc is thousands of times brighter than the sky, so either finds it.
+        disc_margin = max(1e-3, tolerance)
         for y in range(HEIGHT):
             for x in range(WIDTH):
                 k = 4 * (y * WIDTH + x)
@@ -176,8 +181,8 @@ def main():
                 w, s = want[y][x], sky_only[y][x]
                 r = [abs(a - b) / max(abs(b), 1e-30) for a, b in zip(web, w)]
                 rel.extend(r)
-                disc = any(b > c * (1 + 1e-3) for b, c in zip(w, s))  # render drew the disc here
-                web_disc = any(a > c * (1 + 1e-3) for a, c in zip(web, s))
+                disc = any(b > c * (1 + disc_margin) for b, c in zip(w, s))  # render drew the disc here
+                web_disc = any(a > c * (1 + disc_margin) for a, c in zip(web, s))
                 if disc:
                     disc_pixels += 1
                     rel_disc.extend(r)

@@ -65,6 +65,8 @@ class CpuSampler {
   // the TransmittanceFilter says (cubic by default; the 8-bit weights of `Filtering` apply to
   // bilinear only: the cubic weights are computed in the shader, exact on every GPU).
   std::array<float, 3> optical_depth(float altitude_m, float mu, bool hits_ground) const;
+  // The same with the given filter (the twilight march looks up bilinearly).
+  std::array<float, 3> optical_depth(float altitude_m, float mu, bool hits_ground, TransmittanceFilter filter) const;
   // The cubic filter alone (docs/lut_format.md "Transmittance filtering") at texel-space
   // position (s_mu, s_r): texel i's centre is s = i (s = u * size - 0.5), s_mu over the whole
   // width, clamped into the ray's half [0, size_mu/2 - 1] (sky) or [size_mu/2, size_mu - 1]
@@ -77,9 +79,22 @@ class CpuSampler {
   // for a camera in the planet's shadow, scattering() at the shadow's exit point times the
   // transmittance from the camera to it (docs/lut_format.md, "A sampler, step by step";
   // skylut_scattering_start). Without a transmittance table it is scattering().
-  // Returns false if the shadow's exit lies outside the table's domain (clamped lookup).
+  // Where the table cannot resolve the planet's shadow it is lit_march_scattering instead,
+  // blended into the table's value at the band's edge (skylut_lit_march_weight). Returns false
+  // if the shadow's exit lies outside the table's domain (clamped lookup).
   bool view_ray_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
+
+  // view_ray_scattering from the tables alone: the shadow-exit lookup, never the march (what
+  // the GLSL runtime's skylut_table_view_ray_scattering computes).
+  bool table_view_ray_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
+                                 std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
+  // The twilight march (docs/lut_format.md "A sampler, step by step"): single scattering
+  // integrated over the lit part of the view ray (length d) with 16 Gauss-Legendre nodes per lit
+  // interval, both transmittances from the transmittance table; the components the
+  // scattering table holds. Needs a transmittance table.
+  void lit_march_scattering(float altitude_m, float mu, float mu_s, float nu, float length_m, bool hits_ground,
+                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
 
   bool has_transmittance() const { return transmittance_.has_value(); }
   bool has_scattering() const { return scattering_.has_value(); }
@@ -87,6 +102,7 @@ class CpuSampler {
   const atmosphere::Atmosphere& atmosphere() const { return atmosphere_; }
 
  private:
+
   atmosphere::Atmosphere atmosphere_;
   std::optional<lut_formats::Table> transmittance_, scattering_;
   Filtering filtering_;
