@@ -282,32 +282,11 @@ class MemoryOStream final : public Imf::OStream {
 // A content hash's length: "sha256:" and 64 hex digits.
 const std::string kContentHashPlaceholder = "sha256:" + std::string(64, '0');
 
-// Overwrites the value of the header's string attribute `name`, written as `placeholder`, with
-// `value` of the same length. OpenEXR stores an attribute as its name, NUL, its type name, NUL,
-// a little-endian int32 size and the value (OpenEXR file layout, "Header"); the sequence is
-// unique because the name is.
+// The placeholder's occurrence in string attribute `name`'s value (the whole value for
+// skylut:content_hash, a part of it for skylut:metadata_json) is overwritten with `value`.
 void patch_string_attribute(std::vector<char>& bytes, const std::string& name,
                             const std::string& placeholder, const std::string& value,
                             const std::string& where) {
-  if (value.size() != placeholder.size())
-    fail(where, "internal: attribute value length changed while patching " + name);
-  std::string key = name;
-  key.push_back('\0');
-  key += "string";
-  key.push_back('\0');
-  const auto size = static_cast<std::uint32_t>(placeholder.size());
-  for (int i = 0; i < 4; ++i) key.push_back(static_cast<char>((size >> (8 * i)) & 0xffu));
-  key += placeholder;
-  const auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
-  if (at == bytes.end()) fail(where, "internal: attribute " + name + " not found in the header");
-  std::copy(value.begin(), value.end(), at + static_cast<std::ptrdiff_t>(key.size() - value.size()));
-}
-
-// The same for a placeholder inside a longer string attribute's value (the content hash in
-// skylut:metadata_json): its one occurrence within that value is overwritten.
-void patch_inside_string_attribute(std::vector<char>& bytes, const std::string& name,
-                                   const std::string& placeholder, const std::string& value,
-                                   const std::string& where) {
   if (value.size() != placeholder.size())
     fail(where, "internal: attribute value length changed while patching " + name);
   std::string key = name;
@@ -461,7 +440,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   const std::string hash = hash_job.get();
   std::vector<char>& bytes = encoded.bytes();
   patch_string_attribute(bytes, "skylut:content_hash", kContentHashPlaceholder, hash, where);
-  patch_inside_string_attribute(bytes, "skylut:metadata_json", kContentHashPlaceholder, hash, where);
+  patch_string_attribute(bytes, "skylut:metadata_json", kContentHashPlaceholder, hash, where);
 
   // The file's SHA-256 (for the manifest) is computed while the bytes go to disk and are fsynced.
   std::future<std::string> file_hash_job;
