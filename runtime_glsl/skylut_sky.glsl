@@ -99,9 +99,11 @@ void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture
     vec3 tau_camera = skylut_optical_depth_bilinear(p, transmittance_texture, altitude_m, mu, hits_ground);
     vec3 sum_r = vec3(0.0);
     vec3 sum_m = vec3(0.0);
+    float lo = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, false);
+    float hi = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, true);
     for (int k = 0; k < 2; ++k) {
-        float a = skylut_lit_start(R, altitude_m, mu, mu_s, nu, length_m, k);
-        float b = skylut_lit_end(R, altitude_m, mu, mu_s, nu, length_m, k);
+        float a = skylut_lit_start(lo, hi, length_m, k);
+        float b = skylut_lit_end(lo, hi, length_m, k);
         if (!(b > a)) continue;
         for (int sub = 0; sub < SKYLUT_LIT_MARCH_SUBINTERVALS; ++sub) {
             for (int i = 0; i < 8; ++i) {

@@ -265,9 +265,11 @@ void CpuSampler::lit_march_scattering(float h, float mu, float mu_s, float nu, f
   // S = integral over the lit part of beta_s rho(h_t) T(camera, t) T_sun(t) dt (Nishita et al.
   // 1993), T(camera, t) from the optical depths of the camera and of t along the same ray.
   std::array<float, 3> sum_r{}, sum_m{};
+  const float lo = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, false);
+  const float hi = sm::skylut_shadow_bound(R, h, mu, mu_s, nu, true);
   for (int k = 0; k < 2; ++k) {
-    const float a = sm::skylut_lit_start(R, h, mu, mu_s, nu, d, k);
-    const float b = sm::skylut_lit_end(R, h, mu, mu_s, nu, d, k);
+    const float a = sm::skylut_lit_start(lo, hi, d, k);
+    const float b = sm::skylut_lit_end(lo, hi, d, k);
     if (!(b > a)) continue;
     for (int sub = 0; sub < SKYLUT_LIT_MARCH_SUBINTERVALS; ++sub)
       for (int i = 0; i < 8; ++i) {

@@ -27,6 +27,27 @@
 // at the camera and at the ray's lowest point (its perigee, or the ground it hits), the smaller
 // of the two: 1 below SKYLUT_LIT_MARCH_BAND - SKYLUT_LIT_MARCH_BLEND, 0 from the band on,
 // smoothstep between.
+// The lit parts of [0, length_m]: the ray minus the shadow interval [lo, hi]
+// (skylut_shadow_bound's two ends, computed once per ray by the caller), at most two
+// intervals, k = 0 before the shadow and k = 1 after it. Interval k is
+// [skylut_lit_start(k), skylut_lit_end(k)], empty when end <= start.
+SKYLUT_FN bool skylut_shadow_on_ray(skylut_real lo, skylut_real hi, skylut_real length_m)
+{
+    return hi > lo && hi > SKYLUT_R(0.0) && lo < length_m;
+}
+
+SKYLUT_FN skylut_real skylut_lit_start(skylut_real lo, skylut_real hi, skylut_real length_m, int k)
+{
+    if (k == 0) return SKYLUT_R(0.0);
+    return skylut_shadow_on_ray(lo, hi, length_m) ? clamp(hi, SKYLUT_R(0.0), length_m) : length_m;
+}
+
+SKYLUT_FN skylut_real skylut_lit_end(skylut_real lo, skylut_real hi, skylut_real length_m, int k)
+{
+    if (k == 0) return skylut_shadow_on_ray(lo, hi, length_m) ? clamp(lo, SKYLUT_R(0.0), length_m) : length_m;
+    return length_m;
+}
+
 // A sun high enough that no ray of the atmosphere needs the march: the sun's zenith angle at a
 // point of the ray differs from the camera's by at most the central angle between them, at most
 // 2 alpha with cos alpha = R / (R + H) (a ray grazing from the top back to the top), and a
@@ -49,7 +70,7 @@ SKYLUT_FN skylut_real skylut_lit_march_weight(skylut_real bottom_radius_m, skylu
 {
     skylut_real lo = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, false);
     skylut_real hi = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, true);
-    if (hi > lo && hi > SKYLUT_R(0.0) && lo < length_m) return SKYLUT_R(1.0);
+    if (skylut_shadow_on_ray(lo, hi, length_m)) return SKYLUT_R(1.0);
     skylut_real t_low = hits_ground ? length_m
                                     : clamp(skylut_perigee_distance(bottom_radius_m + altitude_m, mu),
                                             SKYLUT_R(0.0), length_m);
@@ -58,29 +79,6 @@ SKYLUT_FN skylut_real skylut_lit_march_weight(skylut_real bottom_radius_m, skylu
     skylut_real margin = min(mu_s - skylut_horizon_mu(bottom_radius_m, altitude_m),
                              mu_s_low - skylut_horizon_mu(bottom_radius_m, h_low));
     return SKYLUT_R(1.0) - smoothstep(SKYLUT_LIT_MARCH_BAND - SKYLUT_LIT_MARCH_BLEND, SKYLUT_LIT_MARCH_BAND, margin);
-}
-
-// The lit parts of [0, length_m]: the ray minus the shadow interval (skylut_shadow_bound), at
-// most two intervals, k = 0 before the shadow and k = 1 after it. Interval k is
-// [skylut_lit_start(k), skylut_lit_end(k)], empty when end <= start.
-SKYLUT_FN skylut_real skylut_lit_start(skylut_real bottom_radius_m, skylut_real altitude_m, skylut_real mu,
-                                       skylut_real mu_s, skylut_real nu, skylut_real length_m, int k)
-{
-    skylut_real lo = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, false);
-    skylut_real hi = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, true);
-    bool shadow = hi > lo && hi > SKYLUT_R(0.0) && lo < length_m;
-    if (k == 0) return SKYLUT_R(0.0);
-    return shadow ? clamp(hi, SKYLUT_R(0.0), length_m) : length_m;
-}
-
-SKYLUT_FN skylut_real skylut_lit_end(skylut_real bottom_radius_m, skylut_real altitude_m, skylut_real mu,
-                                     skylut_real mu_s, skylut_real nu, skylut_real length_m, int k)
-{
-    skylut_real lo = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, false);
-    skylut_real hi = skylut_shadow_bound(bottom_radius_m, altitude_m, mu, mu_s, nu, true);
-    bool shadow = hi > lo && hi > SKYLUT_R(0.0) && lo < length_m;
-    if (k == 0) return shadow ? clamp(lo, SKYLUT_R(0.0), length_m) : length_m;
-    return length_m;
 }
 
 // The 8-point Gauss-Legendre rule on [-1, 1] (Abramowitz & Stegun 1964, table 25.4): node i
