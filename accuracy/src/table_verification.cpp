@@ -19,19 +19,26 @@ lut_formats::VerifiedError summary(const ErrorStatistics& s) {
 
 }  // namespace
 
+SampledDomain sampled_domain(const runtime_cpp::CpuSampler& sampler) {
+  SampledDomain d;
+  d.altitude_max_m = sampler.atmosphere().thickness_m();
+  if (const lut_formats::TableMetadata* m = sampler.scattering_metadata()) {
+    d.altitude_min_m = m->altitude_min_m;
+    d.altitude_max_m = m->altitude_top_m();
+    d.sun_zenith_max_deg = std::min(m->sun_zenith_max_deg, 120.0);
+    d.sun_zenith_min_deg = std::min(m->sun_zenith_min_deg, d.sun_zenith_max_deg);
+  }
+  return d;
+}
+
 lut_formats::Verification verify_tables(const runtime_cpp::CpuSampler& sampler,
                                         const VerificationOptions& options) {
   if (options.samples == 0) throw std::invalid_argument("verification samples: 0; expected >= 1");
   const auto start = std::chrono::steady_clock::now();
   const atmosphere::Atmosphere& atm = sampler.atmosphere();
-  double h0 = 0.0, h1 = atm.thickness_m(), s0 = 0.0, s1 = 120.0;
-  if (const lut_formats::TableMetadata* m = sampler.scattering_metadata()) {
-    h0 = m->altitude_min_m;
-    h1 = m->altitude_top_m();
-    s0 = m->sun_zenith_min_deg;
-    s1 = std::min(m->sun_zenith_max_deg, 120.0);
-    s0 = std::min(s0, s1);
-  }
+  const SampledDomain dom = sampled_domain(sampler);
+  const double h0 = dom.altitude_min_m, h1 = dom.altitude_max_m, s0 = dom.sun_zenith_min_deg,
+               s1 = dom.sun_zenith_max_deg;
   // Half from each set, drawn with seeds derived from one: the uniform set shows the daylight
   // error, the twilight one the golden and blue hours where tables are weakest.
   const std::size_t twilight_count = options.samples / 2;

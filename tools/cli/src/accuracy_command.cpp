@@ -16,6 +16,7 @@
 #include "skylut/accuracy/relative_error.hpp"
 #include "skylut/accuracy/splits.hpp"
 #include "skylut/accuracy/statistics_json.hpp"
+#include "skylut/accuracy/table_verification.hpp"
 #include "skylut/cli/cli_commands.hpp"
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/reference/geometry_set.hpp"
@@ -54,14 +55,8 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   require_in("--threads", c.threads, 0, reference::max_batch_threads());
   // The domain: the scattering table's (a scene profile's ranges), suns at most 120 deg, or
   // the ranges given.
-  double h0 = 0.0, h1 = atm.thickness_m(), s0 = 0.0, s1 = 120.0;
-  if (const lut_formats::TableMetadata* m = sampler.scattering_metadata()) {
-    h0 = m->altitude_min_m;
-    h1 = m->altitude_top_m();
-    s0 = m->sun_zenith_min_deg;
-    s1 = std::min(m->sun_zenith_max_deg, 120.0);
-    s0 = std::min(s0, s1);
-  }
+  const accuracy::SampledDomain dom = accuracy::sampled_domain(sampler);
+  double h0 = dom.altitude_min_m, h1 = dom.altitude_max_m, s0 = dom.sun_zenith_min_deg, s1 = dom.sun_zenith_max_deg;
   auto range = [](const std::string& flag, const std::string& text, double& lo, double& hi, double top,
                   const char* unit) {
     if (text.empty()) return;

@@ -24,6 +24,15 @@ inline constexpr double kVerificationTolerance = 1e-5;
 inline constexpr std::size_t kDefaultVerificationSamples = 2000;
 inline constexpr std::uint64_t kDefaultVerificationSeed = 20261218;
 
+// The domain a set of geometries is drawn from for tables a sampler holds: the scattering
+// table's altitudes and sun zeniths (a scene profile's ranges), suns capped at 120 deg, or the
+// whole atmosphere and suns 0-120 deg without a scattering table.
+struct SampledDomain {
+  double altitude_min_m = 0.0, altitude_max_m = 0.0;
+  double sun_zenith_min_deg = 0.0, sun_zenith_max_deg = 120.0;
+};
+SampledDomain sampled_domain(const runtime_cpp::CpuSampler& sampler);
+
 struct VerificationOptions {
   std::size_t samples = kDefaultVerificationSamples;  // >= 1
   std::uint64_t seed = kDefaultVerificationSeed;
