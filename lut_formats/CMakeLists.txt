@@ -9,7 +9,8 @@ add_library(skylut_lut_formats
   src/check_directory.cpp
   src/describe.cpp
   src/texel_geometry.cpp
-  src/scattering_parts.cpp)
+  src/scattering_parts.cpp
+  src/write_table_files.cpp)
 target_include_directories(skylut_lut_formats PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src)
 target_link_libraries(skylut_lut_formats
   PUBLIC skylut_atmosphere OpenEXR::OpenEXR nlohmann_json::nlohmann_json

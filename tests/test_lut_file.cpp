@@ -14,6 +14,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -324,6 +325,9 @@ TEST_F(LutFile, WrittenFileReportsTheFilesSizeAndSha256) {
       EXPECT_EQ(written.sha256, file_sha256(p)) << to_string(c);
       EXPECT_EQ(read_table(p).meta.content_hash, hash) << to_string(c);
       EXPECT_EQ(hash, content_hash(t));
+      // The metadata as a reader of the file sees it, so a manifest need not read it back.
+      ASSERT_TRUE(written.meta.has_value()) << to_string(c);
+      EXPECT_TRUE(*written.meta == read_table_metadata(p)) << to_string(c);
     }
 }
 
@@ -333,10 +337,10 @@ TEST_F(LutFile, WriteManifestUsesWrittenHashesOnlyWhenTheSizeAgrees) {
   const fs::path d = baked_dir();
   const std::uintmax_t bytes = fs::file_size(d / kScatteringRayleighFile);
   const std::string marker(64, 'a');
-  Manifest m = write_manifest(d, base_manifest(), {{kScatteringRayleighFile, {bytes, marker}}});
+  Manifest m = write_manifest(d, base_manifest(), {{kScatteringRayleighFile, {bytes, marker, std::nullopt}}});
   for (const ManifestEntry& e : m.tables)
     EXPECT_EQ(e.sha256, e.file == kScatteringRayleighFile ? marker : file_sha256(d / e.file));
-  m = write_manifest(d, base_manifest(), {{kScatteringRayleighFile, {bytes + 1, marker}}});
+  m = write_manifest(d, base_manifest(), {{kScatteringRayleighFile, {bytes + 1, marker, std::nullopt}}});
   for (const ManifestEntry& e : m.tables) EXPECT_EQ(e.sha256, file_sha256(d / e.file));
 }
 
@@ -1307,6 +1311,55 @@ TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
   Table other = m;
   other.meta.samples = 7;
   expect_lut_error([&] { (void)merge_scattering_parts(&r, &other, "dir"); }, {"dir", "disagree"});
+}
+
+// write_table_files writes a directory's table files side by side: each file is byte-identical
+// to the one write_table writes from scattering_parts one after the other, `written` reports
+// every file, and a failing part leaves no file of its own while the error reaches the caller.
+TEST_F(LutFile, TableFilesWrittenSideBySideEqualTheFilesWrittenOneByOne) {
+  Table both = make_table(TableKind::scattering);
+  both.meta.mie = true;
+  both.pixels.clear();
+  const int w = both.meta.width(), h = both.meta.height();
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 6; ++c) both.pixels.push_back(pattern(x, y, c));
+  const Table transmittance = make_table(TableKind::transmittance);
+  const fs::path one = path("one_by_one"), side = path("side_by_side");
+  fs::create_directories(one);
+  fs::create_directories(side);
+  write_table(one / kTransmittanceFile, transmittance);
+  for (const Table& part : scattering_parts(both)) write_table(one / scattering_part_file(part.meta), part);
+  std::vector<std::string> reported;
+  std::mutex mutex;
+  const std::map<std::string, WrittenFile> written =
+      write_table_files(side, &transmittance, &both, {}, [&](const std::string& file) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        reported.push_back(file);
+      });
+  ASSERT_EQ(written.size(), 3u);
+  EXPECT_EQ(reported.size(), 3u);
+  for (const char* file : {kTransmittanceFile, kScatteringRayleighFile, kScatteringMieFile}) {
+    EXPECT_EQ(read_bytes(side / file), read_bytes(one / file)) << file;
+    ASSERT_TRUE(written.count(file)) << file;
+    EXPECT_EQ(written.at(file).bytes, fs::file_size(side / file)) << file;
+    EXPECT_EQ(written.at(file).sha256, file_sha256(side / file)) << file;
+    EXPECT_TRUE(written.at(file).meta && *written.at(file).meta == read_table_metadata(side / file)) << file;
+  }
+  // One component alone, or none (transmittance only).
+  Table rayleigh_only = scattering_part(both, true);
+  fs::create_directories(path("rayleigh_only"));
+  fs::create_directories(path("transmittance_only"));
+  EXPECT_EQ(write_table_files(path("rayleigh_only"), nullptr, &rayleigh_only).size(), 1u);
+  EXPECT_EQ(write_table_files(path("transmittance_only"), &transmittance, nullptr).size(), 1u);
+  expect_lut_error([&] { (void)scattering_part(rayleigh_only, false); }, {"no Mie component"});
+  // A NaN in the Mie values: the Mie file fails, the error names it and no Mie file is left.
+  Table bad = both;
+  bad.pixels[4] = std::numeric_limits<float>::quiet_NaN();
+  const fs::path failed = path("failed");
+  fs::create_directories(failed);
+  expect_lut_error([&] { (void)write_table_files(failed, &transmittance, &bad); }, {kScatteringMieFile});
+  EXPECT_FALSE(fs::exists(failed / kScatteringMieFile));
 }
 
 TEST_F(LutFile, SchemaOneFilesAndDirectoriesAreRefusedWithHowToRebake) {

@@ -5,9 +5,13 @@
 #include <optional>
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <future>
 #include <map>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -206,21 +210,13 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     lut_formats::WriteOptions write{options.compression};
     // The fresh directory is fsynced once before the commit, which covers every rename in it.
     write.directory_sync = lut_formats::DirectorySync::by_caller;
-    std::map<std::string, lut_formats::WrittenFile> written;  // so the manifest need not re-hash
-    if (baked.transmittance) {
-      lut_formats::write_table(fresh / lut_formats::kTransmittanceFile, *baked.transmittance, write,
-                               &written[lut_formats::kTransmittanceFile]);
-      detail::fault_point("transmittance.exr written");
-    }
-    if (baked.scattering) {
-      // One file per component, plain R, G, B (docs/lut_format.md "Files of a baked directory").
-      detail::fault_point("writing the scattering files");
-      for (const lut_formats::Table& part : lut_formats::scattering_parts(*baked.scattering)) {
-        const char* file = lut_formats::scattering_part_file(part.meta);
-        lut_formats::write_table(fresh / file, part, write, &written[file]);
-      }
-      detail::fault_point("scattering files written");
-    }
+    // One file per table and scattering component, written side by side; the manifest takes
+    // their sizes, hashes and metadata from `written` instead of reading them back.
+    detail::fault_point("writing the table files");
+    const std::map<std::string, lut_formats::WrittenFile> written = lut_formats::write_table_files(
+        fresh, baked.transmittance ? &*baked.transmittance : nullptr, baked.scattering ? &*baked.scattering : nullptr,
+        write, [](const std::string& file) { detail::fault_point((file + " written").c_str()); });
+    detail::fault_point("table files written");
 
     // The verification, before the manifest: a bake refused by --max-error writes nothing.
     if (directory.verify_samples > 0)
@@ -248,13 +244,18 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
     // engine-table loader computes it, for engines without C++.
     {
       std::optional<lut_formats::TableMetadata> t, s;
-      if (fs::exists(fresh / lut_formats::kTransmittanceFile))
-        t = lut_formats::read_table_metadata(fresh / lut_formats::kTransmittanceFile);
+      // A table written now is described from memory; one kept from DIR from its header.
+      auto metadata_of = [&](const char* file) -> std::optional<lut_formats::TableMetadata> {
+        if (const auto it = written.find(file); it != written.end() && it->second.meta) return it->second.meta;
+        if (fs::exists(fresh / file)) return lut_formats::read_table_metadata(fresh / file);
+        return std::nullopt;
+      };
+      t = metadata_of(lut_formats::kTransmittanceFile);
       for (const char* file : {lut_formats::kScatteringRayleighFile, lut_formats::kScatteringMieFile}) {
-        if (!fs::exists(fresh / file)) continue;
-        const lut_formats::TableMetadata part = lut_formats::read_table_metadata(fresh / file);
-        const bool rayleigh = (s && s->rayleigh) || part.rayleigh, mie = (s && s->mie) || part.mie;
-        s = part;
+        const std::optional<lut_formats::TableMetadata> part = metadata_of(file);
+        if (!part) continue;
+        const bool rayleigh = (s && s->rayleigh) || part->rayleigh, mie = (s && s->mie) || part->mie;
+        s = *part;
         s->rayleigh = rayleigh;
         s->mie = mie;
       }

@@ -143,19 +143,11 @@ std::vector<ExportedFile> write_exr_rgb(const fs::path& dir, const fs::path& fre
                                         const std::function<void(const std::string&)>& progress) {
   const lut_formats::BakedDirectory baked = lut_formats::load_directory(dir);  // validated like check
   std::vector<ExportedFile> files;
-  if (baked.transmittance) {
-    if (progress) progress(std::string("writing ") + lut_formats::kTransmittanceFile);
-    lut_formats::write_table(fresh / lut_formats::kTransmittanceFile, *baked.transmittance);
-  }
-  if (baked.scattering) {
-    lut_formats::Table scattering = *baked.scattering;
-    if (options.half) scattering.meta.precision = lut_formats::Precision::float16;  // rounded when written
-    for (const lut_formats::Table& part : lut_formats::scattering_parts(scattering)) {
-      const char* file = lut_formats::scattering_part_file(part.meta);
-      if (progress) progress(std::string("writing ") + file);
-      lut_formats::write_table(fresh / file, part);
-    }
-  }
+  std::optional<lut_formats::Table> scattering = baked.scattering;
+  if (scattering && options.half) scattering->meta.precision = lut_formats::Precision::float16;  // rounded when written
+  if (progress) progress("writing the table files");
+  const std::map<std::string, lut_formats::WrittenFile> written = lut_formats::write_table_files(
+      fresh, baked.transmittance ? &*baked.transmittance : nullptr, scattering ? &*scattering : nullptr);
   lut_formats::Manifest base = baked.manifest;
   // The block as the loader computes it now (a source manifest may predate the params fields).
   const atmosphere::Atmosphere atmosphere = atmosphere::parse_atmosphere_json(base.atmosphere_json, "skylut.json");
@@ -163,8 +155,8 @@ std::vector<ExportedFile> write_exr_rgb(const fs::path& dir, const fs::path& fre
       base, runtime_cpp::make_params_block(atmosphere, baked.transmittance ? &baked.transmittance->meta : nullptr,
                                            baked.scattering ? &baked.scattering->meta : nullptr));
   if (progress) progress("writing skylut.json");
-  const lut_formats::Manifest written = lut_formats::write_manifest(fresh, base);
-  for (const lut_formats::ManifestEntry& e : written.tables)
+  const lut_formats::Manifest manifest = lut_formats::write_manifest(fresh, base, written);
+  for (const lut_formats::ManifestEntry& e : manifest.tables)
     files.push_back(listed(fresh, fs::path(e.file).stem().string(), e.file));
   files.push_back(listed(fresh, "manifest", lut_formats::kManifestFile));
   return files;

@@ -279,6 +279,25 @@ class MemoryOStream final : public Imf::OStream {
   std::size_t position_ = 0;
 };
 
+// The same bytes read back, for the header just encoded (WrittenFile::meta).
+class MemoryIStream final : public Imf::IStream {
+ public:
+  MemoryIStream(const std::string& name, const std::vector<char>& bytes) : Imf::IStream(name.c_str()), bytes_(bytes) {}
+  bool read(char c[], int n) override {
+    if (n < 0 || position_ + static_cast<std::size_t>(n) > bytes_.size())
+      throw std::runtime_error("read past the end of the encoded file");
+    std::memcpy(c, bytes_.data() + position_, static_cast<std::size_t>(n));
+    position_ += static_cast<std::size_t>(n);
+    return position_ < bytes_.size();
+  }
+  std::uint64_t tellg() override { return position_; }
+  void seekg(std::uint64_t pos) override { position_ = static_cast<std::size_t>(pos); }
+
+ private:
+  const std::vector<char>& bytes_;
+  std::size_t position_ = 0;
+};
+
 // A content hash's length: "sha256:" and 64 hex digits.
 const std::string kContentHashPlaceholder = "sha256:" + std::string(64, '0');
 
@@ -452,6 +471,15 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   if (written) {
     written->bytes = bytes.size();
     written->sha256 = file_hash_job.get();
+    // As a reader of the file sees it (an altitude axis's top resolved, defaults of absent
+    // attributes), from the header parsed back out of the bytes just written.
+    try {
+      MemoryIStream in(where, bytes);
+      Imf::InputFile file(in);
+      written->meta = metadata_from_header(file.header(), where);
+    } catch (const std::exception& e) {
+      fail(where, std::string("cannot read back the encoded header: ") + e.what());
+    }
   }
   return hash;
 }

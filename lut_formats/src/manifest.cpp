@@ -436,18 +436,18 @@ Manifest write_manifest(const fs::path& dir, const Manifest& base,
     ManifestEntry e;
     e.kind = kind;
     e.file = name.file;
-    e.meta = read_table_metadata(file);
+    e.bytes = fs::file_size(file, ec);
+    if (ec) fail(file, "cannot read the file size: " + ec.message());
+    // A size that disagrees means the file is not the one written: read and hash what is there.
+    const auto known = written.find(e.file);
+    const bool as_written = known != written.end() && known->second.bytes == e.bytes;
+    e.meta = as_written && known->second.meta ? *known->second.meta : read_table_metadata(file);
     if (e.meta.kind != kind || (kind == TableKind::scattering && e.meta.components() != name.component))
       fail(file, std::string("skylut:table: ") + to_string(e.meta.kind) + ", skylut:components: " +
                      quote(e.meta.kind == TableKind::scattering ? e.meta.components() : "") + "; expected " +
                      to_string(kind) + (*name.component ? std::string(", ") + quote(name.component) : "") +
                      " (from the file name)");
-    e.bytes = fs::file_size(file, ec);
-    if (ec) fail(file, "cannot read the file size: " + ec.message());
-    const auto known = written.find(e.file);
-    // A size that disagrees means the file is not the one written: hash what is there.
-    e.sha256 = known != written.end() && known->second.bytes == e.bytes ? known->second.sha256
-                                                                       : file_sha256(file);
+    e.sha256 = as_written ? known->second.sha256 : file_sha256(file);
     m.tables.push_back(std::move(e));
   }
   if (m.tables.empty())

@@ -7,26 +7,30 @@
 
 namespace skylut::lut_formats {
 
-std::vector<Table> scattering_parts(const Table& s) {
-  std::vector<Table> parts;
+Table scattering_part(const Table& s, bool rayleigh) {
+  if (s.meta.kind != TableKind::scattering || !(rayleigh ? s.meta.rayleigh : s.meta.mie))
+    detail::fail(std::string("scattering_part"), std::string("the table has no ") + (rayleigh ? "Rayleigh" : "Mie") +
+                                        " component; expected a scattering table holding it");
   const std::size_t texels = static_cast<std::size_t>(s.meta.width()) * s.meta.height();
   const int channels = s.channels();
-  int first = 0;
-  for (const bool rayleigh : {true, false}) {
-    if (!(rayleigh ? s.meta.rayleigh : s.meta.mie)) continue;
-    Table part;
-    part.meta = s.meta;
-    part.meta.rayleigh = rayleigh;
-    part.meta.mie = !rayleigh;
-    // The folded multiple scattering lives in the Rayleigh values (docs/lut_format.md).
-    if (!rayleigh) part.meta.multiple_scattering = "none";
-    part.meta.content_hash.clear();
-    part.pixels.resize(texels * 3);
-    for (std::size_t i = 0; i < texels; ++i)
-      for (int c = 0; c < 3; ++c) part.pixels[i * 3 + c] = s.pixels[i * channels + first + c];
-    first += 3;
-    parts.push_back(std::move(part));
-  }
+  const int first = rayleigh ? 0 : (s.meta.rayleigh ? 3 : 0);  // Rayleigh channels come first
+  Table part;
+  part.meta = s.meta;
+  part.meta.rayleigh = rayleigh;
+  part.meta.mie = !rayleigh;
+  // The folded multiple scattering lives in the Rayleigh values (docs/lut_format.md).
+  if (!rayleigh) part.meta.multiple_scattering = "none";
+  part.meta.content_hash.clear();
+  part.pixels.resize(texels * 3);
+  for (std::size_t i = 0; i < texels; ++i)
+    for (int c = 0; c < 3; ++c) part.pixels[i * 3 + c] = s.pixels[i * channels + first + c];
+  return part;
+}
+
+std::vector<Table> scattering_parts(const Table& s) {
+  std::vector<Table> parts;
+  for (const bool rayleigh : {true, false})
+    if (rayleigh ? s.meta.rayleigh : s.meta.mie) parts.push_back(scattering_part(s, rayleigh));
   return parts;
 }
 

@@ -4,6 +4,7 @@
 // kernels cached), texels; the reference benchmark extrapolates from a sample of texels.
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <string>
 #include <unistd.h>
@@ -78,9 +79,10 @@ void BM_ReferenceSameTexels(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceSameTexels)->Unit(benchmark::kSecond)->Iterations(1);
 
-// The write phase of a default bake, per compression: both default earth tables (baked once)
-// written with lut_formats::write_table (content hash, compression, fsync, rename), then the
-// whole-file SHA-256 the manifest records. Arguments: compression (0 zip, 1 zips, 2 none), zlib
+// The write phase of a default bake, per compression: the default earth tables (baked once)
+// written as a bake writes them, with lut_formats::write_table_files (the scattering parts split
+// out, content hash, compression, fsync, rename and the whole-file SHA-256 the manifest records,
+// the files side by side). Arguments: compression (0 zip, 1 zips, 2 none), zlib
 // level, writer threads (0: one per hardware thread). Counters: MiB written, and the ratio of
 // the files to the float texels (1.0 = no gain).
 const generator::BakedTables& earth_tables() {
@@ -109,17 +111,10 @@ void BM_WriteEarthTables(benchmark::State& state) {
   double bytes = 0.0, texel_bytes = 0.0;
   for (auto _ : state) {
     bytes = texel_bytes = 0.0;
-    std::vector<lut_formats::Table> files = lut_formats::scattering_parts(*baked.scattering);
-    files.push_back(*baked.transmittance);
-    for (const auto* table = files.data(); table != files.data() + files.size(); ++table) {
-      const auto path = dir / (table->meta.kind == lut_formats::TableKind::scattering
-                                   ? lut_formats::scattering_part_file(table->meta)
-                                   : lut_formats::kTransmittanceFile);
-      lut_formats::write_table(path, *table, w);
-      benchmark::DoNotOptimize(lut_formats::file_sha256(path));
-      bytes += double(std::filesystem::file_size(path));
-      texel_bytes += double(table->pixels.size()) * sizeof(float);
-    }
+    const std::map<std::string, lut_formats::WrittenFile> written =
+        lut_formats::write_table_files(dir, &*baked.transmittance, &*baked.scattering, w);
+    for (const auto& [file, info] : written) bytes += double(info.bytes);
+    texel_bytes = double(baked.transmittance->pixels.size() + baked.scattering->pixels.size()) * sizeof(float);
   }
   std::filesystem::remove_all(dir);
   state.counters["MiB"] = bytes / (1024.0 * 1024.0);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -99,6 +100,7 @@ struct TableMetadata {
   std::string components() const;  // "rayleigh,mie", "rayleigh" or "mie" (skylut:components)
   double mu_s_lo() const { return sun_cosine(sun_zenith_max_deg); }  // sun cosines of the domain
   double mu_s_hi() const { return sun_cosine(sun_zenith_min_deg); }
+  bool operator==(const TableMetadata&) const = default;
 };
 
 // A table in memory: `pixels` holds width * height * channels floats, row-major, row 0 first
@@ -142,11 +144,16 @@ struct WriteOptions {
 struct WrittenFile {
   std::uintmax_t bytes = 0;
   std::string sha256;
+  // The table's metadata as its header now holds it (content hash included), so that a
+  // manifest need not read the header back either.
+  std::optional<TableMetadata> meta;
 };
 
 // The files of a scattering table (docs/lut_format.md "Files of a baked directory"): one table
 // per component, each with channels R, G, B and skylut:components naming its component.
 std::vector<Table> scattering_parts(const Table& scattering);
+// One of them: the Rayleigh (`rayleigh`) or the Mie part; the table must hold that component.
+Table scattering_part(const Table& scattering, bool rayleigh);
 // The file name of a scattering part (scattering_rayleigh.exr / scattering_mie.exr).
 const char* scattering_part_file(const TableMetadata& part);
 // The inverse: the parts of one bake (either may be absent, not both) as one table in memory,
@@ -163,6 +170,16 @@ Table merge_scattering_parts(const Table* rayleigh, const Table* mie, const std:
 // table with both components) is refused: write its scattering_parts.
 std::string write_table(const std::filesystem::path& path, const Table& table,
                         const WriteOptions& options = {}, WrittenFile* written = nullptr);
+
+// The table files of a baked directory (docs/lut_format.md "Files of a baked directory"):
+// transmittance.exr for `transmittance`, scattering_rayleigh.exr / scattering_mie.exr for the
+// components `scattering` holds (either may be null), each written with write_table on its own
+// thread. `written_one`, when given, is called on the writing thread after each file (it must be
+// thread-safe). Returns what was written, by file name; on any error every write has ended,
+// the files not written are absent and the first error is thrown.
+std::map<std::string, WrittenFile> write_table_files(const std::filesystem::path& dir, const Table* transmittance,
+                                                     const Table* scattering, const WriteOptions& options = {},
+                                                     const std::function<void(const std::string&)>& written_one = {});
 
 // Rounds a float16 table's values to half as write_table stores them (Imath::half), so that
 // the table in memory holds what read_table of its file returns; float32 tables are unchanged.
