@@ -87,9 +87,9 @@ vec3 skylut_segment_transmittance(SkylutParams p, sampler2D transmittance_textur
 // for the components the scattering table holds: where the tables cannot resolve the planet's
 // shadow (skylut_lit_march_weight > 0). S = integral of beta_s rho(h_t) T(camera, t) T_sun(t) dt
 // (Nishita et al. 1993).
-void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu,
-                                 float mu_s, float nu, float length_m, bool hits_ground,
-                                 out vec3 rayleigh, out vec3 mie)
+void skylut_lit_march_parts(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu,
+                            float mu_s, float nu, float length_m, bool hits_ground, int parts,
+                            out vec3 rayleigh, out vec3 mie)
 {
     float R = p.bottom_radius_m;
     float with_rayleigh = p.has_rayleigh * p.scattering_has_rayleigh;
@@ -101,7 +101,7 @@ void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture
     vec3 sum_m = vec3(0.0);
     float lo = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, false);
     float hi = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, true);
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < parts; ++k) {
         float a = skylut_lit_start(lo, hi, length_m, k);
         float b = skylut_lit_end(lo, hi, length_m, k);
         if (!(b > a)) continue;
@@ -125,6 +125,13 @@ void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture
     }
     rayleigh = p.rayleigh_scattering_per_m * sum_r;
     mie = p.mie_scattering_per_m * sum_m;
+}
+
+void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu,
+                                 float mu_s, float nu, float length_m, bool hits_ground,
+                                 out vec3 rayleigh, out vec3 mie)
+{
+    skylut_lit_march_parts(p, transmittance_texture, altitude_m, mu, mu_s, nu, length_m, hits_ground, 2, rayleigh, mie);
 }
 
 // Single scattering along the whole view ray from the tables alone (no phase):
@@ -170,20 +177,23 @@ void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture,
     float w = skylut_lit_march_needless(p.bottom_radius_m, p.thickness_m, mu_s)
                   ? 0.0
                   : skylut_lit_march_weight(p.bottom_radius_m, altitude_m, mu, mu_s, nu, d, hits_ground);
-    if (w > 0.0) {
-        vec3 march_rayleigh;
-        vec3 march_mie;
-        skylut_lit_march_scattering(p, transmittance_texture, altitude_m, mu, mu_s, nu, d, hits_ground,
-                                    march_rayleigh, march_mie);
+    // The march's loop runs zero times where it is not needed (w == 0), rather than sitting in a
+    // branch: a SIMD rasteriser (llvmpipe, SwiftShader) runs both sides of a divergent branch
+    // under a mask, but leaves a loop as soon as no lane is in it.
+    vec3 march_rayleigh;
+    vec3 march_mie;
+    skylut_lit_march_parts(p, transmittance_texture, altitude_m, mu, mu_s, nu, d, hits_ground, w > 0.0 ? 2 : 0,
+                           march_rayleigh, march_mie);
+    if (w >= 1.0) {
         rayleigh = march_rayleigh;
         mie = march_mie;
-        if (w >= 1.0) return;
-        skylut_table_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu,
-                                         mu_s, nu, hits_ground, rayleigh, mie);
-        rayleigh = mix(rayleigh, march_rayleigh, w);
-        mie = mix(mie, march_mie, w);
         return;
     }
+    skylut_table_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu, mu_s,
+                                     nu, hits_ground, rayleigh, mie);
+    rayleigh = mix(rayleigh, march_rayleigh, w);
+    mie = mix(mie, march_mie, w);
+    return;
 #endif
     skylut_table_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu, mu_s,
                                      nu, hits_ground, rayleigh, mie);

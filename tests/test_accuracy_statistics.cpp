@@ -431,12 +431,21 @@ TEST(AccuracyInBench, ARowWithANaNIsMarkedInEveryReport) {
   EXPECT_TRUE(rows[0]["all_suns_max"].is_null());
   EXPECT_EQ(rows[0]["rel_err_max"], 0.5);
 
-  // CSV: the counts are the last three columns; an infinite error is an empty cell.
+  // CSV: the counts come after the columns of earlier versions (which keep their places), then
+  // the twilight set's columns; an infinite error is an empty cell.
   const std::string csv = results_csv({r}, a);
   const std::string header = csv.substr(0, csv.find('\n'));
   const std::string line = csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
-  EXPECT_TRUE(header.ends_with(",rel_err_non_finite,all_suns_non_finite,transmittance_non_finite")) << header;
-  EXPECT_TRUE(line.ends_with(",0,1,0")) << line;
+  const std::string counts = ",rel_err_non_finite,all_suns_non_finite,transmittance_non_finite,";
+  ASSERT_NE(header.find(counts), std::string::npos) << header;
+  EXPECT_TRUE(header.ends_with(",twilight_non_finite")) << header;
+  // The cells in the counts' places: as many commas before them in the row as in the header.
+  const auto commas_before = [](const std::string& text, std::size_t end) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), ','));
+  };
+  std::size_t at = 0;
+  for (std::size_t k = 0, n = commas_before(header, header.find(counts)) + 1; k < n; ++k) at = line.find(',', at) + 1;
+  EXPECT_EQ(line.substr(at - 1, 7), ",0,1,0,") << line;
   EXPECT_EQ(line.find("null"), std::string::npos) << line;
 
   const std::string note = non_finite_note(r.errors);

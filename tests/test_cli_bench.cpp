@@ -174,13 +174,24 @@ TEST_F(CliBench, SmallRunWritesEveryFileWithFiniteFields) {
       EXPECT_GT(row["bake_kernel_s"].get<double>(), 0.0);
       EXPECT_LT(row["rel_err_p99"].get<double>(), 0.05);  // docs/accuracy.md: 0.85 %
     }
+    // Every row is measured on the twilight set too, with finite errors. The tables with the
+    // twilight march meet the 2 % p99 of docs/accuracy.md "Twilight" (0.50 % measured at the
+    // reference tolerance 1e-8; this run's 1e-4 adds at most 1e-4 relative); 10 % for max.
+    EXPECT_EQ(row["twilight_count"], 10000) << row.dump();
+    EXPECT_EQ(row["twilight_non_finite"], 0) << row.dump();
+    ASSERT_TRUE(row["twilight_p99"].is_number()) << row.dump();
+    if (row["method"] != "raymarch") {
+      EXPECT_LT(row["twilight_p99"].get<double>(), 0.02) << row.dump();
+      EXPECT_LT(row["twilight_max"].get<double>(), 0.10) << row.dump();
+    }
   }
   EXPECT_EQ(methods, (std::set<std::string>{"lut", "lut-manual", "raymarch"}));
 
   const std::string csv = slurp(out / "results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   EXPECT_EQ(csv.rfind("method,config,", 0), 0u);
-  for (const char* col : {"bake_kernel_s", "table_bytes", "ns_per_pixel", "rel_err_median", "rel_err_p99", "rel_err_max"})
+  for (const char* col : {"bake_kernel_s", "table_bytes", "ns_per_pixel", "rel_err_median", "rel_err_p99", "rel_err_max",
+                          "twilight_p99", "twilight_max"})
     EXPECT_TRUE(contains(csv.substr(0, csv.find('\n')), col)) << col;
   for (const char* svg : {"bench_pareto.svg", "bench_table_sizes.svg"}) {
     const std::string text = slurp(plots / svg);
@@ -192,6 +203,8 @@ TEST_F(CliBench, SmallRunWritesEveryFileWithFiniteFields) {
   const auto summary = nlohmann::json::parse(r.out);  // --json: the summary on stdout
   EXPECT_EQ(summary, nlohmann::json::parse(slurp(out / "summary.json")));
   EXPECT_EQ(summary["geometries"], 10000);
+  EXPECT_EQ(summary["twilight_geometries"], 10000);
+  EXPECT_TRUE(summary["default"]["twilight_p99"].is_number());
   EXPECT_EQ(summary["dominance"].size(), 1u);
   EXPECT_TRUE(summary["all_raymarch_dominated"].is_boolean());
   EXPECT_FALSE(summary["reference_from_cache"].get<bool>());
@@ -208,7 +221,7 @@ TEST_F(CliBench, SmallRunWritesEveryFileWithFiniteFields) {
     caches += n.rfind("reference-", 0) == 0 ? 1 : 0;
     temporaries += n.find(".tmp-") != std::string::npos ? 1 : 0;
   }
-  EXPECT_EQ(caches, 1u);
+  EXPECT_EQ(caches, 2u);  // one reference per geometry set: the fixed set and the twilight set
   EXPECT_EQ(temporaries, 0u);
 
   // Again (the ray-march alone: no bake): the reference comes from the cache.

@@ -138,6 +138,17 @@ Json row_json(const Result& r, const Analysis& a) {
   j["rel_err_non_finite"] = d.non_finite;
   j["all_suns_non_finite"] = r.errors.all_suns.non_finite;
   j["transmittance_non_finite"] = r.errors.transmittance.non_finite;
+  // The twilight set (geometry-set --focus twilight): radiance over all its suns (floored like
+  // all_suns), and transmittance.
+  const SkyErrors& t = r.twilight_errors;
+  j["twilight_count"] = t.all_suns.count;
+  j["twilight_median"] = accuracy::number_or_null(t.all_suns.median);
+  j["twilight_p99"] = accuracy::number_or_null(t.all_suns.p99);
+  j["twilight_max"] = accuracy::number_or_null(t.all_suns.max);
+  j["twilight_max_at"] = geometry_json(t.all_suns.max_at);
+  j["twilight_transmittance_p99"] = accuracy::number_or_null(t.transmittance.p99);
+  j["twilight_transmittance_max"] = accuracy::number_or_null(t.transmittance.max);
+  j["twilight_non_finite"] = t.all_suns.non_finite;
   j["pareto"] = std::find(a.pareto.begin(), a.pareto.end(), r.key()) != a.pareto.end();
   if (!c.tables) {
     Json dom = nullptr;
@@ -447,7 +458,10 @@ std::string results_csv(const std::vector<Result>& results, const Analysis& anal
                         "rel_err_max_azimuth_deg"})
     out += std::string(",") + c;
   // Last, so that the columns before keep their places.
-  const char* non_finite_columns[] = {"rel_err_non_finite", "all_suns_non_finite", "transmittance_non_finite"};
+  const char* non_finite_columns[] = {"rel_err_non_finite", "all_suns_non_finite", "transmittance_non_finite",
+                                      "twilight_count", "twilight_median", "twilight_p99", "twilight_max",
+                                      "twilight_transmittance_p99", "twilight_transmittance_max",
+                                      "twilight_non_finite"};
   for (const char* c : non_finite_columns) out += std::string(",") + c;
   out += "\n";
   for (const Result& r : results) {
@@ -469,7 +483,7 @@ std::string results_csv(const std::vector<Result>& results, const Analysis& anal
     }
     const reference::Geometry& g = r.errors.sun_up.max_at;
     for (double v : {g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg}) line += "," + Json(v).dump();
-    for (const char* c : non_finite_columns) line += "," + j[c].dump();
+    for (const char* c : non_finite_columns) line += "," + (j[c].is_null() ? std::string() : j[c].dump());
     out += line + "\n";
   }
   return out;
@@ -489,6 +503,7 @@ std::string summary_json(const RunInfo& info, const std::vector<Result>& results
   j["vulkan_driver"] = info.vulkan_driver;
   j["geometries"] = info.geometries;
   j["sun_up_geometries"] = info.sun_up_geometries;
+  j["twilight_geometries"] = info.twilight_geometries;
   j["reference_tolerance"] = info.reference_tolerance;
   j["reference_max_error_estimate"] = info.reference_max_error_estimate;
   j["reference_s"] = info.reference_s;
@@ -504,6 +519,8 @@ std::string summary_json(const RunInfo& info, const std::vector<Result>& results
     const Result& d = results[*a.default_row];
     j["default"] = {{"ns_per_pixel", d.ns_per_pixel}, {"rel_err_median", d.errors.sun_up.median},
                     {"rel_err_p99", d.errors.sun_up.p99}, {"rel_err_max", d.errors.sun_up.max},
+                    {"all_suns_p99", d.errors.all_suns.p99}, {"twilight_median", d.twilight_errors.all_suns.median},
+                    {"twilight_p99", d.twilight_errors.all_suns.p99}, {"twilight_max", d.twilight_errors.all_suns.max},
                     {"bake_kernel_s", d.bake_kernel_s}, {"table_bytes", d.table_bytes}};
   } else {
     j["default"] = nullptr;
@@ -597,7 +614,11 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
     << " geometries of `skylut geometry-set --preset " << info.atmosphere
     << "`) of the GLSL runtime's output on Vulkan against the double reference (tolerance "
     << fmt("%.0e", info.reference_tolerance) << ", largest error estimate " << fmt("%.1e", info.reference_max_error_estimate)
-    << "). `all suns p99`: every geometry, floor 1e-4 × noon; `T p99`: the transmittance.\n";
+    << "). `all suns p99`: every geometry, floor 1e-4 × noon; `T p99`: the transmittance. `twilight p99` / `twilight max`: "
+       "all suns on the "
+    << thousands(static_cast<double>(info.twilight_geometries))
+    << " geometries of `skylut geometry-set --focus twilight` (the golden and the blue hour: suns at zenith 85–100°, "
+       "views near the horizon, cameras near the ground; same floor), against their own reference.\n";
   m << "- **Cost**: GPU time (timestamps) of a dispatch of the set repeated to at least 250 ms (at most 200,000 "
        "rays), radiance only, divided by the rays: the median of "
     << info.repetitions
@@ -737,7 +758,8 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
       m << "The default tables (" << def->config.label << "): " << thousands(def->ns_per_pixel) << " ns per pixel, "
         << mib(def->table_bytes) << " MiB, bake kernels " << fmt("%.3f", def->bake_kernel_s) << " s, sun-up median "
         << pct(def->errors.sun_up.median) << ", p99 " << pct(def->errors.sun_up.p99) << ", max "
-        << pct(def->errors.sun_up.max) << ".\n\n";
+        << pct(def->errors.sun_up.max) << "; twilight set p99 " << pct(def->twilight_errors.all_suns.p99) << ", max "
+        << pct(def->twilight_errors.all_suns.max) << ".\n\n";
   }
 
   m << "![sky error against GPU cost, with the Pareto front](" << links.pareto_svg << ")\n\n";
@@ -747,13 +769,15 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
   m << "Cost relative to the default tables with hardware filtering; `front`: on the Pareto front of p99 against "
        "cost. Max at: altitude, view zenith, sun zenith, azimuth from the sun.\n\n";
   m << "| method | configuration | MiB | bake kernels s | bake wall s | ns/pixel | cost | median | p99 | max | max at | "
-       "all suns p99 | T p99 | front |\n";
-  m << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "all suns p99 | T p99 | twilight p99 | twilight max | front |\n";
+  m << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Result& r : results) {
     const bool on_front = std::find(a.pareto.begin(), a.pareto.end(), r.key()) != a.pareto.end();
     const bool is_def = r.config.id == "default";
     const std::string b = is_def ? "**" : "";
-    const std::string note = non_finite_note(r.errors);
+    std::string note = non_finite_note(r.errors);
+    if (const std::string t = non_finite_note(r.twilight_errors); !t.empty())
+      note += (note.empty() ? "" : "; ") + ("twilight set: " + t);
     m << "| " << r.method << " | " << b << "`" << r.config.id << "`" << b << " " << r.config.label
       << (note.empty() ? "" : " **" + note + "**") << " | "
       << (r.config.tables ? mib(r.table_bytes) : "—") << " | "
@@ -762,7 +786,8 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
       << (def && def->ns_per_pixel > 0 ? fmt("%.2f", r.ns_per_pixel / def->ns_per_pixel) : "—") << " | "
       << pct(r.errors.sun_up.median) << " | " << pct(r.errors.sun_up.p99) << " | " << pct(r.errors.sun_up.max) << " | "
       << geometry_words(r.errors.sun_up.max_at) << " | " << pct(r.errors.all_suns.p99) << " | "
-      << fmt("%.1e", r.errors.transmittance.p99) << " | " << (on_front ? "yes" : "") << " |\n";
+      << fmt("%.1e", r.errors.transmittance.p99) << " | " << pct(r.twilight_errors.all_suns.p99) << " | "
+      << pct(r.twilight_errors.all_suns.max) << " | " << (on_front ? "yes" : "") << " |\n";
   }
   m << "\n";
   return m.str();

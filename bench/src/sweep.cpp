@@ -1,6 +1,7 @@
-// run_sweep: the reference once (or from its cache), then per configuration the bake
-// (OpenCL), the runtime's values on the fixed set (one dispatch, full output) for the errors,
-// and the timed dispatches (radiance only, as a renderer asks) for the cost.
+// run_sweep: the reference once per geometry set (or from its cache), then per configuration
+// the bake (OpenCL), the runtime's values on the fixed set and on the twilight set (one dispatch
+// each, full output) for the errors, and the timed dispatches on the fixed set (radiance only, as
+// a renderer asks) for the cost.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -139,34 +140,37 @@ void write_cache(const fs::path& file, const std::string& key, const ReferenceDa
   files.commit();
 }
 
-ReferenceData reference(const atmosphere::Atmosphere& atmosphere, const SweepOptions& o) {
+// `name` ("fixed set", "twilight set") labels the progress lines.
+ReferenceData reference(const atmosphere::Atmosphere& atmosphere, const SweepOptions& o,
+                        std::vector<reference::Geometry> set, const std::string& name) {
   const auto say = [&](const std::string& line) {
     if (o.progress) o.progress(line);
   };
   const auto t0 = Clock::now();
   ReferenceData ref;
-  ref.set = reference::accuracy_geometry_set(atmosphere.bottom_radius_m, atmosphere.thickness_m(), kGeometries);
+  ref.set = std::move(set);
   const std::string key = cache_key(atmosphere, ref.set, o.tolerance);
   const fs::path file = o.cache_dir.empty() ? fs::path() : o.cache_dir / ("reference-" + key.substr(0, 16) + ".cache");
   if (!file.empty() && read_cache(file, key, ref.set.size(), ref)) {
     ref.from_cache = true;
-    say("reference: " + std::to_string(ref.set.size()) + " geometries from the cache " + file.string());
+    say("reference, " + name + ": " + std::to_string(ref.set.size()) + " geometries from the cache " + file.string());
   } else {
     const reference::ReferenceIntegrator integrator(atmosphere, reference::ReferenceOptions{o.tolerance});
     std::size_t last = 0;
     ref.values = reference::evaluate_batch(integrator, ref.set, o.threads, [&](std::size_t done, std::size_t total) {
       if (done >= last + total / 10) {  // reported every 0.5 s; printed every tenth
         last = done;
-        say("reference " + std::to_string(done) + "/" + std::to_string(total));
+        say("reference, " + name + ": " + std::to_string(done) + "/" + std::to_string(total));
       }
     });
     ref.noon = integrator.evaluate(reference::Geometry{0.0, 0.0, 0.0, 0.0});
     char line[128];
-    std::snprintf(line, sizeof line, "reference: %zu geometries in %.1f s", ref.set.size(), seconds_since(t0));
+    std::snprintf(line, sizeof line, "reference, %s: %zu geometries in %.1f s", name.c_str(), ref.set.size(),
+                  seconds_since(t0));
     say(line);
     if (!file.empty()) {
       write_cache(file, key, ref);
-      say("reference: cached in " + file.string());
+      say("reference, " + name + ": cached in " + file.string());
     }
   }
   for (const reference::SkySample& s : ref.values) ref.max_error_estimate = std::max(ref.max_error_estimate, s.error_estimate);
@@ -222,6 +226,19 @@ Values evaluate_values(render::GpuSky& sky, render::Method method, int view_step
   return v;
 }
 
+// The runtime's queries for a geometry set, in its order.
+std::vector<render::SkyQuery> queries_of(const std::vector<reference::Geometry>& set) {
+  std::vector<render::SkyQuery> queries;
+  queries.reserve(set.size());
+  for (const reference::Geometry& g : set) {
+    const double d = std::numbers::pi / 180.0;
+    queries.push_back({static_cast<float>(g.altitude_m), static_cast<float>(std::cos(g.view_zenith_deg * d)),
+                       static_cast<float>(std::cos(g.sun_zenith_deg * d)),
+                       static_cast<float>(std::clamp(reference::view_sun_cosine(g), -1.0, 1.0)), render::kWholeRay});
+  }
+  return queries;
+}
+
 // One table configuration's bakes: its first row, its options, the timings of its bakes.
 struct BakeJob {
   std::size_t row;
@@ -240,11 +257,14 @@ struct Job {
 
 std::string result_line(const std::string& where, const Result& r, bool with_cost) {
   char line[320];
-  std::snprintf(line, sizeof line, "%s %s: %s%ssun-up median %s p99 %s max %s", where.c_str(), r.method.c_str(),
+  std::snprintf(line, sizeof line, "%s %s: %s%ssun-up median %s p99 %s max %s; twilight p99 %s max %s", where.c_str(),
+                r.method.c_str(),
                 with_cost ? std::to_string(static_cast<long long>(std::llround(r.ns_per_pixel))).c_str() : "",
                 with_cost ? " ns/pixel, " : "", percent(r.errors.sun_up.median).c_str(),
-                percent(r.errors.sun_up.p99).c_str(), percent(r.errors.sun_up.max).c_str());
-  const std::string note = non_finite_note(r.errors);
+                percent(r.errors.sun_up.p99).c_str(), percent(r.errors.sun_up.max).c_str(),
+                percent(r.twilight_errors.all_suns.p99).c_str(), percent(r.twilight_errors.all_suns.max).c_str());
+  std::string note = non_finite_note(r.errors);
+  if (const std::string t = non_finite_note(r.twilight_errors); !t.empty()) note += (note.empty() ? "" : "; ") + ("twilight set: " + t);
   return note.empty() ? std::string(line) : std::string(line) + ", " + note;
 }
 
@@ -278,21 +298,25 @@ Sweep run_sweep(const atmosphere::Atmosphere& atmosphere, const SweepOptions& o)
     say("OpenCL device " + info.opencl_device);
   }
 
-  const ReferenceData ref = reference(atmosphere, o);
+  const ReferenceData ref = reference(
+      atmosphere, o, reference::accuracy_geometry_set(atmosphere.bottom_radius_m, atmosphere.thickness_m(), kGeometries),
+      "fixed set");
+  // The golden and the blue hour (docs/accuracy.md "Twilight"): suns at zenith 85-100 deg, views
+  // near the horizon, cameras near the ground, where tables are weakest.
+  const ReferenceData twilight = reference(
+      atmosphere, o,
+      reference::focus_geometry_set(reference::GeometryFocus::twilight, atmosphere.bottom_radius_m, 0.0,
+                                    atmosphere.thickness_m(), 0.0, 180.0, kGeometries),
+      "twilight set");
   info.geometries = ref.set.size();
+  info.twilight_geometries = twilight.set.size();
   info.reference_tolerance = o.tolerance;
-  info.reference_max_error_estimate = ref.max_error_estimate;
-  info.reference_s = ref.seconds;
-  info.reference_from_cache = ref.from_cache;
+  info.reference_max_error_estimate = std::max(ref.max_error_estimate, twilight.max_error_estimate);
+  info.reference_s = ref.seconds + twilight.seconds;
+  info.reference_from_cache = ref.from_cache && twilight.from_cache;
 
-  std::vector<render::SkyQuery> queries;
-  queries.reserve(ref.set.size());
-  for (const reference::Geometry& g : ref.set) {
-    const double d = std::numbers::pi / 180.0;
-    queries.push_back({static_cast<float>(g.altitude_m), static_cast<float>(std::cos(g.view_zenith_deg * d)),
-                       static_cast<float>(std::cos(g.sun_zenith_deg * d)),
-                       static_cast<float>(std::clamp(reference::view_sun_cosine(g), -1.0, 1.0)), render::kWholeRay});
-  }
+  const std::vector<render::SkyQuery> queries = queries_of(ref.set);
+  const std::vector<render::SkyQuery> twilight_queries = queries_of(twilight.set);
 
   // Phase 1, per configuration: bake, upload, the values and their errors. Every GpuSky is
   // kept for phase 2.
@@ -315,6 +339,8 @@ Sweep run_sweep(const atmosphere::Atmosphere& atmosphere, const SweepOptions& o)
       const Values v = evaluate_values(*raymarch_sky, render::Method::raymarch, c.view_steps, c.light_steps, queries, ref,
                                        timestamps);
       r.errors = v.errors;
+      r.twilight_errors = evaluate_values(*raymarch_sky, render::Method::raymarch, c.view_steps, c.light_steps,
+                                          twilight_queries, twilight, timestamps).errors;
       say(result_line(where, r, false));
       jobs.push_back({sweep.results.size(), raymarch_sky, render::Method::raymarch, c.view_steps, c.light_steps, v.copies, {}});
       sweep.results.push_back(std::move(r));
@@ -356,6 +382,7 @@ Sweep run_sweep(const atmosphere::Atmosphere& atmosphere, const SweepOptions& o)
       r.method = render::to_string(method);
       const Values v = evaluate_values(sky, method, 16, 8, queries, ref, timestamps);
       r.errors = v.errors;
+      r.twilight_errors = evaluate_values(sky, method, 16, 8, twilight_queries, twilight, timestamps).errors;
       say(result_line(where, r, false));
       jobs.push_back({sweep.results.size(), &sky, method, 16, 8, v.copies, {}});
       sweep.results.push_back(std::move(r));

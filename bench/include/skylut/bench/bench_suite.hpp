@@ -96,7 +96,8 @@ struct Result {
   std::size_t rays_per_dispatch = 0;
   int dispatches = 0;
   std::string cost_clock = "gpu-timestamps";  // or "host-wall" where the queue has none
-  SkyErrors errors;
+  SkyErrors errors;           // on the fixed set
+  SkyErrors twilight_errors;  // on the twilight set (geometry-set --focus twilight)
   std::string key() const { return method + " " + config.id; }
 };
 
@@ -111,6 +112,7 @@ struct RunInfo {
   int repetitions = 0;          // timing rounds (each times every row once)
   int bake_runs = 0;
   std::size_t geometries = 0;
+  std::size_t twilight_geometries = 0;  // the twilight set's
   double reference_tolerance = 0, reference_max_error_estimate = 0, reference_s = 0;
   bool reference_from_cache = false;
   std::size_t sun_up_geometries = 0;
@@ -136,12 +138,13 @@ struct Sweep {
   std::vector<Result> results;
 };
 
-// The fixed set of the sweep: accuracy_geometry_set(R, H, kGeometries) (default sun range
-// and seed).
+// The sets of the sweep: the fixed set accuracy_geometry_set(R, H, kGeometries) (default sun
+// range and seed), and the twilight set focus_geometry_set(twilight, R, 0, H, 0, 180,
+// kGeometries), on which every row's errors are measured too (its cost only on the fixed set).
 inline constexpr std::size_t kGeometries = 10000;
 
 // Runs every configuration (throws GeneratorError, vulkan::VulkanUnavailable, ...). The reference
-// is computed once (or read from cache_dir, keyed by a hash of the atmosphere, the geometries,
+// is computed once per set (or read from cache_dir, keyed by a hash of the atmosphere, the geometries,
 // the tolerance and the skylut version).
 Sweep run_sweep(const atmosphere::Atmosphere& atmosphere, const SweepOptions& options);
 
