@@ -3,6 +3,7 @@
 set(SKYLUT_PRESET_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/presets/earth.json
   ${CMAKE_CURRENT_SOURCE_DIR}/presets/earth-single.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/presets/mars.json
   ${CMAKE_CURRENT_SOURCE_DIR}/presets/seed.json)
 
 # Embed the preset files verbatim (one source of truth: the .json files in presets/).

@@ -76,7 +76,7 @@ bool contains(const std::string& text, std::string_view part) {
 
 TEST(AtmospherePresets, NamesAreSorted) {
   EXPECT_EQ(skylut::atmosphere::preset_names(),
-            (std::vector<std::string>{"earth", "earth-single", "seed"}));
+            (std::vector<std::string>{"earth", "earth-single", "mars", "seed"}));
 }
 
 TEST(AtmospherePresets, EarthHasTheDocumentedValues) {
@@ -144,6 +144,51 @@ TEST(AtmospherePresets, SeedHasTheDocumentedValues) {
   EXPECT_EQ(a.mie_phase.g, 0.888);
 }
 
+// mars: each coefficient is the derivation its description states (docs/atmosphere_format.md
+// "mars"), recomputed here from the cited inputs. The file writes 4 significant digits
+// (3 for the dust), so each value lies within half a unit of its last digit of the derivation:
+// relative 0.5e-3 / 1.019 (the smallest leading digits, Rayleigh red) < 5e-4, and 0.005 / 4.50 < 1.2e-3.
+TEST(AtmospherePresets, MarsIsItsDescribedDerivation) {
+  const Atmosphere a = skylut::atmosphere::preset_atmosphere("mars");
+  EXPECT_EQ(a.name, "mars");
+  for (const char* source : {"Mars Fact Sheet", "Sneep and Ubachs 2005", "Lemmon et al. 2015", "Wolff et al. 2009",
+                             "Bruneton 2017"}) {
+    EXPECT_TRUE(contains(a.description, source)) << source;
+  }
+  // NASA NSSDCA Mars Fact Sheet: volumetric mean radius 3389.5 km, 120 km of atmosphere.
+  EXPECT_EQ(a.bottom_radius_m, 3389500.0);
+  EXPECT_EQ(a.top_radius_m, 3389500.0 + 120000.0);
+  // 1.524 AU: irradiance 1 / 1.524^2 of the earth preset's 1, written to 3 digits.
+  for (double e : a.solar_irradiance) EXPECT_NEAR(e, 1.0 / (1.524 * 1.524), 0.0005);
+  EXPECT_EQ(a.ground_albedo, (skylut::atmosphere::Rgb{0.25, 0.25, 0.25}));  // Bond albedo
+  EXPECT_FALSE(a.absorption.present);
+  // CO2 Rayleigh: n = p / (k T) at 636 Pa and 210 K (k exact in SI 2019), sigma(532 nm) =
+  // 12.4e-27 cm^2 = 12.4e-31 m^2, scaled as lambda^-4 to 680, 550, 440 nm.
+  const double n_per_m3 = 636.0 / (1.380649e-23 * 210.0);
+  const double beta_532_per_m = n_per_m3 * 12.4e-31;
+  const double wavelength_nm[3] = {680.0, 550.0, 440.0};
+  ASSERT_TRUE(a.rayleigh.present);
+  EXPECT_EQ(a.rayleigh.extinction_per_m, a.rayleigh.scattering_per_m);
+  EXPECT_EQ(a.rayleigh.density.type, DensityType::exponential);
+  EXPECT_EQ(a.rayleigh.density.scale_height_m, 11100.0);
+  // Dust: vertical optical depth 0.5 over the 11.1 km scale height, single-scattering albedo
+  // 0.97, 0.93, 0.80.
+  const double dust_extinction_per_m = 0.5 / 11100.0;
+  const double single_scattering_albedo[3] = {0.97, 0.93, 0.80};
+  ASSERT_TRUE(a.mie.present);
+  EXPECT_EQ(a.mie.density.type, DensityType::exponential);
+  EXPECT_EQ(a.mie.density.scale_height_m, 11100.0);
+  EXPECT_EQ(a.mie_phase.type, PhaseType::henyey_greenstein);
+  EXPECT_EQ(a.mie_phase.g, 0.65);
+  for (int c = 0; c < 3; ++c) {
+    const double rayleigh = beta_532_per_m * std::pow(532.0 / wavelength_nm[c], 4.0);
+    EXPECT_NEAR(a.rayleigh.scattering_per_m[c] / rayleigh, 1.0, 5e-4) << c;
+    EXPECT_NEAR(a.mie.extinction_per_m[c] / dust_extinction_per_m, 1.0, 1.2e-3) << c;
+    EXPECT_NEAR(a.mie.scattering_per_m[c] / (single_scattering_albedo[c] * a.mie.extinction_per_m[c]), 1.0, 1e-12)
+        << c;
+  }
+}
+
 TEST(AtmospherePresets, TextIsTheFileVerbatim) {
   // The repository root, from the build (tests/CMakeLists.txt): __FILE__ is relative under Ninja.
   const std::filesystem::path root = SKYLUT_SOURCE_DIR;
@@ -158,10 +203,10 @@ TEST(AtmospherePresets, TextIsTheFileVerbatim) {
 
 TEST(AtmospherePresets, UnknownPresetListsTheKnownOnes) {
   for (const std::string& message :
-       {error_of([] { skylut::atmosphere::preset_json("mars"); }),
-        error_of([] { skylut::atmosphere::preset_atmosphere("mars"); })}) {
-    EXPECT_TRUE(contains(message, "unknown preset 'mars'")) << message;
-    EXPECT_TRUE(contains(message, "earth, earth-single, seed")) << message;
+       {error_of([] { skylut::atmosphere::preset_json("venus"); }),
+        error_of([] { skylut::atmosphere::preset_atmosphere("venus"); })}) {
+    EXPECT_TRUE(contains(message, "unknown preset 'venus'")) << message;
+    EXPECT_TRUE(contains(message, "earth, earth-single, mars, seed")) << message;
   }
 }
 

@@ -47,13 +47,13 @@ std::vector<nlohmann::json> lines(const std::string& text) {
 TEST_F(Cli, PresetsAreListedAndPrinted) {
   const CmdResult r = run("presets");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "earth\nearth-single\nseed\n");
+  EXPECT_EQ(r.out, "earth\nearth-single\nmars\nseed\n");
   const CmdResult e = run("preset earth");
   EXPECT_EQ(e.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(e.out)["top_radius_m"], 6460000);
-  const CmdResult bad = run("preset mars");
+  const CmdResult bad = run("preset venus");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("mars"), std::string::npos);
+  EXPECT_NE(bad.err.find("venus"), std::string::npos);
   EXPECT_NE(bad.err.find("earth"), std::string::npos);  // lists the known ones
 }
 

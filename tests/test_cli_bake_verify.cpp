@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -127,6 +128,39 @@ TEST_F(CliBakeVerify, ARefusedBakeLeavesTheExistingTableUntouched) {
   // A limit the tables meet bakes as usual.
   const CmdResult ok = bake(out, "--verify 100 --max-error 1000");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+// The mars preset (docs/atmosphere_format.md) bakes, verifies itself and records its warning.
+TEST_F(CliBakeVerify, TheMarsPresetBakesAndVerifiesItself) {
+  REQUIRE_OPENCL();
+  const fs::path out = dir_ / "mars";
+  const CmdResult r = run("bake -q --preset mars --json --out '" + out.string() + "'" + kSmall);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = manifest(out);
+  EXPECT_EQ(m.at("atmosphere").at("name"), "mars");
+  EXPECT_EQ(m.at("atmosphere").at("bottom_radius_m").get<double>(), 3389500.0);
+  // The dust's optical depth 0.5 over one 11.1 km scale height puts 0.608 into the first of 16
+  // quadrature segments of a vertical ray: the bake says so (and the verification measures it).
+  ASSERT_TRUE(m.contains("warnings"));
+  EXPECT_TRUE(contains(m.at("warnings").dump(), "optically thick atmosphere")) << m.at("warnings");
+  const auto& radiance = m.at("verification").at("radiance");
+  EXPECT_EQ(radiance.at("count").get<int>(), 100);
+  // Measured on these small tables (8x16x8x4, 300 geometries, seeds 300-302): p99 7.7-10.5 %,
+  // max 12-22 %; 0.3 leaves 40 % over the largest. The default tables: p99 0.46 %
+  // (docs/accuracy.md "Dense and strange atmospheres").
+  EXPECT_LE(radiance.at("p99").get<double>(), 0.3) << radiance;
+  EXPECT_EQ(run("check '" + out.string() + "'").exit_code, 0);
+  // Dust-dominated: a daytime sky 60 deg from the zenith, 90 deg from the sun's azimuth, is
+  // redder than blue (the dust's single-scattering albedo falls from 0.97 in red to 0.80 in
+  // blue, the CO2 Rayleigh is 400 times weaker than the dust): reference r / b = 1.20, where
+  // the earth preset's is 0.25.
+  const std::string geometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 90";
+  for (const auto& [preset, redder] : {std::pair{"mars", true}, std::pair{"earth", false}}) {
+    const CmdResult e = run(std::string("eval --preset ") + preset + geometry);
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    const auto radiance_rgb = nlohmann::json::parse(e.out).at("radiance");
+    EXPECT_EQ(radiance_rgb.at(0).get<double>() > radiance_rgb.at(2).get<double>(), redder) << preset << e.out;
+  }
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ TEST_F(CliBench, BadInputExits2NamingTheOptionAndWritesNothing) {
       {o + " --docs '" + (dir_ / "missing.md").string() + "'", "--docs = "},
       {o + " --docs '" + no_markers.string() + "'", "<!-- skylut bench begin -->"},
       {o + " --docs '" + twice.string() + "'", "more than once"},
-      {o + " --preset mars", "mars"},
+      {o + " --preset venus", "venus"},
       {o + " --atmosphere '" + (dir_ / "nowhere.json").string() + "'", "nowhere.json"},
   };
   const auto before = outputs(dir_);

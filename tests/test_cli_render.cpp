@@ -382,10 +382,10 @@ TEST_F(CliRender, BadInputExits2NamingTheOptionAndWritesNothing) {
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_TRUE(outputs(dir_).empty()) << k.args;
   }
-  const CmdResult mars = run("render -q --preset mars --camera-altitude 0 --sun-zenith 30 --projection perspective "
-                             "--width 64 --height 48" + out);
-  EXPECT_EQ(mars.exit_code, 2) << mars.err;
-  EXPECT_TRUE(contains(mars.err, "mars")) << mars.err;
+  const CmdResult venus = run("render -q --preset venus --camera-altitude 0 --sun-zenith 30 --projection perspective "
+                              "--width 64 --height 48" + out);
+  EXPECT_EQ(venus.exit_code, 2) << venus.err;
+  EXPECT_TRUE(contains(venus.err, "venus")) << venus.err;
   EXPECT_TRUE(outputs(dir_).empty());
 }
 

@@ -383,9 +383,9 @@ TEST_F(ViewerDisplay, BadInputExitsTwoNamingTheProblem) {
   r = view("--size-scattering 16x32", "");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--size-scattering = '16x32' is not RxMUxMU_SxNU"), std::string::npos) << r.output;
-  r = view("--preset mars", "");
+  r = view("--preset venus", "");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("unknown preset 'mars'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown preset 'venus'"), std::string::npos) << r.output;
   r = view("--help", "");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("--script"), std::string::npos);
