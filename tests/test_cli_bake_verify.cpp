@@ -152,7 +152,7 @@ TEST_F(CliBakeVerify, TheMarsPresetBakesAndVerifiesItself) {
   EXPECT_EQ(run("check '" + out.string() + "'").exit_code, 0);
   // Dust-dominated: a daytime sky 60 deg from the zenith, 90 deg from the sun's azimuth, is
   // redder than blue (the dust's single-scattering albedo falls from 0.97 in red to 0.80 in
-  // blue, the CO2 Rayleigh is 400 times weaker than the dust): reference r / b = 1.20, where
+  // blue, the CO2 Rayleigh scatters 60-430 times less than the dust): reference r / b = 1.20, where
   // the earth preset's is 0.25.
   const std::string geometry = " --altitude 0 --view-zenith 60 --sun-zenith 30 --azimuth 90";
   for (const auto& [preset, redder] : {std::pair{"mars", true}, std::pair{"earth", false}}) {
