@@ -189,6 +189,53 @@ TEST(AtmospherePresets, MarsIsItsDescribedDerivation) {
   }
 }
 
+// The atmospheres of docs/accuracy.md "Dense and strange atmospheres" (examples/atmospheres/)
+// are what their descriptions say, built from the earth preset. Coefficients are compared
+// relative to 1e-15: the files write the products (e.g. 5.802e-4 = 100 x 5.802e-6) as decimal
+// literals, which differ from the double products by at most a few ulp (2.2e-16 each).
+TEST(AtmospherePresets, ExampleAtmospheresAreTheEarthScaled) {
+  const std::filesystem::path dir = std::filesystem::path(SKYLUT_SOURCE_DIR) / "examples" / "atmospheres";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "source tree not found at " << dir;
+  const Atmosphere earth = skylut::atmosphere::preset_atmosphere("earth");
+  const auto near = [](const skylut::atmosphere::Rgb& got, const skylut::atmosphere::Rgb& base, double factor) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c] / (base[c] * factor), 1.0, 1e-15) << c;
+  };
+  {
+    SCOPED_TRACE("earth-haze-x100");
+    const Atmosphere a = skylut::atmosphere::load_atmosphere_file((dir / "earth-haze-x100.json").string());
+    EXPECT_EQ(a.bottom_radius_m, earth.bottom_radius_m);
+    EXPECT_EQ(a.top_radius_m, earth.top_radius_m);
+    near(a.rayleigh.scattering_per_m, earth.rayleigh.scattering_per_m, 100);
+    near(a.rayleigh.extinction_per_m, earth.rayleigh.extinction_per_m, 100);
+    near(a.mie.scattering_per_m, earth.mie.scattering_per_m, 100);
+    near(a.mie.extinction_per_m, earth.mie.extinction_per_m, 100);
+    near(a.absorption.extinction_per_m, earth.absorption.extinction_per_m, 100);
+    EXPECT_EQ(a.rayleigh.density, earth.rayleigh.density);
+    EXPECT_EQ(a.mie.density, earth.mie.density);
+    EXPECT_EQ(a.absorption.density, earth.absorption.density);
+    EXPECT_EQ(a.mie_phase, earth.mie_phase);
+    EXPECT_EQ(a.ground_albedo, earth.ground_albedo);
+  }
+  {
+    // 100 km planet, 50 km of air: altitudes x 50/100, coefficients x 2 (the vertical optical
+    // depths of the earth).
+    SCOPED_TRACE("small-planet");
+    const Atmosphere a = skylut::atmosphere::load_atmosphere_file((dir / "small-planet.json").string());
+    EXPECT_EQ(a.bottom_radius_m, 100000.0);
+    EXPECT_EQ(a.top_radius_m - a.bottom_radius_m, 0.5 * (earth.top_radius_m - earth.bottom_radius_m));
+    near(a.rayleigh.scattering_per_m, earth.rayleigh.scattering_per_m, 2);
+    near(a.mie.scattering_per_m, earth.mie.scattering_per_m, 2);
+    near(a.mie.extinction_per_m, earth.mie.extinction_per_m, 2);
+    near(a.absorption.extinction_per_m, earth.absorption.extinction_per_m, 2);
+    EXPECT_EQ(a.rayleigh.density.scale_height_m, 0.5 * earth.rayleigh.density.scale_height_m);
+    EXPECT_EQ(a.mie.density.scale_height_m, 0.5 * earth.mie.density.scale_height_m);
+    EXPECT_EQ(a.absorption.density.center_altitude_m, 0.5 * earth.absorption.density.center_altitude_m);
+    EXPECT_EQ(a.absorption.density.half_width_m, 0.5 * earth.absorption.density.half_width_m);
+    EXPECT_EQ(a.mie_phase, earth.mie_phase);
+    EXPECT_EQ(a.ground_albedo, earth.ground_albedo);
+  }
+}
+
 TEST(AtmospherePresets, TextIsTheFileVerbatim) {
   // The repository root, from the build (tests/CMakeLists.txt): __FILE__ is relative under Ninja.
   const std::filesystem::path root = SKYLUT_SOURCE_DIR;
