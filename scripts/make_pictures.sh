@@ -72,6 +72,20 @@ compare earth_sunrise --lut "$work/earth" $sunrise
 compare earth_noon_raymarch --lut "$work/earth" --method raymarch $noon
 cp "$work/earth_noon_raymarch.png" "$img/earth_noon_raymarch.png"
 
+# Twilight error maps (docs/pictures.md "Twilight"): the sun on the horizon (zenith 90 deg) and
+# 3 deg below it (93 deg), from 10 m and from 5 km, looking toward the sun and away from it; the
+# image centre 6 deg above the horizon, so the horizon and the ground below it are in view.
+for sun in 90 93; do
+  for alt in 10 5000; do
+    for look in toward away; do
+      az=$([ "$look" = toward ] && echo 0 || echo 180)
+      compare "twilight_sun${sun}_${alt}m_${look}" --lut "$work/earth" --width 480 --height 160 \
+        --projection perspective --camera-altitude "$alt" --view-zenith 84 --view-azimuth "$az" --fov 90 \
+        --sun-zenith "$sun" --sun-azimuth 0
+    done
+  done
+done
+
 # GPU cost of the noon view: tables (both filterings) against Smutny 2021's ray-march.
 timing "noon 640x360, tables" --lut "$work/earth" $noon
 timing "noon 640x360, tables, manual filtering" --lut "$work/earth" --filtering manual $noon
