@@ -86,7 +86,8 @@ vec3 skylut_segment_transmittance(SkylutParams p, sampler2D transmittance_textur
 // lit interval (skylut_math/lit_march.glsl), both transmittances from the transmittance table,
 // for the components the scattering table holds: where the tables cannot resolve the planet's
 // shadow (skylut_lit_march_weight > 0). S = integral of beta_s rho(h_t) T(camera, t) T_sun(t) dt
-// (Nishita et al. 1993).
+// (Nishita et al. 1993). `parts`: how many of the ray's two lit intervals (before and after
+// the shadow) to march, 2 for all, 0 for none (a zero-trip loop, skylut_view_ray_scattering).
 void skylut_lit_march_parts(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu,
                             float mu_s, float nu, float length_m, bool hits_ground, int parts,
                             out vec3 rayleigh, out vec3 mie)
@@ -127,6 +128,7 @@ void skylut_lit_march_parts(SkylutParams p, sampler2D transmittance_texture, flo
     mie = p.mie_scattering_per_m * sum_m;
 }
 
+// The twilight march over the whole lit part of the ray (both intervals).
 void skylut_lit_march_scattering(SkylutParams p, sampler2D transmittance_texture, float altitude_m, float mu,
                                  float mu_s, float nu, float length_m, bool hits_ground,
                                  out vec3 rayleigh, out vec3 mie)

@@ -45,6 +45,14 @@ TEST(ViewerScript, ParsesEveryEventKindAndSortsByFrame) {
   ASSERT_EQ(s.events.size(), 8u);
   EXPECT_EQ(s.events[7].name, "profile:ground");
   EXPECT_THROW(sv::parse_script(R"({"events":[{"frame":1,"action":"profile:nope"}]})", "t.json"), std::exception);
+  // The panel's switches are actions too; other values of them are not.
+  for (const char* action : {"ozone:on", "ozone:off", "multiple:approx", "multiple:none"})
+    EXPECT_NO_THROW(sv::parse_script(std::string(R"({"events":[{"frame":1,"action":")") + action + "\"}]}", "t.json"))
+        << action;
+  for (const char* action : {"ozone:maybe", "multiple:orders"})
+    EXPECT_THROW(sv::parse_script(std::string(R"({"events":[{"frame":1,"action":")") + action + "\"}]}", "t.json"),
+                 std::exception)
+        << action;
   EXPECT_EQ(s.events[0].frame, 5);
   EXPECT_EQ(s.events[0].kind, sv::EventKind::set);
   EXPECT_EQ(s.events[0].name, "rayleigh.scale_height_m");

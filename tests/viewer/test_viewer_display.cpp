@@ -362,6 +362,38 @@ TEST_F(ViewerDisplay, SavesTheAtmosphereAndBakesADirectory) {
   for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
 }
 
+// The panel's switches, as the script drives them: ozone off takes the absorbing layer out of
+// the atmosphere (saved without it) and re-bakes, on restores exactly the preset's layer;
+// multiple scattering approx bakes the folded term (recorded in the directory's Rayleigh file).
+TEST_F(ViewerDisplay, OzoneAndMultipleScatteringSwitchesRebake) {
+  REQUIRE_DISPLAY(x);
+  write("s.json", R"({"events":[
+      {"frame":0,"action":"ozone:off"},
+      {"frame":0,"action":"save_atmosphere","path":"no_ozone.json"},
+      {"frame":1,"action":"ozone:on"},
+      {"frame":1,"action":"multiple:approx"},
+      {"frame":1,"action":"save_atmosphere","path":"ozone.json"},
+      {"frame":1,"action":"bake_directory","path":"approx"},
+      {"frame":2,"action":"wait_bake"}]})");
+  const ViewRun r = view("--frames 3 --script s.json" + kSmall, x.display());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  REQUIRE_BAKES(r);
+  EXPECT_NE(r.log.find("ozone off (re-bake)"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("ozone on (re-bake)"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("multiple scattering approx (re-bake)"), std::string::npos) << r.log;
+  const skylut::atmosphere::Atmosphere earth = skylut::atmosphere::preset_atmosphere("earth");
+  ASSERT_TRUE(earth.absorption.present);
+  skylut::atmosphere::Atmosphere without = skylut::atmosphere::load_atmosphere_file(dir_ / "no_ozone.json");
+  EXPECT_FALSE(without.absorption.present);
+  without.absorption = earth.absorption;
+  EXPECT_EQ(without, earth);
+  EXPECT_EQ(skylut::atmosphere::load_atmosphere_file(dir_ / "ozone.json"), earth);
+  EXPECT_NO_THROW(skylut::lut_formats::check_directory(dir_ / "approx"));
+  EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "approx" / skylut::lut_formats::kScatteringRayleighFile)
+                .multiple_scattering,
+            "approx");
+}
+
 TEST_F(ViewerDisplay, NoDisplayIsReportedNotCrashed) {
   const ViewRun r = view("--frames 1" + kSmall, "");
   EXPECT_EQ(r.exit_code, 3) << r.output;

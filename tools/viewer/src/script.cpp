@@ -26,7 +26,8 @@ std::string join(const std::vector<std::string>& items) {
 
 const std::vector<std::string>& plain_actions() {
   static const std::vector<std::string> a = {"ground", "space", "screenshot", "save_atmosphere",
-                                             "bake_directory", "wait_bake", "quit", "toggle_ui"};
+                                             "bake_directory", "wait_bake", "quit", "toggle_ui",
+                                             "ozone:on", "ozone:off", "multiple:approx", "multiple:none"};
   return a;
 }
 

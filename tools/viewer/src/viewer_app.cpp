@@ -20,6 +20,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -271,6 +272,10 @@ class App {
   // A new scene profile for every bake from now on (the panel's combo, the script's
   // profile:NAME): refused with a message if it contradicts the atmosphere or the sizes.
   void switch_profile(const scene_profiles::SceneProfile& profile);
+  // The panel's switches (the script's ozone:on|off, multiple:approx|none): the atmosphere's
+  // absorbing layer removed or restored, the bake's multiple-scattering method; both re-bake.
+  void set_absorption(bool on);
+  void set_multiple_scattering(generator::MultipleScattering method);
   void upload_params();
   void match_program_to_tables();
   void build_skyview_program(const std::string& defines);
@@ -284,6 +289,9 @@ class App {
 
   atmosphere::Atmosphere defaults_, atm_;        // the start atmosphere, the current (valid) one
   atmosphere::Atmosphere tables_atm_;            // what the tables on screen were baked with
+  // The absorbing layer (ozone) while it is switched off, to restore it.
+  std::optional<atmosphere::AbsorptionComponent> removed_absorption_;
+  generator::MultipleScattering multiple_scattering_ = generator::MultipleScattering::none;
   double exposure_reference_ = 1.0;  // mean E of the start atmosphere (see draw_sky)
   std::unique_ptr<BakeWorker> worker_;
   std::string bake_error_;           // the last failed bake's message
@@ -370,6 +378,7 @@ generator::BakeOptions App::bake_options() const {
     b.scattering_size_nu = s[3];
   }
   b.device = opt_.device;
+  b.multiple_scattering = multiple_scattering_;
   try {
     generator::validate_bake_options(b);
   } catch (const std::invalid_argument& e) {
@@ -645,6 +654,45 @@ void App::switch_profile(const scene_profiles::SceneProfile& profile) {
   request_bake();
 }
 
+void App::set_absorption(bool on) {
+  if (on == atm_.absorption.present) return;
+  if (on && !removed_absorption_) {
+    refusal_ = "ozone on refused: this atmosphere has no absorbing layer to restore";
+    log_.warn(refusal_);
+    return;
+  }
+  atmosphere::Atmosphere edited = atm_;
+  if (on) {
+    edited.absorption = *removed_absorption_;
+  } else {
+    removed_absorption_ = edited.absorption;
+    edited.absorption = atmosphere::AbsorptionComponent{};
+  }
+  const EditResult r = validate_edit(atm_, edited);
+  if (r.accepted) {
+    atm_ = edited;
+    if (on) removed_absorption_.reset();
+  }
+  edit_accepted(r, on ? "ozone on" : "ozone off");
+}
+
+void App::set_multiple_scattering(generator::MultipleScattering method) {
+  if (method == multiple_scattering_) return;
+  const generator::MultipleScattering old = multiple_scattering_;
+  multiple_scattering_ = method;
+  try {
+    if (worker_) worker_->set_options(bake_options());
+  } catch (const std::exception& e) {
+    multiple_scattering_ = old;
+    refusal_ = std::string("multiple scattering refused: ") + e.what();
+    log_.warn(refusal_);
+    return;
+  }
+  refusal_.clear();
+  log_.info(std::string("multiple scattering ") + generator::to_string(method) + " (re-bake)");
+  request_bake();
+}
+
 void App::request_bake() {
   if (!worker_) return;
   pending_tables_ = worker_->request_tables(atm_);
@@ -746,6 +794,10 @@ void App::apply_action(const std::string& action, const std::string& path) {
       refusal_ = e.what();
       log_.warn(refusal_);
     }
+  } else if (action == "ozone:on" || action == "ozone:off") {
+    set_absorption(action == "ozone:on");
+  } else if (action.rfind("multiple:", 0) == 0) {
+    if (const auto m = generator::parse_multiple_scattering(action.substr(9))) set_multiple_scattering(*m);
   } else if (action.rfind("defaults:", 0) == 0) {
     const std::string group = action.substr(9);
     edit_accepted(reset_group(atm_, defaults_, group), "defaults " + group);
@@ -1069,6 +1121,21 @@ void App::draw_ui() {
     ImGui::SameLine();
     if (ImGui::Button("View from space (O)")) apply_action("space", "");
     ImGui::Text("yaw %.1f  pitch %.1f  altitude %.0f m", camera_.yaw_deg(), camera_.pitch_deg(), camera_.altitude_m());
+  }
+
+  if (ImGui::CollapsingHeader("Scattering", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool ozone = atm_.absorption.present;
+    ImGui::BeginDisabled(!ozone && !removed_absorption_);
+    if (ImGui::Checkbox("Ozone layer", &ozone)) apply_action(ozone ? "ozone:on" : "ozone:off", "");
+    ImGui::EndDisabled();
+    help_marker("The atmosphere's absorbing layer (the earth preset's ozone, docs/atmosphere_format.md "
+                "\"absorption\"). It gives the zenith its blue at sunset. Switching re-bakes.");
+    bool multiple = multiple_scattering_ != generator::MultipleScattering::none;
+    if (ImGui::Checkbox("Multiple scattering (approx)", &multiple))
+      apply_action(multiple ? "multiple:approx" : "multiple:none", "");
+    help_marker("Light scattered more than once, Hillaire 2020's approximation folded into the tables "
+                "(skylut bake --multiple-scattering approx): about a quarter of the daylight sky. Its error "
+                "against the full sky: docs/accuracy.md. Switching re-bakes.");
   }
 
   // ---- atmosphere parameters, by group, each with its Defaults button ----
