@@ -5,13 +5,9 @@
 #include <optional>
 #include <cstdio>
 #include <cstring>
-#include <exception>
-#include <future>
 #include <map>
 #include <string>
 #include <system_error>
-#include <utility>
-#include <vector>
 
 #include <sys/stat.h>
 #include <unistd.h>

@@ -461,6 +461,17 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   patch_string_attribute(bytes, "skylut:content_hash", kContentHashPlaceholder, hash, where);
   patch_string_attribute(bytes, "skylut:metadata_json", kContentHashPlaceholder, hash, where);
 
+  // The metadata as a reader of the file will see it (an altitude axis's top resolved, defaults
+  // of absent attributes), parsed back out of the encoded header before anything is written.
+  if (written) {
+    try {
+      MemoryIStream in(where, bytes);
+      Imf::InputFile file(in);
+      written->meta = metadata_from_header(file.header(), where);
+    } catch (const std::exception& e) {
+      fail(where, std::string("cannot read back the encoded header: ") + e.what());
+    }
+  }
   // The file's SHA-256 (for the manifest) is computed while the bytes go to disk and are fsynced.
   std::future<std::string> file_hash_job;
   if (written)
@@ -471,15 +482,6 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
   if (written) {
     written->bytes = bytes.size();
     written->sha256 = file_hash_job.get();
-    // As a reader of the file sees it (an altitude axis's top resolved, defaults of absent
-    // attributes), from the header parsed back out of the bytes just written.
-    try {
-      MemoryIStream in(where, bytes);
-      Imf::InputFile file(in);
-      written->meta = metadata_from_header(file.header(), where);
-    } catch (const std::exception& e) {
-      fail(where, std::string("cannot read back the encoded header: ") + e.what());
-    }
   }
   return hash;
 }
