@@ -95,32 +95,35 @@ void skylut_lit_march_parts(SkylutParams p, sampler2D transmittance_texture, flo
     float R = p.bottom_radius_m;
     float with_rayleigh = p.has_rayleigh * p.scattering_has_rayleigh;
     float with_mie = p.has_mie * p.scattering_has_mie;
-    // Bilinear lookups (one fetch each): the march's 64 lookups stay cheap, and its
-    // transmittances cancel the same filter's error between the camera and each node.
-    vec3 tau_camera = skylut_optical_depth_bilinear(p, transmittance_texture, altitude_m, mu, hits_ground);
     vec3 sum_r = vec3(0.0);
     vec3 sum_m = vec3(0.0);
-    float lo = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, false);
-    float hi = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, true);
-    for (int k = 0; k < parts; ++k) {
-        float a = skylut_lit_start(lo, hi, length_m, k);
-        float b = skylut_lit_end(lo, hi, length_m, k);
-        if (!(b > a)) continue;
-        for (int sub = 0; sub < SKYLUT_LIT_MARCH_SUBINTERVALS; ++sub) {
-            for (int i = 0; i < 8; ++i) {
-                float t = skylut_lit_node_distance(a, b, float(sub), i);
-                float w = skylut_lit_node_weight_m(a, b, i);
-                float h_t;
-                float mu_t;
-                float mu_s_t;
-                skylut_point_on_ray(p, altitude_m, mu, mu_s, nu, t, h_t, mu_t, mu_s_t);
-                h_t = clamp(h_t, 0.0, p.thickness_m);
-                if (skylut_ray_hits_ground(R, h_t, mu_s_t)) continue;  // a node on the shadow's edge
-                vec3 tau_t = skylut_optical_depth_bilinear(p, transmittance_texture, h_t, mu_t, hits_ground);
-                vec3 tau_sun = skylut_optical_depth_bilinear(p, transmittance_texture, h_t, mu_s_t, false);
-                vec3 light = w * exp(-max(tau_camera - tau_t, vec3(0.0)) - tau_sun);
-                sum_r += with_rayleigh * skylut_density(p.rayleigh_inverse_scale_height_per_m, h_t) * light;
-                sum_m += with_mie * skylut_density(p.mie_inverse_scale_height_per_m, h_t) * light;
+    // Zero trips for parts == 0, one otherwise: the setup too is skipped where nothing marches.
+    for (int run = 0; run < min(parts, 1); ++run) {
+        // Bilinear lookups (one fetch each): the march's 64 lookups stay cheap, and its
+        // transmittances cancel the same filter's error between the camera and each node.
+        vec3 tau_camera = skylut_optical_depth_bilinear(p, transmittance_texture, altitude_m, mu, hits_ground);
+        float lo = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, false);
+        float hi = skylut_shadow_bound(R, altitude_m, mu, mu_s, nu, true);
+        for (int k = 0; k < parts; ++k) {
+            float a = skylut_lit_start(lo, hi, length_m, k);
+            float b = skylut_lit_end(lo, hi, length_m, k);
+            if (!(b > a)) continue;
+            for (int sub = 0; sub < SKYLUT_LIT_MARCH_SUBINTERVALS; ++sub) {
+                for (int i = 0; i < 8; ++i) {
+                    float t = skylut_lit_node_distance(a, b, float(sub), i);
+                    float w = skylut_lit_node_weight_m(a, b, i);
+                    float h_t;
+                    float mu_t;
+                    float mu_s_t;
+                    skylut_point_on_ray(p, altitude_m, mu, mu_s, nu, t, h_t, mu_t, mu_s_t);
+                    h_t = clamp(h_t, 0.0, p.thickness_m);
+                    if (skylut_ray_hits_ground(R, h_t, mu_s_t)) continue;  // a node on the shadow's edge
+                    vec3 tau_t = skylut_optical_depth_bilinear(p, transmittance_texture, h_t, mu_t, hits_ground);
+                    vec3 tau_sun = skylut_optical_depth_bilinear(p, transmittance_texture, h_t, mu_s_t, false);
+                    vec3 light = w * exp(-max(tau_camera - tau_t, vec3(0.0)) - tau_sun);
+                    sum_r += with_rayleigh * skylut_density(p.rayleigh_inverse_scale_height_per_m, h_t) * light;
+                    sum_m += with_mie * skylut_density(p.mie_inverse_scale_height_per_m, h_t) * light;
+                }
             }
         }
     }
