@@ -1068,6 +1068,22 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   expect_lut_error([&] { describe_json(path("nothing")); }, {"nothing"});
 }
 
+// info lists every skylut: attribute of skylut:metadata_json, the multiple-scattering method of
+// a table with a folded term included (absent, it is single scattering).
+TEST_F(LutFile, DescribeListsEveryMetadataJsonField) {
+  Table s = make_table(TableKind::scattering);
+  s.meta.multiple_scattering = "approx";
+  write_table(path("approx.exr"), s);
+  const Json t = Json::parse(describe_json(path("approx.exr")));
+  EXPECT_EQ(t["multiple_scattering"], "approx");
+  const Json metadata = Json::parse(read_raw(path("approx.exr")).header.typedAttribute<Imf::StringAttribute>(
+                                                                       "skylut:metadata_json").value());
+  for (const auto& [key, value] : metadata.items()) EXPECT_EQ(t[key], value) << key;
+  EXPECT_NE(describe_text(path("approx.exr")).find("multiple_scattering approx"), std::string::npos);
+  write_table(path("single.exr"), make_table(TableKind::scattering));
+  EXPECT_FALSE(Json::parse(describe_json(path("single.exr"))).contains("multiple_scattering"));
+}
+
 // --- other tools -----------------------------------------------------------------------------
 
 TEST_F(LutFile, OiiotoolListsTheSkylutAttributes) {

@@ -13,26 +13,14 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-// Every metadata field, named as in the spec without the `skylut:` prefix, plus the derived
-// image size, channel names and file size.
+// Every metadata field, named as in the spec without the `skylut:` prefix (in the order of
+// skylut:metadata_json), plus the derived image size, channel names and file size.
 Json table_json(const fs::path& path, const TableMetadata& m) {
   Json j = Json::object();
   j["path"] = path.string();
   j["kind"] = "table";
-  j["schema_version"] = m.schema_version;
-  j["table"] = to_string(m.kind);
-  j["size_r"] = m.size_r;
-  j["size_mu"] = m.size_mu;
-  if (m.kind == TableKind::scattering) {
-    j["size_mu_s"] = m.size_mu_s;
-    j["size_nu"] = m.size_nu;
-    j["mu_s_min"] = m.mu_s_min;
-    j["altitude_min_m"] = m.altitude_min_m;
-    j["altitude_max_m"] = m.altitude_top_m();
-    j["sun_zenith_min_deg"] = m.sun_zenith_min_deg;
-    j["sun_zenith_max_deg"] = m.sun_zenith_max_deg;
-    j["components"] = m.components();
-  }
+  const Json fields = detail::metadata_fields(m);  // named: the loop below must not outlive it
+  for (const auto& [key, value] : fields.items()) j[key] = value;
   if (!m.profile_json.empty()) {
     // read_table_metadata keeps the header's text as is: a damaged one is named, exit 2.
     try {
@@ -45,17 +33,7 @@ Json table_json(const fs::path& path, const TableMetadata& m) {
   j["width"] = m.width();
   j["height"] = m.height();
   j["channels"] = m.channel_names();
-  j["bottom_radius_m"] = m.bottom_radius_m;
-  j["top_radius_m"] = m.top_radius_m;
   j["atmosphere"] = Json::parse(m.atmosphere_json);  // validated by read_table_metadata
-  j["mapping"] = m.mapping;
-  j["mapping_version"] = m.mapping_version;
-  j["generator_version"] = m.generator_version;
-  j["quadrature"] = m.quadrature;
-  j["samples"] = m.samples;
-  j["precision"] = to_string(m.precision);
-  j["row_order"] = kRowOrder;
-  j["content_hash"] = m.content_hash;
   std::error_code ec;
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (!ec) j["bytes"] = bytes;

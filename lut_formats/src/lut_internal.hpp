@@ -74,7 +74,10 @@ struct TableFileName {
   const char* component;  // "" for transmittance, else "rayleigh" / "mie"
 };
 const std::vector<TableFileName>& table_file_names();
-// The skylut: attributes of a table as one JSON object text (skylut:metadata_json).
+// The skylut: attributes of a table (all but skylut:atmosphere and skylut:profile), named
+// without the prefix, in the spec's order; content_hash is meta's.
+nlohmann::ordered_json metadata_fields(const TableMetadata& meta);
+// The same as one JSON object text with `content_hash` (skylut:metadata_json).
 std::string metadata_json(const TableMetadata& meta, const std::string& content_hash);
 
 }  // namespace skylut::lut_formats::detail

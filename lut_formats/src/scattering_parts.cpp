@@ -83,7 +83,7 @@ const std::vector<TableFileName>& table_file_names() {
   return names;
 }
 
-std::string metadata_json(const TableMetadata& m, const std::string& content_hash) {
+nlohmann::ordered_json metadata_fields(const TableMetadata& m) {
   nlohmann::ordered_json j;
   j["schema_version"] = m.schema_version;
   j["table"] = to_string(m.kind);
@@ -109,7 +109,13 @@ std::string metadata_json(const TableMetadata& m, const std::string& content_has
   j["samples"] = m.samples;
   j["precision"] = to_string(m.precision);
   j["row_order"] = kRowOrder;
-  j["content_hash"] = content_hash;
+  j["content_hash"] = m.content_hash;
+  return j;
+}
+
+std::string metadata_json(const TableMetadata& m, const std::string& content_hash) {
+  nlohmann::ordered_json j = metadata_fields(m);
+  j["content_hash"] = content_hash;  // in its place: the key exists
   return j.dump();  // doubles written to round-trip exactly
 }
 
