@@ -392,6 +392,16 @@ TEST_F(ViewerDisplay, OzoneAndMultipleScatteringSwitchesRebake) {
   EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "approx" / skylut::lut_formats::kScatteringRayleighFile)
                 .multiple_scattering,
             "approx");
+
+  // Started on that directory, the viewer keeps its method for what it bakes.
+  write("again.json", R"({"events":[
+      {"frame":0,"action":"bake_directory","path":"again"},
+      {"frame":1,"action":"wait_bake"}]})");
+  const ViewRun again = view("--lut approx --frames 2 --script again.json" + kSmall, x.display());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "again" / skylut::lut_formats::kScatteringRayleighFile)
+                .multiple_scattering,
+            "approx");
 }
 
 TEST_F(ViewerDisplay, NoDisplayIsReportedNotCrashed) {

@@ -391,6 +391,13 @@ void App::load_start_state() {
   if (!opt_.lut_dir.empty()) {
     const lut_formats::Manifest m = lut_formats::read_manifest(opt_.lut_dir);
     defaults_ = atmosphere::parse_atmosphere_json(m.atmosphere_json, opt_.lut_dir.string() + "/skylut.json");
+    // Re-bakes keep the directory's multiple-scattering method (the Scattering switch shows it),
+    // which its Rayleigh file records.
+    const std::filesystem::path rayleigh = opt_.lut_dir / lut_formats::kScatteringRayleighFile;
+    if (std::filesystem::exists(rayleigh))
+      if (const auto method =
+              generator::parse_multiple_scattering(lut_formats::read_table_metadata(rayleigh).multiple_scattering))
+        multiple_scattering_ = *method;
   } else if (!opt_.atmosphere.empty()) {
     defaults_ = atmosphere::load_atmosphere_file(opt_.atmosphere);
   } else {
@@ -662,16 +669,14 @@ void App::set_absorption(bool on) {
     return;
   }
   atmosphere::Atmosphere edited = atm_;
-  if (on) {
-    edited.absorption = *removed_absorption_;
-  } else {
-    removed_absorption_ = edited.absorption;
-    edited.absorption = atmosphere::AbsorptionComponent{};
-  }
+  edited.absorption = on ? *removed_absorption_ : atmosphere::AbsorptionComponent{};
   const EditResult r = validate_edit(atm_, edited);
   if (r.accepted) {
+    if (on)
+      removed_absorption_.reset();
+    else
+      removed_absorption_ = atm_.absorption;
     atm_ = edited;
-    if (on) removed_absorption_.reset();
   }
   edit_accepted(r, on ? "ozone on" : "ozone off");
 }
@@ -1134,7 +1139,7 @@ void App::draw_ui() {
     if (ImGui::Checkbox("Multiple scattering (approx)", &multiple))
       apply_action(multiple ? "multiple:approx" : "multiple:none", "");
     help_marker("Light scattered more than once, Hillaire 2020's approximation folded into the tables "
-                "(skylut bake --multiple-scattering approx): about a quarter of the daylight sky. Its error "
+                "(skylut bake --multiple-scattering approx): about a fifth of the daylight zenith's radiance. Its error "
                 "against the full sky: docs/accuracy.md. Switching re-bakes.");
   }
 
