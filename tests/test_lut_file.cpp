@@ -99,11 +99,10 @@ TableMetadata base_meta(TableKind kind) {
   return m;
 }
 
-Table make_table(TableKind kind, Precision precision = Precision::float32,
-                 const std::function<float(int, int, int)>& f = pattern) {
+// A table of `meta` with texel values f(x, y, channel).
+Table table_of(const TableMetadata& meta, const std::function<float(int, int, int)>& f = pattern) {
   Table t;
-  t.meta = base_meta(kind);
-  t.meta.precision = precision;
+  t.meta = meta;
   const int w = t.meta.width(), h = t.meta.height(), nc = t.channels();
   t.pixels.resize(static_cast<std::size_t>(w) * h * nc);
   for (int y = 0; y < h; ++y)
@@ -111,6 +110,21 @@ Table make_table(TableKind kind, Precision precision = Precision::float32,
       for (int c = 0; c < nc; ++c)
         t.pixels[(static_cast<std::size_t>(y) * w + x) * nc + c] = f(x, y, c);
   return t;
+}
+
+Table make_table(TableKind kind, Precision precision = Precision::float32,
+                 const std::function<float(int, int, int)>& f = pattern) {
+  TableMetadata meta = base_meta(kind);
+  meta.precision = precision;
+  return table_of(meta, f);
+}
+
+// A scattering table with both components in memory (six channels, rayleigh.R .. mie.B), as a
+// bake holds it before scattering_parts.
+Table both_components_table() {
+  TableMetadata meta = base_meta(TableKind::scattering);
+  meta.mie = true;
+  return table_of(meta);
 }
 
 // An EXR file as OpenEXR sees it, for rewriting files behind write_table's back.
@@ -1295,13 +1309,7 @@ TEST_F(LutFile, BadZipLevelOrThreadCountIsRefusedAndKeepsTheFile) {
 // --- schema 2: plain channels, one component per file ------------------------------------
 
 TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
-  Table both = make_table(TableKind::scattering);
-  both.meta.mie = true;
-  both.pixels.clear();
-  const int w = both.meta.width(), h = both.meta.height();
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 6; ++c) both.pixels.push_back(pattern(x, y, c));
+  const Table both = both_components_table();
   // One file cannot hold six channels.
   expect_lut_error([&] { write_table(path("both.exr"), both); },
                    {"both.exr", "channels: 6 (rayleigh,mie)", "at most 3", "scattering_parts"});
@@ -1333,13 +1341,7 @@ TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
 // to the one write_table writes from scattering_parts one after the other, `written` reports
 // every file, and a failing part leaves no file of its own while the error reaches the caller.
 TEST_F(LutFile, TableFilesWrittenSideBySideEqualTheFilesWrittenOneByOne) {
-  Table both = make_table(TableKind::scattering);
-  both.meta.mie = true;
-  both.pixels.clear();
-  const int w = both.meta.width(), h = both.meta.height();
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 6; ++c) both.pixels.push_back(pattern(x, y, c));
+  const Table both = both_components_table();
   const Table transmittance = make_table(TableKind::transmittance);
   const fs::path one = path("one_by_one"), side = path("side_by_side");
   fs::create_directories(one);
