@@ -34,10 +34,11 @@ std::map<std::string, WrittenFile> write_table_files(const std::filesystem::path
     }
   for (const auto& job : jobs) (void)written[job.first];  // the map is not modified by the threads
   std::vector<std::future<void>> running;
-  for (const auto& [file, write] : jobs)
-    running.push_back(std::async(std::launch::async, [&written, &written_one, &file, &write] {
-      write(written.at(file));
-      if (written_one) written_one(file);
+  // A plain reference to each job, not a structured binding: clang 15 cannot capture those.
+  for (const auto& job : jobs)
+    running.push_back(std::async(std::launch::async, [&written, &written_one, &job] {
+      job.second(written.at(job.first));
+      if (written_one) written_one(job.first);
     }));
   // Every job is joined before an error leaves; the first error wins.
   std::exception_ptr first;
