@@ -16,6 +16,11 @@ precision highp sampler3D;
 #define SKYLUT_R(x) x
 #define SKYLUT_PI 3.14159265358979
 #define SKYLUT_FN
+// Veltkamp splitter 2^12 + 1 for float32 (ray_sphere.glsl).
+#define SKYLUT_SPLITTER 4097.0
+// SKYLUT_COMPENSATED_GROUND (define it before including skylut.glsl): distances to the ground
+// from the compensated discriminant, as the CPU sampler computes them (ray_sphere.glsl,
+// docs/glsl_api.md).
 #if defined(GL_ES) || __VERSION__ < 400
 #define SKYLUT_PRECISE
 #else

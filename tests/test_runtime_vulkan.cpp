@@ -129,11 +129,14 @@ void print(const char* name, const Accuracy& a) {
               100 * a.day.p99, 100 * a.all.p99);
 }
 
-// GPU vs CPU sampler on identical inputs, for one method.
-void expect_matches_cpu_sampler(Method method) {
+// GPU vs CPU sampler on identical inputs, for one method. The CPU sampler computes distances
+// to the ground from the compensated discriminant, so the shader is compiled with
+// SKYLUT_COMPENSATED_GROUND (which also checks that `precise` keeps lavapipe from undoing the
+// error-free transformations); `plain`: without it, as an engine's default include.
+void expect_matches_cpu_sampler(Method method, bool plain = false) {
   Fixture& f = fixture();
   auto sky = gpu_sky();
-  const auto run = sky.evaluate(f.queries, {.method = method});
+  const auto run = sky.evaluate(f.queries, {.method = method, .compensated_ground = !plain});
   const runtime_cpp::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering);
   std::vector<double> dt, dl;
   std::size_t flag_mismatch = 0;
@@ -176,13 +179,23 @@ void expect_matches_cpu_sampler(Method method) {
   // (the derived per-ray bound), p99 2e-5 (4x the measured radiance).
   EXPECT_LT(st.p99, 2e-5);
   EXPECT_LT(sl.p99, 2e-5);
-  EXPECT_LT(st.max, 1e-4);
   EXPECT_LT(sl.max, 1e-4);
+  // The plain ground distance differs from the compensated one only on rays within a few
+  // tenths of a degree of the horizon, by the float32 discriminant's rounding 6u (b^2 + c):
+  // at the set's worst ray (16.3 km, 4e-6 deg below the horizon) that moves the ground point
+  // 15 m and T by ~5e-4 (docs/accuracy.md). Bound 2e-3 (4x) for the plain shader, 1e-4 (the
+  // derived per-ray bound) for the compensated one.
+  EXPECT_LT(st.max, plain ? 2e-3 : 1e-4);
 }
 
 TEST(RuntimeVulkan, TablesMatchCpuSampler) {
   SKIP_IF_UNAVAILABLE();
   expect_matches_cpu_sampler(Method::lut);
+}
+
+TEST(RuntimeVulkan, PlainGroundDistanceDiffersFromCpuSamplerOnlyAtGrazingRays) {
+  SKIP_IF_UNAVAILABLE();
+  expect_matches_cpu_sampler(Method::lut, true);
 }
 
 TEST(RuntimeVulkan, ManualFilteringMatchesCpuSampler) {

@@ -60,6 +60,29 @@ TEST(RaySphere, Float32GroundDistanceNearHorizonIsRobust) {
   }
 }
 
+// A ray grazing the ground from high up, where the terms of the discriminant b^2 - h (2R + h)
+// agree to ~1e-6 of their size: from 16.3347 km, 4e-6 deg below the horizon, the discriminant
+// is ~4.3e5 m^2 against terms of 2.0e11 m^2. Plain float32 loses a few per cent of it (the
+// ground point ~15 m off); the compensated form has a rounding-error bound of 2u |D| + 64u^2
+// (b^2 + c) (tests/stress/test_stress_shared_math.cpp), ~1.2e-7 of D here, and the distance
+// inherits half of D's relative error divided by (root + |b|) / root ~ 1e3: bounds 1e-6 for
+// both, with margin over the derived bound.
+TEST(RaySphere, Float32GroundDiscriminantAtGrazingRayIsCompensated) {
+  // 7.4e-8 below the horizon cosine (about 4e-6 deg): D ~ 2 r^2 |mu_h| 7.4e-8 ~ 4.3e5 m^2.
+  const float h = 16334.7f;
+  const float mu = static_cast<float>(d::skylut_horizon_mu(kR, h) - 7.4e-8);
+  const double D = d::skylut_ground_discriminant_compensated(kR, h, mu);
+  const double D_float = f::skylut_ground_discriminant_compensated(float(kR), h, mu);
+  ASSERT_GT(D, 0.0);
+  ASSERT_LT(D, 1e-5 * h * (2 * kR + h));  // the cancellation this test is about
+  EXPECT_NEAR(D_float, D, 1e-6 * D);
+  const double t = d::skylut_distance_to_ground(kR, h, mu);
+  EXPECT_NEAR(f::skylut_distance_to_ground(float(kR), h, mu), t, 1e-6 * t);
+  // What the plain float formula (enough to decide ground or sky) gives here: the reason for
+  // the compensation.
+  EXPECT_GT(std::abs(double(f::skylut_ground_discriminant(float(kR), h, mu)) - D), 1e-2 * D);
+}
+
 TEST(RaySphere, Float32DistanceToTopMatchesDouble) {
   for (double h : {0.0, 1.0, 500.0, 20e3, 99e3}) {
     for (double mu : {-0.2, -0.01, 0.0, 0.01, 0.5, 1.0}) {

@@ -64,21 +64,22 @@ GpuSky::GpuSky(vulkan::ComputeContext& context, runtime_cpp::EngineTables tables
   textures_.push_back(texture(3, tables_.scattering_mie, true));
 }
 
-const std::vector<std::uint32_t>& GpuSky::program(Method method) {
-  auto it = programs_.find(method);
+const std::vector<std::uint32_t>& GpuSky::program(Method method, bool compensated_ground) {
+  auto it = programs_.find({method, compensated_ground});
   if (it != programs_.end()) return it->second;
   std::vector<std::string> defines;
   if (method == Method::lut_manual) defines.push_back("SKYLUT_MANUAL_FILTERING");
   if (method == Method::raymarch) defines.push_back("SKYLUT_QUERY_RAYMARCH");
   if (method == Method::skyview) defines.push_back("SKYLUT_QUERY_SKYVIEW");
   if (method == Method::aerial) defines.push_back("SKYLUT_QUERY_AERIAL");
+  if (compensated_ground) defines.push_back("SKYLUT_COMPENSATED_GROUND");
   // The switches the tables allow (a scene profile's: fixed axes, a component left out).
   if (method != Method::raymarch)
     defines.insert(defines.end(), tables_.glsl_defines.begin(), tables_.glsl_defines.end());
   // The runtime's flattened 450 file after #version, then the query shader.
   const std::string source = "#version 450\n" + embedded("skylut_glsl450.glsl") + "\n" +
                              embedded("sky_queries.comp");
-  return programs_[method] = vulkan::compile_compute_shader(
+  return programs_[{method, compensated_ground}] = vulkan::compile_compute_shader(
              source, std::string("sky_queries.comp (") + to_string(method) + ")", {}, defines);
 }
 
@@ -228,7 +229,7 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
   if (options.method == Method::aerial) textures.push_back(*aerial_texture_);
   buffers.insert(buffers.end(), frame_buffers.begin(), frame_buffers.end());
   const auto groups = static_cast<std::uint32_t>((n + 63) / 64);
-  run.timing = context_.run(program(options.method), textures, buffers, groups, 1, 1,
+  run.timing = context_.run(program(options.method, options.compensated_ground), textures, buffers, groups, 1, 1,
                             std::max(options.repetitions, 1));
   const auto* out = reinterpret_cast<const float*>(buffers[3].data.data());
   run.results.resize(n);

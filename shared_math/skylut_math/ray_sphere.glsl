@@ -31,13 +31,98 @@ SKYLUT_FN skylut_real skylut_distance_to_top(skylut_real bottom_radius_m, skylut
     return b <= SKYLUT_R(0.0) ? root - b : c / (root + b);
 }
 
-// Discriminant of the ground intersection: b^2 - (r^2 - R^2) with r^2 - R^2 = h (2R + h).
-// The ray's line meets the ground sphere iff it is >= 0.
+// Rounding error of the product p = a * b (rounded): a * b = p + e exactly (Dekker 1971,
+// "A floating-point technique for extending the available precision", with Veltkamp's split of
+// each factor into halves whose products are exact; no FMA, which GLSL 3.30 and ES 3.00 lack).
+// Needs round-to-nearest without re-association: `precise` in GLSL 4.00+, and each step its own
+// statement so that OpenCL C's default contraction (within one expression) cannot fuse them.
+SKYLUT_FN skylut_real skylut_split_high(skylut_real a)
+{
+    SKYLUT_PRECISE skylut_real scaled = SKYLUT_SPLITTER * a;
+    SKYLUT_PRECISE skylut_real excess = scaled - a;
+    SKYLUT_PRECISE skylut_real high = scaled - excess;
+    return high;
+}
+
+SKYLUT_FN skylut_real skylut_product_error(skylut_real a, skylut_real b, skylut_real p)
+{
+    SKYLUT_PRECISE skylut_real a_hi = skylut_split_high(a);
+    SKYLUT_PRECISE skylut_real a_lo = a - a_hi;
+    SKYLUT_PRECISE skylut_real b_hi = skylut_split_high(b);
+    SKYLUT_PRECISE skylut_real b_lo = b - b_hi;
+    SKYLUT_PRECISE skylut_real e = a_hi * b_hi - p;
+    e = e + a_hi * b_lo;
+    e = e + a_lo * b_hi;
+    e = e + a_lo * b_lo;
+    return e;
+}
+
+// Rounding error of the sum s = a + b (rounded): a + b = s + e exactly (Knuth's TwoSum, TAOCP
+// vol. 2, 4.2.2; no ordering of |a| and |b| needed).
+SKYLUT_FN skylut_real skylut_sum_error(skylut_real a, skylut_real b, skylut_real s)
+{
+    SKYLUT_PRECISE skylut_real b_virtual = s - a;
+    SKYLUT_PRECISE skylut_real a_virtual = s - b_virtual;
+    SKYLUT_PRECISE skylut_real b_round = b - b_virtual;
+    SKYLUT_PRECISE skylut_real a_round = a - a_virtual;
+    return a_round + b_round;
+}
+
+// Discriminant of the ground intersection: b^2 - (r^2 - R^2) with b = r mu and
+// r^2 - R^2 = h (2R + h). The ray's line meets the ground sphere iff it is >= 0. Near the
+// horizon float32 gets it only to 6u (b^2 + c) (u = 2^-24): enough to decide ground or sky
+// (either answer is right inside that band, and both table halves meet at the horizon), not
+// for the distance to the ground (skylut_ground_discriminant_compensated).
 SKYLUT_FN skylut_real skylut_ground_discriminant(skylut_real bottom_radius_m, skylut_real altitude_m,
                                        skylut_real mu)
 {
     SKYLUT_PRECISE skylut_real b = (bottom_radius_m + altitude_m) * mu;
     SKYLUT_PRECISE skylut_real d = b * b - altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
+    return d;
+}
+
+// The same discriminant to a few units of the working precision down to the tangent, for the
+// distance to the ground. With b = R mu + h mu and c = h (2R + h) = 2R h + h^2: at the horizon
+// b^2 and c agree to the last bits (from 16 km: ~2e11 m^2 each, differing by ~4e5 m^2 a few
+// millionths of a degree below the horizon), so each is carried as a rounded value plus its
+// rounding error (error-free transformations above) and their difference taken exactly, as if
+// r and the products had been evaluated in twice the precision. Plain float32 loses that
+// difference to the terms' rounding (4.1e5 instead of 4.29e5 there: the ground point 15 m too
+// far and the optical depth of that ray 5e-4 off).
+SKYLUT_FN skylut_real skylut_ground_discriminant_compensated(skylut_real bottom_radius_m,
+                                                    skylut_real altitude_m, skylut_real mu)
+{
+    // Away from the horizon (|D| >= (b^2 + c) / 16) the plain formula is accurate to 6u (b^2 + c)
+    // <= 96u |D| (~6e-6 relative in float32): only rays within a few tenths of a degree of the
+    // horizon take the compensated branch.
+    SKYLUT_PRECISE skylut_real b_plain = (bottom_radius_m + altitude_m) * mu;
+    SKYLUT_PRECISE skylut_real c_plain = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
+    SKYLUT_PRECISE skylut_real b_sq = b_plain * b_plain;
+    SKYLUT_PRECISE skylut_real d = b_sq - c_plain;
+    if (SKYLUT_R(16.0) * max(d, -d) < b_sq + c_plain) {
+        // b = b_hi + b_lo.
+        SKYLUT_PRECISE skylut_real p_ground = bottom_radius_m * mu;
+        SKYLUT_PRECISE skylut_real p_height = altitude_m * mu;
+        SKYLUT_PRECISE skylut_real b_hi = p_ground + p_height;
+        SKYLUT_PRECISE skylut_real b_lo = skylut_product_error(bottom_radius_m, mu, p_ground)
+                                          + skylut_product_error(altitude_m, mu, p_height)
+                                          + skylut_sum_error(p_ground, p_height, b_hi);
+        // b^2 = sq_hi + sq_lo (b_lo^2 is below the working precision of the result).
+        SKYLUT_PRECISE skylut_real sq_hi = b_hi * b_hi;
+        SKYLUT_PRECISE skylut_real sq_lo = skylut_product_error(b_hi, b_hi, sq_hi)
+                                           + SKYLUT_R(2.0) * b_hi * b_lo;
+        // c = h (2R + h) = c_hi + c_lo.
+        SKYLUT_PRECISE skylut_real two_r = SKYLUT_R(2.0) * bottom_radius_m;
+        SKYLUT_PRECISE skylut_real q_ground = two_r * altitude_m;
+        SKYLUT_PRECISE skylut_real q_height = altitude_m * altitude_m;
+        SKYLUT_PRECISE skylut_real c_hi = q_ground + q_height;
+        SKYLUT_PRECISE skylut_real c_lo = skylut_product_error(two_r, altitude_m, q_ground)
+                                          + skylut_product_error(altitude_m, altitude_m, q_height)
+                                          + skylut_sum_error(q_ground, q_height, c_hi);
+        // sq_hi - c_hi is exact where it matters (Sterbenz: within a factor 2 of each other).
+        SKYLUT_PRECISE skylut_real d_hi = sq_hi - c_hi;
+        d = d_hi + (sq_lo - c_lo);
+    }
     return d;
 }
 
@@ -51,12 +136,21 @@ SKYLUT_FN bool skylut_ray_hits_ground(skylut_real bottom_radius_m, skylut_real a
 
 // Distance to the ground. Precondition: skylut_ray_hits_ground(...) is true (so -b > 0).
 // Near root of t^2 + 2 b t + c = 0, c = h (2R + h), written as c / (-b + sqrt(b^2 - c)).
+// With SKYLUT_COMPENSATED_GROUND (the C++ and OpenCL preludes define it; GLSL on request) the
+// discriminant is the compensated one, so that rays grazing the ground keep their end point
+// to centimetres instead of metres; its cost is ~70 flops on every ground ray, and GPUs that
+// evaluate both sides of a select pay it on every ray (lavapipe: docs/accuracy.md).
 SKYLUT_FN skylut_real skylut_distance_to_ground(skylut_real bottom_radius_m, skylut_real altitude_m,
                                       skylut_real mu)
 {
     SKYLUT_PRECISE skylut_real b = (bottom_radius_m + altitude_m) * mu;
     SKYLUT_PRECISE skylut_real c = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
-    SKYLUT_PRECISE skylut_real root = sqrt(max(b * b - c, SKYLUT_R(0.0)));
+#ifdef SKYLUT_COMPENSATED_GROUND
+    SKYLUT_PRECISE skylut_real d = skylut_ground_discriminant_compensated(bottom_radius_m, altitude_m, mu);
+#else
+    SKYLUT_PRECISE skylut_real d = skylut_ground_discriminant(bottom_radius_m, altitude_m, mu);
+#endif
+    SKYLUT_PRECISE skylut_real root = sqrt(max(d, SKYLUT_R(0.0)));
     return c / (root - b);
 }
 

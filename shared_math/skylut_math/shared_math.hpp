@@ -12,6 +12,13 @@
 #define SKYLUT_PI skylut_real(std::numbers::pi)
 #define SKYLUT_PRECISE
 #define SKYLUT_FN inline
+// Veltkamp splitter 2^(p/2) + 1 of the working precision: 2^12 + 1 for float, 2^27 + 1 for
+// double (ray_sphere.glsl).
+#define SKYLUT_SPLITTER \
+  (sizeof(skylut_real) == 4 ? skylut_real(4097) : skylut_real(134217729))
+// Distances to the ground from the compensated discriminant (ray_sphere.glsl): the CPU sampler
+// computes as the GLSL runtime does with SKYLUT_COMPENSATED_GROUND defined.
+#define SKYLUT_COMPENSATED_GROUND
 
 namespace skylut::shared_math::f64 {
 using skylut_real = double;

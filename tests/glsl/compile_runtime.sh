@@ -2,7 +2,8 @@
 # A third-party shader can use the GLSL runtime in every dialect: compile the flattened files
 # (GLSL 330 core, GLSL ES 3.00, Vulkan 450) and the #include form (450 with
 # GL_GOOGLE_include_directive), each with every combination of the user switches
-# SKYLUT_MANUAL_FILTERING and SKYLUT_BILINEAR_TRANSMITTANCE, failing on any diagnostic. Also: no #line or #include left in the flattened files, and every name the
+# SKYLUT_MANUAL_FILTERING and SKYLUT_BILINEAR_TRANSMITTANCE (and SKYLUT_COMPENSATED_GROUND on its
+# own), failing on any diagnostic. Also: no #line or #include left in the flattened files, and every name the
 # library declares at global scope carries the skylut prefix.
 # Usage: compile_runtime.sh SOURCE_DIR GLSL_BUILD_DIR. Exit 77 (skip) without glslangValidator.
 set -euo pipefail
@@ -58,11 +59,11 @@ check() {  # name, then the glslangValidator arguments
 }
 
 # The switches a user may define before the include: none, manual filtering, bilinear
-# transmittance, both.
+# transmittance, both; the compensated ground distance.
 for manual in "" "#define SKYLUT_MANUAL_FILTERING" "#define SKYLUT_BILINEAR_TRANSMITTANCE" \
               "#define SKYLUT_MANUAL_FILTERING
-#define SKYLUT_BILINEAR_TRANSMITTANCE"; do
-  tag=$(echo "$manual" | sed -E 's/#define SKYLUT_//g; s/MANUAL_FILTERING/manual/; s/BILINEAR_TRANSMITTANCE/bilinear-T/' | tr '\n' '+')
+#define SKYLUT_BILINEAR_TRANSMITTANCE" "#define SKYLUT_COMPENSATED_GROUND"; do
+  tag=$(echo "$manual" | sed -E 's/#define SKYLUT_//g; s/MANUAL_FILTERING/manual/; s/BILINEAR_TRANSMITTANCE/bilinear-T/; s/COMPENSATED_GROUND/compensated/' | tr '\n' '+')
   tag=${tag%+}
   tag=${tag:+ [$tag]}
   { echo "#version 330 core"; echo "$manual"; cat "$flat/skylut_glsl330.glsl"

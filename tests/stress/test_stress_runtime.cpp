@@ -101,7 +101,10 @@ TEST_P(StressRuntime, GlslRuntimeAtGeometryExtremes) {
 
   std::size_t checks = 0;
   for (Method method : {Method::lut, Method::lut_manual}) {
-    const auto run = sky.evaluate(queries, {.method = method});
+    // Compiled with SKYLUT_COMPENSATED_GROUND: the ground distances the CPU sampler computes
+    // (without it a grazing ground ray's distance differs by the plain discriminant's rounding,
+    // up to 1.1e-3 in transmittance here: tests/test_runtime_vulkan.cpp measures that case).
+    const auto run = sky.evaluate(queries, {.method = method, .compensated_ground = true});
     double worst_t = 0, worst_l = 0;
     std::size_t worst_i = 0, band = 0;
     for (std::size_t i = 0; i < queries.size(); ++i) {

@@ -77,7 +77,7 @@ struct Worst {
 };
 
 TEST(StressSharedMath, Float32WithinDerivedBoundsOfDouble) {
-  Worst horizon, top, top_outside, ground, ground_flag, outside_flag, radius, altitude, x_r;
+  Worst horizon, top, top_outside, discriminant, ground, ground_flag, outside_flag, radius, altitude, x_r;
   std::size_t flag_band = 0;
   for (const Planet& p : planets()) {
     const double R = p.R, H = p.H;
@@ -117,12 +117,28 @@ TEST(StressSharedMath, Float32WithinDerivedBoundsOfDouble) {
           top.add(std::abs(got - want), bound);
           EXPECT_LE(std::abs(got - want), bound);
 
-          // Ground hit: D = b^2 - h (2R + h) cancels at the horizon. Each term carries <= 5u
-          // relative, so |D_float - D| <= 6u (b^2 + c) (one more for the subtraction): the float
-          // and double decisions must agree wherever |D| exceeds that band (8u: margin for the
-          // sign test on mu, exact). Inside the band either answer is a correct rounding.
-          const double D = d::skylut_ground_discriminant(R, hc, mu);
-          const double band = 8 * u * (b * b + c_ground);
+          // Ground hit: D = b^2 - h (2R + h) cancels at the horizon. The decision takes the plain
+          // float D: each term carries <= 5u relative, so |D_float - D| <= 6u (b^2 + c) (one more
+          // for the subtraction), and the float and double decisions must agree wherever |D|
+          // exceeds that band (8u: margin for the sign test on mu, exact); inside it either
+          // answer is a correct rounding.
+          // The distance takes the compensated D, which carries b = R mu + h mu, b^2 and c = 2R h +
+          // h^2 each as a rounded value plus its exact rounding error (ray_sphere.glsl). What is
+          // left: b's low part summed with 2 roundings (<= 4u^2 |b| off), b_lo^2 dropped (<= 9u^2
+          // b^2), 2 b_hi b_lo and the low parts' sums rounded (<= 19u^2 b^2 together), the same
+          // for c (<= 6u^2 c), the low parts' difference (<= 10u^2 (b^2 + c)) and the last sum and
+          // the high parts' difference when Sterbenz does not apply (u |D| each): |D_comp - D| <=
+          // 2u |D| + 48u^2 (b^2 + c); bound with 64u^2. Where the plain value already has |D| >=
+          // (b^2 + c) / 16 the code returns it, with the plain bound 6u (b^2 + c) (17: margin).
+          // (The double value compensated too: plain double would lose ~1e-16 (b^2 + c), which
+          // at 1e-6 rad from the tangent is already 1e-10 of D.)
+          const double D = d::skylut_ground_discriminant_compensated(R, hc, mu);
+          const double S = b * b + c_ground;
+          const double band = 8 * u * S;
+          const double D_comp = f::skylut_ground_discriminant_compensated(p.R, hcf, muf);
+          const double dD = std::max(2 * u * std::abs(D) + 64 * u * u * S, 17 * std::abs(D) >= S ? 6 * u * S : 0.0);
+          discriminant.add(std::abs(D_comp - D), dD);
+          EXPECT_LE(std::abs(D_comp - D), dD) << "mu " << mu;
           const bool want_ground = d::skylut_ray_hits_ground(R, hc, mu);
           const bool got_ground = f::skylut_ray_hits_ground(p.R, hcf, muf);
           if (std::abs(D) > band) {
@@ -131,14 +147,14 @@ TEST(StressSharedMath, Float32WithinDerivedBoundsOfDouble) {
           } else {
             ++flag_band;
           }
-          if (want_ground && got_ground && D > band) {
-            // Distance to the ground t = c / (root + |b|), root = sqrt(D): c (3u), |b| (2u), the
-            // sum and the quotient (2u); root's error from D's, |dD| <= 6u (b^2 + c), is at most
-            // |dD| / sqrt(D) (D > band > |dD|), plus u root for the sqrt itself.
+          if (want_ground && got_ground && D > dD) {
+            // Distance to the ground t = c / (root + |b|), root = sqrt(D_comp): c (3u), |b| (2u),
+            // the sum and the quotient (2u); root's error from D's, |dD| above (D > |dD|), is at
+            // most |dD| / sqrt(D), plus u root for the sqrt itself.
             const double want_t = d::skylut_distance_to_ground(R, hc, mu);
             const double got_t = f::skylut_distance_to_ground(p.R, hcf, muf);
             const double root = std::sqrt(D);
-            const double rel = 5 * u + (6 * u * (b * b + c_ground) / root + u * root + 2 * u * std::abs(b)) /
+            const double rel = 5 * u + (dD / root + u * root + 2 * u * std::abs(b)) /
                                            (root + std::abs(b));
             const double bound_t = rel * want_t;
             ground.add(std::abs(got_t - want_t), bound_t);
@@ -200,6 +216,7 @@ TEST(StressSharedMath, Float32WithinDerivedBoundsOfDouble) {
   line("skylut_horizon_mu", horizon);
   line("skylut_x_r", x_r);
   line("skylut_distance_to_top", top);
+  line("skylut_ground_discriminant_compensated", discriminant);
   line("skylut_ray_hits_ground (outside band)", ground_flag);
   line("skylut_distance_to_ground", ground);
   line("skylut_distance_to_top_from_outside", top_outside);
@@ -207,7 +224,7 @@ TEST(StressSharedMath, Float32WithinDerivedBoundsOfDouble) {
   line("skylut_radius_along_ray", radius);
   line("skylut_altitude_along_ray", altitude);
   std::printf("  %zu decisions inside the rounding band (either answer correct)\n", flag_band);
-  const std::size_t total = horizon.cases + x_r.cases + top.cases + ground_flag.cases + ground.cases +
+  const std::size_t total = horizon.cases + x_r.cases + top.cases + discriminant.cases + ground_flag.cases + ground.cases +
                             top_outside.cases + outside_flag.cases + radius.cases + altitude.cases;
   std::printf("  %zu cases in all\n", total);
   EXPECT_GT(total, 1000u);

@@ -59,6 +59,9 @@ struct QueryOptions {
   // skyview only: build the texture even if the one held is for this camera and sun (each
   // frame of a benchmark pays for its build); timed over `repetitions` like the per-ray pass.
   bool rebuild_skyview = false;
+  // Compile with SKYLUT_COMPENSATED_GROUND: distances to the ground as the CPU sampler computes
+  // them (shared_math ray_sphere.glsl); off by default, as in an engine's include.
+  bool compensated_ground = false;
 };
 
 struct QueryRun {
@@ -92,7 +95,7 @@ class GpuSky {
   vulkan::ComputeContext& context() { return context_; }
 
  private:
-  const std::vector<std::uint32_t>& program(Method method);
+  const std::vector<std::uint32_t>& program(Method method, bool compensated_ground);
   const std::vector<std::uint32_t>& skyview_build_program();
   // Builds the sky-view texture for `block` unless the one held is for the same block.
   void build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int repetitions, QueryRun& run);
@@ -109,7 +112,7 @@ class GpuSky {
   std::vector<std::uint32_t> skyview_build_program_;
   runtime_cpp::EngineTables tables_;
   std::vector<vulkan::Texture> textures_;
-  std::map<Method, std::vector<std::uint32_t>> programs_;
+  std::map<std::pair<Method, bool>, std::vector<std::uint32_t>> programs_;
 };
 
 }  // namespace skylut::render
