@@ -4,7 +4,8 @@ add_library(skylut_reference
   src/reference_integrator.cpp
   src/batch.cpp
   src/geometry_set.cpp
-  src/multiple_scattering.cpp)
+  src/multiple_scattering.cpp
+  src/sky_irradiance.cpp)
 target_include_directories(skylut_reference PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(skylut_reference
   PUBLIC skylut_atmosphere

@@ -12,7 +12,8 @@ set(SKYLUT_RUNTIME_GLSL_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/skylut_sky.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/skylut_raymarch.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/skylut_skyview.glsl
-  ${CMAKE_CURRENT_SOURCE_DIR}/skylut_aerial.glsl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/skylut_aerial.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/skylut_irradiance.glsl)
 file(GLOB SKYLUT_SHARED_MATH_GLSL_FILES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/shared_math/skylut_math/*.glsl)
 

@@ -17,5 +17,6 @@
 #include "skylut_raymarch.glsl"
 #include "skylut_skyview.glsl"
 #include "skylut_aerial.glsl"
+#include "skylut_irradiance.glsl"
 
 #endif  // SKYLUT_GLSL

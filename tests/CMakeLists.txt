@@ -474,3 +474,11 @@ add_executable(skylut_twilight_march_tests test_twilight_march.cpp)
 target_link_libraries(skylut_twilight_march_tests PRIVATE skylut_generator skylut_reference skylut_accuracy
   skylut_runtime_cpp skylut_shared_math skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_twilight_march_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)
+
+# Sky irradiance (test_sky_irradiance.cpp): the hemisphere quadrature's closed forms, and the CPU
+# sampler on the default tables against the reference (label `opencl`; the bake skips without a
+# device).
+add_executable(skylut_sky_irradiance_tests test_sky_irradiance.cpp)
+target_link_libraries(skylut_sky_irradiance_tests PRIVATE skylut_generator skylut_reference
+  skylut_runtime_cpp skylut_shared_math skylut_compile_options GTest::gtest_main)
+gtest_discover_tests(skylut_sky_irradiance_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)

@@ -396,3 +396,62 @@ TEST(RuntimeVulkan, CameraInSpace) {
 }
 
 }  // namespace
+
+namespace {
+
+// skylut_sky_irradiance and skylut_sun_irradiance_on (runtime_glsl/skylut_irradiance.glsl)
+// against CpuSampler::sky_irradiance / sun_irradiance on the same tables: the same rule and
+// nodes, each node's radiance within the per-ray bound above (1e-4), the node directions
+// computed in float here and in double on the CPU (a float direction moves a node by ~1e-7
+// rad). Surfaces facing up, and any surface inside the air above the ground: measured max
+// 2.4e-4 (facing down at 1.5 km, the sun at 88-93 deg: the sunlit ground near the terminator,
+// where the sun's transmittance at each point hit is steepest), bound 5e-4. A tilted surface on the ground or in
+// space sees the horizon (or the limb) inside its hemisphere, and nodes within float rounding
+// of it fall on the ground in one and on the sky in the other: measured up to 3.3e-2 (a wall on
+// the ground, sun 60 deg), bound 5e-2 (docs/glsl_api.md "Sky irradiance").
+TEST(RuntimeVulkan, SkyIrradianceMatchesCpuSampler) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  const runtime_cpp::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering);
+  struct Surface { double h, sz, nz, na; };
+  std::vector<Surface> surfaces;
+  for (double h : {0.0, 1500.0, 30000.0, 400000.0})
+    for (double sz : {0.0, 60.0, 88.0, 93.0})
+      for (auto [nz, na] : {std::pair{0.0, 0.0}, {50.0, 30.0}, {90.0, 180.0}, {150.0, 0.0}})
+        surfaces.push_back({h, sz, nz, na});
+  std::vector<render::SkyQuery> queries;
+  for (const Surface& s : surfaces) {
+    render::SkyQuery q;
+    q.altitude_m = static_cast<float>(s.h);
+    q.mu = static_cast<float>(std::cos(radians(s.nz)));
+    q.mu_s = static_cast<float>(std::cos(radians(s.sz)));
+    q.nu = static_cast<float>(std::cos(radians(s.nz)) * std::cos(radians(s.sz)) +
+                              std::sin(radians(s.nz)) * std::sin(radians(s.sz)) * std::cos(radians(s.na)));
+    q.distance_m = 0.0f;
+    for (int c = 0; c < 3; ++c) q.ground_albedo[c] = static_cast<float>(f.atmosphere.ground_albedo[c]);
+    queries.push_back(q);
+  }
+  render::GpuSky sky = gpu_sky();
+  const auto run = sky.evaluate(queries, {.method = Method::irradiance, .compensated_ground = true});
+  double worst = 0, worst_edge = 0, worst_sun = 0;
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    const Surface& s = surfaces[i];
+    const auto want = cpu.sky_irradiance(s.h, s.sz, s.nz, s.na);
+    const auto want_sun = cpu.sun_irradiance(s.h, s.sz, s.nz, s.na);
+    const auto noon = cpu.sky_irradiance(0, 0, 0, 0);
+    for (int c = 0; c < 3; ++c) {
+      // Floor 1e-4 of the noon irradiance (the planet's shadow has none to speak of).
+      const double e = rel(run.results[i].radiance[c], want[c], 1e-4 * noon[c]);
+      const double e_sun = rel(run.results[i].transmittance[c], want_sun[c], 1e-4 * f.atmosphere.solar_irradiance[c]);
+      const bool sees_horizon_edge = s.nz > 0.0 && (s.h == 0.0 || s.h > f.atmosphere.thickness_m());
+      EXPECT_LT(e, sees_horizon_edge ? 5e-2 : 5e-4) << "h " << s.h << " sun " << s.sz << " normal " << s.nz << "/" << s.na << " channel " << c;
+      EXPECT_LT(e_sun, 1e-4) << "h " << s.h << " sun " << s.sz << " normal " << s.nz << "/" << s.na;
+      (sees_horizon_edge ? worst_edge : worst) = std::max(sees_horizon_edge ? worst_edge : worst, e);
+      worst_sun = std::max(worst_sun, e_sun);
+    }
+  }
+  std::printf("sky irradiance, GLSL vs CPU sampler, %zu surfaces: max %.2e, tilted on the ground or in space %.2e "
+              "(sun %.2e)\n", surfaces.size(), worst, worst_edge, worst_sun);
+}
+
+}  // namespace

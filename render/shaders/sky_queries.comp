@@ -6,6 +6,9 @@
 //   SKYLUT_QUERY_RAYMARCH    the ray-march, job.y view steps x job.z light steps
 //   SKYLUT_QUERY_SKYVIEW     the sky-view texture (skyview_build.comp) of the queries' one camera
 //                            altitude and sun; sky rays only
+//   SKYLUT_QUERY_IRRADIANCE  skylut_sky_irradiance and skylut_sun_irradiance_on: a query is
+//                            (altitude_m, normal . up, mu_s, normal . sun), (ground albedo, -);
+//                            results (sun irradiance, 0), (sky irradiance, 0), 0, 0
 //   SKYLUT_QUERY_AERIAL      the aerial-perspective volume (aerial_build.comp) of the queries' one
 //                            camera altitude and sun; points at a distance only
 layout(local_size_x = 64) in;
@@ -47,7 +50,19 @@ void main()
     vec3 mie = vec3(0.0);
     vec3 radiance;
     bool ground = false;
-#if defined(SKYLUT_QUERY_RAYMARCH)
+#if defined(SKYLUT_QUERY_IRRADIANCE)
+    // The local frame: up = z, the sun in the x-z plane, the normal from its two cosines (the
+    // irradiance does not depend on the sign of its y).
+    vec3 up = vec3(0.0, 0.0, 1.0);
+    float sin_s = sqrt(max(1.0 - mu_s * mu_s, 0.0));
+    vec3 sun = vec3(sin_s, 0.0, mu_s);
+    float nx = sin_s > 1e-6 ? (nu - mu * mu_s) / sin_s : sqrt(max(1.0 - mu * mu, 0.0));
+    vec3 normal = normalize(vec3(nx, sqrt(max(1.0 - nx * nx - mu * mu, 0.0)), mu));
+    transmittance = skylut_sun_irradiance_on(skylut_params, transmittance_texture, h, up, sun, normal);
+    radiance = skylut_sky_irradiance(skylut_params, transmittance_texture, rayleigh_texture, mie_texture, h, up, sun,
+                                     normal, queries[2u * i + 1u].xyz);
+    distance_m = 0.0;  // no sun disc
+#elif defined(SKYLUT_QUERY_RAYMARCH)
     radiance = skylut_raymarch_radiance(skylut_params, h, mu, mu_s, nu, distance_m, job.y, job.z, transmittance);
 #elif defined(SKYLUT_QUERY_SKYVIEW)
     // The frame's camera altitude and sun are skylut_skyview's (the host checks that every query

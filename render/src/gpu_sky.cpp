@@ -53,6 +53,7 @@ const char* to_string(Method method) {
     case Method::raymarch: return "raymarch";
     case Method::skyview: return "skyview";
     case Method::aerial: return "aerial";
+    case Method::irradiance: return "irradiance";
   }
   return "?";
 }
@@ -72,6 +73,7 @@ const std::vector<std::uint32_t>& GpuSky::program(Method method, bool compensate
   if (method == Method::raymarch) defines.push_back("SKYLUT_QUERY_RAYMARCH");
   if (method == Method::skyview) defines.push_back("SKYLUT_QUERY_SKYVIEW");
   if (method == Method::aerial) defines.push_back("SKYLUT_QUERY_AERIAL");
+  if (method == Method::irradiance) defines.push_back("SKYLUT_QUERY_IRRADIANCE");
   if (compensated_ground) defines.push_back("SKYLUT_COMPENSATED_GROUND");
   // The switches the tables allow (a scene profile's: fixed axes, a component left out).
   if (method != Method::raymarch)
@@ -215,6 +217,7 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
     const SkyQuery& q = queries[i];
     float* p = &packed[i * 8];
     p[0] = q.altitude_m, p[1] = q.mu, p[2] = q.mu_s, p[3] = q.nu, p[4] = q.distance_m;
+    if (options.method == Method::irradiance) p[4] = q.ground_albedo[0], p[5] = q.ground_albedo[1], p[6] = q.ground_albedo[2];
   }
   const int flags = (options.sun_disc ? 1 : 0) | (options.radiance_only ? 2 : 0);
   const std::int32_t job[4] = {static_cast<std::int32_t>(n), options.view_steps, options.light_steps, flags};

@@ -21,11 +21,14 @@ enum class Method {
   raymarch,    // skylut_raymarch_radiance, view_steps x light_steps
   skyview,     // the sky-view texture (skylut_skyview.glsl): one build per camera altitude and sun,
                // then skylut_skyview_radiance per ray; sky rays of one camera and sun only
+  irradiance,  // skylut_sky_irradiance / skylut_sun_irradiance_on of a surface: SkyQuery's mu is
+               // the normal's zenith cosine, nu its cosine with the sun, ground_albedo the
+               // ground's; SkyResult's radiance is the sky's irradiance, transmittance the sun's
   aerial,      // the aerial-perspective volume (skylut_aerial.glsl): one build per camera
                // altitude and sun, then skylut_aerial_radiance per point; points at a distance
                // from one camera inside the atmosphere and one sun only
 };
-const char* to_string(Method method);  // "lut", "lut-manual", "raymarch", "skyview", "aerial"
+const char* to_string(Method method);  // "lut", "lut-manual", "raymarch", "skyview", "aerial", "irradiance"
 
 // A distance this large means the whole view ray (sky); smaller: aerial perspective.
 inline constexpr float kWholeRay = 1e30f;
@@ -36,6 +39,7 @@ struct SkyQuery {
   float mu_s = 1;        // cosine of the sun zenith angle
   float nu = 1;          // cosine of the view-sun angle
   float distance_m = kWholeRay;
+  std::array<float, 3> ground_albedo{};  // Method::irradiance only
 };
 
 struct SkyResult {

@@ -96,6 +96,22 @@ class CpuSampler {
   void lit_march_scattering(float altitude_m, float mu, float mu_s, float nu, float length_m, bool hits_ground,
                             std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
 
+  // Irradiance from the sky on a surface at altitude_m (docs/glsl_api.md "Sky irradiance"):
+  // the integral of the radiance arriving over the hemisphere around the normal times the
+  // cosine to it, by hemisphere_quadrature.glsl's rule (zenith_nodes x azimuth_nodes, the
+  // runtime's SKYLUT_IRRADIANCE_* by default). The normal has zenith angle normal_zenith_deg and
+  // azimuth normal_azimuth_deg from the sun's. Rays that hit the ground add the ground's
+  // Lambertian reflection of direct sunlight (the atmosphere's ground_albedo, the sun's
+  // transmittance at the point hit) times the view ray's transmittance; the ground's own sky
+  // light is not reflected. The sun's disc is not included (sun_irradiance). Unit: the solar
+  // irradiance's. Needs both tables.
+  atmosphere::Rgb sky_irradiance(double altitude_m, double sun_zenith_deg, double normal_zenith_deg,
+                                 double normal_azimuth_deg, int zenith_nodes = 0, int azimuth_nodes = 0) const;
+  // Direct sunlight on the same surface: E T_sun max(cos(normal, sun), 0), 0 in the planet's
+  // shadow (a point sun). Needs the transmittance table.
+  atmosphere::Rgb sun_irradiance(double altitude_m, double sun_zenith_deg, double normal_zenith_deg,
+                                 double normal_azimuth_deg) const;
+
   bool has_transmittance() const { return transmittance_.has_value(); }
   bool has_scattering() const { return scattering_.has_value(); }
   const lut_formats::TableMetadata* scattering_metadata() const { return scattering_ ? &scattering_->meta : nullptr; }

@@ -1,0 +1,102 @@
+// The reference's sky irradiance (sky_irradiance.hpp): the samplers' quadrature nodes, each a
+// reference evaluation, refined by doubling both node counts until the result settles.
+#include "skylut/reference/sky_irradiance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "skylut_math/hemisphere_nodes.hpp"
+#include "skylut_math/shared_math.hpp"
+
+namespace skylut::reference {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+atmosphere::Rgb direct_sun(const ReferenceIntegrator& integrator, double altitude_m, double sun_zenith_deg,
+                           double facing) {
+  atmosphere::Rgb out{};
+  if (facing <= 0.0) return out;
+  const SkySample sun = integrator.evaluate(Geometry{altitude_m, sun_zenith_deg, sun_zenith_deg, 0.0});
+  if (sun.hits_ground) return out;
+  for (int c = 0; c < 3; ++c) out[c] = integrator.atmosphere().solar_irradiance[c] * sun.transmittance[c] * facing;
+  return out;
+}
+
+}  // namespace
+
+atmosphere::Rgb sky_irradiance_at_rule(const ReferenceIntegrator& integrator, const SurfaceGeometry& surface,
+                                       int zenith_nodes, int azimuth_nodes, unsigned threads) {
+  const atmosphere::Atmosphere& a = integrator.atmosphere();
+  const double R = a.bottom_radius_m;
+  const double r = R + std::max(surface.altitude_m, 0.0);
+  const auto nodes = shared_math::irradiance_nodes(surface.normal_zenith_deg, surface.normal_azimuth_deg,
+                                                   surface.sun_zenith_deg, zenith_nodes, azimuth_nodes,
+                                                   shared_math::f64::skylut_horizon_mu(R, r - R));
+  std::vector<Geometry> rays;
+  rays.reserve(nodes.size());
+  for (const auto& node : nodes)
+    rays.push_back(Geometry{surface.altitude_m, node.view_zenith_deg, surface.sun_zenith_deg, node.azimuth_deg});
+  const std::vector<SkySample> samples = evaluate_batch(integrator, rays, threads);
+  const bool ground_reflects = a.ground_albedo != atmosphere::Rgb{0, 0, 0};
+  const double mu_s = std::cos(surface.sun_zenith_deg * kDeg);
+  atmosphere::Rgb e{};
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    atmosphere::Rgb l = samples[i].radiance;
+    if (samples[i].hits_ground && ground_reflects) {
+      const double mu = std::cos(nodes[i].view_zenith_deg * kDeg);
+      const double nu = shared_math::cosine_between_deg(nodes[i].view_zenith_deg, nodes[i].azimuth_deg, surface.sun_zenith_deg, 0.0);
+      const double d = shared_math::f64::skylut_distance_to_ground(R, r - R, mu);
+      const double mu_s_ground = std::clamp((r * mu_s + d * nu) / R, -1.0, 1.0);
+      const atmosphere::Rgb sun = direct_sun(integrator, 0.0, std::acos(mu_s_ground) / kDeg, mu_s_ground);
+      for (int c = 0; c < 3; ++c) l[c] += samples[i].transmittance[c] * a.ground_albedo[c] / std::numbers::pi * sun[c];
+    }
+    for (int c = 0; c < 3; ++c) e[c] += nodes[i].weight_sr * l[c];
+  }
+  return e;
+}
+
+SkyIrradiance sky_irradiance(const ReferenceIntegrator& integrator, const SurfaceGeometry& surface,
+                             const SkyIrradianceOptions& options) {
+  if (!(options.tolerance > 0.0 && options.tolerance <= 0.1))
+    throw std::invalid_argument("sky irradiance: tolerance = " + std::to_string(options.tolerance) +
+                                " is out of range; allowed: (0, 0.1]");
+  if (options.start_zenith_nodes < 1 || options.start_azimuth_nodes < 1 ||
+      options.max_zenith_nodes < options.start_zenith_nodes)
+    throw std::invalid_argument("sky irradiance: node counts must be at least 1 and the maximum at least the start");
+  SkyIrradiance out;
+  int nk = options.start_zenith_nodes, nj = options.start_azimuth_nodes;
+  atmosphere::Rgb previous = sky_irradiance_at_rule(integrator, surface, nk, nj, options.threads);
+  for (;;) {
+    if (2 * nk > options.max_zenith_nodes) {
+      out.converged = false;
+      break;
+    }
+    nk *= 2;
+    nj *= 2;
+    const atmosphere::Rgb next = sky_irradiance_at_rule(integrator, surface, nk, nj, options.threads);
+    double change = 0.0;
+    for (int c = 0; c < 3; ++c)
+      change = std::max(change, next[c] > 0.0 ? std::abs(next[c] - previous[c]) / next[c] : 0.0);
+    out.irradiance = next;
+    out.error_estimate = change + integrator.options().tolerance;
+    previous = next;
+    if (change <= options.tolerance) break;
+  }
+  if (!out.converged) {
+    out.irradiance = previous;
+    if (out.error_estimate == 0.0) out.error_estimate = 1.0;  // a single rule: no estimate
+  }
+  out.zenith_nodes = nk;
+  out.azimuth_nodes = nj;
+  out.sun_irradiance = direct_sun(integrator, surface.altitude_m, surface.sun_zenith_deg,
+                                  shared_math::cosine_between_deg(surface.normal_zenith_deg, surface.normal_azimuth_deg,
+                                                 surface.sun_zenith_deg, 0.0));
+  return out;
+}
+
+}  // namespace skylut::reference

@@ -1,0 +1,131 @@
+// Sky irradiance (docs/glsl_api.md "Sky irradiance"): the hemisphere quadrature against closed
+// forms first (its weights integrate cos theta and the first moments exactly), then the CPU
+// sampler's sky_irradiance on the default tables against the reference's converged rule.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "skylut/generator/generator.hpp"
+#include "skylut/reference/sky_irradiance.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut_math/hemisphere_nodes.hpp"
+
+namespace {
+using namespace skylut;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::array<double, 3> direction(double zenith_deg, double azimuth_deg) {
+  return {std::sin(zenith_deg * kDeg) * std::cos(azimuth_deg * kDeg),
+          std::sin(zenith_deg * kDeg) * std::sin(azimuth_deg * kDeg), std::cos(zenith_deg * kDeg)};
+}
+double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Fejer's first rule with n nodes integrates polynomials of degree n - 1 exactly on [0, 1].
+TEST(HemisphereQuadrature, FejerRuleIsExactForPolynomialsBelowItsNodeCount) {
+  for (int n : {1, 2, 3, 8, 17, 64})
+    for (int p = 0; p < n; ++p) {
+      double sum = 0;
+      for (int k = 0; k < n; ++k)
+        sum += shared_math::f64::skylut_fejer_weight(k, n) * std::pow(shared_math::f64::skylut_fejer_node(k, n), p);
+      // Rounding of n terms of size <= 1: 1e-13 covers n = 64 with room.
+      EXPECT_NEAR(sum, 1.0 / (p + 1), 1e-13) << "n " << n << " p " << p;
+    }
+}
+
+// For every normal, sun and horizon: the nodes lie in the normal's hemisphere, and the rule
+// integrates cos theta (integral pi) and the first moments, integral (w . a) cos theta =
+// (2 pi / 3) (a . n), to its own error: a smooth integrand in theta on each piece, so spectral
+// convergence. Measured at 8 x 16 (the default): 5.2e-7 and 4.2e-6 absolute, bound 1e-5; at
+// 16 x 32 both below 1e-12 (rounding), bound 1e-11.
+TEST(HemisphereQuadrature, NodesIntegrateCosineAndFirstMomentsToSpectralAccuracy) {
+  for (auto [rule, bound] : {std::pair{8, 1e-5}, {16, 1e-11}})
+  for (double nz : {0.0, 30.0, 90.0, 135.0, 180.0})
+    for (double na : {0.0, 70.0, 180.0})
+      for (double sz : {0.0, 45.0, 90.0, 100.0})
+        for (double horizon_mu : {0.0, -0.05}) {
+          const auto n = direction(nz, na);
+          const auto nodes = shared_math::irradiance_nodes(nz, na, sz, rule, 2 * rule, horizon_mu);
+          // `rule` nodes per piece of each of the 2 rule azimuth lines: 1 piece, or 2-3 where a
+          // line crosses the horizon (a tilted surface).
+          const std::size_t lines = 2u * rule * rule;
+          ASSERT_GE(nodes.size(), lines);
+          ASSERT_LE(nodes.size(), 3u * lines);
+          if (nz == 0.0) {
+            EXPECT_EQ(nodes.size(), lines);  // facing up: it never sees the horizon
+          }
+          double sum = 0;
+          std::array<double, 3> moment{};
+          for (const auto& node : nodes) {
+            const auto w = direction(node.view_zenith_deg, node.azimuth_deg);
+            EXPECT_GE(dot(w, n), -1e-15);  // rounding of a node near the normal's horizon
+            sum += node.weight_sr;
+            for (int i = 0; i < 3; ++i) moment[i] += node.weight_sr * w[i];
+          }
+          EXPECT_NEAR(sum, std::numbers::pi, bound);
+          for (int i = 0; i < 3; ++i) EXPECT_NEAR(moment[i], 2.0 * std::numbers::pi / 3.0 * n[i], bound);
+        }
+}
+
+TEST(HemisphereQuadrature, RefusesEmptyRules) {
+  EXPECT_THROW(shared_math::irradiance_nodes(0, 0, 0, 0, 16), std::invalid_argument);
+  EXPECT_THROW(shared_math::irradiance_nodes(0, 0, 0, 8, 0), std::invalid_argument);
+}
+
+struct Surface {
+  double altitude_m, sun_zenith_deg, normal_zenith_deg, normal_azimuth_deg;
+};
+
+// The default rule (16 x 32) on the default tables against the reference's converged rule, on
+// surfaces facing up (the ground's light) and tilted 60 deg towards the sun on the ground.
+// Measured (2026-12-22): the sampler within 2.3e-3 (10 km, sun at the zenith) of the
+// reference, of which the rule itself is at most 3.0e-4 (the ground, sun 75 deg): the rest is
+// the tables' radiance error, whose fixed-set p99 is 0.7 %. Bounds: 5e-3 for the sampler
+// (below that p99: a cosine-weighted mean of rays), 1e-3 for the rule. The reference's own
+// estimate is at most 1.2e-4 there (tolerance 1e-4 between refinements, 1e-6 per ray).
+TEST(SkyIrradiance, CpuSamplerOnTheDefaultTablesAgainstTheReference) {
+  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
+  generator::BakedTables baked;
+  try {
+    baked = generator::OpenClGenerator().bake(a, generator::BakeOptions{});
+  } catch (const generator::GeneratorError& e) {
+    GTEST_SKIP() << "no OpenCL device to bake the tables: " << e.what();
+  }
+  const runtime_cpp::CpuSampler sampler(a, std::move(baked.transmittance), std::move(baked.scattering));
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});
+  std::vector<Surface> surfaces;
+  for (double h : {0.0, 10000.0})
+    for (double sz : {0.0, 75.0, 89.0}) surfaces.push_back({h, sz, 0.0, 0.0});
+  surfaces.push_back({0.0, 0.0, 60.0, 0.0});
+  surfaces.push_back({0.0, 75.0, 60.0, 0.0});
+  double worst = 0, worst_rule = 0;
+  for (const Surface& s : surfaces) {
+    SCOPED_TRACE("h " + std::to_string(s.altitude_m) + " sun " + std::to_string(s.sun_zenith_deg) + " normal " +
+                 std::to_string(s.normal_zenith_deg));
+    const reference::SurfaceGeometry g{s.altitude_m, s.sun_zenith_deg, s.normal_zenith_deg, s.normal_azimuth_deg};
+    const auto want = reference::sky_irradiance(ref, g);
+    EXPECT_TRUE(want.converged);
+    EXPECT_LT(want.error_estimate, 2e-4);
+    const auto got = sampler.sky_irradiance(s.altitude_m, s.sun_zenith_deg, s.normal_zenith_deg, s.normal_azimuth_deg);
+    const auto rule = reference::sky_irradiance_at_rule(ref, g, SKYLUT_IRRADIANCE_ZENITH_NODES,
+                                                        SKYLUT_IRRADIANCE_AZIMUTH_NODES);
+    const auto sun = sampler.sun_irradiance(s.altitude_m, s.sun_zenith_deg, s.normal_zenith_deg, s.normal_azimuth_deg);
+    for (int c = 0; c < 3; ++c) {
+      const double e = std::abs(got[c] - want.irradiance[c]) / want.irradiance[c];
+      const double q = std::abs(rule[c] - want.irradiance[c]) / want.irradiance[c];
+      EXPECT_LT(e, 5e-3) << "channel " << c;
+      EXPECT_LT(q, 1e-3) << "channel " << c;
+      // Direct sun: the transmittance table's error (max 1e-3 on the fixed set at float inputs).
+      EXPECT_NEAR(sun[c], want.sun_irradiance[c], 1e-3 * a.solar_irradiance[c] + 1e-12);
+      worst = std::max(worst, e);
+      worst_rule = std::max(worst_rule, q);
+    }
+  }
+  std::printf("sky irradiance against the reference, %zu surfaces: sampler max %.2e, the rule alone %.2e\n",
+              surfaces.size(), worst, worst_rule);
+}
+
+}  // namespace
