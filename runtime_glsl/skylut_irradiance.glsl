@@ -22,8 +22,8 @@ vec3 skylut_sun_irradiance_on(SkylutParams p, sampler2D transmittance_texture, f
 // hemisphere (hemisphere_quadrature.glsl's rule, each azimuth line cut where it crosses the
 // camera's horizon); rays that hit the ground add its Lambertian reflection of direct sunlight
 // (ground_albedo, the sun's transmittance at the point hit) times the view ray's transmittance.
-// The ground's own sky light is not reflected (at albedo 0.1 it is about 2 % of the ground's
-// contribution). What CpuSampler::sky_irradiance computes.
+// The ground's own sky light is not reflected (a second bounce). What
+// CpuSampler::sky_irradiance computes.
 vec3 skylut_sky_irradiance(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
                            sampler3D mie_texture, float altitude_m, vec3 up, vec3 sun, vec3 normal,
                            vec3 ground_albedo)
