@@ -399,16 +399,15 @@ TEST(RuntimeVulkan, CameraInSpace) {
 
 namespace {
 
-// skylut_sky_irradiance and skylut_sun_irradiance_on (runtime_glsl/skylut_irradiance.glsl)
-// against CpuSampler::sky_irradiance / sun_irradiance on the same tables: the same rule and
-// nodes, each node's radiance within the per-ray bound above (1e-4), the node directions
-// computed in float here and in double on the CPU (a float direction moves a node by ~1e-7
-// rad). Surfaces facing up, and any surface inside the air above the ground: measured max
-// 2.4e-4 (facing down at 1.5 km, the sun at 88-93 deg: the sunlit ground near the terminator,
-// where the sun's transmittance at each point hit is steepest), bound 5e-4. A tilted surface on the ground or in
-// space sees the horizon (or the limb) inside its hemisphere, and nodes within float rounding
-// of it fall on the ground in one and on the sky in the other: measured up to 3.3e-2 (a wall on
-// the ground, sun 60 deg), bound 5e-2 (docs/glsl_api.md "Sky irradiance").
+// skylut_sky_irradiance_node and skylut_sun_irradiance_on (runtime_glsl/skylut_irradiance.glsl)
+// against CpuSampler::sky_irradiance / sun_irradiance on the same tables: one invocation per
+// node slot, summed here (the parallel form; the serial skylut_sky_irradiance is checked against
+// that sum where lavapipe can run it, below). The same rule and nodes, each node's radiance
+// within the per-ray bound above (1e-4); the node directions are computed in float here and in
+// double on the CPU. Measured (printed below): 4.6e-4 inside the atmosphere, bound 1e-3 for a
+// weighted mean of rays each within the per-ray bound; from space (400 km) a tilted surface's
+// hemisphere holds the limb, whose rays enter the atmosphere where float and double part most:
+// measured 2.3e-3, bound 5e-3.
 TEST(RuntimeVulkan, SkyIrradianceMatchesCpuSampler) {
   SKIP_IF_UNAVAILABLE();
   Fixture& f = fixture();
@@ -419,8 +418,8 @@ TEST(RuntimeVulkan, SkyIrradianceMatchesCpuSampler) {
     for (double sz : {0.0, 60.0, 88.0, 93.0})
       for (auto [nz, na] : {std::pair{0.0, 0.0}, {50.0, 30.0}, {90.0, 180.0}, {150.0, 0.0}})
         surfaces.push_back({h, sz, nz, na});
-  std::vector<render::SkyQuery> queries;
-  for (const Surface& s : surfaces) {
+  const int slots = render::irradiance_slots();
+  const auto surface_query = [&](const Surface& s, int slot) {
     render::SkyQuery q;
     q.altitude_m = static_cast<float>(s.h);
     q.mu = static_cast<float>(std::cos(radians(s.nz)));
@@ -429,29 +428,55 @@ TEST(RuntimeVulkan, SkyIrradianceMatchesCpuSampler) {
                               std::sin(radians(s.nz)) * std::sin(radians(s.sz)) * std::cos(radians(s.na)));
     q.distance_m = 0.0f;
     for (int c = 0; c < 3; ++c) q.ground_albedo[c] = static_cast<float>(f.atmosphere.ground_albedo[c]);
-    queries.push_back(q);
-  }
+    q.irradiance_slot = slot;
+    return q;
+  };
+  std::vector<render::SkyQuery> queries;
+  for (const Surface& s : surfaces)
+    for (int slot = 0; slot < slots; ++slot) queries.push_back(surface_query(s, slot));
   render::GpuSky sky = gpu_sky();
   const auto run = sky.evaluate(queries, {.method = Method::irradiance, .compensated_ground = true});
-  double worst = 0, worst_edge = 0, worst_sun = 0;
+  const auto noon = cpu.sky_irradiance(0, 0, 0, 0);
+  double worst = 0, worst_space = 0, worst_sun = 0;
+  std::vector<std::array<double, 3>> sums(surfaces.size());
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
     const Surface& s = surfaces[i];
+    for (int slot = 0; slot < slots; ++slot)
+      for (int c = 0; c < 3; ++c) sums[i][c] += run.results[i * slots + slot].radiance[c];
     const auto want = cpu.sky_irradiance(s.h, s.sz, s.nz, s.na);
     const auto want_sun = cpu.sun_irradiance(s.h, s.sz, s.nz, s.na);
-    const auto noon = cpu.sky_irradiance(0, 0, 0, 0);
+    const auto& got_sun = run.results[i * slots].transmittance;
     for (int c = 0; c < 3; ++c) {
       // Floor 1e-4 of the noon irradiance (the planet's shadow has none to speak of).
-      const double e = rel(run.results[i].radiance[c], want[c], 1e-4 * noon[c]);
-      const double e_sun = rel(run.results[i].transmittance[c], want_sun[c], 1e-4 * f.atmosphere.solar_irradiance[c]);
-      const bool sees_horizon_edge = s.nz > 0.0 && (s.h == 0.0 || s.h > f.atmosphere.thickness_m());
-      EXPECT_LT(e, sees_horizon_edge ? 5e-2 : 5e-4) << "h " << s.h << " sun " << s.sz << " normal " << s.nz << "/" << s.na << " channel " << c;
+      const double e = rel(sums[i][c], want[c], 1e-4 * noon[c]);
+      const double e_sun = rel(got_sun[c], want_sun[c], 1e-4 * f.atmosphere.solar_irradiance[c]);
+      const bool limb = s.h > f.atmosphere.thickness_m() && s.nz > 0.0;
+      EXPECT_LT(e, limb ? 5e-3 : 1e-3) << "h " << s.h << " sun " << s.sz << " normal " << s.nz << "/" << s.na << " channel " << c;
       EXPECT_LT(e_sun, 1e-4) << "h " << s.h << " sun " << s.sz << " normal " << s.nz << "/" << s.na;
-      (sees_horizon_edge ? worst_edge : worst) = std::max(sees_horizon_edge ? worst_edge : worst, e);
+      (limb ? worst_space : worst) = std::max(limb ? worst_space : worst, e);
       worst_sun = std::max(worst_sun, e_sun);
     }
   }
-  std::printf("sky irradiance, GLSL vs CPU sampler, %zu surfaces: max %.2e, tilted on the ground or in space %.2e "
-              "(sun %.2e)\n", surfaces.size(), worst, worst_edge, worst_sun);
+  // The serial form, where no view ray needs the twilight march (sun zenith <= 60 deg): its
+  // loop passes stay under lavapipe's bound. The same terms summed in another order: float
+  // rounding of ~1000 terms, measured 5.3e-6; bound 2e-5.
+  std::vector<render::SkyQuery> whole;
+  std::vector<std::size_t> which;
+  for (std::size_t i = 0; i < surfaces.size(); ++i)
+    if (surfaces[i].sz <= 60.0) {
+      whole.push_back(surface_query(surfaces[i], -1));
+      which.push_back(i);
+    }
+  const auto serial = sky.evaluate(whole, {.method = Method::irradiance, .compensated_ground = true});
+  double worst_serial = 0;
+  for (std::size_t w = 0; w < whole.size(); ++w)
+    for (int c = 0; c < 3; ++c) {
+      const double e = rel(serial.results[w].radiance[c], sums[which[w]][c], 1e-4 * noon[c]);
+      EXPECT_LT(e, 2e-5) << "serial, surface " << which[w];
+      worst_serial = std::max(worst_serial, e);
+    }
+  std::printf("sky irradiance, GLSL vs CPU sampler, %zu surfaces: max %.2e, tilted in space %.2e (sun %.2e); "
+              "serial vs slots %.2e\n", surfaces.size(), worst, worst_space, worst_sun, worst_serial);
 }
 
 }  // namespace

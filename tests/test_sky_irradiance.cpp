@@ -36,24 +36,24 @@ TEST(HemisphereQuadrature, FejerRuleIsExactForPolynomialsBelowItsNodeCount) {
     }
 }
 
-// For every normal, sun and horizon: the nodes lie in the normal's hemisphere, and the rule
-// integrates cos theta (integral pi) and the first moments, integral (w . a) cos theta =
-// (2 pi / 3) (a . n), to its own error: a smooth integrand in theta on each piece, so spectral
-// convergence. Measured at 8 x 16 (the default): 5.2e-7 and 4.2e-6 absolute, bound 1e-5; at
-// 16 x 32 both below 1e-12 (rounding), bound 1e-11.
-TEST(HemisphereQuadrature, NodesIntegrateCosineAndFirstMomentsToSpectralAccuracy) {
-  for (auto [rule, bound] : {std::pair{8, 1e-5}, {16, 1e-11}})
+// For every normal and horizon: the nodes lie in the normal's hemisphere, and the rule
+// integrates w . n (integral pi) and the first moments, integral (w . a)(w . n) =
+// (2 pi / 3) (a . n), to its own error. Facing up, down or sideways every piece's integrand is
+// smooth: spectral convergence (measured 5.2e-7 at 8 x 16, rounding at 16 x 32). An oblique
+// normal's rows end their arcs at mu = +-n_h, where a row's integral has a (mu* - mu)^(3/2)
+// branch: algebraic convergence, measured as n^-5 (8.6e-6 at 8 x 16, 2.6e-7 at 16 x 32,
+// 7.9e-9 at 32 x 64). Bounds 2e-5 and 1e-6.
+TEST(HemisphereQuadrature, NodesIntegrateCosineAndFirstMomentsToTheRulesAccuracy) {
+  for (auto [rule, bound] : {std::pair{8, 2e-5}, {16, 1e-6}})
   for (double nz : {0.0, 30.0, 90.0, 135.0, 180.0})
     for (double na : {0.0, 70.0, 180.0})
-      for (double sz : {0.0, 45.0, 90.0, 100.0})
         for (double horizon_mu : {0.0, -0.05}) {
           const auto n = direction(nz, na);
-          const auto nodes = shared_math::irradiance_nodes(nz, na, sz, rule, 2 * rule, horizon_mu);
-          // `rule` nodes per piece of each of the 2 rule azimuth lines: 1 piece, or 2-3 where a
-          // line crosses the horizon (a tilted surface).
+          const auto nodes = shared_math::irradiance_nodes(nz, na, rule, 2 * rule, horizon_mu);
+          // 2 rule nodes on each of `rule` rows per piece, 1 to 4 pieces (one facing up).
           const std::size_t lines = 2u * rule * rule;
           ASSERT_GE(nodes.size(), lines);
-          ASSERT_LE(nodes.size(), 3u * lines);
+          ASSERT_LE(nodes.size(), 4u * lines);
           if (nz == 0.0) {
             EXPECT_EQ(nodes.size(), lines);  // facing up: it never sees the horizon
           }
@@ -61,7 +61,7 @@ TEST(HemisphereQuadrature, NodesIntegrateCosineAndFirstMomentsToSpectralAccuracy
           std::array<double, 3> moment{};
           for (const auto& node : nodes) {
             const auto w = direction(node.view_zenith_deg, node.azimuth_deg);
-            EXPECT_GE(dot(w, n), -1e-15);  // rounding of a node near the normal's horizon
+            EXPECT_GE(dot(w, n), -1e-12);  // rounding of a node near the normal's horizon
             sum += node.weight_sr;
             for (int i = 0; i < 3; ++i) moment[i] += node.weight_sr * w[i];
           }
@@ -71,8 +71,8 @@ TEST(HemisphereQuadrature, NodesIntegrateCosineAndFirstMomentsToSpectralAccuracy
 }
 
 TEST(HemisphereQuadrature, RefusesEmptyRules) {
-  EXPECT_THROW(shared_math::irradiance_nodes(0, 0, 0, 0, 16), std::invalid_argument);
-  EXPECT_THROW(shared_math::irradiance_nodes(0, 0, 0, 8, 0), std::invalid_argument);
+  EXPECT_THROW(shared_math::irradiance_nodes(0, 0, 0, 16), std::invalid_argument);
+  EXPECT_THROW(shared_math::irradiance_nodes(0, 0, 8, 0), std::invalid_argument);
 }
 
 struct Surface {
@@ -101,6 +101,10 @@ TEST(SkyIrradiance, CpuSamplerOnTheDefaultTablesAgainstTheReference) {
     for (double sz : {0.0, 75.0, 89.0}) surfaces.push_back({h, sz, 0.0, 0.0});
   surfaces.push_back({0.0, 0.0, 60.0, 0.0});
   surfaces.push_back({0.0, 75.0, 60.0, 0.0});
+  surfaces.push_back({0.0, 0.0, 90.0, 180.0});     // a wall on the ground, away from the sun
+  surfaces.push_back({0.0, 75.0, 90.0, 180.0});
+  surfaces.push_back({1500.0, 60.0, 50.0, 30.0});  // oblique: three pieces
+  surfaces.push_back({1500.0, 30.0, 150.0, 0.0});  // facing down
   double worst = 0, worst_rule = 0;
   for (const Surface& s : surfaces) {
     SCOPED_TRACE("h " + std::to_string(s.altitude_m) + " sun " + std::to_string(s.sun_zenith_deg) + " normal " +

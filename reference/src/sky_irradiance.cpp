@@ -34,8 +34,7 @@ atmosphere::Rgb sky_irradiance_at_rule(const ReferenceIntegrator& integrator, co
   const atmosphere::Atmosphere& a = integrator.atmosphere();
   const double R = a.bottom_radius_m;
   const double r = R + std::max(surface.altitude_m, 0.0);
-  const auto nodes = shared_math::irradiance_nodes(surface.normal_zenith_deg, surface.normal_azimuth_deg,
-                                                   surface.sun_zenith_deg, zenith_nodes, azimuth_nodes,
+  const auto nodes = shared_math::irradiance_nodes(surface.normal_zenith_deg, surface.normal_azimuth_deg, zenith_nodes, azimuth_nodes,
                                                    shared_math::f64::skylut_horizon_mu(R, r - R));
   std::vector<Geometry> rays;
   rays.reserve(nodes.size());

@@ -7,8 +7,9 @@
 //   SKYLUT_QUERY_SKYVIEW     the sky-view texture (skyview_build.comp) of the queries' one camera
 //                            altitude and sun; sky rays only
 //   SKYLUT_QUERY_IRRADIANCE  skylut_sky_irradiance and skylut_sun_irradiance_on: a query is
-//                            (altitude_m, normal . up, mu_s, normal . sun), (ground albedo, -);
-//                            results (sun irradiance, 0), (sky irradiance, 0), 0, 0
+//                            (altitude_m, normal . up, mu_s, normal . sun), (ground albedo, slot);
+//                            results (sun irradiance, 0), (sky irradiance, 0), 0, 0; slot >= 0:
+//                            skylut_sky_irradiance_node of that slot instead of the whole sum
 //   SKYLUT_QUERY_AERIAL      the aerial-perspective volume (aerial_build.comp) of the queries' one
 //                            camera altitude and sun; points at a distance only
 layout(local_size_x = 64) in;
@@ -59,8 +60,11 @@ void main()
     float nx = sin_s > 1e-6 ? (nu - mu * mu_s) / sin_s : sqrt(max(1.0 - mu * mu, 0.0));
     vec3 normal = normalize(vec3(nx, sqrt(max(1.0 - nx * nx - mu * mu, 0.0)), mu));
     transmittance = skylut_sun_irradiance_on(skylut_params, transmittance_texture, h, up, sun, normal);
-    radiance = skylut_sky_irradiance(skylut_params, transmittance_texture, rayleigh_texture, mie_texture, h, up, sun,
-                                     normal, queries[2u * i + 1u].xyz);
+    int slot = int(queries[2u * i + 1u].w);
+    radiance = slot >= 0 ? skylut_sky_irradiance_node(skylut_params, transmittance_texture, rayleigh_texture,
+                                                      mie_texture, h, up, sun, normal, queries[2u * i + 1u].xyz, slot)
+                         : skylut_sky_irradiance(skylut_params, transmittance_texture, rayleigh_texture, mie_texture, h,
+                                                 up, sun, normal, queries[2u * i + 1u].xyz);
     distance_m = 0.0;  // no sun disc
 #elif defined(SKYLUT_QUERY_RAYMARCH)
     radiance = skylut_raymarch_radiance(skylut_params, h, mu, mu_s, nu, distance_m, job.y, job.z, transmittance);

@@ -1,6 +1,7 @@
 // GpuSky: the embedded flattened GLSL runtime + sky_queries.comp, compiled per method with
 // glslang, run through skylut::vulkan::ComputeContext.
 #include "skylut/render/gpu_sky.hpp"
+#include "skylut_math/shared_math.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -154,6 +155,10 @@ void GpuSky::build_aerial(const runtime_cpp::SkylutAerialBlock& block, int repet
   aerial_block_ = block;
 }
 
+int irradiance_slots() {
+  return 4 * SKYLUT_IRRADIANCE_ZENITH_NODES * SKYLUT_IRRADIANCE_AZIMUTH_NODES;
+}
+
 QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptions& options) {
   if (queries.empty()) return {};
   const bool needs_tables = options.method != Method::raymarch;
@@ -217,7 +222,9 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
     const SkyQuery& q = queries[i];
     float* p = &packed[i * 8];
     p[0] = q.altitude_m, p[1] = q.mu, p[2] = q.mu_s, p[3] = q.nu, p[4] = q.distance_m;
-    if (options.method == Method::irradiance) p[4] = q.ground_albedo[0], p[5] = q.ground_albedo[1], p[6] = q.ground_albedo[2];
+    if (options.method == Method::irradiance)
+      p[4] = q.ground_albedo[0], p[5] = q.ground_albedo[1], p[6] = q.ground_albedo[2],
+      p[7] = static_cast<float>(q.irradiance_slot);
   }
   const int flags = (options.sun_disc ? 1 : 0) | (options.radiance_only ? 2 : 0);
   const std::int32_t job[4] = {static_cast<std::int32_t>(n), options.view_steps, options.light_steps, flags};

@@ -36,7 +36,7 @@ atmosphere::Rgb CpuSampler::sky_irradiance(double altitude_m, double sun_zenith_
   const double mu_s = std::cos(sun_zenith_deg * kDeg);
   const bool ground_reflects = atmosphere_.ground_albedo != atmosphere::Rgb{0, 0, 0};
   atmosphere::Rgb e{};
-  for (const auto& node : shared_math::irradiance_nodes(normal_zenith_deg, normal_azimuth_deg, sun_zenith_deg, nk, nj,
+  for (const auto& node : shared_math::irradiance_nodes(normal_zenith_deg, normal_azimuth_deg, nk, nj,
                                                               shared_math::f64::skylut_horizon_mu(R, r - R))) {
     const SampledSky sky = sample(altitude_m, node.view_zenith_deg, sun_zenith_deg, node.azimuth_deg);
     atmosphere::Rgb l = sky.radiance;

@@ -1,15 +1,18 @@
 // The quadrature of the irradiance functions (runtime skylut_sky_irradiance, the CPU sampler and
-// the reference's sky_irradiance): E = integral over the hemisphere around the surface normal
-// of L(w) cos(theta) dw, theta the angle from the normal, as the trapezoidal rule in the
-// azimuth phi about the normal (spectrally accurate for a periodic integrand) times Fejer's
-// first rule in theta on each piece of [0, pi/2] between the azimuth line's crossings of the
-// camera's horizon, integrand L cos(theta) sin(theta) (Trefethen 2008, "Is Gauss quadrature
-// better than Clenshaw-Curtis?", SIAM Review 50(1)). Fejer's nodes avoid both ends (the
-// horizon of a horizontal surface is one) and cluster towards them, where the radiance near
-// the horizon rises fastest. Part of skylut_math.glsl: include that file, not this one.
+// the reference's sky_irradiance): E = integral over the hemisphere w . n >= 0 of
+// L(w) (w . n) dw, in the camera's zenith frame: the zenith angle theta_z in pieces whose ends
+// are where the radiance jumps (the camera's horizon, sky above and ground below) or where the
+// rows of constant theta_z change shape (skylut_irradiance_cut), Fejer's first rule in theta_z on
+// each piece (integrand sin(theta_z) times the row's integral), and on each row the trapezoidal
+// rule over a whole circle or Fejer's rule over its arc where w . n >= 0
+// (skylut_irradiance_half_width). Every piece's integrand is smooth, so the rule converges
+// spectrally (Trefethen 2008, "Is Gauss quadrature better than Clenshaw-Curtis?", SIAM Review
+// 50(1)); Fejer's nodes avoid the ends (where w . n or the jump is) and cluster towards them,
+// where the radiance near the horizon rises fastest. Part of skylut_math.glsl: include that
+// file, not this one.
 
 // Node k of n (k = 0 .. n - 1, whole numbers passed as reals: the common subset has no
-// int-to-real conversion) of Fejer's first rule mapped to [0, 1] (a piece's theta is
+// int-to-real conversion) of Fejer's first rule mapped to [0, 1] (a piece's node is
 // lo + (hi - lo) x_k):
 // c_k = (1 + cos(theta_k)) / 2, theta_k = (2 k + 1) pi / (2 n) (Fejer 1933).
 SKYLUT_FN skylut_real skylut_fejer_node(skylut_real k, skylut_real n)
@@ -30,20 +33,47 @@ SKYLUT_FN skylut_real skylut_fejer_weight(skylut_real k, skylut_real n)
     return (SKYLUT_R(1.0) - SKYLUT_R(2.0) * sum) / n;
 }
 
-// Azimuth of node j of m about the normal, radians: 2 pi j / m (the trapezoidal rule's nodes,
-// weight 2 pi / m each); node 0 lies in the plane of the normal and the sun.
+// Boundary k (0 .. 4, ascending) of the rule's pieces in mu, the zenith cosine of a direction,
+// for a surface whose normal has zenith cosine n_z (and horizontal part n_h = sqrt(1 - n_z^2))
+// seen from a camera whose horizon cosine is mu_h: the hemisphere w . n >= 0 spans
+// mu_min .. mu_max (-1 or -n_h, n_h or 1), and inside it the integrand is cut where the sky
+// meets the ground (mu = mu_h: the radiance jumps) and where the row of constant mu stops being
+// a whole circle or becomes one (mu = +-n_h: the row's arc of w . n >= 0 starts or ends). The
+// three cuts are sorted by min and max and clamped into the span (a cut outside it gives an
+// empty piece).
+SKYLUT_FN skylut_real skylut_irradiance_cut(int k, skylut_real n_z, skylut_real mu_h)
+{
+    skylut_real n_h = sqrt(max(SKYLUT_R(1.0) - n_z * n_z, SKYLUT_R(0.0)));
+    skylut_real lo = n_z > SKYLUT_R(0.0) ? -n_h : SKYLUT_R(-1.0);
+    skylut_real hi = n_z < SKYLUT_R(0.0) ? n_h : SKYLUT_R(1.0);
+    if (k == 0) return lo;
+    if (k == 4) return hi;
+    skylut_real a = mu_h;
+    skylut_real b = -n_h;
+    skylut_real c = n_h;
+    skylut_real first = min(a, min(b, c));
+    skylut_real last = max(a, max(b, c));
+    skylut_real cut = k == 1 ? first : k == 3 ? last : a + b + c - first - last;
+    return clamp(cut, lo, hi);
+}
+
+// Half-width in radians (0 .. pi) of the arc of a row of constant mu where w . n >= 0, centred
+// on the normal's azimuth: w . n = s n_h cos(phi) + mu n_z with s = sqrt(1 - mu^2), so
+// cos(phi) >= -mu n_z / (s n_h). pi: the whole circle; 0: none.
+SKYLUT_FN skylut_real skylut_irradiance_half_width(skylut_real mu, skylut_real n_z)
+{
+    skylut_real n_h = sqrt(max(SKYLUT_R(1.0) - n_z * n_z, SKYLUT_R(0.0)));
+    skylut_real s = sqrt(max(SKYLUT_R(1.0) - mu * mu, SKYLUT_R(0.0)));
+    skylut_real bound = -mu * n_z;  // cos(phi) s n_h >= bound
+    if (s * n_h <= SKYLUT_R(0.0)) return bound <= SKYLUT_R(0.0) ? SKYLUT_PI : SKYLUT_R(0.0);
+    return acos(clamp(bound / (s * n_h), SKYLUT_R(-1.0), SKYLUT_R(1.0)));
+}
+
+// Azimuth of node j of m on a whole row, radians from the normal's azimuth: 2 pi j / m (the
+// trapezoidal rule, weight 2 pi / m each).
 SKYLUT_FN skylut_real skylut_irradiance_azimuth(skylut_real j, skylut_real m)
 {
     return SKYLUT_R(2.0) * SKYLUT_PI * j / m;
-}
-
-// Cosine of the angle between a node's direction w = c n + s (cos(phi) t1 + sin(phi) t2) and a
-// unit vector a, from a's cosines with the frame (n, t1, t2): s = sqrt(1 - c^2).
-SKYLUT_FN skylut_real skylut_frame_cosine(skylut_real c, skylut_real cos_phi, skylut_real sin_phi, skylut_real a_n,
-                                          skylut_real a_t1, skylut_real a_t2)
-{
-    skylut_real s = sqrt(max(SKYLUT_R(1.0) - c * c, SKYLUT_R(0.0)));
-    return clamp(c * a_n + s * (cos_phi * a_t1 + sin_phi * a_t2), SKYLUT_R(-1.0), SKYLUT_R(1.0));
 }
 
 // The default rule: 16 x 32 nodes (docs/glsl_api.md "Sky irradiance": its error against the
@@ -55,33 +85,3 @@ SKYLUT_FN skylut_real skylut_frame_cosine(skylut_real c, skylut_real cos_phi, sk
 #define SKYLUT_IRRADIANCE_AZIMUTH_NODES 32
 #endif
 
-// Where an azimuth line of the rule, w(c) = c n + s (cos(phi) t1 + sin(phi) t2), crosses the
-// horizon cone mu = mu_h of the camera (skylut_horizon_mu): a c + b s = mu_h with a = n . up,
-// b = (cos(phi) t1 + sin(phi) t2) . up, s = sqrt(1 - c^2). The radiance jumps there (sky above,
-// ground below), so the rule splits each line at its crossings and integrates each piece on
-// its own: a rule across the jump converges as 1/n (measured: 1 % left at 128 x 256 nodes on a
-// tilted surface), each piece spectrally. Squaring gives (a^2 + b^2) c^2 - 2 a mu_h c +
-// mu_h^2 - b^2 = 0; a root counts when it lies in (0, 1) and solves the unsquared equation
-// rather than its mirror a c - b s = mu_h (the smaller residual; both when b = 0). Returns root `which` (0: the larger c,
-// 1: the smaller) or -1 when there is none.
-SKYLUT_FN skylut_real skylut_horizon_crossing(skylut_real a, skylut_real b, skylut_real mu_h, int which)
-{
-    skylut_real q = a * a + b * b;
-    skylut_real disc = q - mu_h * mu_h;
-    if (q <= SKYLUT_R(0.0) || disc <= SKYLUT_R(0.0)) return SKYLUT_R(-1.0);
-    skylut_real root = max(b, -b) * sqrt(disc);
-    skylut_real found = SKYLUT_R(-1.0);
-    int count = 0;
-    for (int i = 0; i < 2; ++i) {
-        skylut_real c = (a * mu_h + (i == 0 ? root : -root)) / q;
-        skylut_real s = sqrt(max(SKYLUT_R(1.0) - c * c, SKYLUT_R(0.0)));
-        skylut_real here = a * c + b * s - mu_h;    // the equation's residual
-        skylut_real mirror = a * c - b * s - mu_h;  // the squared equation's other branch
-        bool valid = c > SKYLUT_R(0.0) && c < SKYLUT_R(1.0) && max(here, -here) <= max(mirror, -mirror);
-        if (valid) {
-            if (count == which) found = c;
-            count += 1;
-        }
-    }
-    return found;
-}

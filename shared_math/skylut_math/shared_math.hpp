@@ -22,6 +22,7 @@
 
 namespace skylut::shared_math::f64 {
 using skylut_real = double;
+using std::acos;
 using std::clamp;
 using std::cos;
 using std::exp;
@@ -46,6 +47,7 @@ inline constexpr skylut_real kScatteringZero = SKYLUT_SCATTERING_ZERO;
 
 namespace skylut::shared_math::f32 {
 using skylut_real = float;
+using std::acos;
 using std::clamp;
 using std::cos;
 using std::exp;

@@ -6,7 +6,7 @@
 //   SKYLUT_PI          pi as skylut_real
 //   SKYLUT_PRECISE     `precise` where the language has it (GLSL 4.00+), else empty
 //   SKYLUT_FN          function qualifier (`inline` in C++, empty elsewhere)
-// and make sqrt, exp, log, pow, floor, max, min, clamp, cos callable on skylut_real with GLSL semantics.
+// and make sqrt, exp, log, pow, floor, max, min, clamp, cos, acos callable on skylut_real with GLSL semantics.
 // Adding a file here is the one edit it takes: the C++ prelude, the OpenCL program (flattened
 // from generator/kernels/bake.cl) and the GLSL runtime all include this file.
 // Rules for code in these files: scalar functions only (no structs, no out parameters, no

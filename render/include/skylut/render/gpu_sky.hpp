@@ -21,9 +21,10 @@ enum class Method {
   raymarch,    // skylut_raymarch_radiance, view_steps x light_steps
   skyview,     // the sky-view texture (skylut_skyview.glsl): one build per camera altitude and sun,
                // then skylut_skyview_radiance per ray; sky rays of one camera and sun only
-  irradiance,  // skylut_sky_irradiance / skylut_sun_irradiance_on of a surface: SkyQuery's mu is
-               // the normal's zenith cosine, nu its cosine with the sun, ground_albedo the
-               // ground's; SkyResult's radiance is the sky's irradiance, transmittance the sun's
+  irradiance,  // skylut_sky_irradiance(_node) / skylut_sun_irradiance_on of a surface: SkyQuery's
+               // mu is the normal's zenith cosine, nu its cosine with the sun, ground_albedo the
+               // ground's; SkyResult's radiance is the sky's irradiance (or the slot's term),
+               // transmittance the sun's
   aerial,      // the aerial-perspective volume (skylut_aerial.glsl): one build per camera
                // altitude and sun, then skylut_aerial_radiance per point; points at a distance
                // from one camera inside the atmosphere and one sun only
@@ -40,7 +41,12 @@ struct SkyQuery {
   float nu = 1;          // cosine of the view-sun angle
   float distance_m = kWholeRay;
   std::array<float, 3> ground_albedo{};  // Method::irradiance only
+  // Method::irradiance: >= 0 evaluates skylut_sky_irradiance_node of this slot alone (sum the
+  // slots 0 .. irradiance_slots() - 1 for the irradiance); -1 the whole skylut_sky_irradiance.
+  int irradiance_slot = -1;
 };
+// SKYLUT_IRRADIANCE_SLOTS of the runtime's default rule.
+int irradiance_slots();
 
 struct SkyResult {
   std::array<float, 3> transmittance{};  // camera to the end of the ray (or to the point)
