@@ -223,6 +223,33 @@ TEST_F(ViewerDisplay, SunriseHorizonIsReddish) {
   EXPECT_GT(rr, b + 10) << rr << " " << b;
 }
 
+TEST_F(ViewerDisplay, GroundInThePlanetsShadowIsLitByTheSky) {
+  REQUIRE_DISPLAY(x);
+  // The sun 2 deg below the horizon, camera 2 m above the ground looking 60 deg down: no
+  // sunlight reaches the ground in view and the 2 m of shadowed air in front of it scatter none,
+  // so what the image shows is the sky's light on the ground (ground_sky, the tables' sky
+  // irradiance; without it the image is black). With the sun 30 deg below the horizon there is
+  // no sky light left (below ground_sky's range): black. Exposure +4 EV. Thresholds: 10 levels
+  // and 1 level, far outside 8-bit rounding.
+  double level[2];
+  for (int night = 0; night < 2; ++night) {
+    write("s.json", R"({"events":[{"frame":0,"set":"camera.pitch_deg","value":-60},
+                                  {"frame":0,"set":"exposure.ev","value":4}]})");
+    const ViewRun r = view(std::string("--sun-elevation ") + (night ? "-30" : "-2") +
+                               " --frames 2 --script s.json --screenshot ground.png" + kSmall,
+                           x.display());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    REQUIRE_BAKES(r);
+    const Image img = read_png(dir_ / "ground.png");
+    ASSERT_EQ(img.height, 72);
+    level[night] = std::max({img.mean(0, 0, 72), img.mean(1, 0, 72), img.mean(2, 0, 72)});
+  }
+  std::printf("ground in the shadow, brightest channel's mean level: sun -2 deg %.1f, -30 deg %.1f\n", level[0],
+              level[1]);
+  EXPECT_GT(level[0], 10.0);
+  EXPECT_LT(level[1], 1.0);
+}
+
 TEST_F(ViewerDisplay, ScriptedParameterChangeRebakesAndChangesTheImage) {
   REQUIRE_DISPLAY(x);
   // Smutny 2021's typo (blue Rayleigh 5.8e-6 instead of 33.1e-6): the

@@ -28,13 +28,20 @@ uniform int view_steps;
 uniform int light_steps;
 uniform float exposure_scale;    // kExposureScale * 2^EV / mean(E)
 uniform vec3 ground_albedo;
+// The sky's irradiance on the ground at ground_sky_count sun cosines evenly from
+// ground_sky_mu_lo to 1 (the tables' sky irradiance facing up, computed with each bake on the
+// CPU); count 0: none.
+uniform vec3 ground_sky[48];
+uniform int ground_sky_count;
+uniform float ground_sky_mu_lo;
 
 in vec2 ndc;
 out vec4 colour;
 
-// Sunlit Lambertian ground (no sky light: the runtime has no irradiance table) seen through
-// the view ray's transmittance; 0 if the ray misses the ground. The intersection is in float
-// around the planet's centre: only the ground normal comes from it, good to ~1e-6 rad.
+// Lambertian ground lit by the sun and the sky (ground_sky, interpolated by the point's sun
+// cosine) seen through the view ray's transmittance; 0 if the ray misses the ground. The
+// intersection is in float around the planet's centre: only the ground normal comes from it,
+// good to ~1e-6 rad.
 vec3 viewer_ground(SkylutParams p, vec3 v, vec3 view_transmittance, bool use_tables)
 {
     float R = p.bottom_radius_m;
@@ -46,10 +53,18 @@ vec3 viewer_ground(SkylutParams p, vec3 v, vec3 view_transmittance, bool use_tab
     float t = h * (2.0 * R + h) / (-b + sqrt(disc));  // the near root, stable form
     vec3 n = normalize(c + t * v);
     float mu_s = dot(n, sun_dir);
-    if (mu_s <= 0.0) return vec3(0.0);
-    vec3 sun = use_tables ? skylut_sun_irradiance(p, transmittance_texture, 0.0, mu_s)
-                          : p.solar_irradiance * exp(-skylut_raymarch_optical_depth(p, 0.0, mu_s, light_steps));
-    return view_transmittance * ground_albedo / 3.14159265 * sun * mu_s;
+    vec3 light = vec3(0.0);
+    if (ground_sky_count > 1) {
+        float x = clamp((mu_s - ground_sky_mu_lo) / (1.0 - ground_sky_mu_lo), 0.0, 1.0) * float(ground_sky_count - 1);
+        int i = min(int(x), ground_sky_count - 2);
+        light = mu_s < ground_sky_mu_lo ? vec3(0.0) : mix(ground_sky[i], ground_sky[i + 1], x - float(i));
+    }
+    if (mu_s > 0.0) {
+        vec3 sun = use_tables ? skylut_sun_irradiance(p, transmittance_texture, 0.0, mu_s)
+                              : p.solar_irradiance * exp(-skylut_raymarch_optical_depth(p, 0.0, mu_s, light_steps));
+        light += sun * mu_s;
+    }
+    return view_transmittance * ground_albedo / 3.14159265 * light;
 }
 
 void main()

@@ -1,5 +1,7 @@
 #include "bake_worker.hpp"
 
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
+
 #include <chrono>
 
 namespace skylut::viewer {
@@ -128,6 +130,11 @@ BakeResult BakeWorker::run(const Request& r) {
       if (!generator_) generator_ = std::make_unique<generator::OpenClGenerator>(opts.device);
       generator::BakedTables baked = generator_->bake(r.atmosphere, opts, progress);
       out.tables = runtime_cpp::make_engine_tables(r.atmosphere, baked.transmittance, baked.scattering);
+      if (baked.transmittance && baked.scattering) {
+        progress("sky light", 1.0);
+        const runtime_cpp::CpuSampler sampler(r.atmosphere, std::move(baked.transmittance), std::move(baked.scattering));
+        out.ground_sky = runtime_cpp::ground_sky_irradiance(sampler, kGroundSkyMuLo, kGroundSkySamples);
+      }
     }
     out.ok = true;
   } catch (const std::exception& e) {

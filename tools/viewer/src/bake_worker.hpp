@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "skylut/atmosphere/atmosphere.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
@@ -18,12 +19,21 @@
 
 namespace skylut::viewer {
 
+// The viewer's sky light on its ground: the sky irradiance of a horizontal ground at sun
+// cosines from kGroundSkyMuLo (the sun 101.5 deg from the zenith: deep twilight) to 1, every
+// 1.2 / 47, interpolated by each ground point's sun cosine in the shader (sky_view.frag).
+inline constexpr int kGroundSkySamples = 48;  // the size of sky_view.frag's ground_sky[]
+inline constexpr double kGroundSkyMuLo = -0.2;
+
 struct BakeResult {
   std::uint64_t id = 0;                  // the request's id
   bool ok = false;
   std::string error;                     // when !ok
   atmosphere::Atmosphere atmosphere;                 // what was baked
   runtime_cpp::EngineTables tables;              // when ok and !to_directory
+  // The sky's irradiance on the ground at kGroundSkySamples sun cosines from kGroundSkyMuLo to 1
+  // (runtime_cpp::ground_sky_irradiance), with the tables.
+  std::vector<atmosphere::Rgb> ground_sky;
   std::filesystem::path directory;       // when to_directory
   double wall_s = 0.0;                   // whole bake (or bake + write) call
   std::vector<std::string> warnings;

@@ -31,6 +31,7 @@
 #include "skylut/render/raymarch_limits.hpp"
 #include "skylut/accuracy/median.hpp"
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
 #include "skylut/generator/generator.hpp"
 #include "skylut/render/image_output.hpp"
@@ -130,7 +131,8 @@ GLuint compile_shader(GLenum type, const std::string& source, const char* what) 
 struct SkyProgram {
   GLuint program = 0;
   GLint u_forward = -1, u_right = -1, u_up = -1, u_tan = -1, u_alt = -1, u_local_up = -1, u_sun = -1,
-        u_mode = -1, u_have = -1, u_vsteps = -1, u_lsteps = -1, u_exposure = -1, u_albedo = -1;
+        u_mode = -1, u_have = -1, u_vsteps = -1, u_lsteps = -1, u_exposure = -1, u_albedo = -1,
+        u_ground_sky = -1, u_ground_sky_count = -1, u_ground_sky_mu_lo = -1;
 };
 
 // `defines`: EngineTables::glsl_define_lines() of the tables on screen (the runtime's switches
@@ -176,6 +178,9 @@ SkyProgram build_sky_program(const std::string& defines) {
   p.u_lsteps = loc("light_steps");
   p.u_exposure = loc("exposure_scale");
   p.u_albedo = loc("ground_albedo");
+  p.u_ground_sky = loc("ground_sky");
+  p.u_ground_sky_count = loc("ground_sky_count");
+  p.u_ground_sky_mu_lo = loc("ground_sky_mu_lo");
   // Binding points 0 (tables) and 1 (ray-march); texture units 0, 1, 2 (docs/integrating.md).
   glUniformBlockBinding(prog, glGetUniformBlockIndex(prog, "SkylutBlock"), 0);
   glUniformBlockBinding(prog, glGetUniformBlockIndex(prog, "SkylutMarchBlock"), 1);
@@ -306,6 +311,7 @@ class App {
   GLuint ubo_[2] = {0, 0};
   GLuint vao_ = 0;
   runtime_cpp::EngineTables tables_;         // params of the tables on screen (the textures are on the GPU)
+  std::vector<atmosphere::Rgb> ground_sky_;  // their sky light on the ground (BakeResult::ground_sky)
 
   FpsCamera camera_;
   double sun_elevation_deg_ = 10.0, sun_azimuth_deg_ = 0.0;
@@ -483,6 +489,9 @@ int App::run() {
   if (!opt_.lut_dir.empty()) {
     const auto t0 = std::chrono::steady_clock::now();
     tables_ = runtime_cpp::load_engine_tables(opt_.lut_dir);
+    if (tables_.transmittance && tables_.scattering_rayleigh)
+      ground_sky_ = runtime_cpp::ground_sky_irradiance(runtime_cpp::CpuSampler::load(opt_.lut_dir), kGroundSkyMuLo,
+                                                       kGroundSkySamples);
     tables_atm_ = atm_;
     gpu_.upload(tables_);
     match_program_to_tables();
@@ -589,6 +598,7 @@ void App::poll_bakes() {
     }
     if (r->id != pending_tables_) continue;  // superseded by a newer request: never shown
     tables_ = std::move(r->tables);
+    ground_sky_ = std::move(r->ground_sky);
     tables_atm_ = r->atmosphere;
     gpu_.upload(tables_);
     match_program_to_tables();
@@ -951,6 +961,15 @@ void App::draw_sky(int fb_w, int fb_h) {
   glUniform1f(prog_.u_exposure,
               static_cast<float>(render::kExposureScale * std::exp2(exposure_ev_) / exposure_reference_));
   glUniform3f(prog_.u_albedo, 0.1f, 0.1f, 0.08f);  // dark soil/grass: a ground, not a mirror
+  {
+    std::vector<float> sky(3 * kGroundSkySamples, 0.0f);
+    const bool have_sky = ground_sky_.size() == static_cast<std::size_t>(kGroundSkySamples);
+    for (std::size_t i = 0; have_sky && i < ground_sky_.size(); ++i)
+      for (int c = 0; c < 3; ++c) sky[3 * i + c] = static_cast<float>(ground_sky_[i][c]);
+    glUniform3fv(prog_.u_ground_sky, kGroundSkySamples, sky.data());
+    glUniform1i(prog_.u_ground_sky_count, have_sky ? kGroundSkySamples : 0);
+    glUniform1f(prog_.u_ground_sky_mu_lo, static_cast<float>(kGroundSkyMuLo));
+  }
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
   glBindBufferBase(GL_UNIFORM_BUFFER, 1, ubo_[1]);
   glActiveTexture(GL_TEXTURE0);

@@ -13,6 +13,7 @@
 #include <array>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "skylut/atmosphere/atmosphere.hpp"
 #include "skylut/lut_formats/lut_file.hpp"
@@ -127,5 +128,12 @@ class CpuSampler {
   std::array<float, 2> sun_crop_{0.0f, 1.0f};   // sun axis: crop of the full axis
   std::array<float, 2> rho_bounds_{0.0f, 0.0f};  // altitude axis: rho(h_min), rho(h_max), m
 };
+
+// The sky's irradiance on the horizontal ground (altitude 0, facing up) at `count` (>= 2) sun
+// zenith cosines evenly spaced from mu_s_lo to 1: what a renderer interpolates by each ground
+// point's sun cosine to light its ground with sky light (the viewer does). CpuSampler's
+// sky_irradiance with the default rule, on `threads` threads (0: hardware concurrency).
+std::vector<atmosphere::Rgb> ground_sky_irradiance(const CpuSampler& sampler, double mu_s_lo, int count,
+                                                   unsigned threads = 0);
 
 }  // namespace skylut::runtime_cpp
