@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -144,8 +145,48 @@ TEST_F(Cli, EvalBatchFromCsvKeepsOrder) {
   EXPECT_EQ(j[0]["sun_zenith_deg"], 0.0);
 }
 
+// `skylut irradiance`: the contract's fields; direct sun = E T_sun cos(sun zenith) with T_sun
+// from `eval` (the same reference: equal to rounding, 1e-12); and a closed form: a surface on
+// the ground facing down sees only the ground at distance 0 (transmittance 1, no air), so its
+// sky irradiance is albedo / pi x (E T_sun mu_s) x pi = albedo x the sun on a horizontal ground
+// (the rule integrates a constant to 1e-12: tests/test_sky_irradiance.cpp).
+TEST_F(Cli, IrradianceContract) {
+  const CmdResult up = run("irradiance -q --preset earth --sun-zenith 30");
+  ASSERT_EQ(up.exit_code, 0) << up.err;
+  const auto j = lines(up.out);
+  ASSERT_EQ(j.size(), 1u);
+  for (const char* key : {"altitude_m", "sun_zenith_deg", "normal_zenith_deg", "normal_azimuth_deg", "sky_irradiance",
+                          "sun_irradiance", "surface_irradiance", "error_estimate", "converged", "zenith_nodes",
+                          "azimuth_nodes"})
+    EXPECT_TRUE(j[0].contains(key)) << key;
+  EXPECT_TRUE(j[0]["converged"].get<bool>());
+  EXPECT_LE(j[0]["error_estimate"].get<double>(), 2e-4);
+  const CmdResult sun = run("eval -q --preset earth --altitude 0 --view-zenith 30 --sun-zenith 30 --azimuth 0");
+  ASSERT_EQ(sun.exit_code, 0) << sun.err;
+  const auto t = lines(sun.out)[0]["transmittance"];
+  const double cos30 = std::cos(30.0 * std::numbers::pi / 180.0);
+  const auto albedo = nlohmann::json::parse(run("preset earth").out)["ground_albedo"];
+  const CmdResult down = run("irradiance -q --preset earth --sun-zenith 30 --normal-zenith 180");
+  ASSERT_EQ(down.exit_code, 0) << down.err;
+  const auto d = lines(down.out)[0];
+  for (int c = 0; c < 3; ++c) {
+    const double e_sun = t[c].get<double>() * cos30;  // the earth preset's E is 1
+    EXPECT_NEAR(j[0]["sun_irradiance"][c].get<double>(), e_sun, 1e-12);
+    EXPECT_DOUBLE_EQ(j[0]["surface_irradiance"][c].get<double>(),
+                     j[0]["sky_irradiance"][c].get<double>() + j[0]["sun_irradiance"][c].get<double>());
+    EXPECT_NEAR(d["sky_irradiance"][c].get<double>(), albedo[c].get<double>() * e_sun, 1e-12);
+    EXPECT_EQ(d["sun_irradiance"][c].get<double>(), 0.0);
+  }
+  // A clear sky's light is blue.
+  EXPECT_GT(j[0]["sky_irradiance"][2].get<double>(), j[0]["sky_irradiance"][0].get<double>());
+  const CmdResult bad = run("irradiance -q --preset earth --sun-zenith 30 --normal-zenith 181");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(skylut::test::contains(bad.err, "--normal-zenith = 181 is out of range; allowed: 0 to 180")) << bad.err;
+  EXPECT_EQ(bad.out, "");
+}
+
 TEST_F(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"--help", "presets --help", "preset --help", "eval --help"}) {
+  for (const char* cmd : {"--help", "presets --help", "preset --help", "eval --help", "irradiance --help"}) {
     const CmdResult r = run(cmd);
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

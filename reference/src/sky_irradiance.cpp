@@ -69,6 +69,7 @@ SkyIrradiance sky_irradiance(const ReferenceIntegrator& integrator, const Surfac
     throw std::invalid_argument("sky irradiance: node counts must be at least 1 and the maximum at least the start");
   SkyIrradiance out;
   int nk = options.start_zenith_nodes, nj = options.start_azimuth_nodes;
+  if (options.on_rule) options.on_rule(nk, nj);
   atmosphere::Rgb previous = sky_irradiance_at_rule(integrator, surface, nk, nj, options.threads);
   for (;;) {
     if (2 * nk > options.max_zenith_nodes) {
@@ -77,6 +78,7 @@ SkyIrradiance sky_irradiance(const ReferenceIntegrator& integrator, const Surfac
     }
     nk *= 2;
     nj *= 2;
+    if (options.on_rule) options.on_rule(nk, nj);
     const atmosphere::Rgb next = sky_irradiance_at_rule(integrator, surface, nk, nj, options.threads);
     double change = 0.0;
     for (int c = 0; c < 3; ++c)

@@ -3,6 +3,7 @@ add_library(skylut_cli
   src/atmosphere_source.cpp
   src/geometry_csv.cpp
   src/eval_command.cpp
+  src/irradiance_command.cpp
   src/geometry_set_command.cpp
   src/bake_command.cpp
   src/accuracy_command.cpp

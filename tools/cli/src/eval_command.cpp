@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geometry_csv.hpp"
+#include "lut_source.hpp"
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
@@ -150,6 +151,16 @@ void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, 
 
 }  // namespace
 
+std::optional<runtime_cpp::CpuSampler> load_lut_for(const std::filesystem::path& dir,
+                                                    const atmosphere::Atmosphere& atmosphere) {
+  if (dir.empty()) return std::nullopt;
+  runtime_cpp::CpuSampler sampler = runtime_cpp::CpuSampler::load(dir);
+  if (atmosphere::atmosphere_to_json(sampler.atmosphere()) != atmosphere::atmosphere_to_json(atmosphere))
+    throw InputError(dir.string() + " was baked for another atmosphere than the "
+                     "one given; drop --preset/--atmosphere to use the tables' own");
+  return sampler;
+}
+
 atmosphere::Atmosphere eval_atmosphere(const EvalOptions& options) {
   if (options.lut_dir.empty() || !options.atmosphere.preset.empty() ||
       !options.atmosphere.file.empty())
@@ -161,13 +172,7 @@ atmosphere::Atmosphere eval_atmosphere(const EvalOptions& options) {
 void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err) {
   // With --lut and no atmosphere flag, the tables' own atmosphere is the one evaluated.
   const atmosphere::Atmosphere atmosphere = eval_atmosphere(options);
-  std::optional<runtime_cpp::CpuSampler> sampler;
-  if (!options.lut_dir.empty()) {
-    sampler = runtime_cpp::CpuSampler::load(options.lut_dir);
-    if (atmosphere::atmosphere_to_json(sampler->atmosphere()) != atmosphere::atmosphere_to_json(atmosphere))
-      throw InputError(options.lut_dir.string() + " was baked for another atmosphere than the "
-                       "one given; drop --preset/--atmosphere to use the tables' own");
-  }
+  const std::optional<runtime_cpp::CpuSampler> sampler = load_lut_for(options.lut_dir, atmosphere);
   std::vector<reference::Geometry> geometries;
   std::size_t total = 1;  // geometries to evaluate
   if (!options.input_csv.empty()) {

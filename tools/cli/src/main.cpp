@@ -94,6 +94,30 @@ int main(int argc, char** argv) {
                        "Baked directory: add the table-sampled lut_* fields (without --preset or "
                        "--atmosphere, the tables' own atmosphere is used)");
 
+  IrradianceOptions irradiance;
+  auto* irradiance_cmd = app.add_subcommand(
+      "irradiance", "The sky's irradiance on a surface (reference, and --lut the tables'): one JSON object");
+  add_atmosphere_options(*irradiance_cmd, irradiance.atmosphere);
+  irradiance_cmd->add_option("--altitude", irradiance.altitude_m, "Surface altitude above the ground, m")
+      ->default_val(0.0);
+  irradiance_cmd->add_option("--sun-zenith", irradiance.sun_zenith_deg, "Sun zenith angle, deg, [0, 180]")
+      ->required();
+  irradiance_cmd->add_option("--normal-zenith", irradiance.normal_zenith_deg,
+                             "Zenith angle of the surface's normal, deg, [0, 180] (0: facing up)")
+      ->default_val(0.0);
+  irradiance_cmd->add_option("--normal-azimuth", irradiance.normal_azimuth_deg,
+                             "Azimuth of the normal minus the sun's, deg, [-360, 360]")
+      ->default_val(0.0);
+  irradiance_cmd->add_option("--tolerance", irradiance.tolerance,
+                             "Relative change between two refinements of the reference's rule that ends them, "
+                             "[1e-8, 0.1]")
+      ->default_val(1e-4);
+  irradiance_cmd->add_option("--threads", irradiance.threads, "Worker threads (0: all cores)")->default_val(0);
+  irradiance_cmd->add_flag("--quiet,-q", irradiance.quiet, "No progress on stderr");
+  irradiance_cmd->add_option("--lut", irradiance.lut_dir,
+                             "Baked directory: add the table-sampled lut_* fields (without --preset or "
+                             "--atmosphere, the tables' own atmosphere is used)");
+
   GeometrySetOptions set_options;
   auto* set_cmd = app.add_subcommand(
       "geometry-set",
@@ -388,6 +412,7 @@ int main(int argc, char** argv) {
     if (*accuracy_cmd) run_accuracy(accuracy, std::cout, std::cerr);
     if (*render_cmd) run_render(render, std::cout, std::cerr);
     if (*bench_cmd) run_bench(bench, std::cout, std::cerr);
+    if (*irradiance_cmd) run_irradiance(irradiance, std::cout, std::cerr);
     if (*eval_cmd) {
       if (alt->count() > 0) eval.geometry = geometry;
       run_eval(eval, std::cout, std::cerr);

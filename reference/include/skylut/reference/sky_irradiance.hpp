@@ -26,6 +26,8 @@ struct SkyIrradianceOptions {
   int start_zenith_nodes = 8, start_azimuth_nodes = 16;  // the first rule; each refinement doubles both
   int max_zenith_nodes = 128;                             // the refinement stops here (converged false)
   unsigned threads = 0;                                   // evaluate_batch's
+  // Called before each rule is evaluated (its node counts), e.g. for progress.
+  std::function<void(int zenith_nodes, int azimuth_nodes)> on_rule;
 };
 
 struct SkyIrradiance {

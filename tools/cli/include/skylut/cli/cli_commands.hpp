@@ -62,6 +62,22 @@ void run_eval(const EvalOptions& options, std::ostream& out, std::ostream& err);
 // The atmosphere eval uses: the flags, or with --lut alone the tables' own.
 atmosphere::Atmosphere eval_atmosphere(const EvalOptions& options);
 
+// `skylut irradiance` (docs/cli.md): the sky's irradiance on one surface from the reference's
+// converged quadrature (reference::sky_irradiance), and with --lut the tables' (the CPU
+// sampler's sky_irradiance): one JSON object on `out`.
+struct IrradianceOptions {
+  AtmosphereSource atmosphere;
+  std::filesystem::path lut_dir;       // --lut DIR: add the lut_* fields
+  double altitude_m = 0.0;
+  double sun_zenith_deg = 0.0;
+  double normal_zenith_deg = 0.0;      // 0: facing up
+  double normal_azimuth_deg = 0.0;     // from the sun's
+  double tolerance = 1e-4;             // between two refinements of the reference's rule
+  unsigned threads = 0;
+  bool quiet = false;                  // no progress on stderr
+};
+void run_irradiance(const IrradianceOptions& options, std::ostream& out, std::ostream& err);
+
 struct GeometrySetOptions {
   AtmosphereSource atmosphere;         // supplies the radius (horizon) and the thickness
   std::size_t count = 10000;
