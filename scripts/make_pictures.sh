@@ -60,6 +60,13 @@ render earth_from_20000km --lut "$work/earth" $wide --camera-altitude 20000000 -
 render earth_allsky --lut "$work/earth" --width 400 --height 400 --projection fisheye --camera-altitude 2 \
   --view-azimuth 180 --sun-zenith 60 --sun-azimuth 135
 
+# The ground lit by the sun and the sky (docs/pictures.md "The ground"): from 20 m, looking
+# 20 deg below the horizon away from the sun, in the afternoon and at dusk.
+ground="$wide --camera-altitude 20 --view-zenith 95 --fov 100 --view-azimuth 0 --sun-azimuth 180"
+render earth_ground_afternoon --lut "$work/earth" $ground --sun-zenith 60 --ground-albedo atmosphere
+render earth_ground_dusk --lut "$work/earth" $ground --sun-zenith 92 --ground-albedo atmosphere --exposure 4
+render earth_ground_dusk_unlit --lut "$work/earth" $ground --sun-zenith 92 --exposure 4
+
 # Smutny 2021's three figures with the `seed` preset: sunrise, day, green-only scattering.
 render seed_sunrise --lut "$work/seed" $wide --camera-altitude 2 --view-zenith 80 --sun-zenith 88
 render seed_day --lut "$work/seed" $wide --camera-altitude 2 --view-zenith 70 --sun-zenith 45

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
@@ -139,9 +140,49 @@ TEST_F(CliRender, HelpListsEveryOption) {
   for (const char* option :
        {"--lut", "--preset", "--atmosphere", "--out", "--width", "--height", "--projection", "--camera-altitude",
         "--view-zenith", "--view-azimuth", "--fov", "--sun-zenith", "--sun-azimuth", "--method", "--filtering",
-        "--steps", "--exposure", "--channel", "--no-sun-disc", "--compare", "--tolerance", "--threads", "--repeat",
+        "--steps", "--exposure", "--channel", "--no-sun-disc", "--ground-albedo", "--compare", "--tolerance", "--threads", "--repeat",
         "--json", "--quiet"})
     EXPECT_TRUE(contains(r.out, option)) << option;
+}
+
+// --ground-albedo: sky pixels are unchanged; a ground pixel gains albedo / pi x (sun + sky)
+// through its transmittance, linear in the albedo; at the nadir of a camera 2 m up (transmittance
+// 1 - 2e-5, the point's sun cosine that of the camera to 3e-7) that is albedo / pi times the
+// `skylut irradiance --lut` surface irradiance facing up, but for the sky part's interpolation
+// from 48 sun cosines (step 0.025) and the float image: measured 3.7e-5 relative (printed),
+// bound 1e-3.
+TEST_F(CliRender, GroundAlbedoLightsTheGroundWithSunAndSky) {
+  REQUIRE_OPENCL();
+  const std::string view = small_lut() + " --width 33 --height 33 --projection perspective --camera-altitude 2"
+                           " --view-zenith 180 --fov 150 --sun-zenith 40 --no-sun-disc";
+  RENDER("plain.exr", view);
+  RENDER("lit.exr", view + " --ground-albedo 0.2,0.2,0.2");
+  RENDER("half.exr", view + " --ground-albedo 0.1,0.1,0.1");
+  const Image plain = read_image(dir_ / "plain.exr"), lit = read_image(dir_ / "lit.exr"),
+              half = read_image(dir_ / "half.exr");
+  const CmdResult irr = run("irradiance -q --lut '" + small_tables().string() + "' --sun-zenith 40");
+  ASSERT_EQ(irr.exit_code, 0) << irr.err;
+  const auto j = nlohmann::json::parse(irr.out);
+  for (int c = 0; c < 3; ++c) {
+    const double want = 0.2 / std::numbers::pi * j["lut_surface_irradiance"][c].get<double>();
+    const double got = lit.at(16, 16)[c] - plain.at(16, 16)[c];
+    EXPECT_NEAR(got, want, 1e-3 * want) << "channel " << c;
+    std::printf("ground at the nadir, channel %d: %.3e relative\n", c, std::abs(got - want) / want);
+  }
+  std::size_t ground = 0;
+  for (int y = 0; y < 33; ++y)
+    for (int x = 0; x < 33; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double added = lit.at(x, y)[c] - plain.at(x, y)[c], added_half = half.at(x, y)[c] - plain.at(x, y)[c];
+        EXPECT_GE(added, 0.0);
+        // Linear in the albedo, to float rounding of the pixel (1e-6 relative of the lit value).
+        EXPECT_NEAR(added, 2.0 * added_half, 1e-6 * lit.at(x, y)[c] + 1e-12);
+        if (c == 0 && added > 0.0) ++ground;
+      }
+  EXPECT_GT(ground, 600u);  // a 150 deg view straight down: most of the 1089 pixels are ground
+  const CmdResult bad = run("render -q --out '" + (dir_ / "x.png").string() + "'" + view + " --ground-albedo 2,0,0");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "--ground-albedo = '2,0,0'")) << bad.err;
 }
 
 // PNG: 8-bit sRGB RGB at the asked size; EXR: float RGBA with the camera in its header; no

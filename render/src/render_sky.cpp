@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "skylut/accuracy/error_statistics.hpp"
 #include "skylut/accuracy/relative_error.hpp"
 #include "skylut/accuracy/splits.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace skylut::render {
 namespace {
@@ -50,8 +52,36 @@ Timing evaluate_into(render::GpuSky& sky, const Camera& camera, const Sun& sun, 
 
 }  // namespace
 
+atmosphere::Rgb ground_radiance(const GroundLight& ground, const reference::Geometry& ray) {
+  atmosphere::Rgb out{};
+  if (!ground.sampler) return out;
+  const runtime_cpp::SampledSky view =
+      ground.sampler->sample(ray.altitude_m, ray.view_zenith_deg, ray.sun_zenith_deg, ray.azimuth_deg);
+  if (!view.hits_ground) return out;
+  // The point hit: its sun cosine (r mu_s + d nu) / R (the law of cosines on the ray's plane).
+  const double deg = std::numbers::pi / 180.0;
+  const double R = ground.sampler->atmosphere().bottom_radius_m;
+  const double h = std::max(ray.altitude_m, 0.0);
+  const double mu = std::cos(ray.view_zenith_deg * deg);
+  const double d = shared_math::f64::skylut_distance_to_ground(R, h, mu);
+  const double mu_s = std::clamp(((R + h) * std::cos(ray.sun_zenith_deg * deg) + d * reference::view_sun_cosine(ray)) / R,
+                                 -1.0, 1.0);
+  const atmosphere::Rgb sun = ground.sampler->sun_irradiance(0.0, std::acos(mu_s) / deg, 0.0, 0.0);
+  atmosphere::Rgb sky{};
+  const std::size_t n = ground.sky.size();
+  if (n >= 2 && mu_s >= ground.sky_mu_s_lo) {
+    const double x = (mu_s - ground.sky_mu_s_lo) / (1.0 - ground.sky_mu_s_lo) * double(n - 1);
+    const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
+    const double f = x - double(i);
+    for (int c = 0; c < 3; ++c) sky[c] = (1.0 - f) * ground.sky[i][c] + f * ground.sky[i + 1][c];
+  }
+  for (int c = 0; c < 3; ++c)
+    out[c] = view.transmittance[c] * ground.albedo[c] / std::numbers::pi * (sun[c] + sky[c]);
+  return out;
+}
+
 RenderedSky render_sky(render::GpuSky& sky, const Camera& camera, const Sun& sun,
-                       const render::QueryOptions& options, bool want_sky) {
+                       const render::QueryOptions& options, bool want_sky, const GroundLight* ground) {
   validate_camera(camera);
   validate_sun(sun);
   RenderedSky out;
@@ -70,7 +100,15 @@ RenderedSky render_sky(render::GpuSky& sky, const Camera& camera, const Sun& sun
     o.repetitions = 1;  // not timed
     out.sky_image = FloatImage(camera.width_px, camera.height_px, 4);
     evaluate_into(sky, camera, sun, out.rays, o, *out.sky_image);
+  } else if (want_sky && ground) {
+    out.sky_image = out.image;
   }
+  if (ground)
+    for (const PixelRay& ray : out.rays) {
+      const atmosphere::Rgb l = ground_radiance(*ground, reference_geometry(camera, sun, ray));
+      float* p = out.image.at(ray.x_px, ray.y_px);
+      for (int c = 0; c < 3; ++c) p[c] += static_cast<float>(l[c]);
+    }
   return out;
 }
 

@@ -300,6 +300,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--channel", render.channel, "r | g | b: keep one channel, the others zero | all")
       ->default_val("all");
   render_cmd->add_flag("--no-sun-disc", render.no_sun_disc, "Leave the sun disc out");
+  render_cmd->add_option("--ground-albedo", render.ground_albedo,
+                         "Light the ground (a Lambertian surface of this albedo, R,G,B in [0, 1], or "
+                         "`atmosphere` for its ground_albedo) with the sun and the sky");
   render_cmd->add_flag("--compare", render.compare,
                        "Also evaluate the reference per pixel: STEM_error.png/.exr next to --out, statistics");
   render_cmd->add_option("--tolerance", render.tolerance, "--compare: reference tolerance, [1e-12, 0.1]")

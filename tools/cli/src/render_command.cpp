@@ -19,6 +19,7 @@
 #include "bake_progress.hpp"
 #include "option_range.hpp"
 #include "skylut/cli/cli_commands.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
 #include "skylut/runtime_cpp/skyview.hpp"
 #include "skylut/generator/generator.hpp"
@@ -244,6 +245,29 @@ std::vector<render::Attribute> attributes(const Plan& p, const std::string& atmo
 
 nlohmann::ordered_json rgb(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
 
+// --ground-albedo: "atmosphere" or three numbers in [0, 1] joined by commas.
+atmosphere::Rgb ground_albedo_of(const std::string& text, const atmosphere::Atmosphere& atmosphere) {
+  if (text == "atmosphere") return atmosphere.ground_albedo;
+  const std::string rejected = "--ground-albedo = '" + text + "' is not R,G,B (three numbers in [0, 1]) or atmosphere";
+  atmosphere::Rgb out{};
+  std::size_t begin = 0;
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t end = text.find(',', begin);
+    if ((c < 2) != (end != std::string::npos)) throw InputError(rejected);
+    const std::string part = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    try {
+      std::size_t used = 0;
+      out[c] = std::stod(part, &used);
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::logic_error&) {
+      throw InputError(rejected + ": '" + part + "' is not a number");
+    }
+    if (!(out[c] >= 0.0 && out[c] <= 1.0)) throw InputError(rejected + ": " + part + " is outside [0, 1]");
+    begin = end + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
@@ -267,6 +291,14 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   } else {
     atmosphere = load_atmosphere(o.atmosphere);
   }
+  const std::optional<atmosphere::Rgb> ground_albedo =
+      o.ground_albedo ? std::optional(ground_albedo_of(*o.ground_albedo, atmosphere)) : std::nullopt;
+  if (ground_albedo && p.gpu.method == render::Method::raymarch && !from_dir)
+    throw InputError("--ground-albedo lights the ground from the tables' sky: give --lut DIR, or a method "
+                     "that bakes them (--method lut)");
+  // The tables on the CPU for the lit ground (its sun and sky light): from DIR, or the bake's.
+  std::optional<runtime_cpp::CpuSampler> ground_sampler;
+  if (ground_albedo && from_dir) ground_sampler = runtime_cpp::CpuSampler::load(o.lut_dir);
 
   std::optional<vulkan::ComputeContext> context;
   try {
@@ -289,12 +321,26 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       for (const auto& w : baked.timing.warnings) err << "skylut: warning: " << w << '\n';
       bake_s = baked.timing.wall_s;
       tables = runtime_cpp::make_engine_tables(atmosphere, baked.transmittance, baked.scattering);
+      if (ground_albedo) ground_sampler.emplace(atmosphere, baked.transmittance, baked.scattering);
     }
+  }
+  std::optional<render::GroundLight> ground;
+  if (ground_albedo) {
+    if (!ground_sampler->has_transmittance() || !ground_sampler->has_scattering())
+      throw InputError("--ground-albedo needs the transmittance and scattering tables; " + quoted(o.lut_dir.string()) +
+                       " lacks one");
+    say("sky light on the ground (48 sun cosines, CPU)");
+    ground.emplace();
+    ground->albedo = *ground_albedo;
+    ground->sampler = &*ground_sampler;
+    ground->sky_mu_s_lo = -0.2;
+    ground->sky = runtime_cpp::ground_sky_irradiance(*ground_sampler, ground->sky_mu_s_lo, 48, o.threads);
   }
   const runtime_cpp::SkylutParamsBlock params = tables->params;
 
   render::GpuSky sky(*context, std::move(*tables));
-  render::RenderedSky rendered = render::render_sky(sky, p.camera, p.sun, p.gpu, o.compare);
+  render::RenderedSky rendered =
+      render::render_sky(sky, p.camera, p.sun, p.gpu, o.compare, ground ? &*ground : nullptr);
   const double pixels = static_cast<double>(rendered.rays.size());
   {
     char line[256];

@@ -12,6 +12,7 @@
 #include "skylut/render/camera_rays.hpp"
 #include "skylut/render/gpu_sky.hpp"
 #include "skylut/render/image_output.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/reference/reference.hpp"
 
 namespace skylut::render {
@@ -21,8 +22,8 @@ struct RenderedSky {
   // width x height, RGBA: the radiance as rendered (E/sr, E the atmosphere's solar
   // irradiance), alpha 1 where a ray exists, 0 (and black) where not.
   FloatImage image;
-  // The same without the sun disc (what the reference computes): only when the disc was drawn
-  // and the sky was asked for; otherwise `image` is the sky.
+  // The same without the sun disc and the lit ground (what the reference computes): only when
+  // either was drawn and the sky was asked for; otherwise `image` is the sky.
   std::optional<FloatImage> sky_image;
   const FloatImage& sky() const { return sky_image ? *sky_image : image; }
   // GPU time of the evaluation shader, summed over the chunks a large image is cut into (each
@@ -36,10 +37,26 @@ struct RenderedSky {
   runtime_cpp::SkyViewSize skyview_size;
 };
 
+// A Lambertian ground lit by the sun and the sky (`skylut render --ground-albedo`), seen through
+// each ground ray's transmittance: albedo / pi x (E T_sun mu_s + the sky's irradiance at the
+// point's sun cosine mu_s), interpolated from `sky` (runtime_cpp::ground_sky_irradiance over
+// sky_mu_s_lo .. 1; 0 below). The sampler (the same tables) gives the direct sun at each point
+// hit and the view ray's transmittance; it must outlive the call.
+struct GroundLight {
+  atmosphere::Rgb albedo{};
+  const runtime_cpp::CpuSampler* sampler = nullptr;
+  std::vector<atmosphere::Rgb> sky;
+  double sky_mu_s_lo = -0.2;
+};
+// The ground's radiance along one ray (0 where it does not hit the ground), E/sr.
+atmosphere::Rgb ground_radiance(const GroundLight& ground, const reference::Geometry& ray);
+
 // Evaluates every pixel's ray: radiance_only is forced on; with want_sky and options.sun_disc
-// the rays are evaluated a second time without the disc (for compare_with_reference).
+// the rays are evaluated a second time without the disc (for compare_with_reference). With
+// `ground` its light is added to `image` (not to the sky that compare_with_reference reads).
 RenderedSky render_sky(render::GpuSky& sky, const Camera& camera, const Sun& sun,
-                       const render::QueryOptions& options, bool want_sky = false);
+                       const render::QueryOptions& options, bool want_sky = false,
+                       const GroundLight* ground = nullptr);
 
 struct ErrorAt {
   int x_px = 0, y_px = 0;

@@ -182,6 +182,9 @@ struct RenderOptions {
   double exposure_ev = 0.0;                  // --exposure, EV (PNG only)
   std::string channel = "all";               // --channel r | g | b | all
   bool no_sun_disc = false;                  // --no-sun-disc
+  // --ground-albedo R,G,B | atmosphere: light the ground with the sun and the sky (absent: the
+  // ground shows only the air in front of it, as before)
+  std::optional<std::string> ground_albedo;
   bool compare = false;                      // --compare: reference + error images
   double tolerance = 1e-4;                   // --tolerance of the reference (--compare)
   unsigned threads = 0;                      // --threads of the reference, 0: all cores
