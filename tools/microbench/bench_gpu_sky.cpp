@@ -16,6 +16,8 @@
 #include "skylut/reference/geometry_set.hpp"
 #include "skylut/render/gpu_sky.hpp"
 #include "skylut/reference/reference.hpp"
+#include "skylut/reference/sky_irradiance.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
 
 namespace {
 using namespace skylut;
@@ -24,6 +26,7 @@ struct Setup {
   atmosphere::Atmosphere atmosphere = atmosphere::preset_atmosphere("earth");
   std::optional<vulkan::ComputeContext> context;
   std::optional<render::GpuSky> sky;
+  std::optional<runtime_cpp::CpuSampler> cpu;  // the same tables on the CPU
   std::vector<reference::Geometry> set;
   std::vector<render::SkyQuery> queries;
   std::vector<reference::SkySample> reference;
@@ -38,6 +41,7 @@ Setup& setup() {
       x.context.emplace(vulkan::ComputeContext::create());
       const auto baked = generator::OpenClGenerator().bake(x.atmosphere, generator::BakeOptions{});
       x.sky.emplace(*x.context, runtime_cpp::make_engine_tables(x.atmosphere, baked.transmittance, baked.scattering));
+      x.cpu.emplace(x.atmosphere, baked.transmittance, baked.scattering);
     } catch (const std::exception& e) {
       x.error = e.what();
       return x;
@@ -121,6 +125,96 @@ BENCHMARK(BM_TablesManualFiltering)->ArgName("copies")->Arg(1)->Arg(20)
 BENCHMARK(BM_Raymarch)->ArgNames({"copies", "view", "light"})
     ->Args({1, 16, 8})->Args({20, 16, 8})->Args({1, 32, 16})->Args({1, 64, 16})->Args({1, 128, 32})
     ->Args({1, 256, 64})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Sky irradiance (docs/glsl_api.md "Sky irradiance"), default rule, on the ground: surfaces
+// facing up with the sun at 30, 60 and 88 deg and a wall facing away from a sun 30 deg up.
+struct Surface {
+  double sun_zenith_deg, normal_zenith_deg, normal_azimuth_deg;
+};
+const std::vector<Surface>& irradiance_surfaces() {
+  static const std::vector<Surface> s{{30, 0, 0}, {60, 0, 0}, {88, 0, 0}, {30, 90, 180}};
+  return s;
+}
+// The reference's converged irradiance of each surface (computed once).
+const std::vector<atmosphere::Rgb>& irradiance_reference() {
+  static const std::vector<atmosphere::Rgb> want = [] {
+    std::vector<atmosphere::Rgb> w;
+    const reference::ReferenceIntegrator ref(setup().atmosphere, reference::ReferenceOptions{1e-6});
+    for (const Surface& s : irradiance_surfaces())
+      w.push_back(reference::sky_irradiance(ref, {0.0, s.sun_zenith_deg, s.normal_zenith_deg, s.normal_azimuth_deg})
+                      .irradiance);
+    return w;
+  }();
+  return want;
+}
+double max_rel(const atmosphere::Rgb& got, const atmosphere::Rgb& want) {
+  double e = 0;
+  for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(got[c] - want[c]) / want[c]);
+  return e;
+}
+
+// The GLSL runtime, one invocation per node slot (skylut_sky_irradiance_node) and the sum on
+// the host: GPU time per surface, and the largest error against the reference.
+void BM_SkyIrradianceGpuSlots(benchmark::State& state) {
+  Setup& s = setup();
+  if (!s.error.empty()) {
+    state.SkipWithError(s.error.c_str());
+    return;
+  }
+  const int slots = render::irradiance_slots();
+  std::vector<render::SkyQuery> queries;
+  for (const Surface& f : irradiance_surfaces()) {
+    const double d = std::numbers::pi / 180.0;
+    for (int slot = 0; slot < slots; ++slot) {
+      render::SkyQuery q;
+      q.mu = float(std::cos(f.normal_zenith_deg * d));
+      q.mu_s = float(std::cos(f.sun_zenith_deg * d));
+      q.nu = float(std::cos(f.normal_zenith_deg * d) * std::cos(f.sun_zenith_deg * d) +
+                   std::sin(f.normal_zenith_deg * d) * std::sin(f.sun_zenith_deg * d) * std::cos(f.normal_azimuth_deg * d));
+      q.distance_m = 0.0f;
+      for (int c = 0; c < 3; ++c) q.ground_albedo[c] = float(s.atmosphere.ground_albedo[c]);
+      q.irradiance_slot = slot;
+      queries.push_back(q);
+    }
+  }
+  const render::QueryOptions o{.method = render::Method::irradiance, .repetitions = 5};
+  render::QueryRun last;
+  for (auto _ : state) {
+    last = s.sky->evaluate(queries, o);
+    state.SetIterationTime(last.timing.gpu_ms_median * 1e-3);
+  }
+  double worst = 0;
+  for (std::size_t i = 0; i < irradiance_surfaces().size(); ++i) {
+    atmosphere::Rgb sum{};
+    for (int slot = 0; slot < slots; ++slot)
+      for (int c = 0; c < 3; ++c) sum[c] += last.results[i * slots + slot].radiance[c];
+    worst = std::max(worst, max_rel(sum, irradiance_reference()[i]));
+  }
+  state.counters["us_per_surface"] = last.timing.gpu_ms_median * 1e3 / double(irradiance_surfaces().size());
+  state.counters["rel_err_max"] = worst;
+  state.SetLabel(s.context->device_name());
+}
+BENCHMARK(BM_SkyIrradianceGpuSlots)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The CPU sampler's sky_irradiance (one thread): surfaces per second (items), error as above.
+void BM_SkyIrradianceCpuSampler(benchmark::State& state) {
+  Setup& s = setup();
+  if (!s.error.empty()) {
+    state.SkipWithError(s.error.c_str());
+    return;
+  }
+  double worst = 0;
+  for (auto _ : state)
+    for (std::size_t i = 0; i < irradiance_surfaces().size(); ++i) {
+      const Surface& f = irradiance_surfaces()[i];
+      const atmosphere::Rgb e = s.cpu->sky_irradiance(0.0, f.sun_zenith_deg, f.normal_zenith_deg, f.normal_azimuth_deg);
+      benchmark::DoNotOptimize(e);
+      worst = std::max(worst, max_rel(e, irradiance_reference()[i]));
+    }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(irradiance_surfaces().size()));
+  state.counters["rel_err_max"] = worst;
+}
+BENCHMARK(BM_SkyIrradianceCpuSampler)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
