@@ -132,4 +132,32 @@ TEST(SkyIrradiance, CpuSamplerOnTheDefaultTablesAgainstTheReference) {
               surfaces.size(), worst, worst_rule);
 }
 
+// With the sun below the horizon the sky's light comes from the twilight march (docs/accuracy.md
+// "Twilight") in every node that needs it. Measured (2026-12-22) facing up on the ground: 1.5e-4
+// (sun 90), 3.8e-3 (92), 1.2e-3 (95), 1.2e-3 (98), 2.6e-3 (100 deg); bound 1e-2, below the
+// march's per-ray maximum of 1.5 % on the twilight set (a weighted mean of such rays).
+TEST(SkyIrradiance, CpuSamplerInTwilightAgainstTheReference) {
+  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
+  generator::BakedTables baked;
+  try {
+    baked = generator::OpenClGenerator().bake(a, generator::BakeOptions{});
+  } catch (const generator::GeneratorError& e) {
+    GTEST_SKIP() << "no OpenCL device to bake the tables: " << e.what();
+  }
+  const runtime_cpp::CpuSampler sampler(a, std::move(baked.transmittance), std::move(baked.scattering));
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});
+  double worst = 0;
+  for (double sz : {90.0, 92.0, 95.0, 98.0, 100.0}) {
+    const auto want = reference::sky_irradiance(ref, {0.0, sz, 0.0, 0.0});
+    EXPECT_TRUE(want.converged);
+    const auto got = sampler.sky_irradiance(0.0, sz, 0.0, 0.0);
+    for (int c = 0; c < 3; ++c) {
+      const double e = std::abs(got[c] - want.irradiance[c]) / want.irradiance[c];
+      EXPECT_LT(e, 1e-2) << "sun " << sz << " channel " << c;
+      worst = std::max(worst, e);
+    }
+  }
+  std::printf("sky irradiance in twilight (sun 90-100 deg), facing up on the ground: sampler max %.2e\n", worst);
+}
+
 }  // namespace
