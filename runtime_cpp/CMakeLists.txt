@@ -5,5 +5,5 @@ add_library(skylut_runtime_cpp src/engine_tables.cpp src/cpu_sampler.cpp src/sky
 target_include_directories(skylut_runtime_cpp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(skylut_runtime_cpp
   PUBLIC skylut_atmosphere skylut_lut_formats skylut_scene_profiles
-  PRIVATE skylut_shared_math Threads::Threads $<BUILD_INTERFACE:skylut_compile_options>)
+  PRIVATE skylut_shared_math $<BUILD_INTERFACE:skylut_compile_options>)
 skylut_install_library(skylut_runtime_cpp NAME runtime_cpp SET core HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

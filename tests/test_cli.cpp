@@ -185,6 +185,27 @@ TEST_F(Cli, IrradianceContract) {
   EXPECT_EQ(bad.out, "");
 }
 
+// --multiple adds the Monte Carlo fields and keeps the single-scattering ones as they were; a
+// surface that sees the ground is refused (its ground reflections would be counted twice).
+TEST_F(Cli, IrradianceMultipleAddsTheMonteCarloFields) {
+  const CmdResult single = run("irradiance -q --preset earth --sun-zenith 30");
+  const CmdResult r = run("irradiance -q --preset earth --sun-zenith 30 --multiple --paths 64");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = lines(r.out)[0], s = lines(single.out)[0];
+  EXPECT_EQ(j["sky_irradiance"], s["sky_irradiance"]);
+  EXPECT_EQ(j["multiple_paths_per_node"].get<long>(), 64);
+  EXPECT_EQ(j["multiple_nodes"].get<int>(), 512);  // 16 x 32, facing up: one piece
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GT(j["multiple_sky_irradiance"][c].get<double>(), 0.0);
+    EXPECT_GT(j["multiple_standard_error"][c].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(j["total_sky_irradiance"][c].get<double>(),
+                     j["sky_irradiance"][c].get<double>() + j["multiple_sky_irradiance"][c].get<double>());
+  }
+  const CmdResult wall = run("irradiance -q --preset earth --sun-zenith 30 --normal-zenith 90 --multiple --paths 64");
+  EXPECT_EQ(wall.exit_code, 2);
+  EXPECT_TRUE(skylut::test::contains(wall.err, "sees the ground")) << wall.err;
+}
+
 TEST_F(Cli, EveryCommandHasHelp) {
   for (const char* cmd : {"--help", "presets --help", "preset --help", "eval --help", "irradiance --help"}) {
     const CmdResult r = run(cmd);

@@ -18,7 +18,9 @@
 #include "skylut/lut_formats/lut_file.hpp"
 #include "skylut/reference/multiple_scattering.hpp"
 #include "skylut/reference/reference.hpp"
+#include "skylut/reference/sky_irradiance.hpp"
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace {
 using namespace skylut;
@@ -175,6 +177,49 @@ TEST(MultipleScatteringBake, TheTableRecordsItsMethod) {
     const lut_formats::Table back = lut_formats::read_table(path);
     std::filesystem::remove(path);
     EXPECT_EQ(back.meta.multiple_scattering, part.meta.rayleigh ? "approx" : "none");
+  }
+}
+
+// The sky's irradiance on the ground facing up, from the approx tables (CPU sampler) against the
+// full reference: single scattering by the converged rule plus the Monte Carlo orders >= 2 at the
+// runtime's 512 nodes (1024 paths per channel each, independent seeds). Measured 2026-12-22:
+// multiple scattering is 25 % (sun 0) and 21 % (sun 75) of the green total; the reference's
+// standard error at most 9.3e-4 of the total (bound 3e-3); the approx tables within 1.6 % and
+// 3.8 % (bound 6 %, the approximation's own radiance error being 3.8 % and 10.7 % at the worst
+// rays of those suns, docs/accuracy.md); single scattering alone misses 36 % (bound > 30 %).
+TEST(MultipleScatteringBake, ApproxSkyIrradianceAgainstTheFullReference) {
+  // Its own bake: ms_case()'s Monte Carlo of 96 view rays is not needed here.
+  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::approx;
+  generator::BakedTables approx;
+  try {
+    approx = generator::OpenClGenerator().bake(a, o);
+  } catch (const generator::GeneratorError& e) {
+    GTEST_SKIP() << "no OpenCL device: " << e.what();
+  }
+  const runtime_cpp::CpuSampler sampler(a, approx.transmittance, approx.scattering);
+  const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});
+  reference::MultipleScatteringOptions mo;
+  mo.paths = 1024;
+  for (double sun : {0.0, 75.0}) {
+    const reference::SurfaceGeometry surface{0.0, sun, 0.0, 0.0};
+    const auto single = reference::sky_irradiance(ref, surface);
+    const auto multiple = reference::multiple_sky_irradiance(a, surface, mo, SKYLUT_IRRADIANCE_ZENITH_NODES,
+                                                            SKYLUT_IRRADIANCE_AZIMUTH_NODES);
+    const auto got = sampler.sky_irradiance(0.0, sun, 0.0, 0.0);
+    double e = 0, e_single = 0, se = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double total = single.irradiance[c] + multiple.irradiance[c];
+      e = std::max(e, std::abs(got[c] - total) / total);
+      e_single = std::max(e_single, std::abs(single.irradiance[c] - total) / total);
+      se = std::max(se, multiple.standard_error[c] / total);
+    }
+    std::printf("sun %.0f: approx tables %.2e of the full sky irradiance, single alone %.2e, reference se %.1e\n", sun,
+                e, e_single, se);
+    EXPECT_LT(se, 3e-3) << "sun " << sun;
+    EXPECT_LT(e, 6e-2) << "sun " << sun;
+    EXPECT_GT(e_single, 0.3) << "sun " << sun;
   }
 }
 

@@ -7,6 +7,9 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <exception>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 #include "skylut_math/hemisphere_nodes.hpp"
@@ -57,6 +60,67 @@ atmosphere::Rgb sky_irradiance_at_rule(const ReferenceIntegrator& integrator, co
     for (int c = 0; c < 3; ++c) e[c] += nodes[i].weight_sr * l[c];
   }
   return e;
+}
+
+MultipleSkyIrradiance multiple_sky_irradiance(const atmosphere::Atmosphere& atmosphere, const SurfaceGeometry& surface,
+                                              const MultipleScatteringOptions& options, int zenith_nodes,
+                                              int azimuth_nodes) {
+  const double R = atmosphere.bottom_radius_m;
+  const double h = std::max(surface.altitude_m, 0.0);
+  const auto nodes = shared_math::irradiance_nodes(surface.normal_zenith_deg, surface.normal_azimuth_deg, zenith_nodes,
+                                                   azimuth_nodes, shared_math::f64::skylut_horizon_mu(R, h));
+  for (const auto& node : nodes)
+    if (shared_math::f64::skylut_ray_hits_ground(R, h, std::cos(node.view_zenith_deg * kDeg)))
+      throw std::invalid_argument("multiple_sky_irradiance: the surface (normal zenith " +
+                                  std::to_string(surface.normal_zenith_deg) +
+                                  " deg) sees the ground; allowed: surfaces that see only the sky");
+  // The nodes on `options.threads` workers (0: hardware concurrency), each node's tracer on one
+  // thread: with few paths per node the tracer's own threads would cost more than they save.
+  std::vector<MultipleScatteringSample> samples(nodes.size());
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned workers = std::max(1u, std::min<unsigned>(options.threads ? options.threads : hw,
+                                                            static_cast<unsigned>(nodes.size())));
+  std::vector<std::exception_ptr> failures(workers);  // a worker's exception, rethrown here
+  const auto work = [&](unsigned first) {
+    try {
+      for (std::size_t i = first; i < nodes.size(); i += workers) {
+        MultipleScatteringOptions o = options;
+        o.seed = options.seed + i;
+        o.threads = 1;
+        const MultipleScatteringTracer tracer(atmosphere, o);
+        samples[i] = tracer.evaluate(
+            Geometry{surface.altitude_m, nodes[i].view_zenith_deg, surface.sun_zenith_deg, nodes[i].azimuth_deg});
+      }
+    } catch (...) {
+      failures[first] = std::current_exception();
+    }
+  };
+  // A worker that cannot be started (a resource limit) leaves its share to this thread.
+  std::vector<std::thread> pool;
+  std::vector<unsigned> here{0};
+  for (unsigned t = 1; t < workers; ++t) {
+    try {
+      pool.emplace_back(work, t);
+    } catch (const std::system_error&) {
+      here.push_back(t);
+    }
+  }
+  for (unsigned t : here) work(t);
+  for (auto& t : pool) t.join();
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
+  MultipleSkyIrradiance out;
+  out.paths_per_node = options.paths;
+  out.nodes = static_cast<int>(nodes.size());
+  atmosphere::Rgb variance{};
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double w = nodes[i].weight_sr;
+      out.irradiance[c] += w * samples[i].multiple.radiance[c];
+      variance[c] += w * w * samples[i].multiple.standard_error[c] * samples[i].multiple.standard_error[c];
+    }
+  for (int c = 0; c < 3; ++c) out.standard_error[c] = std::sqrt(variance[c]);
+  return out;
 }
 
 SkyIrradiance sky_irradiance(const ReferenceIntegrator& integrator, const SurfaceGeometry& surface,

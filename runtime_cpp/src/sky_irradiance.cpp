@@ -5,8 +5,6 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
@@ -60,32 +58,16 @@ atmosphere::Rgb CpuSampler::sky_irradiance(double altitude_m, double sun_zenith_
   return e;
 }
 
-std::vector<atmosphere::Rgb> ground_sky_irradiance(const CpuSampler& sampler, double mu_s_lo, int count,
-                                                   unsigned threads) {
+std::vector<atmosphere::Rgb> ground_sky_irradiance(const CpuSampler& sampler, double mu_s_lo, int count) {
   if (count < 2 || !(mu_s_lo >= -1.0 && mu_s_lo < 1.0))
     throw std::invalid_argument("ground_sky_irradiance: count = " + std::to_string(count) + ", mu_s_lo = " +
                                 std::to_string(mu_s_lo) + "; allowed: count >= 2, -1 <= mu_s_lo < 1");
-  std::vector<atmosphere::Rgb> out(static_cast<std::size_t>(count));
-  const unsigned n = std::max(1u, std::min(threads ? threads : std::thread::hardware_concurrency(),
-                                           static_cast<unsigned>(count)));
-  const auto work = [&](unsigned first) {
-    for (int i = static_cast<int>(first); i < count; i += static_cast<int>(n)) {
-      const double mu_s = mu_s_lo + (1.0 - mu_s_lo) * i / (count - 1);
-      out[static_cast<std::size_t>(i)] = sampler.sky_irradiance(0.0, std::acos(std::clamp(mu_s, -1.0, 1.0)) / kDeg, 0.0, 0.0);
-    }
-  };
-  // A thread that cannot be started (a resource limit) leaves its share to this one.
-  std::vector<std::thread> pool;
-  std::vector<unsigned> here{0};
-  for (unsigned t = 1; t < n; ++t) {
-    try {
-      pool.emplace_back(work, t);
-    } catch (const std::system_error&) {
-      here.push_back(t);
-    }
+  std::vector<atmosphere::Rgb> out;
+  out.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    const double mu_s = mu_s_lo + (1.0 - mu_s_lo) * i / (count - 1);
+    out.push_back(sampler.sky_irradiance(0.0, std::acos(std::clamp(mu_s, -1.0, 1.0)) / kDeg, 0.0, 0.0));
   }
-  for (unsigned t : here) work(t);
-  for (auto& t : pool) t.join();
   return out;
 }
 

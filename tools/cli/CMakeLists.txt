@@ -19,7 +19,7 @@ target_include_directories(skylut_cli PUBLIC include)
 target_link_libraries(skylut_cli
   PUBLIC skylut_reference skylut_atmosphere skylut_runtime_cpp skylut_generator skylut_version
          skylut_render
-  PRIVATE skylut_accuracy nlohmann_json::nlohmann_json skylut_compile_options skylut_bench)
+  PRIVATE skylut_accuracy skylut_shared_math nlohmann_json::nlohmann_json skylut_compile_options skylut_bench)
 
 # The one executable: argument parsing only.
 add_executable(skylut src/main.cpp src/usage_error.cpp)

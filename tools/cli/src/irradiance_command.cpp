@@ -13,6 +13,7 @@
 #include "skylut/atmosphere/number_text.hpp"
 #include "skylut/reference/sky_irradiance.hpp"
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace skylut::cli {
 namespace {
@@ -70,6 +71,26 @@ void run_irradiance(const IrradianceOptions& options, std::ostream& out, std::os
   j["converged"] = ref.converged;
   j["zenith_nodes"] = ref.zenith_nodes;
   j["azimuth_nodes"] = ref.azimuth_nodes;
+  std::optional<reference::MultipleSkyIrradiance> ms;
+  if (options.multiple) {
+    if (!options.quiet)
+      err << "skylut irradiance: multiple scattering, " << options.paths << " paths per channel at each node\n";
+    reference::MultipleScatteringOptions mo;
+    mo.paths = options.paths;
+    mo.seed = options.seed;
+    mo.threads = options.threads;
+    try {
+      ms = reference::multiple_sky_irradiance(atmosphere, surface, mo, SKYLUT_IRRADIANCE_ZENITH_NODES,
+                                              SKYLUT_IRRADIANCE_AZIMUTH_NODES);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--multiple: ") + e.what());
+    }
+    j["multiple_sky_irradiance"] = rgb(ms->irradiance);
+    j["multiple_standard_error"] = rgb(ms->standard_error);
+    j["total_sky_irradiance"] = rgb(sum(ref.irradiance, ms->irradiance));
+    j["multiple_paths_per_node"] = ms->paths_per_node;
+    j["multiple_nodes"] = ms->nodes;
+  }
   if (sampler) {
     const atmosphere::Rgb sky = sampler->sky_irradiance(options.altitude_m, options.sun_zenith_deg,
                                                         options.normal_zenith_deg, options.normal_azimuth_deg);
@@ -87,6 +108,12 @@ void run_irradiance(const IrradianceOptions& options, std::ostream& out, std::os
     j["lut_surface_irradiance"] = rgb(sum(sky, sun));
     j["lut_rel_error"] = e;
     j["lut_multiple_scattering"] = sampler->scattering_metadata()->multiple_scattering;
+    if (ms) {
+      const atmosphere::Rgb total = sum(ref.irradiance, ms->irradiance);
+      double et = 0.0;
+      for (int c = 0; c < 3; ++c) et = std::max(et, std::abs(sky[c] - total[c]) / total[c]);
+      j["lut_total_rel_error"] = et;
+    }
   }
   out << j.dump() << '\n';
 }

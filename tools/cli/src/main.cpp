@@ -114,6 +114,14 @@ int main(int argc, char** argv) {
       ->default_val(1e-4);
   irradiance_cmd->add_option("--threads", irradiance.threads, "Worker threads (0: all cores)")->default_val(0);
   irradiance_cmd->add_flag("--quiet,-q", irradiance.quiet, "No progress on stderr");
+  irradiance_cmd->add_flag("--multiple", irradiance.multiple,
+                           "Add multiple scattering (Monte Carlo reference at the runtime's nodes; surfaces that "
+                           "see only the sky): multiple_sky_irradiance, its standard error, total_sky_irradiance");
+  irradiance_cmd->add_option("--paths", irradiance.paths, "--multiple: paths per colour channel at each node")
+      ->default_val(1024)
+      ->check(CLI::Range(1L, 100000000L));
+  irradiance_cmd->add_option("--seed", irradiance.seed, "--multiple: seed of the first node (node i: seed + i)")
+      ->default_val(1);
   irradiance_cmd->add_option("--lut", irradiance.lut_dir,
                              "Baked directory: add the table-sampled lut_* fields (without --preset or "
                              "--atmosphere, the tables' own atmosphere is used)");

@@ -334,7 +334,7 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     ground->albedo = *ground_albedo;
     ground->sampler = &*ground_sampler;
     ground->sky_mu_s_lo = -0.2;
-    ground->sky = runtime_cpp::ground_sky_irradiance(*ground_sampler, ground->sky_mu_s_lo, 48, o.threads);
+    ground->sky = runtime_cpp::ground_sky_irradiance(*ground_sampler, ground->sky_mu_s_lo, 48);
   }
   const runtime_cpp::SkylutParamsBlock params = tables->params;
 

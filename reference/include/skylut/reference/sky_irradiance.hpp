@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/reference/multiple_scattering.hpp"
 #include "skylut/reference/reference.hpp"
 
 namespace skylut::reference {
@@ -44,6 +45,24 @@ struct SkyIrradiance {
   bool converged = true;                    // false: max_zenith_nodes reached first
   atmosphere::Rgb sun_irradiance{};         // direct sunlight on the surface, E T max(cos, 0)
 };
+
+// The multiple scattering (orders >= 2) of the sky's irradiance on a surface facing away from
+// the ground (its hemisphere holds no ground ray: normal_zenith_deg 0 on or above the ground):
+// the Monte Carlo reference's radiance (MultipleScatteringTracer, `options.paths` per channel
+// at each node) summed with the rule's weights at one rule. Each node is traced with its own
+// seed (options.seed + node index), so the nodes' errors are independent and the standard error
+// is sqrt(sum w_i^2 se_i^2). std::invalid_argument for a surface that sees the ground (its
+// ground reflections would be counted in the tracer's orders and in sky_irradiance's ground
+// term alike).
+struct MultipleSkyIrradiance {
+  atmosphere::Rgb irradiance{};        // orders >= 2, unit of the solar irradiance
+  atmosphere::Rgb standard_error{};    // one standard deviation, same unit
+  long paths_per_node = 0;
+  int nodes = 0;
+};
+MultipleSkyIrradiance multiple_sky_irradiance(const atmosphere::Atmosphere& atmosphere, const SurfaceGeometry& surface,
+                                              const MultipleScatteringOptions& options, int zenith_nodes,
+                                              int azimuth_nodes);
 
 // The quadrature at one rule (zenith_nodes x azimuth_nodes), no refinement.
 atmosphere::Rgb sky_irradiance_at_rule(const ReferenceIntegrator& integrator, const SurfaceGeometry& surface,

@@ -132,8 +132,7 @@ class CpuSampler {
 // The sky's irradiance on the horizontal ground (altitude 0, facing up) at `count` (>= 2) sun
 // zenith cosines evenly spaced from mu_s_lo to 1: what a renderer interpolates by each ground
 // point's sun cosine to light its ground with sky light (the viewer does). CpuSampler's
-// sky_irradiance with the default rule, on `threads` threads (0: hardware concurrency).
-std::vector<atmosphere::Rgb> ground_sky_irradiance(const CpuSampler& sampler, double mu_s_lo, int count,
-                                                   unsigned threads = 0);
+// sky_irradiance with the default rule.
+std::vector<atmosphere::Rgb> ground_sky_irradiance(const CpuSampler& sampler, double mu_s_lo, int count);
 
 }  // namespace skylut::runtime_cpp

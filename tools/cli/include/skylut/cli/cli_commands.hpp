@@ -75,6 +75,11 @@ struct IrradianceOptions {
   double tolerance = 1e-4;             // between two refinements of the reference's rule
   unsigned threads = 0;
   bool quiet = false;                  // no progress on stderr
+  // --multiple: add the Monte Carlo multiple scattering at the runtime's rule (surfaces that see
+  // only the sky), `paths` per channel at each node
+  bool multiple = false;
+  long paths = 1024;
+  std::uint64_t seed = 1;
 };
 void run_irradiance(const IrradianceOptions& options, std::ostream& out, std::ostream& err);
 
