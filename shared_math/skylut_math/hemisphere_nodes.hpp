@@ -46,6 +46,10 @@ inline std::vector<IrradianceNode> irradiance_nodes(double normal_zenith_deg, do
   const double deg = std::numbers::pi / 180.0;
   const double n_z = std::cos(normal_zenith_deg * deg);
   const double m = azimuth_nodes;
+  // The rows' azimuth origin: the normal's, or the sun's for a normal along the zenith (as the
+  // GLSL runtime's frame, skylut_irradiance_frame: the same threshold on n_h^2).
+  const double n_h = std::sin(normal_zenith_deg * deg);
+  const double origin_deg = n_h * n_h < 1e-10 ? 0.0 : normal_azimuth_deg;
   std::vector<IrradianceNode> nodes;
   nodes.reserve(static_cast<std::size_t>(zenith_nodes) * azimuth_nodes * 2);
   for (int piece = 0; piece < 4; ++piece) {
@@ -66,10 +70,10 @@ inline std::vector<IrradianceNode> irradiance_nodes(double normal_zenith_deg, do
                                  : -half + 2.0 * half * f64::skylut_fejer_node(j, azimuth_nodes);
         const double w_phi = whole ? 2.0 * std::numbers::pi / m : 2.0 * half * f64::skylut_fejer_weight(j, azimuth_nodes);
         const double facing = std::max(
-            s * std::sin(normal_zenith_deg * deg) * std::cos(phi) + mu * n_z, 0.0);  // w . n
+            s * n_h * std::cos(phi) + mu * n_z, 0.0);  // w . n
         IrradianceNode node;
         node.view_zenith_deg = theta / deg;
-        node.azimuth_deg = std::remainder(normal_azimuth_deg + phi / deg, 360.0);  // in [-180, 180]
+        node.azimuth_deg = std::remainder(origin_deg + phi / deg, 360.0);  // in [-180, 180]
         node.weight_sr = row_weight * w_phi * facing;
         nodes.push_back(node);
       }
