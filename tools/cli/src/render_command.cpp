@@ -298,7 +298,12 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
                      "that bakes them (--method lut)");
   // The tables on the CPU for the lit ground (its sun and sky light): from DIR, or the bake's.
   std::optional<runtime_cpp::CpuSampler> ground_sampler;
-  if (ground_albedo && from_dir) ground_sampler = runtime_cpp::CpuSampler::load(o.lut_dir);
+  if (ground_albedo && from_dir) {
+    ground_sampler = runtime_cpp::CpuSampler::load(o.lut_dir);
+    if (!ground_sampler->has_transmittance() || !ground_sampler->has_scattering())
+      throw InputError("--ground-albedo needs the transmittance and scattering tables; " + quoted(o.lut_dir.string()) +
+                       " lacks one");
+  }
 
   std::optional<vulkan::ComputeContext> context;
   try {
@@ -326,15 +331,12 @@ void run_render(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   }
   std::optional<render::GroundLight> ground;
   if (ground_albedo) {
-    if (!ground_sampler->has_transmittance() || !ground_sampler->has_scattering())
-      throw InputError("--ground-albedo needs the transmittance and scattering tables; " + quoted(o.lut_dir.string()) +
-                       " lacks one");
-    say("sky light on the ground (48 sun cosines, CPU)");
+    say("sky light on the ground (" + std::to_string(runtime_cpp::kGroundSkySamples) + " sun cosines, CPU)");
     ground.emplace();
     ground->albedo = *ground_albedo;
     ground->sampler = &*ground_sampler;
-    ground->sky_mu_s_lo = -0.2;
-    ground->sky = runtime_cpp::ground_sky_irradiance(*ground_sampler, ground->sky_mu_s_lo, 48);
+    ground->sky_mu_s_lo = runtime_cpp::kGroundSkyMuLo;
+    ground->sky = runtime_cpp::ground_sky_irradiance(*ground_sampler, ground->sky_mu_s_lo, runtime_cpp::kGroundSkySamples);
   }
   const runtime_cpp::SkylutParamsBlock params = tables->params;
 

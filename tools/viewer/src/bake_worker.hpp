@@ -14,16 +14,17 @@
 #include <vector>
 
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
 #include "skylut/generator/generator.hpp"
 
 namespace skylut::viewer {
 
-// The viewer's sky light on its ground: the sky irradiance of a horizontal ground at sun
-// cosines from kGroundSkyMuLo (the sun 101.5 deg from the zenith: deep twilight) to 1, every
-// 1.2 / 47, interpolated by each ground point's sun cosine in the shader (sky_view.frag).
-inline constexpr int kGroundSkySamples = 48;  // the size of sky_view.frag's ground_sky[]
-inline constexpr double kGroundSkyMuLo = -0.2;
+// The viewer's sky light on its ground: runtime_cpp's table of the ground's sky irradiance,
+// interpolated by each ground point's sun cosine in the shader (sky_view.frag, whose
+// ground_sky[48] holds runtime_cpp::kGroundSkySamples values).
+using runtime_cpp::kGroundSkyMuLo;
+using runtime_cpp::kGroundSkySamples;
 
 struct BakeResult {
   std::uint64_t id = 0;                  // the request's id

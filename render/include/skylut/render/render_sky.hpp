@@ -46,7 +46,7 @@ struct GroundLight {
   atmosphere::Rgb albedo{};
   const runtime_cpp::CpuSampler* sampler = nullptr;
   std::vector<atmosphere::Rgb> sky;
-  double sky_mu_s_lo = -0.2;
+  double sky_mu_s_lo = runtime_cpp::kGroundSkyMuLo;
 };
 // The ground's radiance along one ray (0 where it does not hit the ground), E/sr.
 atmosphere::Rgb ground_radiance(const GroundLight& ground, const reference::Geometry& ray);

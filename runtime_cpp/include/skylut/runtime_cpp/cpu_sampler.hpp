@@ -134,5 +134,9 @@ class CpuSampler {
 // point's sun cosine to light its ground with sky light (the viewer does). CpuSampler's
 // sky_irradiance with the default rule.
 std::vector<atmosphere::Rgb> ground_sky_irradiance(const CpuSampler& sampler, double mu_s_lo, int count);
+// The table the viewer and `skylut render --ground-albedo` light their ground with: 48 sun
+// cosines from -0.2 (the sun 101.5 deg from the zenith: deep twilight) to 1, every 1.2 / 47.
+inline constexpr double kGroundSkyMuLo = -0.2;
+inline constexpr int kGroundSkySamples = 48;
 
 }  // namespace skylut::runtime_cpp
