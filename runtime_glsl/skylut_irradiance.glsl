@@ -84,10 +84,10 @@ vec3 skylut_irradiance_term(SkylutParams p, sampler2D transmittance_texture, sam
                                  nu, transmittance);
     if (max(f.ground_albedo.r, max(f.ground_albedo.g, f.ground_albedo.b)) > 0.0
         && skylut_view_hits_ground(p, f.altitude_m, mu)) {
-        // The point hit: its sun cosine (r mu_s + d nu) / R.
+        // The point hit: distance d to the ground, the sun's zenith cosine there.
         float R = p.bottom_radius_m;
         float d = skylut_distance_to_ground(R, f.altitude_m, mu);
-        float mu_s_ground = clamp(((R + f.altitude_m) * f.mu_s + d * nu) / R, -1.0, 1.0);
+        float mu_s_ground = skylut_zenith_cosine_at_distance(R, f.altitude_m, mu, f.mu_s, nu, d);
         l += transmittance * f.ground_albedo / SKYLUT_PI
              * skylut_sun_irradiance(p, transmittance_texture, 0.0, mu_s_ground) * max(mu_s_ground, 0.0);
     }

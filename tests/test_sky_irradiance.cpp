@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -79,6 +81,26 @@ struct Surface {
   double altitude_m, sun_zenith_deg, normal_zenith_deg, normal_azimuth_deg;
 };
 
+// The default earth tables on the CPU sampler (baked once per process), or why there are none.
+struct DefaultTables {
+  std::optional<runtime_cpp::CpuSampler> sampler;
+  std::string skip;
+};
+const DefaultTables& default_tables() {
+  static const DefaultTables t = [] {
+    DefaultTables x;
+    const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
+    try {
+      generator::BakedTables baked = generator::OpenClGenerator().bake(a, generator::BakeOptions{});
+      x.sampler.emplace(a, std::move(baked.transmittance), std::move(baked.scattering));
+    } catch (const generator::GeneratorError& e) {
+      x.skip = std::string("no OpenCL device to bake the tables: ") + e.what();
+    }
+    return x;
+  }();
+  return t;
+}
+
 // The default rule (16 x 32) on the default tables against the reference's converged rule, on
 // surfaces facing up (the ground's light) and tilted 60 deg towards the sun on the ground.
 // Measured (2026-12-22): the sampler within 2.3e-3 (10 km, sun at the zenith) of the
@@ -87,14 +109,10 @@ struct Surface {
 // (below that p99: a cosine-weighted mean of rays), 1e-3 for the rule. The reference's own
 // estimate is at most 1.2e-4 there (tolerance 1e-4 between refinements, 1e-6 per ray).
 TEST(SkyIrradiance, CpuSamplerOnTheDefaultTablesAgainstTheReference) {
-  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
-  generator::BakedTables baked;
-  try {
-    baked = generator::OpenClGenerator().bake(a, generator::BakeOptions{});
-  } catch (const generator::GeneratorError& e) {
-    GTEST_SKIP() << "no OpenCL device to bake the tables: " << e.what();
-  }
-  const runtime_cpp::CpuSampler sampler(a, std::move(baked.transmittance), std::move(baked.scattering));
+  const DefaultTables& t = default_tables();
+  if (!t.sampler) GTEST_SKIP() << t.skip;
+  const atmosphere::Atmosphere& a = t.sampler->atmosphere();
+  const runtime_cpp::CpuSampler& sampler = *t.sampler;
   const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});
   std::vector<Surface> surfaces;
   for (double h : {0.0, 10000.0})
@@ -137,14 +155,10 @@ TEST(SkyIrradiance, CpuSamplerOnTheDefaultTablesAgainstTheReference) {
 // (sun 90), 3.8e-3 (92), 1.2e-3 (95), 1.2e-3 (98), 2.6e-3 (100 deg); bound 1e-2, below the
 // march's per-ray maximum of 1.5 % on the twilight set (a weighted mean of such rays).
 TEST(SkyIrradiance, CpuSamplerInTwilightAgainstTheReference) {
-  const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");
-  generator::BakedTables baked;
-  try {
-    baked = generator::OpenClGenerator().bake(a, generator::BakeOptions{});
-  } catch (const generator::GeneratorError& e) {
-    GTEST_SKIP() << "no OpenCL device to bake the tables: " << e.what();
-  }
-  const runtime_cpp::CpuSampler sampler(a, std::move(baked.transmittance), std::move(baked.scattering));
+  const DefaultTables& t = default_tables();
+  if (!t.sampler) GTEST_SKIP() << t.skip;
+  const atmosphere::Atmosphere& a = t.sampler->atmosphere();
+  const runtime_cpp::CpuSampler& sampler = *t.sampler;
   const reference::ReferenceIntegrator ref(a, reference::ReferenceOptions{1e-6});
   double worst = 0;
   for (double sz : {90.0, 92.0, 95.0, 98.0, 100.0}) {

@@ -53,7 +53,7 @@ atmosphere::Rgb sky_irradiance_at_rule(const ReferenceIntegrator& integrator, co
       const double mu = std::cos(nodes[i].view_zenith_deg * kDeg);
       const double nu = shared_math::cosine_between_deg(nodes[i].view_zenith_deg, nodes[i].azimuth_deg, surface.sun_zenith_deg, 0.0);
       const double d = shared_math::f64::skylut_distance_to_ground(R, r - R, mu);
-      const double mu_s_ground = std::clamp((r * mu_s + d * nu) / R, -1.0, 1.0);
+      const double mu_s_ground = shared_math::f64::skylut_zenith_cosine_at_distance(R, r - R, mu, mu_s, nu, d);
       const atmosphere::Rgb sun = direct_sun(integrator, 0.0, std::acos(mu_s_ground) / kDeg, mu_s_ground);
       for (int c = 0; c < 3; ++c) l[c] += samples[i].transmittance[c] * a.ground_albedo[c] / std::numbers::pi * sun[c];
     }

@@ -55,22 +55,21 @@ Timing evaluate_into(render::GpuSky& sky, const Camera& camera, const Sun& sun, 
 atmosphere::Rgb ground_radiance(const GroundLight& ground, const reference::Geometry& ray) {
   atmosphere::Rgb out{};
   if (!ground.sampler) return out;
-  const runtime_cpp::SampledSky view =
-      ground.sampler->sample(ray.altitude_m, ray.view_zenith_deg, ray.sun_zenith_deg, ray.azimuth_deg);
+  const runtime_cpp::SampledSky view = ground.sampler->sample_transmittance(ray.altitude_m, ray.view_zenith_deg);
   if (!view.hits_ground) return out;
-  // The point hit: its sun cosine (r mu_s + d nu) / R (the law of cosines on the ray's plane).
+  // The point hit: distance d to the ground, the sun's zenith cosine there.
   const double deg = std::numbers::pi / 180.0;
   const double R = ground.sampler->atmosphere().bottom_radius_m;
   const double h = std::max(ray.altitude_m, 0.0);
   const double mu = std::cos(ray.view_zenith_deg * deg);
   const double d = shared_math::f64::skylut_distance_to_ground(R, h, mu);
-  const double mu_s = std::clamp(((R + h) * std::cos(ray.sun_zenith_deg * deg) + d * reference::view_sun_cosine(ray)) / R,
-                                 -1.0, 1.0);
+  const double mu_s = shared_math::f64::skylut_zenith_cosine_at_distance(
+      R, h, mu, std::cos(ray.sun_zenith_deg * deg), reference::view_sun_cosine(ray), d);
   const atmosphere::Rgb sun = ground.sampler->sun_irradiance(0.0, std::acos(mu_s) / deg, 0.0, 0.0);
   atmosphere::Rgb sky{};
   const std::size_t n = ground.sky.size();
-  if (n >= 2 && mu_s >= ground.sky_mu_s_lo) {
-    const double x = (mu_s - ground.sky_mu_s_lo) / (1.0 - ground.sky_mu_s_lo) * double(n - 1);
+  const double x = shared_math::f64::skylut_ground_sky_position(mu_s, ground.sky_mu_s_lo, double(n));
+  if (n >= 2 && x >= 0.0) {
     const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
     const double f = x - double(i);
     for (int c = 0; c < 3; ++c) sky[c] = (1.0 - f) * ground.sky[i][c] + f * ground.sky[i + 1][c];

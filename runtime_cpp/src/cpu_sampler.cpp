@@ -298,6 +298,15 @@ void CpuSampler::lit_march_scattering(float h, float mu, float mu_s, float nu, f
 
 SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
                               double azimuth_deg) const {
+  return sample_ray(altitude_m, view_zenith_deg, sun_zenith_deg, azimuth_deg, true);
+}
+
+SampledSky CpuSampler::sample_transmittance(double altitude_m, double view_zenith_deg) const {
+  return sample_ray(altitude_m, view_zenith_deg, view_zenith_deg, 0.0, false);
+}
+
+SampledSky CpuSampler::sample_ray(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
+                                  double azimuth_deg, bool with_scattering) const {
   SampledSky out;
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
@@ -327,7 +336,7 @@ SampledSky CpuSampler::sample(double altitude_m, double view_zenith_deg, double 
     const auto tau = optical_depth(h, mu, out.hits_ground);
     for (int c = 0; c < 3; ++c) out.transmittance[c] = std::exp(-tau[c]);
   }
-  if (scattering_) {
+  if (scattering_ && with_scattering) {
     out.sun_below_table = mu_s < static_cast<float>(scattering_->meta.mu_s_min);
     // "Domain": report a lookup outside the table's ranges (clamped). Sun cosines compare with
     // 4e-7 of slack: a few float ulps of cos, so a float cosine of a bound is inside.

@@ -24,7 +24,7 @@ atmosphere::Rgb CpuSampler::sun_irradiance(double altitude_m, double sun_zenith_
   atmosphere::Rgb out{};
   if (facing <= 0.0) return out;
   // The sun's ray is a view ray towards the sun: its transmittance, 0 where it hits the ground.
-  const SampledSky sun = sample(altitude_m, sun_zenith_deg, sun_zenith_deg, 0.0);
+  const SampledSky sun = sample_transmittance(altitude_m, sun_zenith_deg);
   if (sun.hits_ground) return out;
   for (int c = 0; c < 3; ++c) out[c] = atmosphere_.solar_irradiance[c] * sun.transmittance[c] * facing;
   return out;
@@ -44,11 +44,11 @@ atmosphere::Rgb CpuSampler::sky_irradiance(double altitude_m, double sun_zenith_
     const SampledSky sky = sample(altitude_m, node.view_zenith_deg, sun_zenith_deg, node.azimuth_deg);
     atmosphere::Rgb l = sky.radiance;
     if (sky.hits_ground && ground_reflects) {
-      // The point hit: distance d to the ground (double), its sun cosine (r mu_s + d nu) / R.
+      // The point hit: distance d to the ground, the sun's zenith cosine there.
       const double mu = std::cos(node.view_zenith_deg * kDeg);
       const double nu = shared_math::cosine_between_deg(node.view_zenith_deg, node.azimuth_deg, sun_zenith_deg, 0.0);
       const double d = shared_math::f64::skylut_distance_to_ground(R, r - R, mu);
-      const double mu_s_ground = std::clamp((r * mu_s + d * nu) / R, -1.0, 1.0);
+      const double mu_s_ground = shared_math::f64::skylut_zenith_cosine_at_distance(R, r - R, mu, mu_s, nu, d);
       const atmosphere::Rgb sun = sun_irradiance(0.0, std::acos(mu_s_ground) / kDeg, 0.0, 0.0);
       for (int c = 0; c < 3; ++c)
         l[c] += sky.transmittance[c] * atmosphere_.ground_albedo[c] / std::numbers::pi * sun[c];

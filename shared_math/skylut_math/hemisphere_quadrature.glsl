@@ -5,10 +5,12 @@
 // rows of constant theta_z change shape (skylut_irradiance_cut), Fejer's first rule in theta_z on
 // each piece (integrand sin(theta_z) times the row's integral), and on each row the trapezoidal
 // rule over a whole circle or Fejer's rule over its arc where w . n >= 0
-// (skylut_irradiance_half_width). Every piece's integrand is smooth, so the rule converges
-// spectrally (Trefethen 2008, "Is Gauss quadrature better than Clenshaw-Curtis?", SIAM Review
-// 50(1)); Fejer's nodes avoid the ends (where w . n or the jump is) and cluster towards them,
-// where the radiance near the horizon rises fastest. Part of skylut_math.glsl: include that
+// (skylut_irradiance_half_width). Every piece's integrand is smooth inside it, so the rule
+// converges spectrally for a normal facing up, down or sideways (Trefethen 2008, "Is Gauss
+// quadrature better than Clenshaw-Curtis?", SIAM Review 50(1)) and as n^-5 for an oblique one
+// (a (mu* - mu)^(3/2) branch where the rows' arcs end, at mu* = +-n_h); Fejer's nodes avoid the
+// ends (where w . n or the jump is) and cluster towards them, where the radiance near the
+// horizon rises fastest. Part of skylut_math.glsl: include that
 // file, not this one.
 
 // Node k of n (k = 0 .. n - 1, whole numbers passed as reals: the common subset has no
@@ -74,6 +76,16 @@ SKYLUT_FN skylut_real skylut_irradiance_half_width(skylut_real mu, skylut_real n
 SKYLUT_FN skylut_real skylut_irradiance_azimuth(skylut_real j, skylut_real m)
 {
     return SKYLUT_R(2.0) * SKYLUT_PI * j / m;
+}
+
+// Position in a table of the ground's sky irradiance at `count` sun cosines evenly spaced from
+// mu_s_lo to 1 (runtime_cpp::ground_sky_irradiance): entry i lies at position i, so an
+// interpolating reader mixes entries floor(x) and floor(x) + 1 (the last pair at x = count - 1).
+// -1 below mu_s_lo, where the table holds no light (count a whole number as a real).
+SKYLUT_FN skylut_real skylut_ground_sky_position(skylut_real mu_s, skylut_real mu_s_lo, skylut_real count)
+{
+    if (mu_s < mu_s_lo) return SKYLUT_R(-1.0);
+    return min((mu_s - mu_s_lo) / (SKYLUT_R(1.0) - mu_s_lo), SKYLUT_R(1.0)) * (count - SKYLUT_R(1.0));
 }
 
 // The default rule: 16 x 32 nodes (docs/glsl_api.md "Sky irradiance": its error against the

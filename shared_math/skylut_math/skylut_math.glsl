@@ -6,6 +6,7 @@
 //   SKYLUT_PI          pi as skylut_real
 //   SKYLUT_PRECISE     `precise` where the language has it (GLSL 4.00+), else empty
 //   SKYLUT_FN          function qualifier (`inline` in C++, empty elsewhere)
+//   SKYLUT_SPLITTER    Veltkamp's splitter 2^(p/2) + 1 of skylut_real (ray_sphere.glsl)
 // and make sqrt, exp, log, pow, floor, max, min, clamp, cos, acos callable on skylut_real with GLSL semantics.
 // Adding a file here is the one edit it takes: the C++ prelude, the OpenCL program (flattened
 // from generator/kernels/bake.cl) and the GLSL runtime all include this file.

@@ -54,10 +54,10 @@ vec3 viewer_ground(SkylutParams p, vec3 v, vec3 view_transmittance, bool use_tab
     vec3 n = normalize(c + t * v);
     float mu_s = dot(n, sun_dir);
     vec3 light = vec3(0.0);
-    if (ground_sky_count > 1) {
-        float x = clamp((mu_s - ground_sky_mu_lo) / (1.0 - ground_sky_mu_lo), 0.0, 1.0) * float(ground_sky_count - 1);
+    float x = skylut_ground_sky_position(mu_s, ground_sky_mu_lo, float(ground_sky_count));
+    if (ground_sky_count > 1 && x >= 0.0) {
         int i = min(int(x), ground_sky_count - 2);
-        light = mu_s < ground_sky_mu_lo ? vec3(0.0) : mix(ground_sky[i], ground_sky[i + 1], x - float(i));
+        light = mix(ground_sky[i], ground_sky[i + 1], x - float(i));
     }
     if (mu_s > 0.0) {
         vec3 sun = use_tables ? skylut_sun_irradiance(p, transmittance_texture, 0.0, mu_s)

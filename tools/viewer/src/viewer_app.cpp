@@ -489,7 +489,7 @@ int App::run() {
   if (!opt_.lut_dir.empty()) {
     const auto t0 = std::chrono::steady_clock::now();
     tables_ = runtime_cpp::load_engine_tables(opt_.lut_dir);
-    if (tables_.transmittance && tables_.scattering_rayleigh)
+    if (tables_.transmittance && (tables_.scattering_rayleigh || tables_.scattering_mie))
       ground_sky_ = runtime_cpp::ground_sky_irradiance(runtime_cpp::CpuSampler::load(opt_.lut_dir), kGroundSkyMuLo,
                                                        kGroundSkySamples);
     tables_atm_ = atm_;

@@ -60,6 +60,10 @@ class CpuSampler {
 
   SampledSky sample(double altitude_m, double view_zenith_deg, double sun_zenith_deg,
                     double azimuth_deg) const;
+  // What sample() gives of the view ray alone (transmittance, hits_ground, misses_atmosphere,
+  // altitude_clamped), without the scattering lookups: the sun's ray and the ground's
+  // transmittance of the irradiance functions.
+  SampledSky sample_transmittance(double altitude_m, double view_zenith_deg) const;
 
   // Optical depth from altitude h along mu to the ray's end: the top for a sky ray, the
   // ground for a ground ray (`hits_ground`, decided once per ray), filtered in the table as
@@ -119,6 +123,8 @@ class CpuSampler {
   const atmosphere::Atmosphere& atmosphere() const { return atmosphere_; }
 
  private:
+  SampledSky sample_ray(double altitude_m, double view_zenith_deg, double sun_zenith_deg, double azimuth_deg,
+                        bool with_scattering) const;
 
   atmosphere::Atmosphere atmosphere_;
   std::optional<lut_formats::Table> transmittance_, scattering_;
