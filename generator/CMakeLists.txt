@@ -25,6 +25,7 @@ add_library(skylut_generator
   src/apply_profile.cpp
   src/kernel_source.cpp
   src/opencl_generator.cpp
+  src/multiple_orders.cpp
   src/bake_directory.cpp
   src/error_budget.cpp
   src/verify_baked.cpp

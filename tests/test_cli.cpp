@@ -115,13 +115,14 @@ TEST_F(Cli, EvalMultipleAddsTheMonteCarloFields) {
   EXPECT_NE(bad.err.find("--max-order"), std::string::npos) << bad.err;
 }
 
-// --multiple-scattering: orders is refused as not implemented yet, an unknown method by name;
-// both before any device is opened or anything is written.
+// --multiple-scattering: orders without the Rayleigh component (which holds it) is refused, an
+// unknown method by name; both before any device is opened or anything is written.
 TEST_F(Cli, BakeMultipleScatteringMethodsAreCheckedFirst) {
   const fs::path out = dir_ / "never";
-  const CmdResult orders = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering orders");
+  const CmdResult orders =
+      run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering orders --components mie");
   EXPECT_NE(orders.exit_code, 0);
-  EXPECT_NE(orders.err.find("--multiple-scattering orders: not implemented yet; use approx (Hillaire 2020) or none"),
+  EXPECT_NE(orders.err.find("--multiple-scattering orders: the scattering table must hold the Rayleigh component"),
             std::string::npos)
       << orders.err;
   const CmdResult bogus = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering full");

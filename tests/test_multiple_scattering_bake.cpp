@@ -1,5 +1,6 @@
-// The fast multiple-scattering approximation of Hillaire 2020 in the OpenCL bake
-// (`--multiple-scattering approx`), measured against the Monte Carlo reference
+// Multiple scattering in the OpenCL bake: the fast approximation of Hillaire 2020
+// (`--multiple-scattering approx`) and the iterated orders of Bruneton 2017 (`orders`), measured
+// against the Monte Carlo reference
 // (reference/multiple_scattering.hpp): the whole sky, single + multiple, on the earth preset.
 // Labels "opencl": the tests skip without an OpenCL device.
 #include <algorithm>
@@ -150,18 +151,80 @@ TEST(MultipleScatteringBake, ApproxTablesAgainstTheMonteCarloReference) {
   EXPECT_LT(quantile(mc_error, 0.5), quantile(e_approx, 0.5));  // the reference resolves it
 }
 
-TEST(MultipleScatteringBake, OrdersIsRefusedAsNotImplementedYet) {
+// Errors of the LUT's total radiance against single + Monte Carlo multiple, max over channels.
+std::vector<double> total_errors(const MsCase& s, const generator::BakedTables& tables) {
+  const runtime_cpp::CpuSampler sampler(s.atmosphere, tables.transmittance, tables.scattering);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < s.set.size(); ++i) {
+    const auto& g = s.set[i];
+    const auto lut = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    double worst = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double total = s.single[i].rayleigh[c] + s.single[i].mie[c] + s.multiple[i].multiple.radiance[c];
+      worst = std::max(worst, std::abs(lut.radiance[c] / total - 1.0));
+    }
+    out.push_back(worst);
+  }
+  return out;
+}
+
+// Iterated orders (Bruneton 2017) against the same reference: converged (each order adds less
+// than the one before, the last < 0.1 %), and closer to the full sky than the approximation on
+// every statistic. Bounds: the measured values (printed) rounded up.
+TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
+  MsCase& s = ms_case();
+  if (!s.skip.empty()) GTEST_SKIP() << s.skip;
   generator::BakeOptions o;
   o.multiple_scattering = generator::MultipleScattering::orders;
+  const generator::BakedTables orders = generator::OpenClGenerator().bake(s.atmosphere, o);
+  EXPECT_EQ(orders.scattering->meta.multiple_scattering, "orders");
+  const auto& t = orders.timing;
+  ASSERT_EQ(t.multiple_scattering_order_share.size(), std::size_t(t.multiple_scattering_orders - 1));
+  EXPECT_GE(t.multiple_scattering_orders, 4);
+  EXPECT_LT(t.multiple_scattering_orders, o.multiple_scattering_max_orders) << "did not converge";
+  EXPECT_LT(t.multiple_scattering_order_share.back(), 1e-3);
+  for (std::size_t k = 2; k < t.multiple_scattering_order_share.size(); ++k)
+    EXPECT_LT(t.multiple_scattering_order_share[k], t.multiple_scattering_order_share[k - 1]) << "order " << k + 2;
+  const std::vector<double> e_orders = total_errors(s, orders), e_approx = total_errors(s, s.approx);
+  std::printf("orders: %d orders (shares", t.multiple_scattering_orders);
+  for (double v : t.multiple_scattering_order_share) std::printf(" %.3g", v);
+  std::printf("), %.1f s of kernels\n  against single + Monte Carlo multiple on %zu sun-up geometries: orders "
+              "median %.3g %%, p90 %.3g %%, max %.3g %%; approx median %.3g %%, p90 %.3g %%, max %.3g %%\n",
+              t.multiple_scattering_kernel_s, s.set.size(), 100 * quantile(e_orders, 0.5),
+              100 * quantile(e_orders, 0.9), 100 * quantile(e_orders, 1.0), 100 * quantile(e_approx, 0.5),
+              100 * quantile(e_approx, 0.9), 100 * quantile(e_approx, 1.0));
+  for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
+  // Measured (2^16 paths, one run): median 0.81 %, p90 2.48 %, max 10.6 % (approx 1.94 %, 4.8 %,
+  // 12.4 %); the reference's own 3-sigma error has a median of 1.04 %. Bounds rounded up.
+  EXPECT_LE(quantile(e_orders, 0.5), 0.01);
+  EXPECT_LE(quantile(e_orders, 0.9), 0.035);
+  EXPECT_LE(quantile(e_orders, 1.0), 0.12);
+}
+
+TEST(MultipleScatteringBake, TheMethodsParseAndOrdersAreBounded) {
+  EXPECT_EQ(generator::parse_multiple_scattering("approx"), generator::MultipleScattering::approx);
+  EXPECT_EQ(generator::parse_multiple_scattering("orders"), generator::MultipleScattering::orders);
+  EXPECT_EQ(generator::parse_multiple_scattering("Approx"), std::nullopt);
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::orders;
+  EXPECT_NO_THROW(generator::validate_bake_options(o));
+  o.multiple_scattering_max_orders = 1;
   try {
     generator::validate_bake_options(o);
-    ADD_FAILURE() << "orders accepted";
+    ADD_FAILURE() << "one order accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--multiple-scattering orders: not implemented yet"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("2 <= orders <= 64"), std::string::npos) << e.what();
+  }
+  o.multiple_scattering_max_orders = 16;
+  o.rayleigh = false;
+  try {
+    generator::validate_bake_options(o);
+    ADD_FAILURE() << "orders without the Rayleigh component accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--multiple-scattering orders: the scattering table must hold the Rayleigh"),
+              std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(generator::parse_multiple_scattering("approx"), generator::MultipleScattering::approx);
-  EXPECT_EQ(generator::parse_multiple_scattering("Approx"), std::nullopt);
 }
 
 // The method is recorded in the scattering table (skylut:multiple_scattering) and read back.

@@ -228,15 +228,16 @@ __kernel void skylut_optical_depth(__global const skylut_view_ray* rays, skylut_
     tau_out[i] = tau;
 }
 
-// Bilinear lookup of the optical depth to the top (sky half of the transmittance table) with
-// clamp-to-edge, at the texture coordinates the shared mapping gives (the GLSL runtime samples
-// its transmittance texture the same way).
-float4 skylut_tau_lookup(skylut_shell s, skylut_tau_table tau, float h, float mu)
+// Bilinear lookup of the optical depth to the top (sky half of the transmittance table) or, with
+// `hits_ground`, to the ground (ground half), with clamp-to-edge, at the texture coordinates the
+// shared mapping gives (the GLSL runtime samples its transmittance texture the same way).
+float4 skylut_tau_lookup_half(skylut_shell s, skylut_tau_table tau, float h, float mu, bool hits_ground)
 {
-    float x_mu = skylut_x_mu_sky(s.bottom_radius_m, s.thickness_m, h, mu);
+    float x_mu = hits_ground ? skylut_x_mu_ground(s.bottom_radius_m, h, mu)
+                             : skylut_x_mu_sky(s.bottom_radius_m, s.thickness_m, h, mu);
     float x_r = skylut_x_r(s.bottom_radius_m, s.thickness_m, h);
     float width = (float)tau.size_mu, height = (float)tau.size_r;  // both >= 2
-    float u = skylut_v_mu(x_mu, width, false);  // sky half
+    float u = skylut_v_mu(x_mu, width, hits_ground);
     float v = skylut_tc_from_unit(x_r, height);
     int x0 = (int)skylut_texel_index(u, width), y0 = (int)skylut_texel_index(v, height);
     int x1 = x0 + 1, y1 = y0 + 1;
@@ -245,6 +246,12 @@ float4 skylut_tau_lookup(skylut_shell s, skylut_tau_table tau, float h, float mu
     float4 a = mix(t[y0 * tau.size_mu + x0], t[y0 * tau.size_mu + x1], ax);
     float4 b = mix(t[y1 * tau.size_mu + x0], t[y1 * tau.size_mu + x1], ax);
     return mix(a, b, ay);
+}
+
+// The optical depth to the top (the sun's ray).
+float4 skylut_tau_lookup(skylut_shell s, skylut_tau_table tau, float h, float mu)
+{
+    return skylut_tau_lookup_half(s, tau, h, mu, false);
 }
 
 // The 8 Gauss-Legendre nodes of segment [sa, sb] of the view ray (h, mu), with the column
@@ -310,6 +317,8 @@ int skylut_segments_for(int segments, float a, float b, float t_end)
     return max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
 }
 
+#include "multiple_orders.cl"
+
 // Multiple scattering, the fast approximation of Hillaire 2020 (A Scalable and Production Ready
 // Sky and Atmosphere Rendering Technique, section 5.5 and equations 5-10). Per unit solar
 // irradiance, at a point of altitude h with the sun at zenith cosine mu_s:
@@ -330,7 +339,14 @@ typedef struct {
     int size_mu_s;
     float4 rayleigh_scattering_per_m;  // beta_s at density 1 (.w = 0)
     float4 mie_scattering_per_m;
+    skylut_orders_grid orders;   // iterated orders: the sum of J_k, k >= 2 (orders.size_r = 0: none)
 } skylut_ms_table;
+
+// Whether a multiple-scattering source is folded into this bake (either method).
+int skylut_has_ms(skylut_ms_table ms)
+{
+    return ms.size_h > 0 || ms.orders.size_r > 0;
+}
 
 // Bilinear lookup of Psi_ms at (h, mu_s), clamped to the table.
 float4 skylut_ms_lookup(skylut_shell s, skylut_ms_table ms, float h, float mu_s)
@@ -367,7 +383,7 @@ __kernel void skylut_multiple_scattering_approx(skylut_shell s, float4 rayleigh_
     int i_h = (int)get_global_id(0), i_mu_s = (int)get_global_id(1);
     if (i_h >= size_h || i_mu_s >= size_mu_s) return;
     skylut_tau_table tau = {optical_depth, tau_size_mu, tau_size_r};
-    skylut_ms_table ms = {optical_depth, 0, 0, rayleigh_scattering_per_m, mie_scattering_per_m};
+    skylut_ms_table ms = {optical_depth, 0, 0, rayleigh_scattering_per_m, mie_scattering_per_m, {0, 0, 0, 0, 0, 0.0f}};
     float R = s.bottom_radius_m, H = s.thickness_m;
     // The top texel sits a metre below the top, where rays upwards still have a length.
     float h = min((float)i_h / (float)(size_h - 1) * H, H - 1.0f);
@@ -444,10 +460,11 @@ __kernel void skylut_multiple_scattering_approx(skylut_shell s, float4 rayleigh_
 // Adds one node's in-scattering to the accumulators of the components baked
 // (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out). The
 // transmittance is the whole atmosphere's either way. `lit`: the sun is above the node's
-// horizon (single scattering); the multiple-scattering source (ms.size_h > 0) lights every node,
+// horizon (single scattering); the multiple-scattering source (skylut_has_ms) lights every node,
 // shadowed or not, and goes to `acc_ms` with its scattering coefficient already applied.
-// r_mu_s = r mu_s at the camera, m: the sun's zenith cosine at the node is (r mu_s + t nu) / r(t).
-void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu_s, float nu,
+// r_mu_s = r mu_s at the camera, m: the sun's zenith cosine at the node is (r mu_s + t nu) / r(t);
+// r_mu = r mu likewise gives the view's zenith cosine there (the orders' source depends on it).
+void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu, float r_mu_s, float nu,
                      skylut_ray_node node, int components, int lit, skylut_ms_table ms,
                      float4* acc_r, float4* acc_m, float4* acc_ms)
 {
@@ -464,6 +481,10 @@ void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu_s, float n
     if (ms.size_h > 0) {
         float4 psi = skylut_ms_lookup(s, ms, node.altitude_m, mu_s_t);
         (*acc_ms).xyz += node.weight_m * skylut_node_scattering(ms, node).xyz * psi.xyz * exp(-tau_camera);
+    } else if (ms.orders.size_r > 0) {
+        float mu_t = skylut_zenith_cosine_along_ray(1.0f, r_mu, 1.0f, node.t_m, node.radius_m);
+        float4 j = skylut_orders_lookup(s, ms.orders, node.altitude_m, mu_t, mu_s_t, nu);
+        (*acc_ms).xyz += node.weight_m * j.xyz * exp(-tau_camera);
     }
 }
 
@@ -517,15 +538,20 @@ __kernel void skylut_single_scattering(
     // (ms_size_h = 0: none), the scattering coefficients, and the output: the source term's
     // integral divided by the Rayleigh phase at the texel's nu (docs/lut_format.md), which the
     // host adds to the Rayleigh value so that a sampler's Rayleigh phase gives it back.
+    // Iterated orders (multiple_orders.cl) instead: the grid of the summed source J (orders_size_r
+    // = 0: none), folded the same way.
     __global const float4* ms_psi, int ms_size_h, int ms_size_mu_s,
-    float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out)
+    float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out,
+    __global const float4* orders_density, int orders_size_r, int orders_size_mu, int orders_size_mu_s,
+    int orders_size_nu, float orders_mu_s_lo)
 {
     int x = (int)get_global_id(0);
     int y = (int)get_global_id(1) + launch.r_first * launch.size_mu;
     int width = launch.size_nu * launch.size_mu_s;
     int i_nu = x / launch.size_mu_s, i_mu_s = x % launch.size_mu_s;
     skylut_tau_table tau = {optical_depth, launch.transmittance_size_mu, launch.transmittance_size_r};
-    skylut_ms_table ms = {ms_psi, ms_size_h, ms_size_mu_s, rayleigh_scattering_per_m, mie_scattering_per_m};
+    skylut_ms_table ms = {ms_psi, ms_size_h, ms_size_mu_s, rayleigh_scattering_per_m, mie_scattering_per_m,
+                         {orders_density, orders_size_r, orders_size_mu, orders_size_mu_s, orders_size_nu, orders_mu_s_lo}};
 
     skylut_view_ray ray = rows[y];
     float h = ray.altitude_m, mu = ray.mu;
@@ -547,7 +573,7 @@ __kernel void skylut_single_scattering(
         // No shadow on this ray: the row's shared nodes.
         int n = node_count[y];
         for (int k = 0; k < n; ++k)
-            skylut_add_node(s, tau, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, 1, ms,
+            skylut_add_node(s, tau, r * mu, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, 1, ms,
                             &acc_r, &acc_m, &acc_ms);
     } else {
         // The shadow cuts the ray: own nodes, with the shadow ends as extra cut points.
@@ -576,9 +602,9 @@ __kernel void skylut_single_scattering(
             for (int j = 0; j < segs; ++j) {
                 float sb = j == segs - 1 ? b : sa + skylut_segment_length(unit, j, segs, a >= t_p);
                 float4 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
-                if (lit || ms.size_h > 0)
+                if (lit || skylut_has_ms(ms))
                     for (int i = 0; i < SKYLUT_GL_NODES; ++i)
-                        skylut_add_node(s, tau, r_mu_s, nu, seg.node[i], launch.components, lit, ms,
+                        skylut_add_node(s, tau, r * mu, r_mu_s, nu, seg.node[i], launch.components, lit, ms,
                                         &acc_r, &acc_m, &acc_ms);
                 column = next;
                 sa = sb;
@@ -605,6 +631,8 @@ __kernel void skylut_single_scattering(
             float4 sigma_s = ms.rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
                            + ms.mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
             acc_ms = s.thickness_m * sigma_s * skylut_ms_lookup(s, ms, h, mu_s);
+        } else if (ms.orders.size_r > 0) {
+            acc_ms = s.thickness_m * skylut_orders_lookup(s, ms.orders, h, mu, mu_s, nu);
         }
     }
     int out = y * width + x;
@@ -612,7 +640,7 @@ __kernel void skylut_single_scattering(
     acc_m.w = 0.0f;
     if (launch.components & 1) rayleigh_out[out] = acc_r;
     if (launch.components & 2) mie_out[out] = acc_m;
-    if (ms.size_h > 0) {
+    if (skylut_has_ms(ms)) {
         acc_ms /= skylut_rayleigh_phase(nu);  // >= 3 / (16 pi) > 0
         acc_ms.w = 0.0f;
         ms_out[out] = acc_ms;

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include "multiple_orders.hpp"
 #include "skylut/generator/generator.hpp"
 #include "skylut/lut_formats/texel_geometry.hpp"
 
@@ -40,7 +41,15 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   const u64 multiple = o.multiple_scattering == MultipleScattering::approx
                            ? s * 2 * kFloat4 + u64(o.multiple_scattering_size_h) * u64(o.multiple_scattering_size_mu_s) * kFloat4
                            : 0;
-  return kProcessBytes + transmittance + scattering + multiple;
+  // Iterated orders (multiple_orders.cpp): on the orders' grid, six float4 device buffers (the two
+  // single-scattering integrals, the density, two radiances, the summed density) and on the host
+  // the two integrals, the density sum and the two reads per order (float4 each) and the running
+  // total (3 doubles); the texel's folded term as for approx.
+  const detail::OrdersGrid grid;
+  const u64 orders = o.multiple_scattering == MultipleScattering::orders
+                         ? u64(grid.cells()) * (6 * kFloat4 + 5 * kFloat4 + 3 * 8) + s * 2 * kFloat4
+                         : 0;
+  return kProcessBytes + transmittance + scattering + multiple + orders;
 }
 
 std::uint64_t default_max_bake_bytes() {

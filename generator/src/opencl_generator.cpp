@@ -15,6 +15,8 @@
 #include <CL/opencl.hpp>
 
 #include "gauss_legendre.hpp"
+#include "kernel_args.hpp"
+#include "multiple_orders.hpp"
 #include "kernel_source.hpp"
 #include "skylut/generator/generator.hpp"
 #include "skylut/lut_formats/texel_geometry.hpp"
@@ -23,6 +25,7 @@
 
 namespace skylut::generator {
 namespace {
+using namespace detail;  // kernel_args.hpp
 
 constexpr int kNodesPerSegment = 8;
 // The Hillaire 2020 table's quadrature per texel (skylut_multiple_scattering_approx): this many
@@ -74,86 +77,9 @@ std::string cl_error(const cl::Error& e) {
   return std::string(e.what()) + " failed with OpenCL error " + std::to_string(e.err());
 }
 
-double event_seconds(const cl::Event& e) {
-  const auto start = e.getProfilingInfo<CL_PROFILING_COMMAND_START>();
-  const auto end = e.getProfilingInfo<CL_PROFILING_COMMAND_END>();
-  return static_cast<double>(end - start) * 1e-9;
-}
-
-cl_float4 float4(const atmosphere::Rgb& v) {
-  return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.0f}};
-}
-
 void require(bool ok, const std::string& option, const std::string& value,
              const std::string& allowed) {
   if (!ok) throw std::invalid_argument(option + " = " + value + " is out of range; allowed: " + allowed);
-}
-
-// Work-groups of up to 64 items along the first dimension (measured on PoCL: 10 % faster than
-// the runtime's choice for the scattering kernel, whose vectoriser then runs one view ray's
-// shared nodes in lock-step): the largest power of two <= 64 that divides `count` and that the
-// kernel allows on the device.
-cl::NDRange local_range_1d(const cl::Kernel& k, const cl::Device& d, std::size_t count) {
-  std::size_t local = 64;
-  const std::size_t kernel_max = k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(d);
-  while (local > 1 && (count % local != 0 || local > kernel_max)) local /= 2;
-  return cl::NDRange(local);
-}
-
-// Mirrors of the kernel-argument structs of generator/kernels/bake.cl (OpenCL C layout: a
-// float4 is 16-byte aligned, as cl_float4 is), checked member by member.
-struct Shell {  // skylut_shell
-  cl_float4 rayleigh_extinction_per_m;  // beta_e at density 1, per channel (.w = 0)
-  cl_float4 mie_extinction_per_m;
-  cl_float bottom_radius_m, thickness_m;
-  cl_float rayleigh_inverse_scale_height_per_m, mie_inverse_scale_height_per_m;  // 0: constant
-  cl_float4 absorption_extinction_per_m;  // the absorbing layer (ozone), .w = 0
-  cl_float absorption_inverse_scale_height_per_m, absorption_tent_center_m,
-      absorption_tent_inverse_half_width_per_m;  // skylut_profile_density's arguments
-  cl_int has_absorption;
-};
-static_assert(sizeof(Shell) == 80 && alignof(Shell) == 16);
-static_assert(offsetof(Shell, absorption_extinction_per_m) == 48 &&
-              offsetof(Shell, absorption_inverse_scale_height_per_m) == 64 &&
-              offsetof(Shell, absorption_tent_center_m) == 68 &&
-              offsetof(Shell, absorption_tent_inverse_half_width_per_m) == 72 &&
-              offsetof(Shell, has_absorption) == 76);
-static_assert(offsetof(Shell, rayleigh_extinction_per_m) == 0 && offsetof(Shell, mie_extinction_per_m) == 16 &&
-              offsetof(Shell, bottom_radius_m) == 32 && offsetof(Shell, thickness_m) == 36 &&
-              offsetof(Shell, rayleigh_inverse_scale_height_per_m) == 40 &&
-              offsetof(Shell, mie_inverse_scale_height_per_m) == 44);
-
-struct ViewRay {  // skylut_view_ray: one texel's (or row's) ray, from the double geometry
-  cl_float altitude_m, mu, length_m, unused;
-};
-static_assert(sizeof(ViewRay) == 16 && offsetof(ViewRay, altitude_m) == 0 && offsetof(ViewRay, mu) == 4 &&
-              offsetof(ViewRay, length_m) == 8 && offsetof(ViewRay, unused) == 12);
-
-struct ScatteringLaunch {  // skylut_scattering_launch
-  cl_int size_mu, size_mu_s, size_nu, r_first;
-  cl_int transmittance_size_mu, transmittance_size_r;
-  cl_int segments, max_nodes, components;  // components: bit 0 Rayleigh, bit 1 Mie
-};
-static_assert(sizeof(ScatteringLaunch) == 36 && offsetof(ScatteringLaunch, size_mu) == 0 &&
-              offsetof(ScatteringLaunch, size_mu_s) == 4 && offsetof(ScatteringLaunch, size_nu) == 8 &&
-              offsetof(ScatteringLaunch, r_first) == 12 && offsetof(ScatteringLaunch, transmittance_size_mu) == 16 &&
-              offsetof(ScatteringLaunch, transmittance_size_r) == 20 && offsetof(ScatteringLaunch, segments) == 24 &&
-              offsetof(ScatteringLaunch, max_nodes) == 28 && offsetof(ScatteringLaunch, components) == 32);
-
-struct RayNode {  // skylut_ray_node: written and read by the kernels only; sizes the buffer
-  cl_float t_m, radius_m, altitude_m, weight_m;
-  cl_float rayleigh_density, mie_density, rayleigh_column_m, mie_column_m, absorption_column_m;
-};
-static_assert(sizeof(RayNode) == 36 && offsetof(RayNode, weight_m) == 12 && offsetof(RayNode, mie_column_m) == 28 &&
-              offsetof(RayNode, absorption_column_m) == 32);
-
-std::vector<ViewRay> view_rays(const std::vector<lut_formats::ViewTexel>& texels) {
-  std::vector<ViewRay> out;
-  out.reserve(texels.size());
-  for (const auto& t : texels)
-    out.push_back({static_cast<cl_float>(t.altitude_m), static_cast<cl_float>(t.mu),
-                   static_cast<cl_float>(t.length_m), 0.0f});
-  return out;
 }
 
 }  // namespace
@@ -187,13 +113,13 @@ void validate_bake_options(const BakeOptions& o) {
           std::to_string(o.scattering_size_mu), "an even number (two halves split at the horizon)");
   size("--size-scattering (mu_s)", o.scattering_size_mu_s, 1);
   size("--size-scattering (nu)", o.scattering_size_nu, 2);
-  if (o.multiple_scattering == MultipleScattering::orders)
-    throw std::invalid_argument(
-        "--multiple-scattering orders: not implemented yet; use approx (Hillaire 2020) or none");
-  if (o.multiple_scattering == MultipleScattering::approx && o.scattering && !o.rayleigh)
-    throw std::invalid_argument(
-        "--multiple-scattering approx: the scattering table must hold the Rayleigh component (the "
-        "source term is stored in it); bake --components rayleigh,mie or --multiple-scattering none");
+  if (o.multiple_scattering != MultipleScattering::none && o.scattering && !o.rayleigh)
+    throw std::invalid_argument(std::string("--multiple-scattering ") + to_string(o.multiple_scattering) +
+                                ": the scattering table must hold the Rayleigh component (the "
+                                "multiple scattering is stored in it); bake --components rayleigh,mie or "
+                                "--multiple-scattering none");
+  require(o.multiple_scattering_max_orders >= 2 && o.multiple_scattering_max_orders <= 64, "--max-orders",
+          std::to_string(o.multiple_scattering_max_orders), "2 <= orders <= 64");
   size("multiple-scattering table (altitudes)", o.multiple_scattering_size_h, 2);
   size("multiple-scattering table (sun zenith cosines)", o.multiple_scattering_size_mu_s, 2);
   require(o.max_sun_zenith_deg > 90.0 && o.max_sun_zenith_deg < 180.0, "--max-sun-zenith",
@@ -507,12 +433,28 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
 
       // Multiple scattering (Hillaire 2020): the table Psi_ms over altitude x sun zenith cosine,
       // from the transmittance table just computed; the scattering kernel folds it in.
-      const bool with_ms = o.multiple_scattering == MultipleScattering::approx;
-      const int ms_h = with_ms ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
+      // Or iterated orders (Bruneton 2017, multiple_orders.cpp): the summed scattering density on
+      // the orders' own grid, which the scattering kernel integrates along each texel's ray.
+      const bool with_approx = o.multiple_scattering == MultipleScattering::approx;
+      const bool with_orders = o.multiple_scattering == MultipleScattering::orders;
+      const bool with_ms = with_approx || with_orders;
+      const int ms_h = with_approx ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
+      cl::Buffer orders_density(ctx, CL_MEM_READ_ONLY, sizeof(cl_float4));
+      OrdersGrid orders_grid;
+      if (with_orders) {
+        OrdersInputs in{ctx, q, impl_->program, impl_->entry.device, shell, gl_buf, tau_buf, tw, th, segments,
+                        o.multiple_scattering_max_orders, 1e-3};
+        OrdersResult r = iterate_orders(atmosphere, in, orders_grid);
+        orders_density = r.density_sum;
+        out.timing.multiple_scattering_kernel_s = r.kernel_s;
+        out.timing.multiple_scattering_orders = r.orders;
+        out.timing.multiple_scattering_order_share = r.order_share;
+        if (progress) progress("multiple scattering", 1.0);
+      }
       cl::Buffer psi_buf(ctx, CL_MEM_READ_WRITE, std::size_t(std::max(1, ms_h * ms_mu_s)) * sizeof(cl_float4));
       cl::Buffer ms_out_buf(ctx, CL_MEM_WRITE_ONLY, (with_ms ? count : 1) * sizeof(cl_float4));
       const atmosphere::Rgb albedo = atmosphere.ground_albedo;
-      if (with_ms) {
+      if (with_approx) {
         cl::Kernel mk(impl_->program, "skylut_multiple_scattering_approx");
         mk.setArg(0, shell);
         mk.setArg(1, float4(sca_r));
@@ -554,6 +496,12 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       sk.setArg(13, float4(sca_r));
       sk.setArg(14, float4(sca_m));
       sk.setArg(15, ms_out_buf);
+      sk.setArg(16, orders_density);
+      sk.setArg(17, static_cast<cl_int>(with_orders ? orders_grid.size_r : 0));
+      sk.setArg(18, static_cast<cl_int>(orders_grid.size_mu));
+      sk.setArg(19, static_cast<cl_int>(orders_grid.size_mu_s));
+      sk.setArg(20, static_cast<cl_int>(orders_grid.size_nu));
+      sk.setArg(21, static_cast<cl_float>(orders_grid.mu_s_lo));
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       for (int i_r = 0; i_r < nr; ++i_r) {
         launch.r_first = i_r;

@@ -138,12 +138,13 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
     // Optional: tables baked before multiple scattering existed hold single scattering.
     if (attrs.has("skylut:multiple_scattering")) {
       meta.multiple_scattering = attrs.get_string("skylut:multiple_scattering");
-      if (meta.multiple_scattering != "none" && meta.multiple_scattering != "approx")
+      if (meta.multiple_scattering != "none" && meta.multiple_scattering != "approx" &&
+          meta.multiple_scattering != "orders")
         fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) +
-                        "; expected \"none\" or \"approx\"");
-      if (meta.multiple_scattering == "approx" && !meta.rayleigh)
-        fail(where, "skylut:multiple_scattering: \"approx\" needs the Rayleigh component, which holds it; "
-                    "skylut:components is " + quote(components));
+                        "; expected \"none\", \"approx\" or \"orders\"");
+      if (meta.multiple_scattering != "none" && !meta.rayleigh)
+        fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) +
+                        " needs the Rayleigh component, which holds it; skylut:components is " + quote(components));
     }
   }
   meta.profile_json = attrs.get_string("skylut:profile");

@@ -289,6 +289,10 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     j["scattering_kernel_s"] = t.scattering_kernel_s;
     j["multiple_scattering"] = generator::to_string(o.multiple_scattering);
     j["multiple_scattering_kernel_s"] = t.multiple_scattering_kernel_s;
+    if (o.multiple_scattering == generator::MultipleScattering::orders) {
+      j["multiple_scattering_orders"] = t.multiple_scattering_orders;
+      j["multiple_scattering_order_share"] = t.multiple_scattering_order_share;
+    }
     j["bake_kernel_s"] = t.transmittance_kernel_s + t.multiple_scattering_kernel_s + t.scattering_kernel_s;
     j["wall_s"] = t.wall_s;
     j["warnings"] = t.warnings;

@@ -187,8 +187,8 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--device", bake.device,
                        "OpenCL device: index or name substring (see `skylut devices`)");
   bake_cmd->add_option("--multiple-scattering", bake.multiple_scattering,
-                       "Multiple scattering in the scattering table: approx (Hillaire 2020), none (single "
-                       "scattering, the default) or orders (not implemented yet)")
+                       "Multiple scattering in the scattering table: approx (Hillaire 2020), orders (iterated "
+                       "orders, Bruneton 2017) or none (single scattering, the default)")
       ->default_val("none");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
   bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");

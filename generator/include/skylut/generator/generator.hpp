@@ -71,6 +71,9 @@ struct BakeOptions {
   MultipleScattering multiple_scattering = MultipleScattering::none;
   int multiple_scattering_size_h = 32;       // the Hillaire table: altitudes, ground to top
   int multiple_scattering_size_mu_s = 64;    // sun zenith cosines, -1 to 1
+  // Iterated orders: orders 2, 3, ... until one adds less than 0.1 % of the radiance in every
+  // cell of the orders' grid, or this order is reached.
+  int multiple_scattering_max_orders = 16;
 };
 
 // `base` with a scene profile applied: validates the profile against the atmosphere
@@ -86,7 +89,11 @@ struct BakeTiming {
   double build_s = 0.0;              // program build (PoCL caches compiled kernels)
   double transmittance_kernel_s = 0; // device time from OpenCL profiling events
   double scattering_kernel_s = 0;
-  double multiple_scattering_kernel_s = 0;  // the Hillaire table (0 without multiple scattering)
+  double multiple_scattering_kernel_s = 0;  // the Hillaire table or the orders (0 without)
+  int multiple_scattering_orders = 0;        // orders: the highest order computed (0 otherwise)
+  // orders: per order k >= 2, the most it added to any cell's radiance, as a share of the sum
+  // of orders 1 .. k (floor 1e-4 of the brightest Rayleigh single scattering)
+  std::vector<double> multiple_scattering_order_share;
   double wall_s = 0.0;               // whole bake() call
   std::vector<std::string> warnings; // conditions under which the tables are known to be poor
   // The bake's check of its tables against the reference (bake_to_directory with

@@ -76,8 +76,9 @@ struct TableMetadata {
   bool mie = true;
   // Both tables: the scene profile that baked them (docs/profiles.md), as JSON; "" for none.
   std::string profile_json;
-  // Scattering only: "none" (single scattering) or "approx" (the Rayleigh values hold Hillaire
-  // 2020's multiple-scattering source divided by the Rayleigh phase, docs/lut_format.md);
+  // Scattering only: "none" (single scattering), "approx" or "orders" (the Rayleigh values also
+  // hold the multiple scattering divided by the Rayleigh phase: Hillaire 2020's source term or
+  // the iterated orders of Bruneton 2017, docs/lut_format.md);
   // skylut:multiple_scattering, absent in older tables (read as "none").
   std::string multiple_scattering = "none";
   double bottom_radius_m = 0.0;

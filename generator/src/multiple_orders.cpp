@@ -1,0 +1,174 @@
+// The loop over scattering orders (Bruneton 2017, section 4 of "Precomputed Atmospheric
+// Scattering: a New Implementation"): order 1 on the grid from the single-scattering kernel,
+// then per order the scattering density, the ground irradiance and the radiance along the
+// view rays (generator/kernels/multiple_orders.cl).
+#include "multiple_orders.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "skylut/lut_formats/texel_geometry.hpp"
+#include "skylut_math/shared_math.hpp"
+
+namespace skylut::generator::detail {
+namespace {
+
+constexpr int kNodesPerSegment = 8;
+constexpr int kIrradianceMuSegments = 2;  // the ground irradiance's hemisphere: 16 x 16 nodes
+constexpr int kIrradianceAzimuths = 16;
+
+template <typename... Args>
+void set_args(cl::Kernel& k, Args&&... args) {
+  cl_uint i = 0;
+  (k.setArg(i++, std::forward<Args>(args)), ...);
+}
+
+double run(cl::CommandQueue& q, const cl::Kernel& k, const cl::NDRange& global) {
+  cl::Event e;
+  q.enqueueNDRangeKernel(k, cl::NullRange, global, cl::NullRange, nullptr, &e);
+  e.wait();
+  return event_seconds(e);
+}
+
+std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_t n) {
+  std::vector<cl_float4> out(n);
+  q.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(cl_float4), out.data());
+  return out;
+}
+
+}  // namespace
+
+OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const OrdersInputs& in, const OrdersGrid& g) {
+  namespace sm = shared_math::f32;
+  OrdersResult out;
+  out.grid = g;
+  cl::Context ctx = in.context;
+  cl::CommandQueue q = in.queue;
+  const std::size_t cells = g.cells();
+  const int width = g.size_nu * g.size_mu_s, rows_n = g.size_r * g.size_mu;
+  const cl::NDRange grid_range{static_cast<std::size_t>(width), static_cast<std::size_t>(rows_n)};
+
+  // The grid's rows (the table's mapping, whole atmosphere) and sun cosines.
+  std::vector<ViewRay> rows = view_rays(lut_formats::view_texels(atmosphere, g.size_r, g.size_mu));
+  std::vector<cl_float> mu_s(std::size_t(g.size_mu_s)), mu_s_per_row;
+  for (int j = 0; j < g.size_mu_s; ++j)
+    mu_s[std::size_t(j)] = g.mu_s_lo + (1.0f - g.mu_s_lo) * float(j) / float(g.size_mu_s - 1);
+  for (int i = 0; i < g.size_r; ++i) mu_s_per_row.insert(mu_s_per_row.end(), mu_s.begin(), mu_s.end());
+  cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(ViewRay), rows.data());
+  cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
+  cl::Buffer mus_rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s_per_row.size() * sizeof(cl_float),
+                          mu_s_per_row.data());
+
+  // The rows' shared quadrature nodes (as the table's: skylut_view_ray_nodes).
+  const int max_nodes = (in.segments + (in.segments + 1) / 2) * kNodesPerSegment;
+  cl::Buffer nodes(ctx, CL_MEM_READ_WRITE, rows.size() * std::size_t(max_nodes) * sizeof(RayNode));
+  cl::Buffer node_count(ctx, CL_MEM_READ_WRITE, rows.size() * sizeof(cl_int));
+  cl::Kernel rk(in.program, "skylut_view_ray_nodes");
+  set_args(rk, rows_buf, in.shell, in.gauss_legendre, cl_int(in.segments), cl_int(max_nodes), nodes, node_count);
+  out.kernel_s += run(q, rk, cl::NDRange(rows.size()));
+
+  // Order 1: the single-scattering integrals (without phase and scattering coefficient, scaled by
+  // H / d) on the grid, then unscaled here.
+  const atmosphere::Rgb zero{0, 0, 0};
+  const atmosphere::Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
+  const atmosphere::Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
+  const cl_int mie_type = atmosphere.mie_phase.type == atmosphere::PhaseType::henyey_greenstein ? 1 : 0;
+  const cl_float mie_g = static_cast<cl_float>(atmosphere.mie_phase.g);
+  const std::size_t bytes = cells * sizeof(cl_float4);
+  cl::Buffer s_r(ctx, CL_MEM_READ_WRITE, bytes), s_m(ctx, CL_MEM_READ_WRITE, bytes);
+  cl::Buffer placeholder(ctx, CL_MEM_READ_WRITE, sizeof(cl_float4));
+  {
+    cl::Kernel sk(in.program, "skylut_single_scattering");
+    const ScatteringLaunch launch{g.size_mu, g.size_mu_s, g.size_nu, 0, in.tau_size_mu, in.tau_size_r,
+                                  in.segments, max_nodes, 3};
+    set_args(sk, rows_buf, mus_rows_buf, launch, in.shell, in.optical_depth, in.gauss_legendre, nodes, node_count,
+             s_r, s_m, placeholder, cl_int(0), cl_int(0), float4(sca_r), float4(sca_m), placeholder, placeholder,
+             cl_int(0), cl_int(0), cl_int(0), cl_int(0), cl_float(0));
+    out.kernel_s += run(q, sk, grid_range);
+  }
+  std::vector<cl_float4> single_r = read(q, s_r, cells), single_m = read(q, s_m, cells);
+  const float H = static_cast<float>(atmosphere.thickness_m());
+  // L_1 with phase, for the convergence test, and the floor: 1e-4 of the brightest Rayleigh
+  // single scattering per channel.
+  std::vector<std::array<double, 3>> total(cells);
+  std::array<double, 3> floor{0, 0, 0};
+  for (int y = 0; y < rows_n; ++y) {
+    const float scale = rows[std::size_t(y)].length_m / H;
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      const int i_nu = x / g.size_mu_s, i_mu_s = x % g.size_mu_s;
+      const float mu = rows[std::size_t(y)].mu;
+      const float nu = sm::skylut_nu_from_x(mu, mu_s[std::size_t(i_mu_s)], float(i_nu) / float(g.size_nu - 1));
+      const float p_r = sm::skylut_rayleigh_phase(nu);
+      const float p_m = mie_type == 1 ? sm::skylut_henyey_greenstein_phase(mie_g, nu)
+                                      : sm::skylut_cornette_shanks_phase(mie_g, nu);
+      for (int c = 0; c < 3; ++c) {
+        single_r[i].s[c] *= scale;
+        single_m[i].s[c] *= scale;
+        const double ray = sca_r[c] * single_r[i].s[c] * p_r;
+        total[i][std::size_t(c)] = ray + sca_m[c] * single_m[i].s[c] * p_m;
+        floor[std::size_t(c)] = std::max(floor[std::size_t(c)], 1e-4 * ray);
+      }
+    }
+  }
+  q.enqueueWriteBuffer(s_r, CL_TRUE, 0, bytes, single_r.data());
+  q.enqueueWriteBuffer(s_m, CL_TRUE, 0, bytes, single_m.data());
+
+  // E_0: the direct sun at the ground.
+  const std::size_t e_bytes = std::size_t(g.size_mu_s) * sizeof(cl_float4);
+  cl::Buffer e_prev(ctx, CL_MEM_READ_WRITE, e_bytes), e_next(ctx, CL_MEM_READ_WRITE, e_bytes);
+  cl::Kernel ek(in.program, "skylut_orders_ground_irradiance");
+  auto ground_irradiance = [&](bool direct, const cl::Buffer& radiance, const cl::Buffer& mie, bool single,
+                               const cl::Buffer& e_out) {
+    set_args(ek, mus_buf, in.shell, cl_int(direct ? 1 : 0), in.optical_depth, cl_int(in.tau_size_mu),
+             cl_int(in.tau_size_r), radiance, mie, cl_int(single ? 1 : 0), cl_int(g.size_r), cl_int(g.size_mu),
+             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), float4(sca_r), float4(sca_m), mie_type,
+             mie_g, in.gauss_legendre, cl_int(kIrradianceMuSegments), cl_int(kIrradianceAzimuths), e_out);
+    out.kernel_s += run(q, ek, cl::NDRange(std::size_t(g.size_mu_s)));
+  };
+  ground_irradiance(true, s_r, s_m, true, e_prev);
+
+  cl::Buffer density(ctx, CL_MEM_READ_WRITE, bytes), radiance_a(ctx, CL_MEM_READ_WRITE, bytes),
+      radiance_b(ctx, CL_MEM_READ_WRITE, bytes);
+  cl::Kernel dk(in.program, "skylut_orders_density");
+  cl::Kernel lk(in.program, "skylut_orders_radiance");
+  std::vector<cl_float4> density_sum(cells, cl_float4{{0, 0, 0, 0}});
+  const cl::Buffer* prev = &s_r;  // the previous order's radiance (order 1: the Rayleigh integral)
+  bool single = true;
+  for (int k = 2; k <= in.max_orders; ++k) {
+    // J_k from L_k-1 and E_k-2; then E_k-1 from L_k-1; then L_k from J_k.
+    set_args(dk, rows_buf, mus_buf, in.shell, in.optical_depth, cl_int(in.tau_size_mu), cl_int(in.tau_size_r),
+             *prev, single ? s_m : placeholder, cl_int(single ? 1 : 0), e_prev, cl_int(g.size_r),
+             cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), float4(sca_r),
+             float4(sca_m), mie_type, mie_g, float4(atmosphere.ground_albedo), in.gauss_legendre,
+             cl_int(g.mu_segments), cl_int(g.phi_count), density);
+    out.kernel_s += run(q, dk, grid_range);
+    ground_irradiance(false, *prev, single ? s_m : placeholder, single, e_next);
+    std::swap(e_prev, e_next);
+    cl::Buffer& l_k = prev == &radiance_a ? radiance_b : radiance_a;
+    set_args(lk, rows_buf, mus_buf, in.shell, density, cl_int(g.size_r), cl_int(g.size_mu), cl_int(g.size_mu_s),
+             cl_int(g.size_nu), cl_float(g.mu_s_lo), nodes, node_count, cl_int(max_nodes), l_k);
+    out.kernel_s += run(q, lk, grid_range);
+
+    const std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
+    double share = 0.0;
+    for (std::size_t i = 0; i < cells; ++i)
+      for (int c = 0; c < 4; ++c) {
+        density_sum[i].s[c] += j[i].s[c];
+        if (c == 3) continue;
+        total[i][std::size_t(c)] += l[i].s[c];
+        share = std::max(share, l[i].s[c] / std::max(total[i][std::size_t(c)], floor[std::size_t(c)]));
+      }
+    out.orders = k;
+    out.order_share.push_back(share);
+    prev = &l_k;
+    single = false;
+    if (share < in.tolerance) break;
+  }
+  out.density_sum = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum.data());
+  return out;
+}
+
+}  // namespace skylut::generator::detail

@@ -1,0 +1,62 @@
+// Multiple scattering by iterated orders (Bruneton 2017) on the generator's own grid
+// (generator/kernels/multiple_orders.cl): the host side of the loop over orders. Private to the
+// generator library.
+#pragma once
+
+#include <vector>
+
+#include <CL/opencl.hpp>
+
+#include "kernel_args.hpp"
+#include "skylut/atmosphere/atmosphere.hpp"
+
+namespace skylut::generator::detail {
+
+// The grid the orders are iterated on: the scattering table's altitude, view and view-sun axes
+// over the whole atmosphere, and a sun axis uniform in mu_s over [mu_s_lo, 1]. Sizes measured
+// against the Monte Carlo reference on 10 geometries (docs/accuracy.md "Iterated orders"):
+// 24 x 64 x 48 x 8 cells took 2.1x the time for no better agreement (differences within the
+// reference's 3 standard errors but for one twilight view, where these sizes were closer), and
+// 2 x 8 x 32 directions instead of 2 x 8 x 16 moved no figure by more than 0.6 %.
+struct OrdersGrid {
+  int size_r = 16;
+  int size_mu = 48;    // even: two halves split at the horizon
+  int size_mu_s = 24;
+  int size_nu = 8;
+  // cos 110 deg: a point whose sun is lower is dark to well below 1e-4 of noon (the air lit
+  // by a sun 20 deg below the horizon is over 290 km up); the axis clamps below it.
+  float mu_s_lo = -0.342f;
+  int mu_segments = 1;  // the sphere's quadrature: 8-node Gauss-Legendre segments per half
+  int phi_count = 16;   // and azimuth midpoints
+  std::size_t cells() const { return std::size_t(size_r) * size_mu * size_mu_s * size_nu; }
+};
+
+struct OrdersInputs {
+  cl::Context context;
+  cl::CommandQueue queue;
+  cl::Program program;
+  cl::Device device;
+  Shell shell;
+  cl::Buffer gauss_legendre;  // the bake's nodes, weights and integration matrix
+  cl::Buffer optical_depth;   // the transmittance table just baked
+  int tau_size_mu = 0, tau_size_r = 0;
+  int segments = 2;           // view-ray quadrature segments of 8 nodes
+  int max_orders = 16;        // the last order computed, at most
+  double tolerance = 1e-3;    // stop once an order adds less than this share of the radiance
+};
+
+struct OrdersResult {
+  cl::Buffer density_sum;            // sum over k >= 2 of J_k on the grid, float4 per cell
+  OrdersGrid grid;
+  int orders = 1;                    // the highest order computed
+  std::vector<double> order_share;   // per order k >= 2: max over cells of L_k / (L_1 + ... + L_k)
+  double kernel_s = 0.0;             // device time of all the orders' kernels
+};
+
+// Iterates the orders k = 2, 3, ... until order k adds less than `tolerance` of the radiance
+// in every cell (channel by channel, against a floor of 1e-4 of the brightest Rayleigh single
+// scattering) or k reaches max_orders.
+OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const OrdersInputs& in,
+                            const OrdersGrid& grid);
+
+}  // namespace skylut::generator::detail
