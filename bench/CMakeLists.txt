@@ -6,7 +6,8 @@ add_library(skylut_bench
   src/analysis.cpp
   src/report.cpp
   src/profile_bench.cpp
-  src/frame_bench.cpp)
+  src/frame_bench.cpp
+  src/multiple_scattering_bench.cpp)
 target_include_directories(skylut_bench PUBLIC include)
 target_link_libraries(skylut_bench
   PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_runtime_cpp skylut_accuracy

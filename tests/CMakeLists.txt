@@ -464,7 +464,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
 # The multiple-scattering approximation of Hillaire 2020 in the OpenCL bake against the Monte
 # Carlo reference (label `opencl`; skipped without a device).
 add_executable(skylut_multiple_scattering_bake_tests test_multiple_scattering_bake.cpp)
-target_link_libraries(skylut_multiple_scattering_bake_tests PRIVATE skylut_generator skylut_reference skylut_shared_math
+target_link_libraries(skylut_multiple_scattering_bake_tests PRIVATE skylut_bench skylut_generator skylut_reference skylut_shared_math
   skylut_runtime_cpp skylut_lut_formats skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_multiple_scattering_bake_tests PROPERTIES LABELS opencl DISCOVERY_TIMEOUT 60)
 

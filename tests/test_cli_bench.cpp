@@ -19,6 +19,7 @@
 
 #include "cli_harness.hpp"
 #include "skylut/bench/bench_suite.hpp"
+#include "skylut/bench/multiple_scattering_bench.hpp"
 #include "skylut/bench/profile_bench.hpp"
 
 namespace {
@@ -107,6 +108,8 @@ TEST_F(CliBench, BadInputExits2NamingTheOptionAndWritesNothing) {
       {o + " --docs '" + no_markers.string() + "'", "<!-- skylut bench begin -->"},
       {o + " --docs '" + twice.string() + "'", "more than once"},
       {o + " --preset venus", "venus"},
+      {o + " --multiple-scattering --paths 100", "--paths 100: must be in [256, 16777216]"},
+      {o + " --multiple-scattering --docs '" + no_markers.string() + "'", "<!-- skylut bench multiple-scattering begin -->"},
       {o + " --atmosphere '" + (dir_ / "nowhere.json").string() + "'", "nowhere.json"},
   };
   const auto before = outputs(dir_);
@@ -337,6 +340,59 @@ TEST(BenchReport, ReplaceGeneratedSectionKeepsTheRestAndIsIdempotent) {
 }
 
 // `skylut bench --profiles` reports (pure functions of the results; no device).
+// `skylut bench --multiple-scattering` as users run it, small: every method's row, the orders
+// counted, both multiple-scattering methods closer to the full sky than single scattering at the
+// median (single scattering misses a third of it, docs/accuracy.md), the files written.
+TEST_F(CliBench, MultipleScatteringRunHasEveryMethod) {
+  const fs::path out = dir_ / "ms";
+  const CmdResult r = run("bench --multiple-scattering --paths 256 --bake-runs 1 --json -q --out '" + out.string() + "'");
+  if (r.exit_code == 1 && contains(r.err, "OpenCL")) GTEST_SKIP() << "no OpenCL device: " << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j, nlohmann::json::parse(slurp(out / "multiple_scattering.json")));
+  EXPECT_TRUE(fs::exists(out / "multiple_scattering_section.md"));
+  ASSERT_EQ(j["rows"].size(), 3u);
+  EXPECT_EQ(j["rows"][0]["method"], "none");
+  EXPECT_EQ(j["rows"][1]["method"], "approx");
+  EXPECT_EQ(j["rows"][2]["method"], "orders");
+  EXPECT_EQ(j["rows"][0]["orders"], 0);
+  EXPECT_GE(j["rows"][2]["orders"].get<int>(), 4);
+  EXPECT_EQ(j["sun_up_geometries"], 96);
+  EXPECT_EQ(j["twilight_geometries"], 48);
+  const double none = j["rows"][0]["sun_up"]["median"].get<double>();
+  for (int i : {1, 2}) {
+    EXPECT_LT(j["rows"][i]["sun_up"]["median"].get<double>(), 0.25 * none) << j["rows"][i]["method"];
+    EXPECT_GT(j["rows"][i]["bake_kernel_ratio"].get<double>(), 1.0) << j["rows"][i]["method"];
+  }
+}
+
+TEST(BenchMultipleScatteringReport, JsonAndSectionHoldEveryRowAndTheRatio) {
+  skylut::bench::MultipleScatteringBench b;
+  b.paths = 1024;
+  b.info.bake_runs = 2;
+  skylut::bench::MultipleScatteringRow none, orders;
+  none.method = "none";
+  none.bake_kernel_s = 2.0;
+  orders.method = "orders";
+  orders.orders = 11;
+  orders.bake_kernel_s = 30.0;
+  orders.sun_up.median = 0.007;
+  b.rows = {none, orders};
+  const auto j = nlohmann::json::parse(skylut::bench::multiple_scattering_json(b));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["rows"][1]["bake_kernel_ratio"].get<double>(), 15.0);
+  EXPECT_EQ(j["rows"][1]["orders"], 11);
+  EXPECT_DOUBLE_EQ(j["rows"][1]["sun_up"]["median"].get<double>(), 0.007);
+  const std::string md = skylut::bench::multiple_scattering_markdown(b);
+  EXPECT_NE(md.find("| `orders` | 11 | 30.00 s | 15.00x | 0.7 % /"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `none` | — | 2.00 s | 1.00x |"), std::string::npos) << md;
+  const std::string doc = std::string("a\n") + skylut::bench::kMultipleScatteringBeginMarker + "\nOLD\n" +
+                          skylut::bench::kMultipleScatteringEndMarker + "\nb\n";
+  const std::string once = skylut::bench::replace_multiple_scattering_section(doc, md);
+  EXPECT_EQ(once.find("OLD"), std::string::npos);
+  EXPECT_EQ(skylut::bench::replace_multiple_scattering_section(once, md), once);
+}
+
 TEST(BenchProfilesReport, JsonCsvAndSectionHoldEveryRowAndTheRatios) {
   skylut::bench::ProfileBench b;
   b.info.geometries = 10000;

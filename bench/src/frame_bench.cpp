@@ -12,6 +12,7 @@
 
 #include "skylut/accuracy/error_statistics.hpp"
 #include "skylut/accuracy/splits.hpp"
+#include "skylut/bench/bench_suite.hpp"
 #include "skylut/generator/generator.hpp"
 #include "skylut/reference/reference.hpp"
 #include "skylut/render/camera_rays.hpp"
@@ -61,15 +62,6 @@ std::vector<std::pair<int, int>> subsample(int width, int height, int nx, int ny
     for (int i = 0; i < nx; ++i)
       px.push_back({static_cast<int>((i + 0.5) * width / nx), static_cast<int>((j + 0.5) * height / ny)});
   return px;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
-  return buf;
 }
 
 }  // namespace

@@ -110,14 +110,7 @@ ProfileBench run_profile_bench(const atmosphere::Atmosphere& atmosphere, const S
   info.version = kVersion;
   info.geometries = kGeometries;
   info.reference_tolerance = o.tolerance;
-  {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[64];
-    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
-    info.date_utc = buf;
-  }
+  info.date_utc = utc_now();
   vulkan::ComputeContext context = vulkan::ComputeContext::create();
   info.vulkan_device = context.device_name();
   info.vulkan_driver = context.driver_info();

@@ -27,6 +27,16 @@
 #include "skylut/vulkan/vulkan_compute.hpp"
 
 namespace skylut::bench {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
+  return buf;
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -181,15 +191,6 @@ ReferenceData reference(const atmosphere::Atmosphere& atmosphere, const SweepOpt
 double load_average() {
   double l[1] = {-1};
   return getloadavg(l, 1) == 1 ? l[0] : -1.0;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
-  return buf;
 }
 
 std::string percent(double v) {

@@ -383,7 +383,7 @@ __kernel void skylut_multiple_scattering_approx(skylut_shell s, float4 rayleigh_
     int i_h = (int)get_global_id(0), i_mu_s = (int)get_global_id(1);
     if (i_h >= size_h || i_mu_s >= size_mu_s) return;
     skylut_tau_table tau = {optical_depth, tau_size_mu, tau_size_r};
-    skylut_ms_table ms = {optical_depth, 0, 0, rayleigh_scattering_per_m, mie_scattering_per_m, {0, 0, 0, 0, 0, 0.0f}};
+    skylut_ms_table ms = {optical_depth, 0, 0, rayleigh_scattering_per_m, mie_scattering_per_m, {0, 0, 0, 0, 0, 0.0f, 0.0f, 1}};
     float R = s.bottom_radius_m, H = s.thickness_m;
     // The top texel sits a metre below the top, where rays upwards still have a length.
     float h = min((float)i_h / (float)(size_h - 1) * H, H - 1.0f);
@@ -543,7 +543,7 @@ __kernel void skylut_single_scattering(
     __global const float4* ms_psi, int ms_size_h, int ms_size_mu_s,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out,
     __global const float4* orders_density, int orders_size_r, int orders_size_mu, int orders_size_mu_s,
-    int orders_size_nu, float orders_mu_s_lo)
+    int orders_size_nu, float orders_mu_s_lo, float orders_altitude_min_m)
 {
     int x = (int)get_global_id(0);
     int y = (int)get_global_id(1) + launch.r_first * launch.size_mu;
@@ -551,7 +551,8 @@ __kernel void skylut_single_scattering(
     int i_nu = x / launch.size_mu_s, i_mu_s = x % launch.size_mu_s;
     skylut_tau_table tau = {optical_depth, launch.transmittance_size_mu, launch.transmittance_size_r};
     skylut_ms_table ms = {ms_psi, ms_size_h, ms_size_mu_s, rayleigh_scattering_per_m, mie_scattering_per_m,
-                         {orders_density, orders_size_r, orders_size_mu, orders_size_mu_s, orders_size_nu, orders_mu_s_lo}};
+                         {orders_density, orders_size_r, orders_size_mu, orders_size_mu_s, orders_size_nu, orders_mu_s_lo,
+                          orders_altitude_min_m, 1}};
 
     skylut_view_ray ray = rows[y];
     float h = ray.altitude_m, mu = ray.mu;

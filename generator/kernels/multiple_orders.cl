@@ -11,10 +11,14 @@
 // (the grid holds the Rayleigh and Mie integrals without phase, smooth in nu), later orders the
 // previous order's radiance. The bake sums J_k over k >= 2 and folds the sum into the table
 // like the approximation's source term (skylut_add_node).
-// The grid: the scattering table's altitude and view axes (mapping version 2, texel-centred,
-// the horizon seam kept) with the full view domain, a sun axis uniform in mu_s over
+// The grids: the radiance L_k on the scattering table's altitude and view axes (the horizon
+// seam kept: L steps there) from altitude_min_m to the top, a sun axis uniform in mu_s over
 // [mu_s_lo, 1] (vertex-centred: a point whose sun is below its horizon still receives
-// multiple scattering, so the axis goes below every horizon), and the table's nu axis.
+// multiple scattering, so the axis goes below every horizon), and the table's nu axis; the
+// density J_k on the same axes but a view axis uniform in mu over [-1, 1]: J is smooth across
+// the horizon, and the table's ground half changes its directions with the altitude (near the
+// ground every ground texel but the nadir is nearly horizontal), which interpolating J in
+// altitude at a fixed view coordinate cannot follow.
 // Layout: value[((i_r * size_mu + i_mu) * size_nu + i_nu) * size_mu_s + i_mu_s], the layout of
 // skylut_single_scattering's output, which computes order 1 on the same rows.
 
@@ -25,20 +29,33 @@ typedef struct {
     int size_mu_s;
     int size_nu;
     float mu_s_lo;                 // the sun axis's lowest cosine
+    float altitude_min_m;          // the altitude axis's lowest row (rows from it to the top)
+    int uniform_mu;                // view axis: 1 uniform in mu over [-1, 1] (the density, smooth
+                                   // across the horizon), 0 the table's split at the horizon
 } skylut_orders_grid;
 
 // Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it.
 float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float mu, float mu_s, float nu)
 {
     float R = s.bottom_radius_m, H = s.thickness_m;
-    h = clamp(h, 0.0f, H);
-    bool ground = skylut_ray_hits_ground(R, h, mu);
-    float x_mu = ground ? skylut_x_mu_ground(R, h, mu) : skylut_x_mu_sky(R, H, h, mu);
+    h = clamp(h, g.altitude_min_m, H);
     float n_mu = (float)g.size_mu, n_r = (float)g.size_r, n_nu = (float)g.size_nu;
-    float v = skylut_v_mu(x_mu, n_mu, ground);
-    float w = skylut_tc_from_unit(skylut_x_r(R, H, h), n_r);
-    int y0 = (int)skylut_texel_index(v, n_mu), z0 = (int)skylut_texel_index(w, n_r);
-    float fy = skylut_texel_fraction(v, n_mu), fz = skylut_texel_fraction(w, n_r);
+    int y0;
+    float fy;
+    if (g.uniform_mu) {
+        float ys = clamp(0.5f * (mu + 1.0f), 0.0f, 1.0f) * (n_mu - 1.0f);
+        y0 = min((int)ys, g.size_mu - 2);
+        fy = ys - (float)y0;
+    } else {
+        bool ground = skylut_ray_hits_ground(R, h, mu);
+        float x_mu = ground ? skylut_x_mu_ground(R, h, mu) : skylut_x_mu_sky(R, H, h, mu);
+        float v = skylut_v_mu(x_mu, n_mu, ground);
+        y0 = (int)skylut_texel_index(v, n_mu);
+        fy = skylut_texel_fraction(v, n_mu);
+    }
+    float w = skylut_tc_from_unit(skylut_x_r_domain(R, h, g.altitude_min_m, H), n_r);
+    int z0 = (int)skylut_texel_index(w, n_r);
+    float fz = skylut_texel_fraction(w, n_r);
     float xs = clamp((mu_s - g.mu_s_lo) / (1.0f - g.mu_s_lo), 0.0f, 1.0f) * (float)(g.size_mu_s - 1);
     int s0 = min((int)xs, g.size_mu_s - 2);
     float fs = xs - (float)s0;
@@ -117,14 +134,14 @@ __kernel void skylut_orders_density(
     __global const float4* optical_depth, int tau_size_mu, int tau_size_r,
     __global const float4* radiance, __global const float4* mie, int single,
     __global const float4* ground_irradiance,
-    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo,
+    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, int mie_phase_type, float mie_g,
     float4 ground_albedo, __constant float* gl, int mu_segments, int phi_count, __global float4* density_out)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
-    skylut_orders_grid prev = {radiance, size_r, size_mu, size_mu_s, size_nu, mu_s_lo};
-    skylut_orders_grid prev_mie = {mie, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo};
+    skylut_orders_grid prev = {radiance, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
+    skylut_orders_grid prev_mie = {mie, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
     skylut_orders_source src = {prev, prev_mie, ground_irradiance, rayleigh_scattering_per_m,
                                 mie_scattering_per_m, mie_phase_type, mie_g};
     skylut_tau_table tau = {optical_depth, tau_size_mu, tau_size_r};
@@ -174,13 +191,13 @@ __kernel void skylut_orders_density(
 // (skylut_view_ray_nodes). Work item as for skylut_orders_density.
 __kernel void skylut_orders_radiance(
     __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
-    __global const float4* density, int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo,
+    __global const float4* density, int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
     __global const skylut_ray_node* nodes, __global const int* node_count, int max_nodes,
     __global float4* radiance_out)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
-    skylut_orders_grid j = {density, size_r, size_mu, size_mu_s, size_nu, mu_s_lo};
+    skylut_orders_grid j = {density, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 1};
     float h = rows[y].altitude_m, mu = rows[y].mu;
     float r = s.bottom_radius_m + h;
     float mu_s = mu_s_values[i_mu_s];
@@ -208,13 +225,13 @@ __kernel void skylut_orders_ground_irradiance(
     __global const float* mu_s_values, skylut_shell s, int direct,
     __global const float4* optical_depth, int tau_size_mu, int tau_size_r,
     __global const float4* radiance, __global const float4* mie, int single,
-    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo,
+    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, int mie_phase_type, float mie_g,
     __constant float* gl, int mu_segments, int phi_count, __global float4* irradiance_out)
 {
     int i_mu_s = (int)get_global_id(0);
-    skylut_orders_grid prev = {radiance, size_r, size_mu, size_mu_s, size_nu, mu_s_lo};
-    skylut_orders_grid prev_mie = {mie, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo};
+    skylut_orders_grid prev = {radiance, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
+    skylut_orders_grid prev_mie = {mie, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
     skylut_orders_source src = {prev, prev_mie, 0, rayleigh_scattering_per_m, mie_scattering_per_m,
                                 mie_phase_type, mie_g};
     float mu_s = mu_s_values[i_mu_s];

@@ -51,12 +51,21 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   const cl::NDRange grid_range{static_cast<std::size_t>(width), static_cast<std::size_t>(rows_n)};
 
   // The grid's rows (the table's mapping, whole atmosphere) and sun cosines.
-  std::vector<ViewRay> rows = view_rays(lut_formats::view_texels(atmosphere, g.size_r, g.size_mu));
+  std::vector<ViewRay> rows = view_rays(lut_formats::view_texels(atmosphere, g.size_r, g.size_mu, g.altitude_min_m));
   std::vector<cl_float> mu_s(std::size_t(g.size_mu_s)), mu_s_per_row;
   for (int j = 0; j < g.size_mu_s; ++j)
     mu_s[std::size_t(j)] = g.mu_s_lo + (1.0f - g.mu_s_lo) * float(j) / float(g.size_mu_s - 1);
   for (int i = 0; i < g.size_r; ++i) mu_s_per_row.insert(mu_s_per_row.end(), mu_s.begin(), mu_s.end());
   cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(ViewRay), rows.data());
+  // The density's rows: the same altitudes, view zenith cosines uniform over [-1, 1]
+  // (multiple_orders.cl; their length is not used).
+  std::vector<ViewRay> density_rows;
+  for (int i = 0; i < g.size_r; ++i)
+    for (int j = 0; j < g.size_mu; ++j)
+      density_rows.push_back({rows[std::size_t(i * g.size_mu)].altitude_m,
+                              -1.0f + 2.0f * float(j) / float(g.size_mu - 1), 0.0f, 0.0f});
+  cl::Buffer density_rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, density_rows.size() * sizeof(ViewRay),
+                              density_rows.data());
   cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
   cl::Buffer mus_rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s_per_row.size() * sizeof(cl_float),
                           mu_s_per_row.data());
@@ -85,7 +94,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
                                   in.segments, max_nodes, 3};
     set_args(sk, rows_buf, mus_rows_buf, launch, in.shell, in.optical_depth, in.gauss_legendre, nodes, node_count,
              s_r, s_m, placeholder, cl_int(0), cl_int(0), float4(sca_r), float4(sca_m), placeholder, placeholder,
-             cl_int(0), cl_int(0), cl_int(0), cl_int(0), cl_float(0));
+             cl_int(0), cl_int(0), cl_int(0), cl_int(0), cl_float(0), cl_float(0));
     out.kernel_s += run(q, sk, grid_range);
   }
   std::vector<cl_float4> single_r = read(q, s_r, cells), single_m = read(q, s_m, cells);
@@ -124,7 +133,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
                                const cl::Buffer& e_out) {
     set_args(ek, mus_buf, in.shell, cl_int(direct ? 1 : 0), in.optical_depth, cl_int(in.tau_size_mu),
              cl_int(in.tau_size_r), radiance, mie, cl_int(single ? 1 : 0), cl_int(g.size_r), cl_int(g.size_mu),
-             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), float4(sca_r), float4(sca_m), mie_type,
+             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r), float4(sca_m), mie_type,
              mie_g, in.gauss_legendre, cl_int(kIrradianceMuSegments), cl_int(kIrradianceAzimuths), e_out);
     out.kernel_s += run(q, ek, cl::NDRange(std::size_t(g.size_mu_s)));
   };
@@ -139,9 +148,9 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   bool single = true;
   for (int k = 2; k <= in.max_orders; ++k) {
     // J_k from L_k-1 and E_k-2; then E_k-1 from L_k-1; then L_k from J_k.
-    set_args(dk, rows_buf, mus_buf, in.shell, in.optical_depth, cl_int(in.tau_size_mu), cl_int(in.tau_size_r),
+    set_args(dk, density_rows_buf, mus_buf, in.shell, in.optical_depth, cl_int(in.tau_size_mu), cl_int(in.tau_size_r),
              *prev, single ? s_m : placeholder, cl_int(single ? 1 : 0), e_prev, cl_int(g.size_r),
-             cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), float4(sca_r),
+             cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r),
              float4(sca_m), mie_type, mie_g, float4(atmosphere.ground_albedo), in.gauss_legendre,
              cl_int(g.mu_segments), cl_int(g.phi_count), density);
     out.kernel_s += run(q, dk, grid_range);
@@ -149,7 +158,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     std::swap(e_prev, e_next);
     cl::Buffer& l_k = prev == &radiance_a ? radiance_b : radiance_a;
     set_args(lk, rows_buf, mus_buf, in.shell, density, cl_int(g.size_r), cl_int(g.size_mu), cl_int(g.size_mu_s),
-             cl_int(g.size_nu), cl_float(g.mu_s_lo), nodes, node_count, cl_int(max_nodes), l_k);
+             cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), nodes, node_count, cl_int(max_nodes), l_k);
     out.kernel_s += run(q, lk, grid_range);
 
     const std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);

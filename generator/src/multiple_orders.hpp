@@ -14,7 +14,8 @@ namespace skylut::generator::detail {
 
 // The grid the orders are iterated on: the scattering table's altitude, view and view-sun axes
 // over the whole atmosphere, and a sun axis uniform in mu_s over [mu_s_lo, 1]. Sizes measured
-// against the Monte Carlo reference on 10 geometries (docs/accuracy.md "Iterated orders"):
+// against the Monte Carlo reference on 10 geometries (docs/accuracy.md "Iterated orders"; with the
+// density still on the table's view axis):
 // 24 x 64 x 48 x 8 cells took 2.1x the time for no better agreement (differences within the
 // reference's 3 standard errors but for one twilight view, where these sizes were closer), and
 // 2 x 8 x 32 directions instead of 2 x 8 x 16 moved no figure by more than 0.6 %.
@@ -26,6 +27,13 @@ struct OrdersGrid {
   // cos 110 deg: a point whose sun is lower is dark to well below 1e-4 of noon (the air lit
   // by a sun 20 deg below the horizon is over 290 km up); the axis clamps below it.
   float mu_s_lo = -0.342f;
+  // The lowest row, 1 m up, not the ground: at h = 0 every ground-hitting ray has length 0 and
+  // the view axis's ground half degenerates to the nadir (skylut_mu_ground_from_x), which is
+  // harmless for single scattering (its value there is the integrand at the camera, the same in
+  // every direction) but not for the scattering density, which depends on the view direction.
+  // Measured: rows from the ground left the orders 14 % (green) to 24 % (red) below the
+  // reference's order 2 at 448 m, 2 deg below the horizontal; lookups below 1 m clamp to it.
+  float altitude_min_m = 1.0f;
   int mu_segments = 1;  // the sphere's quadrature: 8-node Gauss-Legendre segments per half
   int phi_count = 16;   // and azimuth midpoints
   std::size_t cells() const { return std::size_t(size_r) * size_mu * size_mu_s * size_nu; }

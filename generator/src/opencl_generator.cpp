@@ -446,6 +446,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
                         o.multiple_scattering_max_orders, 1e-3};
         OrdersResult r = iterate_orders(atmosphere, in, orders_grid);
         orders_density = r.density_sum;
+        orders_grid = r.grid;
         out.timing.multiple_scattering_kernel_s = r.kernel_s;
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
@@ -502,6 +503,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       sk.setArg(19, static_cast<cl_int>(orders_grid.size_mu_s));
       sk.setArg(20, static_cast<cl_int>(orders_grid.size_nu));
       sk.setArg(21, static_cast<cl_float>(orders_grid.mu_s_lo));
+      sk.setArg(22, static_cast<cl_float>(orders_grid.altitude_min_m));
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       for (int i_r = 0; i_r < nr; ++i_r) {
         launch.r_first = i_r;

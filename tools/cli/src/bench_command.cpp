@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "skylut/bench/bench_suite.hpp"
+#include "skylut/bench/multiple_scattering_bench.hpp"
 #include "skylut/bench/profile_bench.hpp"
 #include "frames_bench_command.hpp"
 #include "option_range.hpp"
@@ -112,6 +113,44 @@ void run_profiles_bench(const BenchOptions& o, const atmosphere::Atmosphere& atm
   else out << "results: " << (o.out_dir / "profiles.json").string() << '\n';
 }
 
+// `skylut bench --multiple-scattering` (bench/multiple_scattering_bench.hpp).
+void run_multiple_scattering_bench(const BenchOptions& o, const atmosphere::Atmosphere& atmosphere, int bake_runs,
+                                   std::ostream& out, std::ostream& err) {
+  require_in("--paths", o.paths, 256L, 16777216L);
+  if (!o.docs.empty()) {
+    std::error_code ec;
+    if (!fs::is_regular_file(o.docs, ec))
+      throw InputError("--docs = " + quoted(o.docs.string()) + " is not an existing file");
+    try {
+      (void)bench::replace_multiple_scattering_section(read_text(o.docs), "");
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--docs = " + quoted(o.docs.string()) + " " + e.what());
+    }
+  }
+  check_directory("--out", o.out_dir);
+  create_directory("--out", o.out_dir);
+  bench::SweepOptions so;
+  so.bake_runs = bake_runs;
+  so.opencl_device = o.device;
+  ProgressReporter reporter(err, "bench: ", !o.quiet);
+  if (!o.quiet) so.progress = [&reporter](const std::string& line) { reporter.line(line); };
+  const bench::MultipleScatteringBench b = bench::run_multiple_scattering_bench(atmosphere, so, o.paths);
+  render::StagedFiles staged;
+  auto write = [&](const fs::path& path, const std::string& text) {
+    std::ofstream f(staged.stage(path), std::ios::binary);
+    f << text;
+    if (!f.flush()) throw InputError(path.string() + ": cannot write the file");
+  };
+  const std::string json = bench::multiple_scattering_json(b);
+  write(o.out_dir / "multiple_scattering.json", json);
+  write(o.out_dir / "multiple_scattering_section.md", bench::multiple_scattering_markdown(b));
+  if (!o.docs.empty())
+    write(o.docs, bench::replace_multiple_scattering_section(read_text(o.docs), bench::multiple_scattering_markdown(b)));
+  staged.commit();
+  if (o.json) out << json;
+  else out << "results: " << (o.out_dir / "multiple_scattering.json").string() << '\n';
+}
+
 }  // namespace
 
 void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
@@ -147,6 +186,10 @@ void run_bench(const BenchOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (o.profiles) {
     run_profiles_bench(o, atmosphere, repetitions, bake_runs, out, err);
+    return;
+  }
+  if (o.multiple_scattering) {
+    run_multiple_scattering_bench(o, atmosphere, bake_runs, out, err);
     return;
   }
   std::string docs_text;

@@ -358,6 +358,14 @@ int main(int argc, char** argv) {
                       "(noon, sunset, 10 km, space) with the sky-view texture, the per-pixel tables and the 16x8 "
                       "ray-march, GPU-timed, errors against the reference (writes frames.json, frames_run.json, "
                       "frames.md; --quick: one 320x180 size, two views)");
+  bench_cmd->add_flag("--multiple-scattering", bench.multiple_scattering,
+                      "The multiple-scattering benchmark instead of the sweep: bake kernel time of each method "
+                      "(none, approx, orders) and its error against single + Monte Carlo multiple scattering on "
+                      "sun-up and twilight geometries (DIR/multiple_scattering.json; --docs rewrites the section "
+                      "between <!-- skylut bench multiple-scattering begin/end -->)");
+  bench_cmd->add_option("--paths", bench.paths,
+                        "--multiple-scattering: Monte Carlo paths per colour channel and geometry, 256..16777216 "
+                        "(default 16384)");
 
 #ifdef SKYLUT_HAVE_VIEWER
   skylut::viewer::ViewerOptions view;

@@ -241,4 +241,7 @@ std::string replace_generated_section(const std::string& document, const std::st
 std::string replace_section_between(const std::string& document, const std::string& section,
                                     const std::string& begin, const std::string& end);
 
+// The current time as RunInfo::date_utc writes it: "2026-12-14 10:31 UTC".
+std::string utc_now();
+
 }  // namespace skylut::bench

@@ -220,6 +220,8 @@ struct BenchOptions {
   bool quiet = false;                   // --quiet: no progress on stderr
   bool profiles = false;                // --profiles: the scene-profile benchmark instead
   bool frames = false;                  // --frames: the whole-frame benchmark instead (frames.json)
+  bool multiple_scattering = false;     // --multiple-scattering: the methods' benchmark instead
+  long paths = 16384;                   // --paths: its Monte Carlo paths per channel and geometry
 };
 void run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err);
 
