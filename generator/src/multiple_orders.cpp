@@ -50,7 +50,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   const int width = g.size_nu * g.size_mu_s, rows_n = g.size_r * g.size_mu;
   const cl::NDRange grid_range{static_cast<std::size_t>(width), static_cast<std::size_t>(rows_n)};
 
-  // The grid's rows (the table's mapping, whole atmosphere) and sun cosines.
+  // The radiance grid's rows (the table's mapping, from altitude_min_m to the top) and sun cosines.
   std::vector<ViewRay> rows = view_rays(lut_formats::view_texels(atmosphere, g.size_r, g.size_mu, g.altitude_min_m));
   std::vector<cl_float> mu_s(std::size_t(g.size_mu_s)), mu_s_per_row;
   for (int j = 0; j < g.size_mu_s; ++j)

@@ -46,10 +46,10 @@ TEST(ViewerScript, ParsesEveryEventKindAndSortsByFrame) {
   EXPECT_EQ(s.events[7].name, "profile:ground");
   EXPECT_THROW(sv::parse_script(R"({"events":[{"frame":1,"action":"profile:nope"}]})", "t.json"), std::exception);
   // The panel's switches are actions too; other values of them are not.
-  for (const char* action : {"ozone:on", "ozone:off", "multiple:approx", "multiple:none"})
+  for (const char* action : {"ozone:on", "ozone:off", "multiple:approx", "multiple:orders", "multiple:none"})
     EXPECT_NO_THROW(sv::parse_script(std::string(R"({"events":[{"frame":1,"action":")") + action + "\"}]}", "t.json"))
         << action;
-  for (const char* action : {"ozone:maybe", "multiple:orders"})
+  for (const char* action : {"ozone:maybe", "multiple:full"})
     EXPECT_THROW(sv::parse_script(std::string(R"({"events":[{"frame":1,"action":")") + action + "\"}]}", "t.json"),
                  std::exception)
         << action;

@@ -27,7 +27,8 @@ std::string join(const std::vector<std::string>& items) {
 const std::vector<std::string>& plain_actions() {
   static const std::vector<std::string> a = {"ground", "space", "screenshot", "save_atmosphere",
                                              "bake_directory", "wait_bake", "quit", "toggle_ui",
-                                             "ozone:on", "ozone:off", "multiple:approx", "multiple:none"};
+                                             "ozone:on", "ozone:off", "multiple:approx", "multiple:orders",
+                                             "multiple:none"};
   return a;
 }
 

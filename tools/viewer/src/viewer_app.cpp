@@ -277,7 +277,7 @@ class App {
   // A new scene profile for every bake from now on (the panel's combo, the script's
   // profile:NAME): refused with a message if it contradicts the atmosphere or the sizes.
   void switch_profile(const scene_profiles::SceneProfile& profile);
-  // The panel's switches (the script's ozone:on|off, multiple:approx|none): the atmosphere's
+  // The panel's switches (the script's ozone:on|off, multiple:approx|orders|none): the atmosphere's
   // absorbing layer removed or restored, the bake's multiple-scattering method; both re-bake.
   void set_absorption(bool on);
   void set_multiple_scattering(generator::MultipleScattering method);
@@ -1154,12 +1154,14 @@ void App::draw_ui() {
     ImGui::EndDisabled();
     help_marker("The atmosphere's absorbing layer (the earth preset's ozone, docs/atmosphere_format.md "
                 "\"absorption\"). It gives the zenith its blue at sunset. Switching re-bakes.");
-    bool multiple = multiple_scattering_ != generator::MultipleScattering::none;
-    if (ImGui::Checkbox("Multiple scattering (approx)", &multiple))
-      apply_action(multiple ? "multiple:approx" : "multiple:none", "");
-    help_marker("Light scattered more than once, Hillaire 2020's approximation folded into the tables "
-                "(skylut bake --multiple-scattering approx): about a fifth of the daylight zenith's radiance. Its error "
-                "against the full sky: docs/accuracy.md. Switching re-bakes.");
+    const char* methods[] = {"none", "approx", "orders"};
+    int method = static_cast<int>(multiple_scattering_);  // MultipleScattering: none, approx, orders
+    if (ImGui::Combo("Multiple scattering", &method, methods, 3))
+      apply_action(std::string("multiple:") + methods[method], "");
+    help_marker("Light scattered more than once, folded into the tables (skylut bake --multiple-scattering): "
+                "approx is Hillaire 2020's approximation, orders the iterated orders of Bruneton 2017 (closer to the "
+                "full sky, a far longer bake: docs/benchmarks.md); about a fifth of the daylight zenith's radiance. Their errors against the full sky: "
+                "docs/accuracy.md. Switching re-bakes.");
   }
 
   // ---- atmosphere parameters, by group, each with its Defaults button ----
