@@ -125,11 +125,41 @@ TEST_F(Cli, BakeMultipleScatteringMethodsAreCheckedFirst) {
   EXPECT_NE(orders.err.find("--multiple-scattering orders: the scattering table must hold the Rayleigh component"),
             std::string::npos)
       << orders.err;
+  const CmdResult one = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering orders --max-orders 1");
+  EXPECT_EQ(one.exit_code, 2);
+  EXPECT_NE(one.err.find("--max-orders = 1 is out of range; allowed: 2 <= orders <= 64"), std::string::npos) << one.err;
+  const CmdResult approx = run("bake -q --preset earth --out '" + out.string() + "' --max-orders 4");
+  EXPECT_EQ(approx.exit_code, 2);
+  EXPECT_NE(approx.err.find("--max-orders needs --multiple-scattering orders"), std::string::npos) << approx.err;
+  // The verification's reference is single scattering: no radiance bound on tables that hold more.
+  for (const char* bound : {" --max-error 5", " --error-budget 5"}) {
+    const CmdResult r = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering approx" + bound);
+    EXPECT_EQ(r.exit_code, 2) << bound;
+    EXPECT_NE(r.err.find("the bake verifies the radiance against single scattering"), std::string::npos) << r.err;
+  }
   const CmdResult bogus = run("bake -q --preset earth --out '" + out.string() + "' --multiple-scattering full");
   EXPECT_NE(bogus.exit_code, 0);
   EXPECT_NE(bogus.err.find("--multiple-scattering full: not a method; allowed: orders, approx, none"), std::string::npos)
       << bogus.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A table with multiple scattering holds more light than the verification's single-scattering
+// reference: the manifest records its transmittance check only (median 38.6 % "radiance error"
+// before, against the wrong reference).
+TEST_F(Cli, BakeWithMultipleScatteringVerifiesTheTransmittanceOnly) {
+  const fs::path out = dir_ / "approx";
+  const CmdResult r = run("bake -q --preset earth --multiple-scattering approx --verify 200 --out '" + out.string() + "'");
+  if (r.exit_code == 1 && r.err.find("OpenCL") != std::string::npos) GTEST_SKIP() << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out / "skylut.json");
+  const auto m = nlohmann::json::parse(in);
+  const auto& v = m.at("verification");
+  EXPECT_EQ(v.at("samples"), 200);
+  EXPECT_TRUE(v.contains("transmittance"));
+  EXPECT_FALSE(v.contains("radiance"));
+  EXPECT_FALSE(v.contains("radiance_sun_up"));
+  EXPECT_EQ(v.at("worst").at("quantity"), "transmittance");
 }
 
 TEST_F(Cli, EvalBatchFromCsvKeepsOrder) {

@@ -207,6 +207,30 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
   EXPECT_LE(quantile(e_orders, 1.0), 0.16);
 }
 
+// Stopped before converging (2 orders, where the earth preset needs 11), the bake says so in
+// its warnings (the manifest's, and the CLI's on stderr), naming the share the last order added.
+TEST(MultipleScatteringBake, OrdersThatDoNotConvergeWarn) {
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::orders;
+  o.multiple_scattering_max_orders = 2;
+  o.scattering_size_r = 8;  // the table's size does not matter here
+  o.scattering_size_mu = 16;
+  o.scattering_size_mu_s = 8;
+  o.scattering_size_nu = 4;
+  generator::BakedTables t;
+  try {
+    t = generator::OpenClGenerator().bake(atmosphere::preset_atmosphere("earth"), o);
+  } catch (const generator::GeneratorError& e) {
+    GTEST_SKIP() << "no OpenCL device: " << e.what();
+  }
+  EXPECT_EQ(t.timing.multiple_scattering_orders, 2);
+  ASSERT_EQ(t.timing.warnings.size(), 1u);
+  EXPECT_NE(t.timing.warnings[0].find("multiple scattering by orders did not converge: order 2, the last computed, "
+                                      "still added 100 %"),
+            std::string::npos)
+      << t.timing.warnings[0];
+}
+
 TEST(MultipleScatteringBake, TheMethodsParseAndOrdersAreBounded) {
   EXPECT_EQ(generator::parse_multiple_scattering("approx"), generator::MultipleScattering::approx);
   EXPECT_EQ(generator::parse_multiple_scattering("orders"), generator::MultipleScattering::orders);

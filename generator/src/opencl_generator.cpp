@@ -450,6 +450,15 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         out.timing.multiple_scattering_kernel_s = r.kernel_s;
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
+        if (!r.order_share.empty() && r.order_share.back() >= in.tolerance) {
+          char msg[320];
+          std::snprintf(msg, sizeof msg,
+                        "multiple scattering by orders did not converge: order %d, the last computed, still added "
+                        "%.3g %% of the radiance somewhere (the orders stop below %.3g %%), so the tables lack the "
+                        "orders above it; a larger --max-orders (up to 64) computes more",
+                        r.orders, 100.0 * r.order_share.back(), 100.0 * in.tolerance);
+          out.timing.warnings.push_back(msg);
+        }
         if (progress) progress("multiple scattering", 1.0);
       }
       cl::Buffer psi_buf(ctx, CL_MEM_READ_WRITE, std::size_t(std::max(1, ms_h * ms_mu_s)) * sizeof(cl_float4));

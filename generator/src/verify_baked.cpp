@@ -10,6 +10,10 @@ lut_formats::Verification verify_baked_tables(const atmosphere::Atmosphere& atmo
                                               std::optional<lut_formats::Table> scattering,
                                               const DirectoryBakeOptions& directory, const BakeProgress& progress) {
   if (transmittance) lut_formats::round_to_stored_precision(*transmittance);
+  // The reference the verification runs is single scattering: a table with multiple scattering
+  // folded in holds more light by design (a fifth to a third of the sky), so only its
+  // transmittance is verified (its radiance against the full sky: skylut bench --multiple-scattering).
+  if (scattering && scattering->meta.multiple_scattering != "none") scattering.reset();
   if (scattering) lut_formats::round_to_stored_precision(*scattering);
   const runtime_cpp::CpuSampler sampler(atmosphere, std::move(transmittance), std::move(scattering));
   accuracy::VerificationOptions verify;

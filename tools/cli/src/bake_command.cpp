@@ -238,6 +238,18 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
   } else {
     throw InputError("--multiple-scattering " + c.multiple_scattering + ": not a method; allowed: orders, approx, none");
   }
+  if (o.multiple_scattering != generator::MultipleScattering::none && o.scattering)
+    for (const auto& [flag, given] : {std::pair{"--max-error", c.max_error_pct.has_value()},
+                                      std::pair{"--error-budget", c.error_budget_pct.has_value()}})
+      if (given)
+        throw InputError(std::string(flag) + ": the bake verifies the radiance against single scattering, which "
+                         "tables with multiple scattering (--multiple-scattering " + c.multiple_scattering +
+                         ") do not hold; their error against the full sky: skylut bench --multiple-scattering");
+  if (c.max_orders) {
+    if (o.multiple_scattering != generator::MultipleScattering::orders)
+      throw InputError("--max-orders needs --multiple-scattering orders");
+    o.multiple_scattering_max_orders = *c.max_orders;
+  }
   try {
     generator::validate_bake_options(o);
   } catch (const std::invalid_argument& e) {

@@ -190,6 +190,9 @@ int main(int argc, char** argv) {
                        "Multiple scattering in the scattering table: approx (Hillaire 2020), orders (iterated "
                        "orders, Bruneton 2017) or none (single scattering, the default)")
       ->default_val("none");
+  bake_cmd->add_option("--max-orders", bake.max_orders,
+                       "--multiple-scattering orders: the highest order computed, 2..64 (default 16); the bake "
+                       "warns when the last order still added 0.1 % or more");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
   bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");
   bake_cmd->add_flag("--wait", bake.wait, "Wait for another bake of the same --out to finish (default: fail naming it)");

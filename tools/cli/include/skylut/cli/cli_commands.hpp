@@ -123,6 +123,7 @@ struct BakeCommand {
   std::optional<double> max_error_pct;              // --max-error PCT: exit 4 above this p99
   std::optional<double> error_budget_pct;           // --error-budget PCT: the smallest sizes meeting it
   std::string multiple_scattering = "none";         // --multiple-scattering orders|approx|none
+  std::optional<int> max_orders;                    // --max-orders N (orders only)
 };
 // The bake's verification exceeded --max-error: nothing was written (exit kExitAccuracy).
 class AccuracyError : public std::runtime_error {
