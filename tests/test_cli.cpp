@@ -145,8 +145,7 @@ TEST_F(Cli, BakeMultipleScatteringMethodsAreCheckedFirst) {
 }
 
 // A table with multiple scattering holds more light than the verification's single-scattering
-// reference: the manifest records its transmittance check only (median 38.6 % "radiance error"
-// before, against the wrong reference).
+// reference (a fifth to a third of the sky): the manifest records its transmittance check only.
 TEST_F(Cli, BakeWithMultipleScatteringVerifiesTheTransmittanceOnly) {
   const fs::path out = dir_ / "approx";
   const CmdResult r = run("bake -q --preset earth --multiple-scattering approx --verify 200 --out '" + out.string() + "'");

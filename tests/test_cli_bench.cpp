@@ -362,8 +362,9 @@ TEST_F(CliBench, MultipleScatteringRunHasEveryMethod) {
   const double none = j["rows"][0]["sun_up"]["median"].get<double>();
   for (int i : {1, 2}) {
     EXPECT_LT(j["rows"][i]["sun_up"]["median"].get<double>(), 0.25 * none) << j["rows"][i]["method"];
-    EXPECT_GT(j["rows"][i]["bake_kernel_ratio"].get<double>(), 1.0) << j["rows"][i]["method"];
+    EXPECT_GT(j["rows"][i]["multiple_scattering_kernel_s"].get<double>(), 0.0) << j["rows"][i]["method"];
   }
+  EXPECT_EQ(j["rows"][0]["multiple_scattering_kernel_s"].get<double>(), 0.0);
 }
 
 TEST(BenchMultipleScatteringReport, JsonAndSectionHoldEveryRowAndTheRatio) {

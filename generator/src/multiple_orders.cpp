@@ -43,7 +43,6 @@ std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_
 OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const OrdersInputs& in, const OrdersGrid& g) {
   namespace sm = shared_math::f32;
   OrdersResult out;
-  out.grid = g;
   cl::Context ctx = in.context;
   cl::CommandQueue q = in.queue;
   const std::size_t cells = g.cells();
@@ -172,6 +171,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
       }
     out.orders = k;
     out.order_share.push_back(share);
+    if (in.progress) in.progress(double(k - 1) / double(in.max_orders - 1));
     prev = &l_k;
     single = false;
     if (share < in.tolerance) break;

@@ -3,6 +3,7 @@
 // generator library.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <CL/opencl.hpp>
@@ -51,11 +52,11 @@ struct OrdersInputs {
   int segments = 2;           // view-ray quadrature segments of 8 nodes
   int max_orders = 16;        // the last order computed, at most
   double tolerance = 1e-3;    // stop once an order adds less than this share of the radiance
+  std::function<void(double)> progress;  // after each order: the fraction of max_orders done
 };
 
 struct OrdersResult {
   cl::Buffer density_sum;            // sum over k >= 2 of J_k on the grid, float4 per cell
-  OrdersGrid grid;
   int orders = 1;                    // the highest order computed
   std::vector<double> order_share;   // per order k >= 2: max over cells of L_k / (L_1 + ... + L_k)
   double kernel_s = 0.0;             // device time of all the orders' kernels

@@ -443,10 +443,11 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       OrdersGrid orders_grid;
       if (with_orders) {
         OrdersInputs in{ctx, q, impl_->program, impl_->entry.device, shell, gl_buf, tau_buf, tw, th, segments,
-                        o.multiple_scattering_max_orders, 1e-3};
+                        o.multiple_scattering_max_orders, 1e-3, nullptr};
+        // Per order; the orders stop early once converged, and then report 100 %.
+        if (progress) in.progress = [&progress](double f) { progress("multiple scattering", f); };
         OrdersResult r = iterate_orders(atmosphere, in, orders_grid);
         orders_density = r.density_sum;
-        orders_grid = r.grid;
         out.timing.multiple_scattering_kernel_s = r.kernel_s;
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
