@@ -1,6 +1,6 @@
 // The parameter block: everything the runtime needs to know about the atmosphere and the
 // tables, filled by the engine from the baked files' metadata (lut_formats'
-// SkylutParamsBlock is the same struct in C++: upload its 192 bytes as they are). No table
+// SkylutParamsBlock is the same struct in C++: upload its 208 bytes as they are). No table
 // size or atmosphere constant is written in shader text.
 // Layout: each vec3 is followed by a float, so std140, std430 and scalar layouts coincide
 // and equal the C++ struct. Declare it, for example, as
@@ -51,7 +51,14 @@ struct SkylutParams {
     float absorption_tent_center_m;             // tent centre, m; 0 unless a tent (ray-march only)
     float absorption_tent_inverse_half_width_per_m;  // 1/w; 0 unless a tent (ray-march only)
     vec3  absorption_extinction_per_m;          // its extinction at density 1 (ray-march only)
-    float has_absorption;                       // 1 or 0: the atmosphere has the layer (192 bytes)
+    float has_absorption;                       // 1 or 0: the atmosphere has the layer
+    float scattering_has_multiple;              // 1 or 0: the scattering table holds multiple
+                                                // scattering, in the Rayleigh texture's depth
+                                                // after its size_r Rayleigh slices
+    float multiple_mu_s_lo;                     // the multiple component's sun axis: uniform
+    float multiple_mu_s_hi;                     // in mu_s over [lo, hi]
+    float reserved_0;                           // 0 (the block stays a multiple of 16 bytes;
+                                                // 208 bytes)
 };
 
 #endif  // SKYLUT_PARAMS_GLSL

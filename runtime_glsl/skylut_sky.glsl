@@ -171,8 +171,7 @@ void skylut_table_view_ray_scattering(SkylutParams p, sampler2D transmittance_te
 // Single scattering along the whole view ray from a camera inside the atmosphere (no phase):
 // the tables (skylut_table_view_ray_scattering) or, where they cannot resolve the planet's
 // shadow, the twilight march, blended at the band's edge (skylut_lit_march_weight; docs/
-// lut_format.md "A sampler, step by step"). SKYLUT_NO_TWILIGHT_MARCH compiles the march out
-// (EngineTables::glsl_defines lists it for tables with a folded multiple-scattering term).
+// lut_format.md "A sampler, step by step"). SKYLUT_NO_TWILIGHT_MARCH compiles the march out.
 void skylut_view_ray_scattering(SkylutParams p, sampler2D transmittance_texture, sampler3D rayleigh_texture,
                                 sampler3D mie_texture, float altitude_m, float mu, float mu_s, float nu,
                                 bool hits_ground, out vec3 rayleigh, out vec3 mie)
@@ -296,7 +295,8 @@ vec3 skylut_sky_radiance(SkylutParams p, sampler2D transmittance_texture, sample
     vec3 mie;
     skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, altitude_m, mu,
                                mu_s, nu, ground, rayleigh, mie);
-    return skylut_apply_phase(p, rayleigh, mie, nu);
+    return skylut_apply_phase(p, rayleigh, mie, nu)
+           + p.solar_irradiance * skylut_multiple_scattering(p, rayleigh_texture, altitude_m, mu, mu_s, nu, ground);
 }
 
 // Aerial perspective: radiance scattered into the view ray between the camera and the point
@@ -326,8 +326,12 @@ vec3 skylut_radiance_to_point(SkylutParams p, sampler2D transmittance_texture, s
                                mu_s, nu, ground, rayleigh, mie);
     skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, h_t, mu_t,
                                mu_s_t, nu, ground, rayleigh_t, mie_t);
+    // Multiple scattering is additive along the ray the same way.
+    vec3 multiple = skylut_multiple_scattering(p, rayleigh_texture, altitude_m, mu, mu_s, nu, ground)
+                    - transmittance * skylut_multiple_scattering(p, rayleigh_texture, h_t, mu_t, mu_s_t, nu, ground);
     return skylut_apply_phase(p, max(rayleigh - transmittance * rayleigh_t, vec3(0.0)),
-                              max(mie - transmittance * mie_t, vec3(0.0)), nu);
+                              max(mie - transmittance * mie_t, vec3(0.0)), nu)
+           + p.solar_irradiance * max(multiple, vec3(0.0));
 }
 
 // --- the same with direction vectors ------------------------------------------------------

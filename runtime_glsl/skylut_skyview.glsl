@@ -2,11 +2,12 @@
 // one sun, built once per frame from the baked tables and then sampled once per pixel (the
 // per-frame texture of Hillaire 2020, built here from the tables instead of a ray-march).
 //
-// Layout: a 2D RGBA32F (or RGBA16F) texture of 2 size_nu x size_mu texels, linear filtering,
-// clamp to edge. The left half holds Rayleigh, the right half Mie single scattering per unit
+// Layout: a 2D RGBA32F (or RGBA16F) texture of B size_nu x size_mu texels, linear filtering,
+// clamp to edge, in B = 2 blocks of size_nu columns (3 with the table's multiple component,
+// skylut_skyview_blocks). The first holds Rayleigh, the second Mie single scattering per unit
 // solar irradiance, without the phase function (applied per pixel, so the sun's neighbourhood,
-// where the Mie phase peaks, keeps the full angular resolution), encoded as the scattering table
-// is: ln(max(S H / d, 1e-30)) with d the ray's length in the atmosphere (docs/lut_format.md
+// where the Mie phase peaks, keeps the full angular resolution), the third the multiple
+// scattering (phases included), each encoded as the scattering table is: ln(max(S H / d, 1e-30)) with d the ray's length in the atmosphere (docs/lut_format.md
 // "Decoding and radiance"). Rows: two halves of size_mu / 2, sky rays then ground rays, each on
 // the scattering table's view axis at the camera's entry altitude (skylut_view_x: texels crowd
 // at the horizon, and no filtering crosses it); columns: the table's view-sun axis x_nu in the
@@ -21,7 +22,7 @@
 // The per-frame uniforms of the sky-view stages (16 bytes; std140 = std430 = scalar):
 //     layout(std140, binding = N) uniform SkylutSkyViewBlock { SkylutSkyView skylut_skyview; };
 struct SkylutSkyView {
-    float size_nu;     // texel columns per component (the texture is 2 size_nu wide), >= 2
+    float size_nu;     // texel columns per block (the texture is skylut_skyview_blocks size_nu wide), >= 2
     float size_mu;     // texel rows (even, >= 4): size_mu / 2 sky rows, then as many ground rows
     float altitude_m;  // camera altitude above the ground this frame, m
     float mu_s;        // cosine of the sun zenith angle at the camera this frame
@@ -48,23 +49,31 @@ bool skylut_skyview_coordinates(SkylutParams p, SkylutSkyView v, float mu, float
     return true;
 }
 
-// Texture coordinate of unit coordinates x in one component's half (0 Rayleigh, 1 Mie).
-vec2 skylut_skyview_uv(SkylutSkyView v, vec2 x, float component, bool hits_ground)
+// Blocks of the texture's width: Rayleigh, Mie and, when the table holds it, multiple scattering.
+float skylut_skyview_blocks(SkylutParams p)
 {
-    return vec2(skylut_scattering_u(component, skylut_tc_from_unit(x.x, v.size_nu), 2.0),
+    return skylut_has_multiple_scattering(p) ? 3.0 : 2.0;
+}
+
+// Texture coordinate of unit coordinates x in one component's block (0 Rayleigh, 1 Mie,
+// 2 multiple) of `blocks`.
+vec2 skylut_skyview_uv(SkylutSkyView v, vec2 x, float component, float blocks, bool hits_ground)
+{
+    return vec2(skylut_scattering_u(component, skylut_tc_from_unit(x.x, v.size_nu), blocks),
                 skylut_v_mu(x.y, v.size_mu, hits_ground));
 }
 
 // --- Build: one node per (column, row) of a half ---------------------------------------------
 
-// The two texels of node (column, row), column in [0, size_nu), row in [0, size_mu): the
-// Rayleigh texel goes to (column, row), the Mie texel to (size_nu + column, row). Evaluates the
-// view ray of the node with the table lookups of skylut_view_ray_scattering (the sky's own
-// path: camera entry from space, the planet's shadow), so the texture holds what
-// skylut_sky_radiance would compute along that ray, before the phase.
+// The texels of node (column, row), column in [0, size_nu), row in [0, size_mu): the
+// Rayleigh texel goes to (column, row), the Mie texel to (size_nu + column, row), the multiple
+// texel to (2 size_nu + column, row) when the texture has that block. Evaluates the view ray of
+// the node with the table lookups of skylut_view_ray_scattering and skylut_multiple_scattering
+// (the sky's own path: camera entry from space, the planet's shadow), so the texture holds what
+// skylut_sky_radiance would compute along that ray, before the single-scattering phases.
 void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittance_texture,
                          sampler3D rayleigh_texture, sampler3D mie_texture, ivec2 node,
-                         out vec4 rayleigh_texel, out vec4 mie_texel)
+                         out vec4 rayleigh_texel, out vec4 mie_texel, out vec4 multiple_texel)
 {
     float R = p.bottom_radius_m;
     float H = p.thickness_m;
@@ -83,12 +92,14 @@ void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittanc
     float entry_m;
     vec3 rayleigh = vec3(0.0);
     vec3 mie = vec3(0.0);
+    vec3 multiple = vec3(0.0);
     float d = 0.0;
     if (skylut_enter_atmosphere(p, h, m, ms, nu, entry_m)) {
         // The half decides the ground flag (as the table's texel centres do), never the ray's
         // rounding at the horizon.
         skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, h, m, ms, nu,
                                    ground, rayleigh, mie);
+        multiple = skylut_multiple_scattering(p, rayleigh_texture, h, m, ms, nu, ground);
         d = skylut_ray_length_m(p, h, m, ground);
     }
     // The table's encoding (docs/lut_format.md): ln(max(S H / d, 1e-30)); a ray of no length
@@ -96,28 +107,31 @@ void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittanc
     float scale = d > 0.0 ? H / d : 0.0;
     rayleigh_texel = vec4(log(max(rayleigh * scale, vec3(1e-30))), 1.0);
     mie_texel = vec4(log(max(mie * scale, vec3(1e-30))), 1.0);
+    multiple_texel = vec4(log(max(multiple * scale, vec3(1e-30))), 1.0);
 }
 
-// The texel at integer position `texel` of the 2 size_nu x size_mu texture (for a fragment
-// shader that writes one texel: it evaluates the whole node, twice the work of
-// skylut_skyview_node per texel).
+// The texel at integer position `texel` of the skylut_skyview_blocks size_nu x size_mu texture
+// (for a fragment shader that writes one texel: it evaluates the whole node, two or three times
+// the work of skylut_skyview_node per texel).
 vec4 skylut_skyview_texel(SkylutParams p, SkylutSkyView v, sampler2D transmittance_texture,
                           sampler3D rayleigh_texture, sampler3D mie_texture, ivec2 texel)
 {
     int columns = int(v.size_nu);
-    bool is_mie = texel.x >= columns;
+    int block = texel.x / columns;
     vec4 rayleigh_texel;
     vec4 mie_texel;
+    vec4 multiple_texel;
     skylut_skyview_node(p, v, transmittance_texture, rayleigh_texture, mie_texture,
-                        ivec2(is_mie ? texel.x - columns : texel.x, texel.y), rayleigh_texel, mie_texel);
-    return is_mie ? mie_texel : rayleigh_texel;
+                        ivec2(texel.x - block * columns, texel.y), rayleigh_texel, mie_texel, multiple_texel);
+    return block == 0 ? rayleigh_texel : block == 1 ? mie_texel : multiple_texel;
 }
 
 // --- Per pixel -------------------------------------------------------------------------------
 
 // Sky radiance along a view ray of the frame's camera (mu: view zenith cosine, nu: view-sun
-// cosine) from the sky-view texture: two bilinear fetches, the d / H factor and the phase
-// functions of the exact nu. No sun disc (skylut_skyview_radiance_with_sun adds it).
+// cosine) from the sky-view texture: two bilinear fetches (three with multiple scattering), the
+// d / H factor and the phase functions of the exact nu. No sun disc
+// (skylut_skyview_radiance_with_sun adds it).
 vec3 skylut_skyview_radiance(SkylutParams p, SkylutSkyView v, sampler2D skyview_texture, float mu, float nu)
 {
     vec2 x;
@@ -125,11 +139,16 @@ vec3 skylut_skyview_radiance(SkylutParams p, SkylutSkyView v, sampler2D skyview_
     float length_m;
     if (!skylut_skyview_coordinates(p, v, mu, nu, x, ground, length_m)) return vec3(0.0);
     float length_over_thickness = length_m / p.thickness_m;
+    float blocks = skylut_skyview_blocks(p);
     vec3 rayleigh = length_over_thickness
-                    * skylut_decode_scattering_rgb(texture(skyview_texture, skylut_skyview_uv(v, x, 0.0, ground)).rgb);
+                    * skylut_decode_scattering_rgb(texture(skyview_texture, skylut_skyview_uv(v, x, 0.0, blocks, ground)).rgb);
     vec3 mie = length_over_thickness
-               * skylut_decode_scattering_rgb(texture(skyview_texture, skylut_skyview_uv(v, x, 1.0, ground)).rgb);
-    return skylut_apply_phase(p, rayleigh, mie, nu);
+               * skylut_decode_scattering_rgb(texture(skyview_texture, skylut_skyview_uv(v, x, 1.0, blocks, ground)).rgb);
+    vec3 radiance = skylut_apply_phase(p, rayleigh, mie, nu);
+    if (blocks > 2.5)
+        radiance += p.solar_irradiance * length_over_thickness
+                    * skylut_decode_scattering_rgb(texture(skyview_texture, skylut_skyview_uv(v, x, 2.0, blocks, ground)).rgb);
+    return radiance;
 }
 
 // The same plus the sun disc, added analytically: inside the disc only, the view ray's

@@ -127,6 +127,81 @@ vec3 skylut_decode_scattering_rgb(vec3 log_value)
                 skylut_decode_scattering(log_value.b));
 }
 
+// Where a lookup of the scattering table reads (docs/lut_format.md "A sampler, step by step"):
+// the lower view-sun slice k and the weight f of slice k + 1, the sun coordinate u_s in a slice,
+// the view and altitude coordinates v, w (w along one table's altitude axis), and the factor
+// d / H of the decode.
+struct SkylutScatteringLookup {
+    float k;
+    float f;
+    float u_s;
+    float v;
+    float w;
+    float length_over_thickness;
+};
+
+// The altitude and the sun are clamped to the table's domain ("Domain"; a scene profile's
+// ranges). SKYLUT_FIXED_ALTITUDE and SKYLUT_FIXED_SUN skip the mapping of an axis of one texel.
+// `multiple`: the multiple component's sun axis (uniform in mu_s, "Multiple scattering").
+SkylutScatteringLookup skylut_scattering_lookup(SkylutParams p, float altitude_m, float mu, float mu_s, float nu,
+                                                bool hits_ground, bool multiple)
+{
+    float R = p.bottom_radius_m;
+    float H = p.thickness_m;
+    float h = clamp(altitude_m, p.scattering_altitude_min_m, p.scattering_altitude_max_m);
+    SkylutScatteringLookup l;
+#ifdef SKYLUT_FIXED_ALTITUDE
+    l.w = 0.5;
+#else
+    l.w = skylut_tc_from_unit(skylut_x_r_from_rho_bounds(R, h, p.scattering_rho_min_m, p.scattering_rho_max_m),
+                              p.scattering_size_r);
+#endif
+    l.v = skylut_v_mu(skylut_view_x(p, h, mu, hits_ground), p.scattering_size_mu, hits_ground);
+#ifdef SKYLUT_FIXED_SUN
+    l.u_s = 0.5;
+#else
+    float x_s = multiple ? skylut_x_mu_s_multiple(mu_s, p.multiple_mu_s_lo, p.multiple_mu_s_hi)
+                         : skylut_x_mu_s_domain(R, H, h, mu_s, p.scattering_x_mu_s_lo, p.scattering_x_mu_s_hi);
+    l.u_s = skylut_tc_from_unit(x_s, p.scattering_size_mu_s);
+#endif
+    float x_nu = skylut_x_nu(mu, mu_s, nu);
+    l.k = skylut_nu_slice(x_nu, p.scattering_size_nu);
+    l.f = skylut_nu_fraction(x_nu, p.scattering_size_nu);
+    l.length_over_thickness = skylut_ray_length_over_thickness(R, H, h, mu, hits_ground);
+    return l;
+}
+
+// Component `block` of a texture that stacks `blocks` tables along its depth (the Rayleigh
+// texture holds the multiple scattering after its size_r slices): the lookup's two slices
+// filtered, mixed and decoded, times d / H. w moves to (block + w) / blocks, the same split as
+// the view-sun slices' (skylut_scattering_u): w stays between the texel centres of one table,
+// so filtering never mixes two blocks.
+vec3 skylut_scattering_component(SkylutParams p, sampler3D tex, SkylutScatteringLookup l, float block, float blocks)
+{
+    vec3 size = vec3(p.scattering_size_nu * p.scattering_size_mu_s, p.scattering_size_mu, p.scattering_size_r * blocks);
+    float w = skylut_scattering_u(block, l.w, blocks);
+    vec3 uvw0 = vec3(skylut_scattering_u(l.k, l.u_s, p.scattering_size_nu), l.v, w);
+    vec3 uvw1 = vec3(skylut_scattering_u(l.k + 1.0, l.u_s, p.scattering_size_nu), l.v, w);
+    return l.length_over_thickness
+           * skylut_decode_scattering_rgb(mix(skylut_filter_3d(tex, uvw0, size), skylut_filter_3d(tex, uvw1, size), l.f));
+}
+
+// Whether the tables hold the multiple component (SKYLUT_NO_MULTIPLE_SCATTERING: never).
+bool skylut_has_multiple_scattering(SkylutParams p)
+{
+#ifdef SKYLUT_NO_MULTIPLE_SCATTERING
+    return false;
+#else
+    return p.scattering_has_multiple > 0.5;
+#endif
+}
+
+// Blocks along the Rayleigh texture's depth: 2 with the multiple component, else 1.
+float skylut_rayleigh_texture_blocks(SkylutParams p)
+{
+    return skylut_has_multiple_scattering(p) ? 2.0 : 1.0;
+}
+
 // Single scattering per unit solar irradiance, without phase, from (h, mu) to the end of the
 // ray, with the sun at mu_s and the view-sun cosine nu: S_rayleigh, S_mie per channel
 // (docs/lut_format.md "Decoding and radiance", the d / H factor applied). The altitude and the
@@ -140,45 +215,29 @@ void skylut_scattering(SkylutParams p, sampler3D rayleigh_texture, sampler3D mie
                        float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                        out vec3 rayleigh, out vec3 mie)
 {
-    float R = p.bottom_radius_m;
-    float H = p.thickness_m;
-    float h = clamp(altitude_m, p.scattering_altitude_min_m, p.scattering_altitude_max_m);
-    vec3 size = vec3(p.scattering_size_nu * p.scattering_size_mu_s, p.scattering_size_mu, p.scattering_size_r);
-#ifdef SKYLUT_FIXED_ALTITUDE
-    float w = 0.5;
-#else
-    float w = skylut_tc_from_unit(skylut_x_r_from_rho_bounds(R, h, p.scattering_rho_min_m, p.scattering_rho_max_m),
-                                  p.scattering_size_r);
-#endif
-    float v = skylut_v_mu(skylut_view_x(p, h, mu, hits_ground), p.scattering_size_mu, hits_ground);
-#ifdef SKYLUT_FIXED_SUN
-    float u_s = 0.5;
-#else
-    float u_s = skylut_tc_from_unit(skylut_x_mu_s_domain(R, H, h, mu_s, p.scattering_x_mu_s_lo, p.scattering_x_mu_s_hi),
-                                    p.scattering_size_mu_s);
-#endif
-    float x_nu = skylut_x_nu(mu, mu_s, nu);
-    float k = skylut_nu_slice(x_nu, p.scattering_size_nu);
-    float f = skylut_nu_fraction(x_nu, p.scattering_size_nu);
-    vec3 uvw0 = vec3(skylut_scattering_u(k, u_s, p.scattering_size_nu), v, w);
-    vec3 uvw1 = vec3(skylut_scattering_u(k + 1.0, u_s, p.scattering_size_nu), v, w);
-    float length_over_thickness = skylut_ray_length_over_thickness(R, H, h, mu, hits_ground);
+    SkylutScatteringLookup l = skylut_scattering_lookup(p, altitude_m, mu, mu_s, nu, hits_ground, false);
     rayleigh = vec3(0.0);
     mie = vec3(0.0);
 #ifndef SKYLUT_NO_RAYLEIGH
-    if (p.scattering_has_rayleigh > 0.5) {
-        rayleigh = length_over_thickness
-                   * skylut_decode_scattering_rgb(mix(skylut_filter_3d(rayleigh_texture, uvw0, size),
-                                                      skylut_filter_3d(rayleigh_texture, uvw1, size), f));
-    }
+    if (p.scattering_has_rayleigh > 0.5)
+        rayleigh = skylut_scattering_component(p, rayleigh_texture, l, 0.0, skylut_rayleigh_texture_blocks(p));
 #endif
 #ifndef SKYLUT_NO_MIE
-    if (p.scattering_has_mie > 0.5) {
-        mie = length_over_thickness
-              * skylut_decode_scattering_rgb(mix(skylut_filter_3d(mie_texture, uvw0, size),
-                                                 skylut_filter_3d(mie_texture, uvw1, size), f));
-    }
+    if (p.scattering_has_mie > 0.5) mie = skylut_scattering_component(p, mie_texture, l, 0.0, 1.0);
 #endif
+}
+
+// Multiple scattering (orders >= 2, phases included) per unit solar irradiance, 1/sr, from
+// (h, mu) to the end of the ray (docs/lut_format.md "Multiple scattering"): the multiple
+// component, stacked in the Rayleigh texture; 0 without it. Its source lights the planet's
+// shadow too, so a camera in the shadow looks it up where it is (no shadow-exit step).
+// SKYLUT_NO_MULTIPLE_SCATTERING (tables without the component) compiles it out.
+vec3 skylut_multiple_scattering(SkylutParams p, sampler3D rayleigh_texture, float altitude_m, float mu, float mu_s,
+                                float nu, bool hits_ground)
+{
+    if (!skylut_has_multiple_scattering(p)) return vec3(0.0);
+    SkylutScatteringLookup l = skylut_scattering_lookup(p, altitude_m, mu, mu_s, nu, hits_ground, true);
+    return skylut_scattering_component(p, rayleigh_texture, l, 1.0, 2.0);
 }
 
 #endif  // SKYLUT_TABLES_GLSL

@@ -12,6 +12,10 @@ and prints the markdown tables: each method against the reference by sun zenith,
 approximation against the orders by sun zenith and altitude.
 
 usage: scripts/multiple_scattering_table.py [--skylut build/bin/skylut] [--work DIR] [--from-json FILE]
+                                            [--reference-from FILE]
+
+--reference-from FILE takes the Monte Carlo reference of each geometry from a saved run (the
+same geometries, paths and seed give the same values) and samples only the tables.
 """
 import argparse
 import concurrent.futures
@@ -41,6 +45,8 @@ def main():
     p.add_argument("--work", default=None, help="directory for the baked tables (default: a temporary one)")
     p.add_argument("--out", default="docs/bench/multiple_scattering_methods.json")
     p.add_argument("--from-json", default=None, help="print the tables of a saved run instead of measuring")
+    p.add_argument("--reference-from", default=None,
+                   help="reuse the Monte Carlo reference of a saved run (same geometries), sample only the tables")
     args = p.parse_args()
     if args.from_json:
         with open(args.from_json) as f:
@@ -49,17 +55,30 @@ def main():
     work = args.work or tempfile.mkdtemp(prefix="skylut_ms_")
     for m in METHODS:
         d = os.path.join(work, m)
-        if not os.path.exists(os.path.join(d, "manifest.json")):
+        if not os.path.exists(os.path.join(d, "skylut.json")):
             run([args.skylut, "bake", "--preset", "earth", "--multiple-scattering", m, "--verify", "0", "--out", d, "-q"])
-    noon = json.loads(run([args.skylut, "eval", "--preset", "earth", *geometry_args(0, 0, 0, 0), "--multiple", "--paths", "32768",
-                           "--seed", "1"]))["total_radiance"]
+    keys = ["altitude_m", "view_zenith_deg", "sun_zenith_deg", "azimuth_deg"]
+    saved = None
+    if args.reference_from:
+        with open(args.reference_from) as f:
+            saved = json.load(f)
+        noon = saved["noon_zenith_total"]
+        saved = {tuple(r["geometry"][k] for k in keys): r for r in saved["rows"]}
+    else:
+        noon = json.loads(run([args.skylut, "eval", "--preset", "earth", *geometry_args(0, 0, 0, 0), "--multiple",
+                               "--paths", "32768", "--seed", "1"]))["total_radiance"]
     cases = [(h, v, s, a) for h in ALTITUDES for s in SUNS for v in VIEWS for a in (0, 180) if not (h == 0 and v > 90)]
 
     def evaluate(g):
-        full = json.loads(run([args.skylut, "eval", "--preset", "earth", *geometry_args(*g), "--multiple", "--paths", "32768", "--seed", "1"]))
-        row = {"geometry": dict(zip(["altitude_m", "view_zenith_deg", "sun_zenith_deg", "azimuth_deg"], g)),
-               "reference_total": full["total_radiance"],
-               "reference_3sigma": [3 * e for e in full["multiple_standard_error"]]}
+        if saved is not None:
+            full = saved[tuple(g)]
+            reference = {"reference_total": full["reference_total"], "reference_3sigma": full["reference_3sigma"]}
+        else:
+            full = json.loads(run([args.skylut, "eval", "--preset", "earth", *geometry_args(*g), "--multiple", "--paths",
+                                   "32768", "--seed", "1"]))
+            reference = {"reference_total": full["total_radiance"],
+                         "reference_3sigma": [3 * e for e in full["multiple_standard_error"]]}
+        row = {"geometry": dict(zip(keys, g)), **reference}
         for m in METHODS:
             lut = json.loads(run([args.skylut, "eval", "--preset", "earth", *geometry_args(*g), "--lut", os.path.join(work, m)]))
             row[m] = lut.get("lut_total_radiance", lut["lut_radiance"])

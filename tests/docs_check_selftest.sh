@@ -13,7 +13,7 @@ fail() { echo "docs_check_selftest: $*" >&2; failures=$((failures + 1)); }
 
 make_repo() {  # make_repo DIR: headers with schema 1, mapping 3, manifest 1
   mkdir -p "$1/docs" "$1/lib"
-  printf 'inline constexpr int kSchemaVersion = 1;\ninline constexpr int kMappingVersion = 3;\n  int manifest_version = 1;\n' \
+  printf 'inline constexpr int kSchemaVersion = 1;\ninline constexpr int kMappingVersion = 3;\ninline constexpr int kManifestVersion = 1;\n' \
     >"$1/lib/lut_file.hpp"
 }
 expect() {  # expect DIR RC PATTERN...: run the check, compare the exit status, grep its output

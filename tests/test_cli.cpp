@@ -144,21 +144,38 @@ TEST_F(Cli, BakeMultipleScatteringMethodsAreCheckedFirst) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// A table with multiple scattering holds more light than the verification's single-scattering
-// reference (a fifth to a third of the sky): the manifest records its transmittance check only.
-TEST_F(Cli, BakeWithMultipleScatteringVerifiesTheTransmittanceOnly) {
-  const fs::path out = dir_ / "approx";
+// Multiple scattering is a component of its own (docs/lut_format.md "Multiple scattering"): the
+// Rayleigh and Mie files of an approx bake are those of a single-scattering bake, pixel for pixel,
+// so the verification checks them against its single-scattering reference; the multiple
+// component (scattering_multiple.exr, with its method) is listed beside them.
+TEST_F(Cli, BakeWithMultipleScatteringKeepsSingleScatteringApartAndVerifiesIt) {
+  const fs::path out = dir_ / "approx", single = dir_ / "single";
   const CmdResult r = run("bake -q --preset earth --multiple-scattering approx --verify 200 --out '" + out.string() + "'");
   if (r.exit_code == 1 && r.err.find("OpenCL") != std::string::npos) GTEST_SKIP() << r.err;
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(out / "skylut.json");
-  const auto m = nlohmann::json::parse(in);
+  const CmdResult s = run("bake -q --preset earth --verify 0 --out '" + single.string() + "'");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  auto manifest = [](const fs::path& dir) {
+    std::ifstream in(dir / "skylut.json");
+    return nlohmann::json::parse(in);
+  };
+  const auto m = manifest(out), m1 = manifest(single);
+  EXPECT_EQ(m.at("skylut_manifest_version"), 3);
+  const auto& tables = m.at("tables");
+  for (const char* component : {"scattering_rayleigh", "scattering_mie"})
+    EXPECT_EQ(tables.at(component).at("content_hash"), m1.at("tables").at(component).at("content_hash")) << component;
+  ASSERT_TRUE(tables.contains("scattering_multiple"));
+  EXPECT_EQ(tables.at("scattering_multiple").at("components"), "multiple");
+  EXPECT_EQ(tables.at("scattering_multiple").at("multiple_scattering"), "approx");
+  EXPECT_FALSE(tables.at("scattering_rayleigh").contains("multiple_scattering"));
+  EXPECT_FALSE(m1.at("tables").contains("scattering_multiple"));
   const auto& v = m.at("verification");
   EXPECT_EQ(v.at("samples"), 200);
   EXPECT_TRUE(v.contains("transmittance"));
-  EXPECT_FALSE(v.contains("radiance"));
-  EXPECT_FALSE(v.contains("radiance_sun_up"));
-  EXPECT_EQ(v.at("worst").at("quantity"), "transmittance");
+  EXPECT_TRUE(v.contains("radiance"));
+  EXPECT_TRUE(v.contains("radiance_sun_up"));
+  // The tables the CLI checks and loads: the manifest, the three scattering files together.
+  EXPECT_EQ(run("check '" + out.string() + "'").exit_code, 0);
 }
 
 TEST_F(Cli, EvalBatchFromCsvKeepsOrder) {

@@ -110,7 +110,7 @@ TEST_F(CliBake, BakeWritesAValidDirectoryThatInfoDescribes) {
   EXPECT_EQ(tj["size_mu"], 16);
   EXPECT_EQ(tj["size_mu_s"], 8);
   EXPECT_EQ(tj["size_nu"], 4);
-  EXPECT_EQ(tj["schema_version"], 2);
+  EXPECT_EQ(tj["schema_version"], 3);
   EXPECT_EQ(tj["components"], "mie");
   EXPECT_EQ(tj["channels"], nlohmann::json::array({"R", "G", "B"}));
 

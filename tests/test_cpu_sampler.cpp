@@ -284,6 +284,69 @@ TEST(CpuSampler, ViewRayScatteringStartsAtTheShadowExit) {
   }
 }
 
+// The multiple component (docs/lut_format.md "Multiple scattering"): its channels decode like
+// the others (texel = ln(M H / d)) on its own sun axis, uniform in mu_s (forward and inverse:
+// at its texel centres the lookup returns the texel), sample() adds E M without a phase
+// function, and a camera in the planet's shadow looks it up where it is, while its single
+// scattering starts at the shadow's exit.
+TEST(CpuSampler, MultipleScatteringIsLookedUpAtTheCameraWithoutAPhase) {
+  const atmosphere::Atmosphere a = earth();
+  const int nr = 4, nmu = 16, nmus = 8, nnu = 4;
+  Table sc = scattering(a, nr, nmu, nmus, nnu);
+  // Nine channels: the six above and the multiple component, ln values 1 above Rayleigh's.
+  Table all = sc;
+  all.meta.multiple = true;
+  all.meta.multiple_scattering = "approx";
+  all.pixels.clear();
+  for (std::size_t i = 0; i < sc.pixels.size() / 6; ++i) {
+    for (int k = 0; k < 6; ++k) all.pixels.push_back(sc.pixels[i * 6 + k]);
+    for (int k = 0; k < 3; ++k) all.pixels.push_back(sc.pixels[i * 6 + k] + 1.0f);
+  }
+  Table t = transmittance(a, 16, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 3; ++c) t.pixels[(y * 16 + x) * 3 + c] = 1e-3f * float(x) + 0.1f * float(7 - y);
+  const runtime_cpp::CpuSampler with(a, t, all), without(a, t, sc);
+  const auto range = all.meta.multiple_mu_s_range();
+  EXPECT_DOUBLE_EQ(range.hi, 1.0);
+  EXPECT_NEAR(range.lo, std::cos(110.0 * std::numbers::pi / 180.0), 1e-15);
+  const auto rows = lut_formats::view_texels(a, nr, nmu);
+  const auto mus = lut_formats::multiple_scattering_mu_s(nr, nmus, range);
+  for (int i_r = 0; i_r < nr; ++i_r)
+    for (int i_mu = 0; i_mu < nmu; ++i_mu)
+      for (int i_mus = 0; i_mus < nmus; ++i_mus)
+        for (int i_nu = 0; i_nu < nnu; ++i_nu) {
+          const auto& row = rows[i_r * nmu + i_mu];
+          if (row.length_m <= 0.0) continue;
+          const double mu_s = mus[i_r * nmus + i_mus];
+          const double nu = lut_formats::scattering_nu(i_nu, nnu, row.mu, mu_s);
+          const auto m = with.multiple_scattering(float(row.altitude_m), float(row.mu), float(mu_s), float(nu), row.hits_ground);
+          const float muf = float(row.mu), musf = float(mu_s);
+          const bool no_azimuth = (1 - muf * muf) * (1 - musf * musf) == 0.0f;
+          const int x = (no_azimuth ? nnu - 1 : i_nu) * nmus + i_mus, y = i_r * nmu + i_mu;
+          // As ScatteringTexelCentresReturnTheirTexel: measured max deviation below 1e-4; bound 1e-3.
+          EXPECT_NEAR(std::log(m[0] / (row.length_m / a.thickness_m())), 1e-3 * (x + 100 * y) - 4.0, 1e-3)
+              << i_r << " " << i_mu << " " << i_mus << " " << i_nu;
+          EXPECT_EQ(without.multiple_scattering(float(row.altitude_m), float(row.mu), float(mu_s), float(nu),
+                                                row.hits_ground),
+                    (std::array<float, 3>{}));
+        }
+  // The shadowed camera of ViewRayScatteringStartsAtTheShadowExit: sun 6.9 deg below, 30 km.
+  const double vz = std::acos(0.2) * 180.0 / std::numbers::pi, sz = std::acos(-0.12) * 180.0 / std::numbers::pi;
+  const runtime_cpp::SampledSky got = with.sample(30000.0, vz, sz, 0.0), single = without.sample(30000.0, vz, sz, 0.0);
+  const float mu = float(std::cos(vz * std::numbers::pi / 180.0)), mu_s = float(std::cos(sz * std::numbers::pi / 180.0));
+  const float nu = float(std::cos((vz - sz) * std::numbers::pi / 180.0));
+  const auto m = with.multiple_scattering(30000.0f, mu, mu_s, nu, false);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(got.rayleigh[c], single.rayleigh[c]);  // single scattering is unchanged
+    EXPECT_EQ(got.mie[c], single.mie[c]);
+    ASSERT_GT(m[c], 0.0f);
+    EXPECT_NEAR(got.multiple[c] / (a.solar_irradiance[c] * m[c]), 1.0, 1e-6) << c;  // at the camera, no phase
+    EXPECT_NEAR(got.radiance[c], got.rayleigh[c] + got.mie[c] + got.multiple[c], 1e-6 * got.radiance[c]);
+    EXPECT_EQ(single.multiple[c], 0.0);
+  }
+}
+
 TEST(CpuSampler, EightBitWeightsStayWithinHalfAStep) {
   // Hardware filtering rounds each weight to 1/256, moving the result along each filtered axis
   // by at most half a step (1/512) of the difference between neighbours. In log units of this

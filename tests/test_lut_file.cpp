@@ -370,7 +370,7 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
 
   const Table back = read_table(p);
   const TableMetadata& m = back.meta;
-  EXPECT_EQ(m.schema_version, 2);
+  EXPECT_EQ(m.schema_version, 3);
   EXPECT_EQ(m.kind, TableKind::transmittance);
   EXPECT_EQ(m.size_r, 5);
   EXPECT_EQ(m.size_mu, 8);
@@ -578,9 +578,9 @@ TEST_F(LutFile, RejectsAChangedTexelUnderTheOldHash) {
 
 TEST_F(LutFile, RejectsOtherSchemaVersions) {
   const fs::path bad = rewritten(TableKind::transmittance, [](RawExr& raw) {
-    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 3);
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 4);
   });
-  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:schema_version: 3; expected 2"});
+  expect_lut_error([&] { read_table(bad); }, {"bad.exr", "skylut:schema_version: 4; expected 2 to 3"});
   const fs::path bad2 = rewritten(TableKind::transmittance, [](RawExr& raw) {
     erase_attr(raw.header, "skylut:schema_version");
   });
@@ -724,7 +724,7 @@ TEST_F(LutFile, WriteValidatesTheTable) {
   t.meta.samples = 0;
   expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:samples"});
   t = make_table(TableKind::transmittance);
-  t.meta.schema_version = 3;
+  t.meta.schema_version = 4;
   expect_lut_error([&] { write_table(path("s.exr"), t); }, {"skylut:schema_version"});
   EXPECT_EQ(directory_entries(dir_), std::vector<std::string>{});
 }
@@ -806,7 +806,7 @@ TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
   const std::string text = read_bytes(d / kManifestFile);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_EQ(text.rfind("{\n  \"skylut_manifest_version\": 2,\n", 0), 0u);  // 2-space indent
+  EXPECT_EQ(text.rfind("{\n  \"skylut_manifest_version\": 3,\n", 0), 0u);  // 2-space indent
   const Json j = Json::parse(text);
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
@@ -840,7 +840,7 @@ TEST_F(LutFile, ManifestIsWrittenAsSpecifiedAndReadsBack) {
                                    {"scattering_samples", 48}}));
 
   const Manifest m = read_manifest(d);
-  EXPECT_EQ(m.manifest_version, 2);
+  EXPECT_EQ(m.manifest_version, 3);
   EXPECT_EQ(m.generator_version, "0.1.0");
   EXPECT_EQ(m.atmosphere_json, earth_json());
   EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
@@ -933,9 +933,12 @@ TEST_F(LutFile, ReadManifestValidatesFieldsAndTypes) {
     edit(j);
     write_bytes(d / kManifestFile, j.dump(2) + "\n");
   };
-  with([](Json& j) { j["skylut_manifest_version"] = 3; });
+  with([](Json& j) { j["skylut_manifest_version"] = 4; });
   expect_lut_error([&] { read_manifest(d); },
-                   {"skylut.json", "skylut_manifest_version: 3; expected 2"});
+                   {"skylut.json", "skylut_manifest_version: 4; expected 2 to 3"});
+  // Version 2 (no multiple-scattering file) is still read.
+  with([](Json& j) { j["skylut_manifest_version"] = 2; });
+  EXPECT_EQ(read_manifest(d).manifest_version, 2);
   with([](Json& j) { j.erase("quadrature"); });
   expect_lut_error([&] { read_manifest(d); }, {"quadrature: missing; expected an object"});
   with([](Json& j) { j["tables"]["scattering_rayleigh"]["sizes"]["mu"] = "128"; });
@@ -1037,7 +1040,7 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   const Json t = Json::parse(describe_json(d / kScatteringRayleighFile));
   EXPECT_EQ(t["path"], (d / kScatteringRayleighFile).string());
   EXPECT_EQ(t["kind"], "table");
-  EXPECT_EQ(t["schema_version"], 2);
+  EXPECT_EQ(t["schema_version"], 3);
   EXPECT_EQ(t["table"], "scattering");
   EXPECT_EQ(t["size_r"], 3);
   EXPECT_EQ(t["size_mu"], 4);
@@ -1059,7 +1062,7 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   const Json dj = Json::parse(describe_json(d));
   EXPECT_EQ(dj["kind"], "directory");
   EXPECT_EQ(dj["path"], d.string());
-  EXPECT_EQ(dj["manifest"]["skylut_manifest_version"], 2);
+  EXPECT_EQ(dj["manifest"]["skylut_manifest_version"], 3);
   EXPECT_EQ(dj["manifest"]["tables"]["transmittance"]["sizes"]["mu"], 8);
   EXPECT_EQ(dj["tables"]["transmittance"]["table"], "transmittance");
   EXPECT_EQ(dj["tables"]["transmittance"]["size_mu"], 8);
@@ -1083,9 +1086,11 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
 }
 
 // info lists every skylut: attribute of skylut:metadata_json, the multiple-scattering method of
-// a table with a folded term included (absent, it is single scattering).
+// the multiple component included (absent, it is single scattering).
 TEST_F(LutFile, DescribeListsEveryMetadataJsonField) {
   Table s = make_table(TableKind::scattering);
+  s.meta.rayleigh = false;
+  s.meta.multiple = true;
   s.meta.multiple_scattering = "approx";
   write_table(path("approx.exr"), s);
   const Json t = Json::parse(describe_json(path("approx.exr")));
@@ -1174,8 +1179,8 @@ TEST_F(LutFile, HeaderOnlyReaderRejectsWhatTheVersioningRuleRejects) {
     }
   };
   expect_error(rewritten(TableKind::scattering,
-                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:schema_version", 3); }),
-               "skylut:schema_version = 3");
+                         [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:schema_version", 4); }),
+               "skylut:schema_version = 4");
   expect_error(rewritten(TableKind::scattering,
                          [](RawExr& r) { set_attr<Imf::IntAttribute>(r.header, "skylut:mapping_version", 1); }),
                "skylut:mapping");
@@ -1306,7 +1311,7 @@ TEST_F(LutFile, BadZipLevelOrThreadCountIsRefusedAndKeepsTheFile) {
   EXPECT_NO_THROW(write_table(p, t, w));
 }
 
-// --- schema 2: plain channels, one component per file ------------------------------------
+// --- schema 3: plain channels, one component per file ------------------------------------
 
 TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
   const Table both = both_components_table();
@@ -1328,13 +1333,80 @@ TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
   EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R"}));
   // Mie's G at texel (3, 2) is the table's channel 4 there.
   EXPECT_EQ(m.at(3, 2, 1), pattern(3, 2, 4));
-  const Table merged = merge_scattering_parts(&r, &m, "dir");
+  const Table merged = merge_scattering_parts(&r, &m, nullptr, "dir");
   EXPECT_EQ(merged.pixels, both.pixels);
   EXPECT_TRUE(merged.meta.rayleigh && merged.meta.mie);
   // Parts of different bakes are refused.
   Table other = m;
   other.meta.samples = 7;
-  expect_lut_error([&] { (void)merge_scattering_parts(&r, &other, "dir"); }, {"dir", "disagree"});
+  expect_lut_error([&] { (void)merge_scattering_parts(&r, &other, nullptr, "dir"); }, {"dir", "disagree"});
+}
+
+// A table with all three components: each is its own plain file, the multiple component in
+// scattering_multiple.exr with its method, and the three merge back into the same table.
+TEST_F(LutFile, TheMultipleComponentIsItsOwnFileAndMergesBack) {
+  TableMetadata meta = base_meta(TableKind::scattering);
+  meta.mie = true;
+  meta.multiple = true;
+  meta.multiple_scattering = "orders";
+  const Table all = table_of(meta);
+  ASSERT_EQ(all.channels(), 9);
+  EXPECT_EQ(all.meta.components(), "rayleigh,mie,multiple");
+  EXPECT_EQ(first_channel(all.meta, ScatteringComponent::multiple), 6);
+  const std::vector<Table> parts = scattering_parts(all);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_STREQ(scattering_part_file(parts[2].meta), "scattering_multiple.exr");
+  // Only the multiple part carries the method: the others hold single scattering.
+  EXPECT_EQ(parts[0].meta.multiple_scattering, "none");
+  EXPECT_EQ(parts[1].meta.multiple_scattering, "none");
+  EXPECT_EQ(parts[2].meta.multiple_scattering, "orders");
+  for (const Table& part : parts) write_table(path(scattering_part_file(part.meta)), part);
+  const Table r = read_table(path("scattering_rayleigh.exr")), m = read_table(path("scattering_mie.exr")),
+              ms = read_table(path("scattering_multiple.exr"));
+  EXPECT_EQ(ms.meta.components(), "multiple");
+  EXPECT_EQ(ms.meta.multiple_scattering, "orders");
+  EXPECT_EQ(ms.at(3, 2, 1), pattern(3, 2, 7));  // the multiple G is channel 7 in memory
+  const Table merged = merge_scattering_parts(&r, &m, &ms, "dir");
+  EXPECT_EQ(merged.pixels, all.pixels);
+  EXPECT_EQ(merged.meta.components(), "rayleigh,mie,multiple");
+  EXPECT_EQ(merged.meta.multiple_scattering, "orders");
+  // Multiple scattering needs the Rayleigh part it was baked with.
+  expect_lut_error([&] { (void)merge_scattering_parts(nullptr, &m, &ms, "dir"); },
+                   {"dir", "scattering_multiple.exr without scattering_rayleigh.exr"});
+  // A method without the component, and the component without a method, are refused.
+  Table wrong = r;
+  wrong.meta.multiple_scattering = "approx";
+  expect_lut_error([&] { write_table(path("wrong.exr"), wrong); },
+                   {"wrong.exr", "skylut:multiple_scattering: \"approx\"", "exactly when"});
+  wrong = ms;
+  wrong.meta.multiple_scattering = "none";
+  expect_lut_error([&] { write_table(path("wrong.exr"), wrong); }, {"wrong.exr", "skylut:multiple_scattering"});
+}
+
+// Schema 2 files are still read: single scattering unchanged. Those with multiple scattering
+// folded into their Rayleigh values are refused with how to re-bake them.
+TEST_F(LutFile, SchemaTwoIsReadExceptFoldedMultipleScattering) {
+  const fs::path two = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 2);
+  });
+  const Table back = read_table(two);
+  EXPECT_EQ(back.meta.schema_version, 2);
+  EXPECT_EQ(back.pixels, make_table(TableKind::scattering).pixels);
+  EXPECT_EQ(skylut::lut_formats::exr_reader::read_table_file(two.string()).pixels.size(), back.pixels.size());
+  const fs::path folded = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 2);
+    raw.header.insert("skylut:multiple_scattering", Imf::StringAttribute("approx"));
+  });
+  expect_lut_error([&] { read_table(folded); }, {"bad.exr", "skylut:multiple_scattering: \"approx\"",
+                                                 "schema 2", "folded", "re-bake", "--multiple-scattering approx"});
+  EXPECT_THROW(skylut::lut_formats::exr_reader::read_table_file(folded.string()), std::runtime_error);
+  // A schema 2 file cannot hold the multiple component.
+  const fs::path early = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:schema_version", 2);
+    set_attr<Imf::StringAttribute>(raw.header, "skylut:components", std::string("multiple"));
+    raw.header.insert("skylut:multiple_scattering", Imf::StringAttribute("approx"));
+  });
+  expect_lut_error([&] { read_table(early); }, {"bad.exr", "skylut:components: \"multiple\""});
 }
 
 // write_table_files writes a directory's table files side by side: each file is byte-identical
@@ -1365,12 +1437,12 @@ TEST_F(LutFile, TableFilesWrittenSideBySideEqualTheFilesWrittenOneByOne) {
     EXPECT_TRUE(written.at(file).meta && *written.at(file).meta == read_table_metadata(side / file)) << file;
   }
   // One component alone, or none (transmittance only).
-  Table rayleigh_only = scattering_part(both, true);
+  Table rayleigh_only = scattering_part(both, ScatteringComponent::rayleigh);
   fs::create_directories(path("rayleigh_only"));
   fs::create_directories(path("transmittance_only"));
   EXPECT_EQ(write_table_files(path("rayleigh_only"), nullptr, &rayleigh_only).size(), 1u);
   EXPECT_EQ(write_table_files(path("transmittance_only"), &transmittance, nullptr).size(), 1u);
-  expect_lut_error([&] { (void)scattering_part(rayleigh_only, false); }, {"no Mie component"});
+  expect_lut_error([&] { (void)scattering_part(rayleigh_only, ScatteringComponent::mie); }, {"no mie component"});
   // A NaN in the Mie values: the Mie file fails, the error names it and no Mie file is left.
   Table bad = both;
   bad.pixels[4] = std::numeric_limits<float>::quiet_NaN();

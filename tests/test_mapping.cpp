@@ -124,6 +124,25 @@ TEST(Mapping, SunZenithAxisPair) {
   EXPECT_NEAR(std::acos(d::skylut_mu_s_min(kR, kH)) * 180 / 3.141592653589793, 100.09, 0.01);
 }
 
+// The multiple component's sun axis (docs/lut_format.md "Multiple scattering"): uniform in mu_s
+// over [lo, hi], below every altitude's horizon too; a fixed sun (lo == hi) has x = 0.
+TEST(Mapping, MultipleScatteringSunAxisPair) {
+  const double lo = std::cos(110.0 * 3.141592653589793 / 180.0), hi = 1.0;
+  for (double x : unit_points(40)) {
+    const double mu_s = d::skylut_mu_s_multiple_from_x(x, lo, hi);
+    EXPECT_NEAR(d::skylut_x_mu_s_multiple(mu_s, lo, hi), x, 1e-15) << x;
+    const float mf = f::skylut_mu_s_multiple_from_x(float(x), float(lo), float(hi));
+    EXPECT_NEAR(f::skylut_x_mu_s_multiple(mf, float(lo), float(hi)), float(x), 2e-7f) << x;
+  }
+  EXPECT_EQ(d::skylut_mu_s_multiple_from_x(0.0, lo, hi), lo);
+  EXPECT_EQ(d::skylut_mu_s_multiple_from_x(1.0, lo, hi), hi);
+  EXPECT_EQ(d::skylut_x_mu_s_multiple(-1.0, lo, hi), 0.0);  // below 110 deg: clamped
+  // The sun 5 deg below the horizon of the ground and of 5 km: inside the axis (the
+  // single-scattering axis clamps both to its first texel).
+  EXPECT_GT(d::skylut_x_mu_s_multiple(std::cos(95.0 * 3.141592653589793 / 180.0), lo, hi), 0.1);
+  EXPECT_EQ(d::skylut_x_mu_s_multiple(0.3, 0.3, 0.3), 0.0);
+}
+
 // The seam of the sun axis: the sun on the geometric horizon of any altitude is texel centre 0
 // (u = 0.5 / n) of that altitude's slice, exactly, in double and in float (both compute
 // m = (mu_h - mu_h) / (1 - mu_h) = 0 from the same skylut_horizon_mu). So a lookup at a

@@ -68,28 +68,38 @@ MsCase& ms_case() {
   return s;
 }
 
-// Every Rayleigh texel of the approx table holds at least the single scattering (the source
-// term is >= 0), and the sun-lit ones more: the term is there.
-TEST(MultipleScatteringBake, ApproxAddsANonNegativeSourceToTheRayleighValues) {
+// The approx table is the single-scattering table, bit for bit, plus its multiple component
+// (docs/lut_format.md "Multiple scattering"): positive in almost every texel, the shadowed rays
+// included, whose single scattering is exactly 0 (the source lights the planet's shadow).
+TEST(MultipleScatteringBake, ApproxAddsAMultipleComponentBesideTheSingleScattering) {
   MsCase& s = ms_case();
   if (!s.skip.empty()) GTEST_SKIP() << s.skip;
   const generator::BakedTables none = generator::OpenClGenerator().bake(s.atmosphere, generator::BakeOptions{});
   const auto& a = s.approx.scattering->pixels;
   const auto& b = none.scattering->pixels;
-  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(s.approx.scattering->channels(), 9);  // Rayleigh, Mie, multiple RGB per texel (log-encoded)
+  ASSERT_EQ(none.scattering->channels(), 6);
+  ASSERT_EQ(a.size() / 9, b.size() / 6);
   EXPECT_EQ(s.approx.scattering->meta.multiple_scattering, "approx");
+  EXPECT_TRUE(s.approx.scattering->meta.multiple);
   EXPECT_EQ(none.scattering->meta.multiple_scattering, "none");
-  std::size_t larger = 0, rayleigh = 0;
-  for (std::size_t i = 0; i < a.size(); i += 6) {  // Rayleigh RGB, Mie RGB per texel (log-encoded)
-    for (int c = 0; c < 3; ++c) {
-      ++rayleigh;
-      // ln values: the single scattering is the same kernel's, bit for bit but for the sum
-      EXPECT_GE(a[i + c], b[i + c] - 1e-6f) << "texel " << i / 6 << " channel " << c;
-      if (a[i + c] > b[i + c]) ++larger;
+  const float zero = static_cast<float>(std::log(lut_formats::kScatteringZero));
+  std::size_t positive = 0, dark = 0, dark_lit_by_multiple = 0;
+  const std::size_t texels = b.size() / 6;
+  for (std::size_t i = 0; i < texels; ++i) {
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(a[i * 9 + c], b[i * 6 + c]) << "texel " << i << " channel " << c;
+    const bool multiple = a[i * 9 + 6] > zero && a[i * 9 + 7] > zero && a[i * 9 + 8] > zero;
+    positive += multiple;
+    if (b[i * 6 + 1] < zero) {  // a ray wholly in the planet's shadow: no single scattering
+      ++dark;
+      dark_lit_by_multiple += multiple;
     }
-    for (int c = 3; c < 6; ++c) ASSERT_EQ(a[i + c], b[i + c]) << "the Mie values do not change";
   }
-  EXPECT_GT(larger, rayleigh / 2);
+  std::printf("approx: multiple component > 0 in %zu of %zu texels; %zu of %zu wholly shadowed rays lit by it\n",
+              positive, texels, dark_lit_by_multiple, dark);
+  EXPECT_GT(positive, texels * 99 / 100);
+  EXPECT_GT(dark, 0u);
+  EXPECT_EQ(dark_lit_by_multiple, dark);
   EXPECT_GT(s.approx.timing.multiple_scattering_kernel_s, 0.0);
   std::printf("kernel time (one run): single scattering %.3f s; approx: its table %.3f s + scattering %.3f s "
               "(ratio %.2f)\n",
@@ -137,10 +147,11 @@ TEST(MultipleScatteringBake, ApproxTablesAgainstTheMonteCarloReference) {
               100 * quantile(e_single, 0.5), 100 * quantile(e_single, 0.9), 100 * quantile(e_single, 1.0));
   EXPECT_LT(quantile(e_approx, 0.5), 0.25 * quantile(e_single, 0.5));
   EXPECT_LT(quantile(e_approx, 1.0), 0.5 * quantile(e_single, 1.0));
-  // Measured (2^16 paths, one run): median 1.94 %, p90 4.8 %, max 12.4 %; bounds rounded up.
-  EXPECT_LE(quantile(e_approx, 0.5), 0.03);
-  EXPECT_LE(quantile(e_approx, 0.9), 0.07);
-  EXPECT_LE(quantile(e_approx, 1.0), 0.15);
+  // Measured (2^16 paths, one run): median 2.17 %, p90 5.29 %, max 16.1 % (3 km, 30 deg below the
+  // horizontal, sun 88 deg: the approximation's underestimate on long rays); bounds rounded up.
+  EXPECT_LE(quantile(e_approx, 0.5), 0.025);
+  EXPECT_LE(quantile(e_approx, 0.9), 0.06);
+  EXPECT_LE(quantile(e_approx, 1.0), 0.17);
   EXPECT_LT(quantile(mc_error, 0.5), quantile(e_approx, 0.5));  // the reference resolves it
 }
 
@@ -163,7 +174,7 @@ std::vector<double> total_errors(const MsCase& s, const generator::BakedTables& 
 
 // Iterated orders (Bruneton 2017) against the same reference: converged (each order adds less
 // than the one before, the last < 0.1 %), and closer to the full sky than the approximation at
-// the median and p90. Bounds: the measured values (printed) rounded up.
+// the median, p90 and max. Bounds: the measured values (printed) rounded up.
 TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
   MsCase& s = ms_case();
   if (!s.skip.empty()) GTEST_SKIP() << s.skip;
@@ -195,16 +206,13 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg, 100 * e_orders[worst[k]],
                 100 * e_approx[worst[k]]);
   }
-  // The maxima are not compared: both methods' worst views (3 km, 30 deg below the horizontal)
-  // are set by the fold's division by the Rayleigh phase at the nadir texel (docs/accuracy.md
-  // "Iterated orders"), which errs low or high with the sun and partly cancels approx's own
-  // underestimate there.
-  for (double q : {0.5, 0.9}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.70 %, p90 2.88 %, max 14.4 % (approx 1.94 %, 4.8 %,
-  // 12.4 %); the reference's own 3-sigma error has a median of 1.04 %. Bounds rounded up.
-  EXPECT_LE(quantile(e_orders, 0.5), 0.01);
-  EXPECT_LE(quantile(e_orders, 0.9), 0.035);
-  EXPECT_LE(quantile(e_orders, 1.0), 0.16);
+  for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
+  // Measured (2^16 paths, one run): median 0.635 %, p90 1.71 %, max 2.64 % (approx 2.17 %, 5.29 %,
+  // 16.1 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
+  // orders' errors are mostly the reference's. Bounds rounded up.
+  EXPECT_LE(quantile(e_orders, 0.5), 0.008);
+  EXPECT_LE(quantile(e_orders, 0.9), 0.02);
+  EXPECT_LE(quantile(e_orders, 1.0), 0.03);
 }
 
 // Stopped before converging (2 orders, where the earth preset needs 11), the bake says so in
@@ -261,25 +269,27 @@ TEST(MultipleScatteringBake, TheMethodsParseAndOrdersAreBounded) {
 TEST(MultipleScatteringBake, TheTableRecordsItsMethod) {
   MsCase& s = ms_case();
   if (!s.skip.empty()) GTEST_SKIP() << s.skip;
-  // Each component in its own file (docs/lut_format.md): the Rayleigh file, which holds the
-  // folded source term, records the method; the Mie file holds single scattering only.
-  for (const lut_formats::Table& part : lut_formats::scattering_parts(*s.approx.scattering)) {
+  // Each component in its own file (docs/lut_format.md): the multiple component records the
+  // method; the Rayleigh and Mie files hold single scattering only.
+  const std::vector<lut_formats::Table> parts = lut_formats::scattering_parts(*s.approx.scattering);
+  ASSERT_EQ(parts.size(), 3u);
+  for (const lut_formats::Table& part : parts) {
     const auto path = std::filesystem::temp_directory_path() /
                       ("skylut_ms_" + std::to_string(::getpid()) + "_" + lut_formats::scattering_part_file(part.meta));
     lut_formats::write_table(path, part);
     const lut_formats::Table back = lut_formats::read_table(path);
     std::filesystem::remove(path);
-    EXPECT_EQ(back.meta.multiple_scattering, part.meta.rayleigh ? "approx" : "none");
+    EXPECT_EQ(back.meta.multiple_scattering, part.meta.multiple ? "approx" : "none");
   }
 }
 
 // The sky's irradiance on the ground facing up, from the approx tables (CPU sampler) against the
 // full reference: single scattering by the converged rule plus the Monte Carlo orders >= 2 at the
-// runtime's 512 nodes (1024 paths per channel each, independent seeds). Measured 2026-12-22:
-// multiple scattering is 25 % (sun 0) and 21 % (sun 75) of the green total; the reference's
-// standard error at most 9.3e-4 of the total (bound 3e-3); the approx tables within 1.6 % and
-// 3.8 % (bound 6 %, the approximation's own radiance error being 3.8 % and 10.7 % at the worst
-// rays of those suns, docs/accuracy.md); single scattering alone misses 36 % (bound > 30 %).
+// runtime's 512 nodes (1024 paths per channel each, independent seeds). Measured: multiple
+// scattering is 25 % (sun 0) and 21 % (sun 75) of the green total; the reference's standard
+// error at most 9.3e-4 of the total (bound 3e-3); the approx tables within 1.8 % and 4.2 %
+// (bound 6 %: the approximation underestimates the radiance of long rays, docs/accuracy.md
+// "Iterated orders"); single scattering alone misses 36 % (bound > 30 %).
 TEST(MultipleScatteringBake, ApproxSkyIrradianceAgainstTheFullReference) {
   // Its own bake: ms_case()'s Monte Carlo of 96 view rays is not needed here.
   const atmosphere::Atmosphere a = atmosphere::preset_atmosphere("earth");

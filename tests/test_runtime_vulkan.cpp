@@ -133,11 +133,12 @@ void print(const char* name, const Accuracy& a) {
 // to the ground from the compensated discriminant, so the shader is compiled with
 // SKYLUT_COMPENSATED_GROUND (which also checks that `precise` keeps lavapipe from undoing the
 // error-free transformations); `plain`: without it, as an engine's default include.
-void expect_matches_cpu_sampler(Method method, bool plain = false) {
+void expect_matches_cpu_sampler(Method method, bool plain = false, const generator::BakedTables* baked = nullptr) {
   Fixture& f = fixture();
-  auto sky = gpu_sky();
+  const generator::BakedTables& tables = baked ? *baked : f.baked;
+  render::GpuSky sky(*f.context, runtime_cpp::make_engine_tables(f.atmosphere, tables.transmittance, tables.scattering));
   const auto run = sky.evaluate(f.queries, {.method = method, .compensated_ground = !plain});
-  const runtime_cpp::CpuSampler cpu(f.atmosphere, f.baked.transmittance, f.baked.scattering);
+  const runtime_cpp::CpuSampler cpu(f.atmosphere, tables.transmittance, tables.scattering);
   std::vector<double> dt, dl;
   std::size_t flag_mismatch = 0;
   for (std::size_t i = 0; i < f.set.size(); ++i) {
@@ -201,6 +202,36 @@ TEST(RuntimeVulkan, PlainGroundDistanceDiffersFromCpuSamplerOnlyAtGrazingRays) {
 TEST(RuntimeVulkan, ManualFilteringMatchesCpuSampler) {
   SKIP_IF_UNAVAILABLE();
   expect_matches_cpu_sampler(Method::lut_manual);
+}
+
+// Tables with the multiple component (docs/lut_format.md "Multiple scattering"): the runtime
+// samples it from the Rayleigh texture's second block of slices and adds it without a phase,
+// at the camera; the CPU sampler reads its own channels. The same bounds: one more decode
+// (one exp) per ray, no other arithmetic. The component is a large part of the sky here (its
+// share printed), so the comparison covers it.
+TEST(RuntimeVulkan, MultipleScatteringTablesMatchCpuSampler) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::approx;
+  const generator::BakedTables approx = generator::OpenClGenerator().bake(f.atmosphere, o);
+  const runtime_cpp::EngineTables t = runtime_cpp::make_engine_tables(f.atmosphere, approx.transmittance, approx.scattering);
+  ASSERT_TRUE(t.scattering_rayleigh);
+  EXPECT_EQ(t.scattering_rayleigh->depth, 2 * approx.scattering->meta.size_r);
+  EXPECT_EQ(t.scattering_mie->depth, approx.scattering->meta.size_r);
+  EXPECT_EQ(t.params.scattering_has_multiple, 1.0f);
+  const runtime_cpp::CpuSampler cpu(f.atmosphere, approx.transmittance, approx.scattering);
+  std::vector<double> share;
+  for (const auto& g : f.set) {
+    const auto c = cpu.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    if (c.radiance[1] > 0) share.push_back(c.multiple[1] / c.radiance[1]);
+  }
+  std::sort(share.begin(), share.end());
+  std::printf("multiple scattering: median share %.3f of the green radiance over %zu rays\n",
+              share[share.size() / 2], share.size());
+  EXPECT_GT(share[share.size() / 2], 0.05);
+  expect_matches_cpu_sampler(Method::lut, false, &approx);
+  expect_matches_cpu_sampler(Method::lut_manual, false, &approx);
 }
 
 // Accuracy against the reference: the GPU's figures must be the CPU sampler's (both are the

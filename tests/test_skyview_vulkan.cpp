@@ -165,9 +165,7 @@ float march_weight(const reference::Geometry& g, double bottom_radius_m, double 
 // texture's): measured max 9.1e-4 at refinement 2; bound 2e-3. Where the twilight march runs
 // (march weight > 0) the per-pixel sky is the march's, which the texture's nodes sample but do
 // not interpolate exactly: measured max 5.9e-3 at refinement 1, 2.9e-3 at 4 (sunset); bound 1e-2.
-TEST(SkyView, ReproducesThePerPixelTablesWithTheSunUp) {
-  SKIP_IF_UNAVAILABLE();
-  render::GpuSky sky = gpu_sky();
+void expect_reproduces_the_per_pixel_tables(render::GpuSky& sky, const char* tables_name) {
   const double R = fixture().atmosphere.bottom_radius_m, H = fixture().atmosphere.thickness_m();
   for (const Camera& c : kCameras) {
     if (c.sun_zenith_deg > 90.0) continue;
@@ -178,7 +176,7 @@ TEST(SkyView, ReproducesThePerPixelTablesWithTheSunUp) {
       if (!inside_and_sun_up(c) && k != 2) continue;
       const auto sv = radiance(sky, q, Method::skyview, k);
       const auto s = compare(sv, tables, set);
-      print(("sky-view x" + std::to_string(k) + " vs tables").c_str(), c.name, s);
+      print(("sky-view x" + std::to_string(k) + " vs " + tables_name).c_str(), c.name, s);
       EXPECT_EQ(s.non_finite, 0u) << c.name;
       std::size_t over = 0, marched = 0;
       for (std::size_t i = 0; i < set.size(); ++i) {
@@ -191,6 +189,27 @@ TEST(SkyView, ReproducesThePerPixelTablesWithTheSunUp) {
       EXPECT_EQ(over, 0u) << c.name << " refinement " << k;
     }
   }
+}
+
+TEST(SkyView, ReproducesThePerPixelTablesWithTheSunUp) {
+  SKIP_IF_UNAVAILABLE();
+  render::GpuSky sky = gpu_sky();
+  expect_reproduces_the_per_pixel_tables(sky, "tables");
+}
+
+// With the multiple component the texture has a third block of columns (skylut_skyview_blocks),
+// built and sampled through the same nodes: the same bounds hold.
+TEST(SkyView, ReproducesThePerPixelTablesWithMultipleScattering) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::approx;
+  const generator::BakedTables approx = generator::OpenClGenerator().bake(f.atmosphere, o);
+  const runtime_cpp::EngineTables tables =
+      runtime_cpp::make_engine_tables(f.atmosphere, approx.transmittance, approx.scattering);
+  EXPECT_EQ(runtime_cpp::skyview_size(tables.params, 2).blocks, 3);
+  render::GpuSky sky(*f.context, tables);
+  expect_reproduces_the_per_pixel_tables(sky, "approx tables");
 }
 
 // Against the reference: the sun-up target (p99 <= 1 %) and no loss against the tables (measured:

@@ -68,9 +68,12 @@ lut_formats::Verification verify_tables(const runtime_cpp::CpuSampler& sampler,
     if (sampler.has_transmittance()) sky.add_transmittance(g, i, s.transmittance, r.transmittance);
     if (sampler.has_scattering()) {
       atmosphere::Rgb want{};
-      for (int ch = 0; ch < 3; ++ch)
+      atmosphere::Rgb single{};  // the reference is single scattering: a multiple component is left out
+      for (int ch = 0; ch < 3; ++ch) {
         want[ch] = (with_rayleigh ? r.rayleigh[ch] : 0.0) + (with_mie ? r.mie[ch] : 0.0);
-      sky.add_radiance(g, i, s.radiance, want);
+        single[ch] = s.rayleigh[ch] + s.mie[ch];
+      }
+      sky.add_radiance(g, i, single, want);
     }
   }
 

@@ -342,7 +342,7 @@ typedef struct {
     skylut_orders_grid orders;   // iterated orders: the sum of J_k, k >= 2 (orders.size_r = 0: none)
 } skylut_ms_table;
 
-// Whether a multiple-scattering source is folded into this bake (either method).
+// Whether this bake computes the multiple component (either method).
 int skylut_has_ms(skylut_ms_table ms)
 {
     return ms.size_h > 0 || ms.orders.size_r > 0;
@@ -458,7 +458,8 @@ __kernel void skylut_multiple_scattering_approx(skylut_shell s, float4 rayleigh_
 }
 
 // Adds one node's in-scattering to the accumulators of the components baked
-// (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out). The
+// (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out; 0 in the
+// launches of the multiple component alone, at its own sun axis). The
 // transmittance is the whole atmosphere's either way. `lit`: the sun is above the node's
 // horizon (single scattering); the multiple-scattering source (skylut_has_ms) lights every node,
 // shadowed or not, and goes to `acc_ms` with its scattering coefficient already applied.
@@ -472,7 +473,7 @@ void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu, float r_m
     float3 tau_camera = s.rayleigh_extinction_per_m.xyz * node.rayleigh_column_m
                       + s.mie_extinction_per_m.xyz * node.mie_column_m
                       + s.absorption_extinction_per_m.xyz * node.absorption_column_m;
-    if (lit) {
+    if (lit && components) {
         float4 tau_sun = skylut_tau_lookup(s, tau, node.altitude_m, mu_s_t);
         float3 transmit = exp(-(tau_camera + tau_sun.xyz));  // 3 exp, not 4
         if (components & 1) (*acc_r).xyz += (node.weight_m * node.rayleigh_density) * transmit;
@@ -536,10 +537,9 @@ __kernel void skylut_single_scattering(
     __global float4* rayleigh_out, __global float4* mie_out,
     // Multiple scattering (Hillaire 2020, skylut_multiple_scattering_approx): its table
     // (ms_size_h = 0: none), the scattering coefficients, and the output: the source term's
-    // integral divided by the Rayleigh phase at the texel's nu (docs/lut_format.md), which the
-    // host adds to the Rayleigh value so that a sampler's Rayleigh phase gives it back.
-    // Iterated orders (multiple_orders.cl) instead: the grid of the summed source J (orders_size_r
-    // = 0: none), folded the same way.
+    // integral along the texel's ray, phases included (the multiple component,
+    // docs/lut_format.md). Iterated orders (multiple_orders.cl) instead: the grid of the summed
+    // source J (orders_size_r = 0: none), integrated the same way.
     __global const float4* ms_psi, int ms_size_h, int ms_size_mu_s,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out,
     __global const float4* orders_density, int orders_size_r, int orders_size_mu, int orders_size_mu_s,
@@ -642,7 +642,6 @@ __kernel void skylut_single_scattering(
     if (launch.components & 1) rayleigh_out[out] = acc_r;
     if (launch.components & 2) mie_out[out] = acc_m;
     if (skylut_has_ms(ms)) {
-        acc_ms /= skylut_rayleigh_phase(nu);  // >= 3 / (16 pi) > 0
         acc_ms.w = 0.0f;
         ms_out[out] = acc_ms;
     }

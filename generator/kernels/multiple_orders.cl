@@ -9,8 +9,8 @@
 //   E_k(x)     = int over the upper hemisphere of L_k(x, w) (w . z) dw   (E_0: the direct sun)
 // Order 2 reads the single scattering with its phase functions applied at the exact angle
 // (the grid holds the Rayleigh and Mie integrals without phase, smooth in nu), later orders the
-// previous order's radiance. The bake sums J_k over k >= 2 and folds the sum into the table
-// like the approximation's source term (skylut_add_node).
+// previous order's radiance. The bake sums J_k over k >= 2 and integrates the sum along every
+// texel's ray into the multiple component, like the approximation's source term (skylut_add_node).
 // The grids: the radiance L_k on the scattering table's altitude and view axes (the horizon
 // seam kept: L steps there) from altitude_min_m to the top, a sun axis uniform in mu_s over
 // [mu_s_lo, 1] (vertex-centred: a point whose sun is below its horizon still receives
@@ -34,7 +34,20 @@ typedef struct {
                                    // across the horizon), 0 the table's split at the horizon
 } skylut_orders_grid;
 
-// Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it.
+// Interpolation along the sun axis: linear with the sun above the point's horizon (where the
+// light grows about linearly with mu_s), geometric between positive values with the sun below it
+// (`shadow`), exact for the exponential fall of the light in the planet's shadow, where the
+// grid's values fall by orders of magnitude per cell and a linear mix overestimates them.
+float4 skylut_orders_sun_mix(float4 a, float4 b, float f, bool shadow)
+{
+    if (!shadow) return mix(a, b, f);
+    const float4 tiny = (float4)(1e-30f);
+    float4 geometric = exp(mix(log(max(a, tiny)), log(max(b, tiny)), f));
+    return select(mix(a, b, f), geometric, isgreater(a, (float4)(0.0f)) & isgreater(b, (float4)(0.0f)));
+}
+
+// Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it (the sun axis:
+// skylut_orders_sun_mix).
 float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float mu, float mu_s, float nu)
 {
     float R = s.bottom_radius_m, H = s.thickness_m;
@@ -62,13 +75,14 @@ float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float
     float x_nu = skylut_x_nu(mu, mu_s, nu);
     int k0 = (int)skylut_nu_slice(x_nu, n_nu);
     float fk = skylut_nu_fraction(x_nu, n_nu);
+    bool shadow = mu_s < skylut_horizon_mu(R, h);
     float4 sum = (float4)(0.0f);
     for (int dz = 0; dz < 2; ++dz)
         for (int dy = 0; dy < 2; ++dy)
             for (int dk = 0; dk < 2; ++dk) {
                 float wt = (dz ? fz : 1.0f - fz) * (dy ? fy : 1.0f - fy) * (dk ? fk : 1.0f - fk);
                 int base = (((z0 + dz) * g.size_mu + y0 + dy) * g.size_nu + k0 + dk) * g.size_mu_s + s0;
-                sum += wt * mix(g.value[base], g.value[base + 1], fs);
+                sum += wt * skylut_orders_sun_mix(g.value[base], g.value[base + 1], fs, shadow);
             }
     return sum;
 }
@@ -101,12 +115,12 @@ float4 skylut_orders_sky(skylut_shell s, skylut_orders_source src, float h, floa
                * skylut_orders_mie_phase(src.mie_phase_type, src.mie_g, nu);
 }
 
-// Ground irradiance E at sun cosine mu_s, linear on the grid's sun axis.
+// Ground irradiance E at sun cosine mu_s on the grid's sun axis (skylut_orders_sun_mix).
 float4 skylut_orders_ground_lookup(__global const float4* e, int size_mu_s, float mu_s_lo, float mu_s)
 {
     float xs = clamp((mu_s - mu_s_lo) / (1.0f - mu_s_lo), 0.0f, 1.0f) * (float)(size_mu_s - 1);
     int s0 = min((int)xs, size_mu_s - 2);
-    return mix(e[s0], e[s0 + 1], xs - (float)s0);
+    return skylut_orders_sun_mix(e[s0], e[s0 + 1], xs - (float)s0, mu_s < 0.0f);
 }
 
 // A unit direction at zenith cosine mu and azimuth phi (z up).

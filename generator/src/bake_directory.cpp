@@ -64,7 +64,9 @@ int kept_scattering_samples_of(const fs::path& dir, const std::string& atmospher
                                           kQuadratureRule, profile_json);
   const int mie = kept_table_samples(dir, lut_formats::kScatteringMieFile, atmosphere_json, kQuadratureRule,
                                      profile_json);
-  return rayleigh ? rayleigh : mie;
+  const int multiple = kept_table_samples(dir, lut_formats::kScatteringMultipleFile, atmosphere_json,
+                                          kQuadratureRule, profile_json);
+  return rayleigh ? rayleigh : mie ? mie : multiple;
 }
 }  // namespace
 
@@ -88,7 +90,8 @@ void carry_over(const fs::path& old_dir, const fs::path& fresh, const BakeOption
     const std::string name = entry.path().filename().string();
     if (name == lut_formats::kManifestFile || lut_formats::temporary_owner_pid(name) > 0) continue;
     if ((name == lut_formats::kTransmittanceFile && options.transmittance) ||
-        ((name == lut_formats::kScatteringRayleighFile || name == lut_formats::kScatteringMieFile) &&
+        ((name == lut_formats::kScatteringRayleighFile || name == lut_formats::kScatteringMieFile ||
+          name == lut_formats::kScatteringMultipleFile) &&
          options.scattering) ||
         name == lut_formats::kScatteringFile)  // schema 1's: not part of this layout
       continue;
@@ -128,9 +131,10 @@ lut_formats::Verification verify_fresh_tables(const atmosphere::Atmosphere& atmo
   } else {  // kept: its component files, merged as the samplers hold them
     const std::optional<lut_formats::Table> rayleigh = table(baked.scattering, lut_formats::kScatteringRayleighFile);
     const std::optional<lut_formats::Table> mie = table(baked.scattering, lut_formats::kScatteringMieFile);
-    if (rayleigh || mie)
+    const std::optional<lut_formats::Table> multiple = table(baked.scattering, lut_formats::kScatteringMultipleFile);
+    if (rayleigh || mie || multiple)
       scattering = lut_formats::merge_scattering_parts(rayleigh ? &*rayleigh : nullptr, mie ? &*mie : nullptr,
-                                                       fresh.string());
+                                                       multiple ? &*multiple : nullptr, fresh.string());
   }
   lut_formats::Verification v =
       detail::verify_baked_tables(atmosphere, std::move(transmittance), std::move(scattering), directory, progress);
@@ -247,13 +251,18 @@ BakeTiming bake_to_directory(const atmosphere::Atmosphere& atmosphere, const Bak
         return std::nullopt;
       };
       t = metadata_of(lut_formats::kTransmittanceFile);
-      for (const char* file : {lut_formats::kScatteringRayleighFile, lut_formats::kScatteringMieFile}) {
+      for (const char* file : {lut_formats::kScatteringRayleighFile, lut_formats::kScatteringMieFile,
+                               lut_formats::kScatteringMultipleFile}) {
         const std::optional<lut_formats::TableMetadata> part = metadata_of(file);
         if (!part) continue;
-        const bool rayleigh = (s && s->rayleigh) || part->rayleigh, mie = (s && s->mie) || part->mie;
+        const bool rayleigh = (s && s->rayleigh) || part->rayleigh, mie = (s && s->mie) || part->mie,
+                   multiple = (s && s->multiple) || part->multiple;
+        const std::string method = part->multiple ? part->multiple_scattering : s ? s->multiple_scattering : "none";
         s = *part;
         s->rayleigh = rayleigh;
         s->mie = mie;
+        s->multiple = multiple;
+        s->multiple_scattering = method;
       }
       runtime_cpp::set_manifest_params(
           base, runtime_cpp::make_params_block(atmosphere, t ? &*t : nullptr, s ? &*s : nullptr));

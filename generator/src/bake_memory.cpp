@@ -36,20 +36,23 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   const u64 max_nodes = (segments + (segments + 1) / 2) * kNodesPerSegment;
   const u64 scattering = s * (components * (kFloat4 + 3 * kFloat + half) + 2 * kFloat4) +
                          rows * (max_nodes * kRayNode + 2 * kViewRay + sizeof(lut_formats::ViewTexel));
-  // Multiple scattering (approx): its source term per texel on the device and read back (two
-  // float4), and the Hillaire table (float4 per value).
+  // Multiple scattering (either method): its component per texel on the device and read back
+  // (two float4), 3 floats in the table and its half copy; approx adds the Hillaire table
+  // (float4 per value).
+  const bool with_ms = o.multiple_scattering != MultipleScattering::none;
+  const u64 component = with_ms ? s * (2 * kFloat4 + 3 * kFloat + half) : 0;
   const u64 multiple = o.multiple_scattering == MultipleScattering::approx
-                           ? s * 2 * kFloat4 + u64(o.multiple_scattering_size_h) * u64(o.multiple_scattering_size_mu_s) * kFloat4
+                           ? u64(o.multiple_scattering_size_h) * u64(o.multiple_scattering_size_mu_s) * kFloat4
                            : 0;
   // Iterated orders (multiple_orders.cpp): on the orders' grid, six float4 device buffers (the two
   // single-scattering integrals, the density, two radiances, the summed density) and on the host
   // the two integrals, the density sum and the two reads per order (float4 each) and the running
-  // total (3 doubles); the texel's folded term as for approx.
+  // total (3 doubles).
   const detail::OrdersGrid grid;
   const u64 orders = o.multiple_scattering == MultipleScattering::orders
-                         ? u64(grid.cells()) * (6 * kFloat4 + 5 * kFloat4 + 3 * 8) + s * 2 * kFloat4
+                         ? u64(grid.cells()) * (6 * kFloat4 + 5 * kFloat4 + 3 * 8)
                          : 0;
-  return kProcessBytes + transmittance + scattering + multiple + orders;
+  return kProcessBytes + transmittance + scattering + component + multiple + orders;
 }
 
 std::uint64_t default_max_bake_bytes() {

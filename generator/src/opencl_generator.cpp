@@ -406,6 +406,16 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       for (double v : lut_formats::scattering_mu_s(atmosphere, nr, nmus, h_min, h_max, mu_s_lo, mu_s_hi)) mu_s.push_back(static_cast<cl_float>(v));
       cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(ViewRay), rows.data());
       cl::Buffer mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, mu_s.size() * sizeof(cl_float), mu_s.data());
+      // The multiple component's own sun axis (docs/lut_format.md "Multiple scattering"):
+      // uniform in mu_s, reaching below every altitude's horizon.
+      lut_formats::TableMetadata sun_axis;
+      sun_axis.sun_zenith_min_deg = o.sun_zenith_min_deg;
+      sun_axis.sun_zenith_max_deg = o.sun_zenith_max_deg;
+      std::vector<cl_float> multiple_mu_s;
+      for (double v : lut_formats::multiple_scattering_mu_s(nr, nmus, sun_axis.multiple_mu_s_range()))
+        multiple_mu_s.push_back(static_cast<cl_float>(v));
+      cl::Buffer ms_mus_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, multiple_mu_s.size() * sizeof(cl_float),
+                            multiple_mu_s.data());
       // A component left out gets a one-texel placeholder (the kernel never writes it).
       cl::Buffer ray_buf(ctx, CL_MEM_WRITE_ONLY, (o.rayleigh ? count : 1) * sizeof(cl_float4));
       cl::Buffer mie_buf(ctx, CL_MEM_WRITE_ONLY, (o.mie ? count : 1) * sizeof(cl_float4));
@@ -432,7 +442,8 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       out.timing.scattering_kernel_s += event_seconds(r_event);
 
       // Multiple scattering (Hillaire 2020): the table Psi_ms over altitude x sun zenith cosine,
-      // from the transmittance table just computed; the scattering kernel folds it in.
+      // from the transmittance table just computed; the scattering kernel integrates it along
+      // every texel's ray into the multiple component.
       // Or iterated orders (Bruneton 2017, multiple_orders.cpp): the summed scattering density on
       // the orders' own grid, which the scattering kernel integrates along each texel's ray.
       const bool with_approx = o.multiple_scattering == MultipleScattering::approx;
@@ -515,13 +526,24 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       sk.setArg(21, static_cast<cl_float>(orders_grid.mu_s_lo));
       sk.setArg(22, static_cast<cl_float>(orders_grid.altitude_min_m));
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
+      // Per altitude slice: single scattering at the table's sun axis, then (with multiple
+      // scattering) the multiple component alone at its own sun axis (no single-scattering
+      // components, the multiple-scattering source on).
+      const int components = launch.components;
       for (int i_r = 0; i_r < nr; ++i_r) {
         launch.r_first = i_r;
-        sk.setArg(kLaunchArg, launch);
-        cl::Event e;
-        q.enqueueNDRangeKernel(sk, cl::NullRange, cl::NDRange(width, nmu), local, nullptr, &e);
-        e.wait();
-        out.timing.scattering_kernel_s += event_seconds(e);
+        for (const bool multiple : {false, true}) {
+          if (multiple && !with_ms) continue;
+          launch.components = multiple ? 0 : components;
+          sk.setArg(1, multiple ? ms_mus_buf : mus_buf);
+          sk.setArg(kLaunchArg, launch);
+          sk.setArg(11, static_cast<cl_int>(multiple ? ms_h : 0));
+          sk.setArg(17, static_cast<cl_int>(multiple && with_orders ? orders_grid.size_r : 0));
+          cl::Event e;
+          q.enqueueNDRangeKernel(sk, cl::NullRange, cl::NDRange(width, nmu), local, nullptr, &e);
+          e.wait();
+          (multiple ? out.timing.multiple_scattering_kernel_s : out.timing.scattering_kernel_s) += event_seconds(e);
+        }
         if (progress) progress("scattering", double(i_r + 1) / nr);
       }
       std::vector<cl_float4> ray(count), mie(count), ms_source(with_ms ? count : 0);
@@ -544,6 +566,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       table.meta.sun_zenith_max_deg = o.sun_zenith_max_deg;
       table.meta.rayleigh = o.rayleigh;
       table.meta.mie = o.mie;
+      table.meta.multiple = with_ms;
       table.meta.multiple_scattering = to_string(o.multiple_scattering);
       table.pixels.reserve(count * table.meta.channel_names().size());
       // Log-encoded: filtering ln S interpolates geometrically, exact for the exponential
@@ -551,10 +574,11 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       auto encode = [](double v) { return static_cast<float>(std::log(std::max(v, lut_formats::kScatteringFloor))); };
       for (std::size_t i = 0; i < count; ++i) {
         if (o.rayleigh)
-          for (int c = 0; c < 3; ++c)
-            table.pixels.push_back(encode(sca_r[c] * ray[i].s[c] + (with_ms ? ms_source[i].s[c] : 0.0)));
+          for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_r[c] * ray[i].s[c]));
         if (o.mie)
           for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(sca_m[c] * mie[i].s[c]));
+        if (with_ms)
+          for (int c = 0; c < 3; ++c) table.pixels.push_back(encode(ms_source[i].s[c]));
       }
       out.scattering = std::move(table);
     }

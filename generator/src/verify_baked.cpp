@@ -10,10 +10,17 @@ lut_formats::Verification verify_baked_tables(const atmosphere::Atmosphere& atmo
                                               std::optional<lut_formats::Table> scattering,
                                               const DirectoryBakeOptions& directory, const BakeProgress& progress) {
   if (transmittance) lut_formats::round_to_stored_precision(*transmittance);
-  // The reference the verification runs is single scattering: a table with multiple scattering
-  // folded in holds more light by design (a fifth to a third of the sky), so only its
-  // transmittance is verified (its radiance against the full sky: skylut bench --multiple-scattering).
-  if (scattering && scattering->meta.multiple_scattering != "none") scattering.reset();
+  // The reference the verification runs is single scattering: of a table with the multiple
+  // component, the single-scattering components are verified (the multiple scattering against
+  // the full sky: skylut bench --multiple-scattering).
+  if (scattering && scattering->meta.multiple) {
+    using lut_formats::ScatteringComponent;
+    std::optional<lut_formats::Table> rayleigh, mie;
+    if (scattering->meta.rayleigh) rayleigh = lut_formats::scattering_part(*scattering, ScatteringComponent::rayleigh);
+    if (scattering->meta.mie) mie = lut_formats::scattering_part(*scattering, ScatteringComponent::mie);
+    scattering = lut_formats::merge_scattering_parts(rayleigh ? &*rayleigh : nullptr, mie ? &*mie : nullptr, nullptr,
+                                                     "verification");
+  }
   if (scattering) lut_formats::round_to_stored_precision(*scattering);
   const runtime_cpp::CpuSampler sampler(atmosphere, std::move(transmittance), std::move(scattering));
   accuracy::VerificationOptions verify;

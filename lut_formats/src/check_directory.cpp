@@ -26,7 +26,7 @@ BakedDirectory load_directory(const fs::path& dir) {
   BakedDirectory out;
   out.manifest = read_manifest(dir);
   const Manifest& manifest = out.manifest;
-  std::optional<Table> rayleigh, mie;  // the scattering table's files
+  std::optional<Table> rayleigh, mie, multiple;  // the scattering table's files
   for (const ManifestEntry& entry : manifest.tables) {
     const fs::path file = dir / entry.file;
     const std::string where = file.string();
@@ -72,6 +72,9 @@ BakedDirectory load_directory(const fs::path& dir) {
       if (meta.components() != entry.meta.components())
         fail(where, "skylut:components: " + quote(meta.components()) + "; expected " +
                         quote(entry.meta.components()) + " (skylut.json " + listed + ".components)");
+      if (meta.multiple_scattering != entry.meta.multiple_scattering)
+        fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) + "; expected " +
+                        quote(entry.meta.multiple_scattering) + " (skylut.json " + listed + ".multiple_scattering)");
     }
     if (meta.precision != entry.meta.precision)
       fail(where, std::string("skylut:precision: ") + to_string(meta.precision) +
@@ -82,10 +85,11 @@ BakedDirectory load_directory(const fs::path& dir) {
                       entry.meta.content_hash + " (skylut.json " + listed + ".content_hash)");
     detail::check_agrees_with_manifest(manifest, meta, where);
     if (entry.kind == TableKind::transmittance) out.transmittance = std::move(table);
-    else (meta.rayleigh ? rayleigh : mie) = std::move(table);
+    else (meta.rayleigh ? rayleigh : meta.mie ? mie : multiple) = std::move(table);
   }
-  if (rayleigh || mie)
-    out.scattering = merge_scattering_parts(rayleigh ? &*rayleigh : nullptr, mie ? &*mie : nullptr, dir.string());
+  if (rayleigh || mie || multiple)
+    out.scattering = merge_scattering_parts(rayleigh ? &*rayleigh : nullptr, mie ? &*mie : nullptr,
+                                            multiple ? &*multiple : nullptr, dir.string());
   // "The manifest lists what is there": a table file it does not list is stale.
   std::error_code ec;
   if (fs::exists(dir / kScatteringFile, ec))

@@ -102,10 +102,10 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
                 " (plain R, G, B channels, one component per file): re-bake the directory with this "
                 "version's `skylut bake ... --out DIR` (the same atmosphere and options; docs/lut_format.md "
                 "\"Versioning rule\")");
-  if (meta.schema_version != kSchemaVersion)
-    fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) +
-                    "; expected " + std::to_string(kSchemaVersion) +
-                    " (the schema this reader implements)");
+  if (meta.schema_version < kOldestSchemaVersion || meta.schema_version > kSchemaVersion)
+    fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) + "; expected " +
+                    std::to_string(kOldestSchemaVersion) + " to " + std::to_string(kSchemaVersion) +
+                    " (the schemas this reader implements)");
   const std::string table = attrs.get_string("skylut:table");
   const auto kind = detail::parse_table_kind(table);
   if (!kind)
@@ -130,21 +130,22 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
     meta.sun_zenith_min_deg = attrs.get_double("skylut:sun_zenith_min_deg");
     meta.sun_zenith_max_deg = attrs.get_double("skylut:sun_zenith_max_deg");
     const std::string components = attrs.get_string("skylut:components");
-    meta.rayleigh = components == "rayleigh,mie" || components == "rayleigh";
-    meta.mie = components == "rayleigh,mie" || components == "mie";
-    if (!meta.rayleigh && !meta.mie)
-      fail(where, "skylut:components: " + quote(components) +
-                      "; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
+    // One component per file (schema 2 and 3); in memory a merged table lists several.
+    meta.rayleigh = components == "rayleigh";
+    meta.mie = components == "mie";
+    meta.multiple = components == "multiple" && meta.schema_version >= 3;
+    if (meta.component_count() == 0)
+      fail(where, "skylut:components: " + quote(components) + "; expected \"rayleigh\", \"mie\" or " +
+                      "\"multiple\" (schema 3 only): one component per file");
     // Optional: tables baked before multiple scattering existed hold single scattering.
     if (attrs.has("skylut:multiple_scattering")) {
       meta.multiple_scattering = attrs.get_string("skylut:multiple_scattering");
-      if (meta.multiple_scattering != "none" && meta.multiple_scattering != "approx" &&
-          meta.multiple_scattering != "orders")
+      if (meta.multiple_scattering != "none" && !meta.multiple && meta.schema_version < 3)
         fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) +
-                        "; expected \"none\", \"approx\" or \"orders\"");
-      if (meta.multiple_scattering != "none" && !meta.rayleigh)
-        fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) +
-                        " needs the Rayleigh component, which holds it; skylut:components is " + quote(components));
+                        " in a schema 2 table: its Rayleigh values hold the multiple scattering folded in (divided by "
+                        "the Rayleigh phase), which this reader no longer samples (schema 3 stores it in "
+                        "scattering_multiple.exr); re-bake the directory with this version's `skylut bake ... "
+                        "--multiple-scattering " + meta.multiple_scattering + " --out DIR`");
     }
   }
   meta.profile_json = attrs.get_string("skylut:profile");
@@ -361,10 +362,13 @@ std::optional<Compression> parse_compression(std::string_view text) {
 std::string write_table(const std::filesystem::path& path, const Table& table,
                         const WriteOptions& options, WrittenFile* written) {
   const std::string where = path.string();
-  const TableMetadata& meta = table.meta;
-  if (meta.kind == TableKind::transmittance && meta.precision == Precision::float16)
+  if (table.meta.kind == TableKind::transmittance && table.meta.precision == Precision::float16)
     fail(where, "skylut:precision: half; expected float (a transmittance table is always FLOAT)");
-  detail::validate_metadata(meta, where);
+  detail::validate_metadata(table.meta, where);
+  // Always written as this schema: a table read from an older one (which held nothing this
+  // schema lacks) is written as this version's.
+  TableMetadata meta = table.meta;
+  meta.schema_version = kSchemaVersion;
   const std::size_t count = detail::pixel_count(meta, where);
   if (table.pixels.size() != count)
     fail(where, "pixel count: " + std::to_string(table.pixels.size()) + "; expected " +

@@ -66,12 +66,13 @@ void check_agrees_with_manifest(const Manifest& manifest, const TableMetadata& m
                                 const std::string& where);
 
 // The table files of a directory, in manifest order: transmittance.exr, scattering_rayleigh.exr,
-// scattering_mie.exr; `key` is the manifest's tables key (the file name without .exr).
+// scattering_mie.exr, scattering_multiple.exr; `key` is the manifest's tables key (the file
+// name without .exr).
 struct TableFileName {
   TableKind kind;
   const char* file;
   const char* key;
-  const char* component;  // "" for transmittance, else "rayleigh" / "mie"
+  const char* component;  // "" for transmittance, else "rayleigh" / "mie" / "multiple"
 };
 const std::vector<TableFileName>& table_file_names();
 // The skylut: attributes of a table (all but skylut:atmosphere and skylut:profile), named

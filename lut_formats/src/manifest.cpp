@@ -104,6 +104,7 @@ Json entry_to_json(const ManifestEntry& e) {
     j["domain"] = Json{{"altitude_m", Json::array({m.altitude_min_m, m.altitude_top_m()})},
                        {"sun_zenith_deg", Json::array({m.sun_zenith_min_deg, m.sun_zenith_max_deg})}};
     j["components"] = m.components();
+    if (m.multiple) j["multiple_scattering"] = m.multiple_scattering;
   }
   j["precision"] = to_string(m.precision);
   j["bytes"] = e.bytes;
@@ -299,7 +300,8 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
   const std::string entry_path = table_path.substr(0, table_path.size() - 1);  // "tables.KIND"
   if (scattering)
     only_fields(f.json(), entry_path, {"file", "width", "height", "sizes", "mu_s_min", "domain", "components",
-                                       "precision", "bytes", "sha256", "content_hash"}, where);
+                                       "multiple_scattering", "precision", "bytes", "sha256", "content_hash"},
+                where);
   else
     only_fields(f.json(), entry_path, {"file", "width", "height", "sizes", "precision", "bytes", "sha256",
                                        "content_hash"}, where);
@@ -331,10 +333,20 @@ ManifestEntry entry_from_json(TableKind kind, const Fields& f, const Manifest& m
     range("altitude_m", meta.altitude_min_m, meta.altitude_max_m);
     range("sun_zenith_deg", meta.sun_zenith_min_deg, meta.sun_zenith_max_deg);
     const std::string components = f.string("components");
-    meta.rayleigh = components == "rayleigh,mie" || components == "rayleigh";
-    meta.mie = components == "rayleigh,mie" || components == "mie";
-    if (!meta.rayleigh && !meta.mie)
-      f.wrong("components", Json(components), "\"rayleigh,mie\", \"rayleigh\" or \"mie\"");
+    meta.rayleigh = components == "rayleigh";
+    meta.mie = components == "mie";
+    meta.multiple = components == "multiple";
+    if (meta.component_count() == 0)
+      f.wrong("components", Json(components), "\"rayleigh\", \"mie\" or \"multiple\" (one component per file)");
+    // The method of the multiple component, given exactly with it.
+    if (meta.multiple) {
+      meta.multiple_scattering = f.string("multiple_scattering");
+      if (meta.multiple_scattering != "approx" && meta.multiple_scattering != "orders")
+        f.wrong("multiple_scattering", Json(meta.multiple_scattering), "\"approx\" or \"orders\"");
+    } else if (f.json().contains("multiple_scattering")) {
+      f.wrong("multiple_scattering", f.json()["multiple_scattering"],
+              "no such field: only the \"multiple\" component has a method");
+    }
   }
   (void)detail::pixel_count(meta, where);
   const int width = f.integer("width");
@@ -452,7 +464,7 @@ Manifest write_manifest(const fs::path& dir, const Manifest& base,
   }
   if (m.tables.empty())
     fail(dir, std::string("no table files; expected ") + kTransmittanceFile + ", " + kScatteringRayleighFile +
-                  " and/or " + kScatteringMieFile);
+                  ", " + kScatteringMieFile + " and/or " + kScatteringMultipleFile);
 
   // Fields left empty in `base` come from the tables; the rest must agree with them.
   const TableMetadata& first = m.tables.front().meta;
@@ -500,9 +512,9 @@ Manifest read_manifest(const fs::path& dir) {
     fail(where, "skylut_manifest_version: 1 (the previous layout: layered channel names, Rayleigh and Mie in one "
                 "scattering.exr); expected " + std::to_string(kManifestVersion) +
                 " (plain R, G, B files): re-bake the directory with this version's `skylut bake ... --out DIR`");
-  if (m.manifest_version != kManifestVersion)
-    fail(where, "skylut_manifest_version: " + std::to_string(m.manifest_version) +
-                    "; expected " + std::to_string(kManifestVersion));
+  if (m.manifest_version < kOldestManifestVersion || m.manifest_version > kManifestVersion)
+    fail(where, "skylut_manifest_version: " + std::to_string(m.manifest_version) + "; expected " +
+                    std::to_string(kOldestManifestVersion) + " to " + std::to_string(kManifestVersion));
   m.generator_version = top.string("generator_version");
   const Fields atmosphere = top.object("atmosphere");
   try {
@@ -565,7 +577,7 @@ Manifest read_manifest(const fs::path& dir) {
       if (it.key() == n.key) name = &n;
     if (!name)
       fail(where, "tables." + it.key() + ": unknown table; expected \"transmittance\", "
-                  "\"scattering_rayleigh\" or \"scattering_mie\"");
+                  "\"scattering_rayleigh\", \"scattering_mie\" or \"scattering_multiple\"");
     ManifestEntry e = entry_from_json(name->kind, tables.object(it.key().c_str()), m, where);
     if (e.file != name->file) tables.object(it.key().c_str()).wrong("file", Json(e.file), quote(name->file));
     if (name->kind == TableKind::scattering && e.meta.components() != name->component)

@@ -1,4 +1,5 @@
 // TableMetadata helpers and the validation shared by write_table and read_table.
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -45,10 +46,11 @@ int TableMetadata::height() const {
 }
 
 std::vector<std::string> TableMetadata::channel_names() const {
-  if (kind == TableKind::transmittance || rayleigh != mie) return {"R", "G", "B"};
+  if (kind == TableKind::transmittance || component_count() == 1) return {"R", "G", "B"};
   std::vector<std::string> names;
-  if (rayleigh) names.insert(names.end(), {"rayleigh.R", "rayleigh.G", "rayleigh.B"});
-  if (mie) names.insert(names.end(), {"mie.R", "mie.G", "mie.B"});
+  for (const auto& [held, name] : {std::pair{rayleigh, "rayleigh"}, {mie, "mie"}, {multiple, "multiple"}})
+    if (held)
+      for (const char* channel : {".R", ".G", ".B"}) names.push_back(std::string(name) + channel);
   return names;
 }
 
@@ -59,12 +61,20 @@ double sun_cosine(double zenith_deg) {
   return std::cos(zenith_deg * (3.14159265358979323846 / 180.0));
 }
 
+SunCosineRange TableMetadata::multiple_mu_s_range() const {
+  const double hi = mu_s_hi();
+  return {std::min(sun_cosine(std::min(sun_zenith_max_deg, kMultipleSunZenithMaxDeg)), hi), hi};
+}
+
 double TableMetadata::altitude_top_m() const {
   return altitude_max_m < 0.0 ? top_radius_m - bottom_radius_m : altitude_max_m;
 }
 
 std::string TableMetadata::components() const {
-  return rayleigh && mie ? "rayleigh,mie" : rayleigh ? "rayleigh" : mie ? "mie" : "";
+  std::string out;
+  for (const auto& [held, name] : {std::pair{rayleigh, "rayleigh"}, {mie, "mie"}, {multiple, "multiple"}})
+    if (held) out += (out.empty() ? "" : ",") + std::string(name);
+  return out;
 }
 
 namespace detail {
@@ -117,10 +127,10 @@ void check_positive_size(const char* name, int value, const std::string& where) 
 }  // namespace
 
 atmosphere::Atmosphere validate_metadata(const TableMetadata& meta, const std::string& where) {
-  if (meta.schema_version != kSchemaVersion)
-    fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) +
-                    "; expected " + std::to_string(kSchemaVersion) +
-                    " (the schema this reader implements)");
+  if (meta.schema_version < kOldestSchemaVersion || meta.schema_version > kSchemaVersion)
+    fail(where, "skylut:schema_version: " + std::to_string(meta.schema_version) + "; expected " +
+                    std::to_string(kOldestSchemaVersion) + " to " + std::to_string(kSchemaVersion) +
+                    " (the schemas this reader implements)");
   if (meta.mapping != kMappingId)
     fail(where, "skylut:mapping: " + quote(meta.mapping) + "; expected " + quote(kMappingId));
   if (meta.mapping_version != kMappingVersion)
@@ -139,8 +149,17 @@ atmosphere::Atmosphere validate_metadata(const TableMetadata& meta, const std::s
     if (!std::isfinite(meta.mu_s_min) || meta.mu_s_min < -1.0 || meta.mu_s_min > 1.0)
       fail(where, "skylut:mu_s_min: " + format_number(meta.mu_s_min) +
                       "; expected a finite value in [-1, 1]");
-    if (!meta.rayleigh && !meta.mie)
-      fail(where, "skylut:components: \"\"; expected \"rayleigh,mie\", \"rayleigh\" or \"mie\"");
+    if (meta.component_count() == 0)
+      fail(where, "skylut:components: \"\"; expected \"rayleigh,mie\", \"rayleigh\", \"mie\" or \"multiple\"");
+    if (meta.multiple_scattering != "none" && meta.multiple_scattering != "approx" &&
+        meta.multiple_scattering != "orders")
+      fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) +
+                      "; expected \"none\", \"approx\" or \"orders\"");
+    if (meta.multiple != (meta.multiple_scattering != "none"))
+      fail(where, "skylut:multiple_scattering: " + quote(meta.multiple_scattering) + " with skylut:components " +
+                      quote(meta.components()) +
+                      "; expected a method (\"approx\" or \"orders\") exactly when the table holds the multiple "
+                      "component");
   }
   (void)pixel_count(meta, where);  // width/height/count fit
 

@@ -54,6 +54,15 @@ std::vector<double> scattering_mu_s(const atmosphere::Atmosphere& a, int size_r,
   return out;
 }
 
+std::vector<double> multiple_scattering_mu_s(int size_r, int size_mu_s, SunCosineRange range) {
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(size_r) * size_mu_s);
+  for (int i_r = 0; i_r < size_r; ++i_r)
+    for (int i = 0; i < size_mu_s; ++i)
+      out.push_back(sm::skylut_mu_s_multiple_from_x(unit_of_texel(i, size_mu_s), range.lo, range.hi));
+  return out;
+}
+
 TexelAngles texel_angles(double altitude_m, double mu, double mu_s, double nu) {
   const double s = std::sqrt(std::max(0.0, (1 - mu * mu) * (1 - mu_s * mu_s)));
   const double cos_az = s > 0 ? std::clamp((nu - mu * mu_s) / s, -1.0, 1.0) : 1.0;

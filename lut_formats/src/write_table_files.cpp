@@ -24,11 +24,11 @@ std::map<std::string, WrittenFile> write_table_files(const std::filesystem::path
       (void)write_table(dir / kTransmittanceFile, *transmittance, options, &out);
     });
   if (scattering)
-    for (const bool rayleigh : {true, false}) {
-      if (!(rayleigh ? scattering->meta.rayleigh : scattering->meta.mie)) continue;
-      const char* file = rayleigh ? kScatteringRayleighFile : kScatteringMieFile;
-      jobs.emplace_back(file, [&, scattering, rayleigh, file](WrittenFile& out) {
-        const Table part = scattering_part(*scattering, rayleigh);
+    for (const auto c : {ScatteringComponent::rayleigh, ScatteringComponent::mie, ScatteringComponent::multiple}) {
+      if (!holds(scattering->meta, c)) continue;
+      const char* file = scattering_part_file(c);
+      jobs.emplace_back(file, [&, scattering, c, file](WrittenFile& out) {
+        const Table part = scattering_part(*scattering, c);
         (void)write_table(dir / file, part, options, &out);
       });
     }

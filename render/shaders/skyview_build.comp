@@ -1,6 +1,7 @@
 // Builds the sky-view texture of one frame (runtime_glsl/skylut_skyview.glsl) from the baked
-// tables: one invocation per node, each writing its Rayleigh and its Mie texel. The texels go
-// to a storage buffer in the texture's layout (row by row, 2 size_nu texels a row), which the
+// tables: one invocation per node, each writing its Rayleigh, Mie and (with the table's multiple
+// component) multiple texel. The texels go to a storage buffer in the texture's layout (row by
+// row, skylut_skyview_blocks size_nu texels a row), which the
 // host uploads as the sampled texture of the per-pixel pass; an engine would imageStore them.
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -18,9 +19,12 @@ void main()
     if (node.x >= columns || node.y >= int(skylut_skyview.size_mu)) return;
     vec4 rayleigh_texel;
     vec4 mie_texel;
+    vec4 multiple_texel;
     skylut_skyview_node(skylut_params, skylut_skyview, transmittance_texture, rayleigh_texture, mie_texture,
-                        node, rayleigh_texel, mie_texel);
-    int row = node.y * 2 * columns;
+                        node, rayleigh_texel, mie_texel, multiple_texel);
+    int blocks = int(skylut_skyview_blocks(skylut_params));
+    int row = node.y * blocks * columns;
     texels[row + node.x] = rayleigh_texel;
     texels[row + columns + node.x] = mie_texel;
+    if (blocks == 3) texels[row + 2 * columns + node.x] = multiple_texel;
 }

@@ -98,20 +98,22 @@ const std::vector<std::uint32_t>& GpuSky::skyview_build_program() {
 
 void GpuSky::build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int repetitions, QueryRun& run) {
   const int columns = static_cast<int>(block.size_nu), rows = static_cast<int>(block.size_mu);
+  // Rayleigh, Mie and, with the table's multiple component, multiple scattering (SkyViewSize).
+  const int width = (tables_.params.scattering_has_multiple > 0.5f ? 3 : 2) * columns;
   std::vector<vulkan::Buffer> buffers(3);
   buffers[0] = {0, vulkan::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
   buffers[1] = {8, vulkan::BufferKind::uniform, bytes_of(&block, 1), false};
   buffers[2] = {6, vulkan::BufferKind::storage,
-                std::vector<std::byte>(static_cast<std::size_t>(2 * columns) * rows * 16), true};
+                std::vector<std::byte>(static_cast<std::size_t>(width) * rows * 16), true};
   run.build_timing = context_.run(skyview_build_program(), textures_, buffers,
                                   static_cast<std::uint32_t>((columns + 7) / 8),
                                   static_cast<std::uint32_t>((rows + 7) / 8), 1, std::max(repetitions, 1));
   run.skyview_built = true;
   vulkan::Texture t;
   t.binding = 7;
-  t.width = static_cast<std::uint32_t>(2 * columns);
+  t.width = static_cast<std::uint32_t>(width);
   t.height = static_cast<std::uint32_t>(rows);
-  t.rgba.resize(static_cast<std::size_t>(2 * columns) * rows * 4);
+  t.rgba.resize(static_cast<std::size_t>(width) * rows * 4);
   std::memcpy(t.rgba.data(), buffers[2].data.data(), buffers[2].data.size());
   skyview_texture_ = std::move(t);
   skyview_block_ = block;

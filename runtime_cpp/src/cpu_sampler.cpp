@@ -55,6 +55,7 @@ CpuSampler::CpuSampler(const atmosphere::Atmosphere& atmosphere, std::optional<T
   if (scattering_) {  // "Domain"
     sun_crop_ = scattering_sun_axis_bounds(scattering_->meta);
     rho_bounds_ = scattering_altitude_axis_bounds(scattering_->meta);
+    multiple_mu_s_ = multiple_sun_axis_bounds(scattering_->meta);
   }
 }
 
@@ -129,10 +130,12 @@ std::array<float, 3> CpuSampler::cubic_optical_depth(float s_mu, float s_r, bool
 // "Scattering table" / "Axes": 3D texture (size_nu * size_mu_s, size_mu, size_r), trilinear
 // inside one nu slice, nu interpolated by hand between slices k and k + 1; "Domain": the
 // altitude and sun axes over the table's domain, a camera outside it clamped to it.
-void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground,
-                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+// Component c's S per channel (zero if the table lacks it).
+std::array<float, 3> CpuSampler::component(lut_formats::ScatteringComponent c, float h, float mu, float mu_s,
+                                           float nu, bool ground) const {
   const Table& s = *scattering_;
   const TableMetadata& m = s.meta;
+  if (!holds(m, c)) return {};
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
   const float h_lo = static_cast<float>(m.altitude_min_m), h_hi = static_cast<float>(m.altitude_top_m());
@@ -141,8 +144,12 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_from_rho_bounds(R, h, rho_bounds_[0], rho_bounds_[1]), float(nr));
   const float x_mu = ground ? sm::skylut_x_mu_ground(R, h, mu) : sm::skylut_x_mu_sky(R, H, h, mu);
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
-  // Mapping version 2: the sun coordinate is relative to this altitude's horizon.
-  const float u_mus = sm::skylut_tc_from_unit(sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]), float(nmus));
+  // Mapping version 2: the sun coordinate is relative to this altitude's horizon; the multiple
+  // component's is uniform in mu_s ("Multiple scattering").
+  const float x_mus = c == ScatteringComponent::multiple
+                          ? sm::skylut_x_mu_s_multiple(mu_s, multiple_mu_s_[0], multiple_mu_s_[1])
+                          : sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]);
+  const float u_mus = sm::skylut_tc_from_unit(x_mus, float(nmus));
   const float x_nu = sm::skylut_x_nu(mu, mu_s, nu);
   const float k = sm::skylut_nu_slice(x_nu, float(nnu));
   const float f_nu = sm::skylut_nu_fraction(x_nu, float(nnu));
@@ -174,15 +181,25 @@ void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground
   // ray's length d over H.
   const float length_over_thickness = sm::skylut_ray_length_over_thickness(R, H, h, mu, ground);
   // "Channels": a component the profile left out is absent (its scattering is 0 here).
-  const int ray_channel = 0, mie_channel = m.rayleigh ? 3 : 0;
-  for (int c = 0; c < 3; ++c) {
-    rayleigh[c] = m.rayleigh ? length_over_thickness * sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, ray_channel + c) +
-                                                                                     f_nu * fetch3(u1, ray_channel + c))
-                             : 0.0f;
-    mie[c] = m.mie ? length_over_thickness * sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, mie_channel + c) +
-                                                                           f_nu * fetch3(u1, mie_channel + c))
-                   : 0.0f;
-  }
+  const int first = first_channel(m, c);
+  std::array<float, 3> out{};
+  for (int i = 0; i < 3; ++i)
+    out[i] = length_over_thickness *
+             sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, first + i) + f_nu * fetch3(u1, first + i));
+  return out;
+}
+
+void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground,
+                            std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
+  rayleigh = component(ScatteringComponent::rayleigh, h, mu, mu_s, nu, ground);
+  mie = component(ScatteringComponent::mie, h, mu, mu_s, nu, ground);
+}
+
+// "Multiple scattering": the multiple component at the camera, for the whole view ray (its
+// source lights the planet's shadow too, so there is no shadow-exit step).
+std::array<float, 3> CpuSampler::multiple_scattering(float h, float mu, float mu_s, float nu, bool ground) const {
+  if (!scattering_) return {};
+  return component(ScatteringComponent::multiple, h, mu, mu_s, nu, ground);
 }
 
 // "A sampler, step by step": a camera in the planet's shadow sees no single scattering
@@ -195,11 +212,10 @@ bool CpuSampler::view_ray_scattering(float h, float mu, float mu_s, float nu, bo
   const float H = static_cast<float>(atmosphere_.thickness_m());
   const float d = sm::skylut_distance_to_end(R, H, h, mu, ground);  // ray length, m
   // The twilight march where the table cannot resolve the shadow, blended into the table's
-  // value at the band's edge (skylut_lit_march_weight). Not with a folded multiple-scattering
-  // source term, which the march cannot add (docs/lut_format.md).
-  const bool march = transmittance_ && (!scattering_ || scattering_->meta.multiple_scattering == "none");
-  const float w = march && !sm::skylut_lit_march_needless(R, H, mu_s) ? sm::skylut_lit_march_weight(R, h, mu, mu_s, nu, d, ground)
-                                                                       : 0.0f;
+  // value at the band's edge (skylut_lit_march_weight).
+  const float w = transmittance_ && !sm::skylut_lit_march_needless(R, H, mu_s)
+                      ? sm::skylut_lit_march_weight(R, h, mu, mu_s, nu, d, ground)
+                      : 0.0f;
   if (w > 0.0f) {
     std::array<float, 3> march_r{}, march_m{};
     lit_march_scattering(h, mu, mu_s, nu, d, ground, march_r, march_m);
@@ -345,6 +361,7 @@ SampledSky CpuSampler::sample_ray(double altitude_m, double view_zenith_deg, dou
     out.sun_outside_domain = mu_s < float(m.mu_s_lo()) - 4e-7f || mu_s > float(m.mu_s_hi()) + 4e-7f;
     std::array<float, 3> ray{}, mie{};
     out.shadow_exit_outside_domain = !view_ray_scattering(h, mu, mu_s, nu, out.hits_ground, ray, mie);
+    const std::array<float, 3> multiple = multiple_scattering(h, mu, mu_s, nu, out.hits_ground);
     const float p_r = sm::skylut_rayleigh_phase(nu);
     const float g = static_cast<float>(atmosphere_.mie_phase.g);
     const float p_m = atmosphere_.mie_phase.type == atmosphere::PhaseType::cornette_shanks
@@ -354,7 +371,8 @@ SampledSky CpuSampler::sample_ray(double altitude_m, double view_zenith_deg, dou
       const float e = static_cast<float>(atmosphere_.solar_irradiance[c]);
       out.rayleigh[c] = e * p_r * ray[c];
       out.mie[c] = e * p_m * mie[c];
-      out.radiance[c] = out.rayleigh[c] + out.mie[c];
+      out.multiple[c] = e * multiple[c];
+      out.radiance[c] = out.rayleigh[c] + out.mie[c] + out.multiple[c];
     }
   }
   return out;

@@ -40,6 +40,11 @@ std::array<float, 2> scattering_sun_axis_bounds(const TableMetadata& s) {
           sm::skylut_sun_axis_hi(R, H, f(s.altitude_top_m()), f(s.mu_s_hi()))};
 }
 
+std::array<float, 2> multiple_sun_axis_bounds(const TableMetadata& s) {
+  const SunCosineRange r = s.multiple_mu_s_range();
+  return {f(r.lo), f(r.hi)};
+}
+
 std::array<float, 2> scattering_altitude_axis_bounds(const TableMetadata& s) {
   namespace sm = shared_math::f32;
   const float R = f(s.bottom_radius_m);
@@ -99,6 +104,10 @@ SkylutParamsBlock make_params_block(const atmosphere::Atmosphere& a, const Table
     const auto rho = scattering_altitude_axis_bounds(*s);
     p.scattering_rho_min_m = rho[0];
     p.scattering_rho_max_m = rho[1];
+    p.scattering_has_multiple = s->multiple ? 1.0f : 0.0f;
+    const auto multiple_mu_s = multiple_sun_axis_bounds(*s);
+    p.multiple_mu_s_lo = multiple_mu_s[0];
+    p.multiple_mu_s_hi = multiple_mu_s[1];
   }
   return p;
 }
@@ -115,17 +124,23 @@ EngineTables make_engine_tables(const atmosphere::Atmosphere& atmosphere, const 
   if (s) {
     const int w = s->meta.width(), h = s->meta.size_mu, d = s->meta.size_r;
     const TableMetadata& m = s->meta;
-    if (m.rayleigh)
-      out.scattering_rayleigh = EngineTexture{"scattering_rayleigh", 3, w, h, d, rgba_from_channels(*s, 0)};
+    if (m.rayleigh) {
+      out.scattering_rayleigh = EngineTexture{"scattering_rayleigh", 3, w, h, d,
+                                              rgba_from_channels(*s, first_channel(m, ScatteringComponent::rayleigh))};
+      if (m.multiple) {  // stacked after the Rayleigh slices (a bake refuses it without Rayleigh)
+        const std::vector<float> multiple = rgba_from_channels(*s, first_channel(m, ScatteringComponent::multiple));
+        out.scattering_rayleigh->rgba.insert(out.scattering_rayleigh->rgba.end(), multiple.begin(), multiple.end());
+        out.scattering_rayleigh->depth = 2 * d;
+      }
+    }
     if (m.mie)
-      out.scattering_mie = EngineTexture{"scattering_mie", 3, w, h, d, rgba_from_channels(*s, m.rayleigh ? 3 : 0)};
+      out.scattering_mie = EngineTexture{"scattering_mie", 3, w, h, d,
+                                         rgba_from_channels(*s, first_channel(m, ScatteringComponent::mie))};
     if (!m.mie) out.glsl_defines.push_back("SKYLUT_NO_MIE");
     if (!m.rayleigh) out.glsl_defines.push_back("SKYLUT_NO_RAYLEIGH");
+    if (!m.multiple) out.glsl_defines.push_back("SKYLUT_NO_MULTIPLE_SCATTERING");
     if (m.size_r == 1) out.glsl_defines.push_back("SKYLUT_FIXED_ALTITUDE");
     if (m.size_mu_s == 1) out.glsl_defines.push_back("SKYLUT_FIXED_SUN");
-    // The twilight march integrates single scattering only: a folded multiple-scattering term
-    // (skylut:multiple_scattering "approx") would be lost where it runs.
-    if (m.multiple_scattering != "none") out.glsl_defines.push_back("SKYLUT_NO_TWILIGHT_MARCH");
     if (!m.profile_json.empty()) {
       try {
         if (!scene_profiles::parse_profile_json(m.profile_json, "skylut:profile").camera_leaves_atmosphere)

@@ -49,6 +49,10 @@ const std::vector<ParamsMemberLayout>& params_layout() {
       SKYLUT_MEMBER(absorption_tent_inverse_half_width_per_m, 1),
       SKYLUT_MEMBER(absorption_extinction_per_m, 3),
       SKYLUT_MEMBER(has_absorption, 1),
+      SKYLUT_MEMBER(scattering_has_multiple, 1),
+      SKYLUT_MEMBER(multiple_mu_s_lo, 1),
+      SKYLUT_MEMBER(multiple_mu_s_hi, 1),
+      SKYLUT_MEMBER(reserved_0, 1),
   };
 #undef SKYLUT_MEMBER
   return layout;

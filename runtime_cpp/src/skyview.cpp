@@ -19,6 +19,7 @@ SkyViewSize skyview_size(const SkylutParamsBlock& params, int refinement) {
   SkyViewSize s;
   s.size_nu = refinement * (nu - 1) + 1;
   s.size_mu = 2 * (refinement * (mu / 2 - 1) + 1);
+  s.blocks = params.scattering_has_multiple > 0.5f ? 3 : 2;
   return s;
 }
 

@@ -256,6 +256,22 @@ SKYLUT_FN skylut_real skylut_x_mu_s_domain(skylut_real bottom_radius_m, skylut_r
     return x_hi > x_lo ? clamp((x - x_lo) / (x_hi - x_lo), SKYLUT_R(0.0), SKYLUT_R(1.0)) : SKYLUT_R(0.0);
 }
 
+// The multiple component's sun axis (docs/lut_format.md "Multiple scattering"): uniform in the
+// sun's zenith cosine over [mu_lo, mu_hi], the same at every altitude, so that it reaches below
+// each altitude's horizon, where a camera in the planet's shadow still receives multiple
+// scattering (the single-scattering axis above starts at the horizon). mu_lo = mu_hi (a fixed
+// sun): x = 0, the axis's one texel.
+SKYLUT_FN skylut_real skylut_x_mu_s_multiple(skylut_real mu_s, skylut_real mu_lo, skylut_real mu_hi)
+{
+    return mu_hi > mu_lo ? clamp((mu_s - mu_lo) / (mu_hi - mu_lo), SKYLUT_R(0.0), SKYLUT_R(1.0)) : SKYLUT_R(0.0);
+}
+
+// Inverse: mu_s = mu_lo + x (mu_hi - mu_lo).
+SKYLUT_FN skylut_real skylut_mu_s_multiple_from_x(skylut_real x, skylut_real mu_lo, skylut_real mu_hi)
+{
+    return mu_lo + x * (mu_hi - mu_lo);
+}
+
 // Inverse: mu_s = skylut_mu_s_from_x(x_lo + x (x_hi - x_lo)).
 SKYLUT_FN skylut_real skylut_mu_s_from_x_domain(skylut_real bottom_radius_m, skylut_real thickness_m,
                                                 skylut_real altitude_m, skylut_real x,

@@ -1,7 +1,7 @@
 // Built by run_consumer_test.sh with nothing but `pkg-config --cflags --libs skylut`: the
 // table-reader path of an engine that does not use CMake (no OpenCL, Vulkan or OIIO). Loads a
 // baked directory as an engine would and prints what it would upload, one line:
-//   transmittance WxH scattering WxHxD params 192 schema N
+//   transmittance WxH scattering WxHxD params 208 schema N
 #include <cstdio>
 #include <exception>
 

@@ -67,7 +67,7 @@ export PKG_CONFIG_PATH="$libdir/pkgconfig"
 "$cxx" -std=c++20 -O1 $flags -o "$work/pkgconfig_reader" "$source_dir/tests/consumer/pkgconfig_reader.cpp" \
   $(pkg-config --cflags --libs skylut)
 got=$("$work/pkgconfig_reader" "$lut")
-want="transmittance 64x16 scattering 128x16x8 params 192 schema 2"
+want="transmittance 64x16 scattering 128x16x8 params 208 schema 3"
 [[ $got == "$want" ]] || fail "pkgconfig_reader printed '$got', expected '$want'"
 
 # The view: the low sun from 2 m, ground rays in the lower part of the image. Odd sizes put a
@@ -91,7 +91,7 @@ found=$(sed -n 's/^skylut_DIR:PATH=//p' "$work/consumer/CMakeCache.txt")
 cmake --build "$work/consumer" --parallel 2 >"$work/consumer-build.log" 2>&1 \
   || { cat "$work/consumer-build.log"; fail "consumer build"; }
 got=$("$work/consumer/skylut_consumer" --version)
-[[ $got == "skylut $version (package $version, table schema 2)" ]] || fail "skylut_consumer --version: '$got'"
+[[ $got == "skylut $version (package $version, table schema 3)" ]] || fail "skylut_consumer --version: '$got'"
 
 step "the consumer's image"
 rc=0

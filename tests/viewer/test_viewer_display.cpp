@@ -391,7 +391,7 @@ TEST_F(ViewerDisplay, SavesTheAtmosphereAndBakesADirectory) {
 
 // The panel's switches, as the script drives them: ozone off takes the absorbing layer out of
 // the atmosphere (saved without it) and re-bakes, on restores exactly the preset's layer;
-// multiple scattering approx bakes the folded term (recorded in the directory's Rayleigh file).
+// multiple scattering approx bakes the multiple component (scattering_multiple.exr, with its method).
 TEST_F(ViewerDisplay, OzoneAndMultipleScatteringSwitchesRebake) {
   REQUIRE_DISPLAY(x);
   write("s.json", R"({"events":[
@@ -416,7 +416,7 @@ TEST_F(ViewerDisplay, OzoneAndMultipleScatteringSwitchesRebake) {
   EXPECT_EQ(without, earth);
   EXPECT_EQ(skylut::atmosphere::load_atmosphere_file(dir_ / "ozone.json"), earth);
   EXPECT_NO_THROW(skylut::lut_formats::check_directory(dir_ / "approx"));
-  EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "approx" / skylut::lut_formats::kScatteringRayleighFile)
+  EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "approx" / skylut::lut_formats::kScatteringMultipleFile)
                 .multiple_scattering,
             "approx");
 
@@ -426,7 +426,7 @@ TEST_F(ViewerDisplay, OzoneAndMultipleScatteringSwitchesRebake) {
       {"frame":1,"action":"wait_bake"}]})");
   const ViewRun again = view("--lut approx --frames 2 --script again.json" + kSmall, x.display());
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "again" / skylut::lut_formats::kScatteringRayleighFile)
+  EXPECT_EQ(skylut::lut_formats::read_table_metadata(dir_ / "again" / skylut::lut_formats::kScatteringMultipleFile)
                 .multiple_scattering,
             "approx");
 }

@@ -74,7 +74,7 @@ std::vector<float> render_sky(vulkan::ComputeContext& context, const skylut::run
   static_assert(sizeof(View) == 32);
 
   std::vector<vulkan::Buffer> buffers(4);
-  // The parameter block: its 192 bytes are the std140 layout of SkylutParams as they are.
+  // The parameter block: its 208 bytes are the std140 layout of SkylutParams as they are.
   buffers[0] = {kParamsBinding, vulkan::BufferKind::uniform, bytes_of(&tables.params, 1), false};
   buffers[1] = {kViewBinding, vulkan::BufferKind::uniform, bytes_of(&view, 1), false};
   buffers[2] = {kRaysBinding, vulkan::BufferKind::storage, bytes_of(rays.data(), rays.size()), false};

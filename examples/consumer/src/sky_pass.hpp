@@ -2,7 +2,7 @@
 // "What the engine uploads"), its own compute shader compiled against the installed GLSL
 // runtime, one dispatch, the image read back. skylut::vulkan stands in for the engine's own
 // Vulkan code: the textures, samplers and uniform block it creates are the ones an engine
-// creates (RGBA32F, linear, clamp to edge, no mipmaps; the 192-byte block as it is).
+// creates (RGBA32F, linear, clamp to edge, no mipmaps; the 208-byte block as it is).
 #pragma once
 
 #include <filesystem>

@@ -109,7 +109,10 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
     const reference::Geometry& g = set[i];
     const reference::SkySample& r = refs[i];
     ref_error = std::max(ref_error, r.error_estimate);
-    const auto s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    auto s = sampler.sample(g.altitude_m, g.view_zenith_deg, g.sun_zenith_deg, g.azimuth_deg);
+    // Single scattering, what the reference computes: a table's multiple component is left out
+    // (its error against the full sky: skylut bench --multiple-scattering).
+    for (int ch = 0; ch < 3; ++ch) s.radiance[ch] = s.rayleigh[ch] + s.mie[ch];
     samples[i] = s;
     bool finite_here = true;
     if (sampler.has_transmittance()) {

@@ -242,9 +242,10 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     for (const auto& [flag, given] : {std::pair{"--max-error", c.max_error_pct.has_value()},
                                       std::pair{"--error-budget", c.error_budget_pct.has_value()}})
       if (given)
-        throw InputError(std::string(flag) + ": the bake verifies the radiance against single scattering, which "
-                         "tables with multiple scattering (--multiple-scattering " + c.multiple_scattering +
-                         ") do not hold; their error against the full sky: skylut bench --multiple-scattering");
+        throw InputError(std::string(flag) + ": the bake verifies the radiance against single scattering, so "
+                         "it would bound the single-scattering components only, not the multiple scattering "
+                         "(--multiple-scattering " + c.multiple_scattering +
+                         ") that the sky adds; its error against the full sky: skylut bench --multiple-scattering");
   if (c.max_orders) {
     if (o.multiple_scattering != generator::MultipleScattering::orders)
       throw InputError("--max-orders needs --multiple-scattering orders");

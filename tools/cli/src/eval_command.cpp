@@ -110,25 +110,29 @@ void add_lut_fields(nlohmann::ordered_json& j, const reference::SkySample& ref, 
   if (sampler.has_scattering()) {
     j["lut_rayleigh"] = rgb(s.rayleigh);
     j["lut_mie"] = rgb(s.mie);
-    j["lut_radiance"] = rgb(s.radiance);
+    // Single scattering, as `radiance` is; the multiple component apart (docs/cli.md, the table-sampled fields).
+    atmosphere::Rgb single{};
+    for (int c = 0; c < 3; ++c) single[c] = s.rayleigh[c] + s.mie[c];
+    j["lut_radiance"] = rgb(single);
     // Against the components the table holds (a profile may leave one out, docs/profiles.md).
     const lut_formats::TableMetadata& m = *sampler.scattering_metadata();
     atmosphere::Rgb want{};
     for (int c = 0; c < 3; ++c) want[c] = (m.rayleigh ? ref.rayleigh[c] : 0.0) + (m.mie ? ref.mie[c] : 0.0);
-    // A table with multiple scattering folded in (skylut:multiple_scattering "approx") holds
-    // the whole sky: lut_total_radiance, measured against the reference's total_radiance.
-    const bool table_multiple = m.multiple_scattering != "none";
     std::vector<std::string> notes;
-    if (table_multiple) {
+    if (m.multiple) {
+      j["lut_multiple"] = rgb(s.multiple);
       j["lut_total_radiance"] = rgb(s.radiance);
       if (total) {
         j["lut_total_rel_error"] = max_rel_error(s.radiance, *total);
+        atmosphere::Rgb ref_multiple{};  // the reference's `multiple`: total - rayleigh - mie
+        for (int c = 0; c < 3; ++c) ref_multiple[c] = (*total)[c] - ref.rayleigh[c] - ref.mie[c];
+        j["lut_multiple_rel_error"] = max_rel_error(s.multiple, ref_multiple);
       } else {
         notes.push_back("table holds multiple scattering (" + m.multiple_scattering +
-                        "): lut_rel_error is against single scattering; add --multiple for lut_total_rel_error");
+                        "): add --multiple for the reference's and lut_total_rel_error");
       }
     }
-    j["lut_rel_error"] = max_rel_error(s.radiance, want);
+    j["lut_rel_error"] = max_rel_error(single, want);
     if (s.altitude_outside_domain)
       notes.push_back("altitude outside the table's domain [" + atmosphere::number_text(m.altitude_min_m) + ", " +
                       atmosphere::number_text(m.altitude_top_m()) + "] m: clamped");

@@ -187,8 +187,8 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--device", bake.device,
                        "OpenCL device: index or name substring (see `skylut devices`)");
   bake_cmd->add_option("--multiple-scattering", bake.multiple_scattering,
-                       "Multiple scattering in the scattering table: approx (Hillaire 2020), orders (iterated "
-                       "orders, Bruneton 2017) or none (single scattering, the default)")
+                       "Multiple scattering, written to scattering_multiple.exr: approx (Hillaire 2020), orders "
+                       "(iterated orders, Bruneton 2017) or none (single scattering, the default)")
       ->default_val("none");
   bake_cmd->add_option("--max-orders", bake.max_orders,
                        "--multiple-scattering orders: the highest order computed, 2..64 (default 16); the bake "

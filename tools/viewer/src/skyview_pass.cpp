@@ -100,8 +100,8 @@ void SkyViewPass::resize(int width, int height) {
   height_ = height;
 }
 
-double SkyViewPass::draw(const runtime_cpp::SkylutSkyViewBlock& block, GLuint vao) {
-  resize(2 * static_cast<int>(block.size_nu), static_cast<int>(block.size_mu));
+double SkyViewPass::draw(const runtime_cpp::SkylutSkyViewBlock& block, int blocks, GLuint vao) {
+  resize(blocks * static_cast<int>(block.size_nu), static_cast<int>(block.size_mu));
   // Timed like the sky pass: glFinish on both sides (GL timer queries on llvmpipe time only the
   // submission).
   glFinish();

@@ -27,10 +27,11 @@ class SkyViewPass {
   // error with the driver's log); keeps the texture.
   void build_program(const std::string& flat_runtime, const std::string& vertex, const std::string& fragment,
                      const std::string& defines);
-  // Draws the texture for `block` (size, camera altitude, sun) with the tables bound on units 0,
-  // 1, 2 and the parameter block on binding 0; leaves the default framebuffer bound. Returns
-  // the wall time of the draw to glFinish, ms.
-  double draw(const runtime_cpp::SkylutSkyViewBlock& block, GLuint vao);
+  // Draws the texture for `block` (size, camera altitude, sun) in `blocks` blocks of columns
+  // (runtime_cpp::SkyViewSize::blocks) with the tables bound on units 0, 1, 2 and the parameter
+  // block on binding 0; leaves the default framebuffer bound. Returns the wall time of the draw
+  // to glFinish, ms.
+  double draw(const runtime_cpp::SkylutSkyViewBlock& block, int blocks, GLuint vao);
 
   GLuint texture() const { return texture_; }
 

@@ -398,12 +398,11 @@ void App::load_start_state() {
     const lut_formats::Manifest m = lut_formats::read_manifest(opt_.lut_dir);
     defaults_ = atmosphere::parse_atmosphere_json(m.atmosphere_json, opt_.lut_dir.string() + "/skylut.json");
     // Re-bakes keep the directory's multiple-scattering method (the Scattering switch shows it),
-    // which its Rayleigh file records.
-    const std::filesystem::path rayleigh = opt_.lut_dir / lut_formats::kScatteringRayleighFile;
-    if (std::filesystem::exists(rayleigh))
-      if (const auto method =
-              generator::parse_multiple_scattering(lut_formats::read_table_metadata(rayleigh).multiple_scattering))
-        multiple_scattering_ = *method;
+    // which its multiple-scattering file records.
+    for (const lut_formats::ManifestEntry& e : m.tables)
+      if (e.meta.multiple)
+        if (const auto method = generator::parse_multiple_scattering(e.meta.multiple_scattering))
+          multiple_scattering_ = *method;
   } else if (!opt_.atmosphere.empty()) {
     defaults_ = atmosphere::load_atmosphere_file(opt_.atmosphere);
   } else {
@@ -921,9 +920,10 @@ void App::draw_sky(int fb_w, int fb_h) {
   runtime_cpp::SkylutSkyViewBlock skyview_block{};
   if (skyview) {
     const DVec3 s = sun_direction(sun_elevation_deg_, sun_azimuth_deg_), up = camera_.local_up();
-    skyview_block = runtime_cpp::make_skyview_block(
-        runtime_cpp::skyview_size(tables_.params, render::kDefaultSkyViewRefinement), camera_.altitude_m(),
-        s[0] * up[0] + s[1] * up[1] + s[2] * up[2]);
+    const runtime_cpp::SkyViewSize skyview_size =
+        runtime_cpp::skyview_size(tables_.params, render::kDefaultSkyViewRefinement);
+    skyview_block = runtime_cpp::make_skyview_block(skyview_size, camera_.altitude_m(),
+                                                    s[0] * up[0] + s[1] * up[1] + s[2] * up[2]);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, ubo_[0]);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, gpu_.tex[0]);
@@ -931,7 +931,7 @@ void App::draw_sky(int fb_w, int fb_h) {
     glBindTexture(GL_TEXTURE_3D, gpu_.tex[1]);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_3D, gpu_.tex[2]);
-    last_build_ms_ = skyview_.draw(skyview_block, vao_);
+    last_build_ms_ = skyview_.draw(skyview_block, skyview_size.blocks, vao_);
     build_ms_.push_back(last_build_ms_);
     glViewport(0, 0, fb_w, fb_h);
   }
@@ -1158,7 +1158,7 @@ void App::draw_ui() {
     int method = static_cast<int>(multiple_scattering_);  // MultipleScattering: none, approx, orders
     if (ImGui::Combo("Multiple scattering", &method, methods, 3))
       apply_action(std::string("multiple:") + methods[method], "");
-    help_marker("Light scattered more than once, folded into the tables (skylut bake --multiple-scattering): "
+    help_marker("Light scattered more than once, baked into a table of its own (skylut bake --multiple-scattering): "
                 "approx is Hillaire 2020's approximation, orders the iterated orders of Bruneton 2017 (closer to the "
                 "full sky, a far longer bake: docs/benchmarks.md); about a fifth of the daylight zenith's radiance. Their errors against the full sky: "
                 "docs/accuracy.md. Switching re-bakes.");

@@ -28,11 +28,11 @@ class GeneratorError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Multiple scattering in the scattering table (skylut bake --multiple-scattering):
-// `none` single scattering only; `approx` the fast approximation of Hillaire 2020 (a table
-// over altitude x sun zenith folded into the scattering integral as an isotropic source term,
-// docs/lut_format.md "Multiple scattering"); `orders` Bruneton 2017's iterated orders (not
-// implemented yet: refused by validate_bake_options).
+// Multiple scattering, the scattering table's multiple component (skylut bake
+// --multiple-scattering, docs/lut_format.md "Multiple scattering"): `none` single scattering
+// only; `approx` the fast approximation of Hillaire 2020 (a table over altitude x sun zenith,
+// an isotropic source term integrated along every texel's ray); `orders` Bruneton 2017's
+// iterated orders (their summed scattering density, integrated likewise).
 enum class MultipleScattering { none, approx, orders };
 const char* to_string(MultipleScattering method);
 // "none", "approx" or "orders"; nullopt for anything else.
@@ -89,7 +89,8 @@ struct BakeTiming {
   double build_s = 0.0;              // program build (PoCL caches compiled kernels)
   double transmittance_kernel_s = 0; // device time from OpenCL profiling events
   double scattering_kernel_s = 0;
-  double multiple_scattering_kernel_s = 0;  // the Hillaire table or the orders (0 without)
+  // The Hillaire table or the orders, and the launches of the multiple component (0 without).
+  double multiple_scattering_kernel_s = 0;
   int multiple_scattering_orders = 0;        // orders: the highest order computed (0 otherwise)
   // orders: per order k >= 2, the most it added to any cell's radiance, as a share of the sum
   // of orders 1 .. k (floor 1e-4 of the brightest Rayleigh single scattering)

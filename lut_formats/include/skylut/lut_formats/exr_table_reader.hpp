@@ -1,4 +1,5 @@
-// Header-only reader of skylut table files (docs/lut_format.md, schema 2) for engines that want
+// Header-only reader of skylut table files (docs/lut_format.md, schema 3; schema 2 files without
+// multiple scattering too) for engines that want
 // the tables with OpenEXR alone: no skylut library, no OpenCL, OIIO, OpenSSL or GPU code.
 // Include it in one translation unit and link OpenEXR (CMake: OpenEXR::OpenEXR).
 //
@@ -29,7 +30,8 @@
 
 namespace skylut::lut_formats::exr_reader {
 
-inline constexpr int kSchemaVersion = 2;          // = skylut::lut_formats::kSchemaVersion
+inline constexpr int kSchemaVersion = 3;          // = skylut::lut_formats::kSchemaVersion
+inline constexpr int kOldestSchemaVersion = 2;    // = skylut::lut_formats::kOldestSchemaVersion
 inline constexpr const char* kMapping = "skylut-bruneton-split-horizon";
 inline constexpr int kMappingVersion = 3;         // = skylut::lut_formats::kMappingVersion
 // Largest size of one axis this reader accepts: 2^15 keeps width and height (products of two
@@ -46,14 +48,20 @@ struct TableFile {
   double altitude_min_m = 0.0, altitude_max_m = 0.0;
   double sun_zenith_min_deg = 0.0, sun_zenith_max_deg = 180.0;
   bool rayleigh = true, mie = true;
+  // The multiple-scattering file (scattering_multiple.exr, schema 3): orders >= 2 with their
+  // phases applied, added without a phase function; `multiple_scattering` names the method
+  // ("approx" or "orders"; "none" for the other files).
+  bool multiple = false;
+  std::string multiple_scattering = "none";
   std::string profile_json;           // the scene profile that baked it ("" none)
   double bottom_radius_m = 0.0, top_radius_m = 0.0;
   std::string atmosphere_json;        // the full atmosphere (docs/atmosphere_format.md)
   int width = 0, height = 0;          // image size: see docs/lut_format.md for the packing
-  std::vector<std::string> channels;  // R, G, B (schema 2: one table or component per file)
+  std::vector<std::string> channels;  // R, G, B (one table or component per file)
   // width * height * channels floats, row 0 (first scanline) first, channels interleaved in
   // `channels` order: optical depth (transmittance) or ln(S H / d) of the file's one scattering
-  // component (scattering_rayleigh.exr / scattering_mie.exr: `rayleigh` or `mie` says which).
+  // component (scattering_rayleigh.exr / _mie.exr / _multiple.exr: `rayleigh`, `mie` or
+  // `multiple` says which).
   std::vector<float> pixels;
 };
 
@@ -216,8 +224,8 @@ inline std::string header_structure_problem(const std::string& path) {
 
 }  // namespace detail
 
-// Reads and checks one table file (transmittance.exr, scattering_rayleigh.exr or
-// scattering_mie.exr). Channels are looked up by name (OpenEXR stores them sorted: B, G, R).
+// Reads and checks one table file (transmittance.exr, scattering_rayleigh.exr,
+// scattering_mie.exr or scattering_multiple.exr). Channels are looked up by name (OpenEXR stores them sorted: B, G, R).
 inline TableFile read_table_file(const std::string& path) {
   using detail::fail;
   TableFile t;
@@ -230,10 +238,10 @@ inline TableFile read_table_file(const std::string& path) {
     const int schema = detail::int_attr(h, path, "skylut:schema_version");
     if (schema == 1)
       fail(path, "skylut:schema_version = 1 (the previous layout: layered channels, Rayleigh and Mie in one "
-                 "file); this reader implements 2 (plain R, G, B): re-bake with this version's `skylut bake`");
-    if (schema != kSchemaVersion)
+                 "file); this reader implements 2 and 3 (plain R, G, B): re-bake with this version's `skylut bake`");
+    if (schema < kOldestSchemaVersion || schema > kSchemaVersion)
       fail(path, "skylut:schema_version = " + std::to_string(schema) + "; this reader implements " +
-                     std::to_string(kSchemaVersion));
+                     std::to_string(kOldestSchemaVersion) + " to " + std::to_string(kSchemaVersion));
     const std::string mapping = detail::string_attr(h, path, "skylut:mapping");
     const int mapping_version = detail::int_attr(h, path, "skylut:mapping_version");
     if (mapping != kMapping || mapping_version != kMappingVersion)
@@ -281,8 +289,18 @@ inline TableFile read_table_file(const std::string& path) {
       const std::string components = detail::string_attr(h, path, "skylut:components");
       t.rayleigh = components == "rayleigh";
       t.mie = components == "mie";
-      if (!t.rayleigh && !t.mie)
-        fail(path, "skylut:components = \"" + components + "\"; expected \"rayleigh\" or \"mie\" (one component per file)");
+      t.multiple = components == "multiple" && schema >= 3;
+      if (!t.rayleigh && !t.mie && !t.multiple)
+        fail(path, "skylut:components = \"" + components +
+                       "\"; expected \"rayleigh\", \"mie\" or \"multiple\" (one component per file)");
+      if (const auto* m = h.findTypedAttribute<Imf::StringAttribute>("skylut:multiple_scattering"))
+        t.multiple_scattering = m->value();
+      if (t.multiple != (t.multiple_scattering != "none"))
+        fail(path, "skylut:multiple_scattering = \"" + t.multiple_scattering + "\" with skylut:components = \"" +
+                       components + "\"" +
+                       (schema < 3 ? ": a schema 2 table with multiple scattering folded into its Rayleigh values, "
+                                     "which this reader does not sample; re-bake with this version's `skylut bake`"
+                                   : "; expected a method exactly in scattering_multiple.exr"));
       t.width = t.size_nu * t.size_mu_s;
       t.height = t.size_r * t.size_mu;
       t.channels = {"R", "G", "B"};

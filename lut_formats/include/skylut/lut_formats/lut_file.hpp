@@ -17,10 +17,13 @@
 
 namespace skylut::lut_formats {
 
-// Schema 2: every file's channels are plain R, G, B, one scattering component per file (what
-// three.js's EXRLoader, OpenImageIO, OpenEXR and Blender decode). Schema 1 (layered channel
-// names, Rayleigh and Mie in one scattering.exr) is refused with a message to re-bake.
-inline constexpr int kSchemaVersion = 2;
+// Schema 3: every file's channels are plain R, G, B, one scattering component per file (what
+// three.js's EXRLoader, OpenImageIO, OpenEXR and Blender decode), the multiple scattering in a
+// file of its own (scattering_multiple.exr). Schema 2 files are still read, except those whose
+// Rayleigh values hold multiple scattering folded in (refused with a message to re-bake);
+// schema 1 (layered channel names, Rayleigh and Mie in one scattering.exr) is refused likewise.
+inline constexpr int kSchemaVersion = 3;
+inline constexpr int kOldestSchemaVersion = 2;  // the oldest schema this reader reads
 inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
 // Version 3: the scattering table's altitude and sun axes cover a scene profile's domain
 // (docs/lut_format.md "Domain"); the full domain is version 2's mapping.
@@ -29,11 +32,14 @@ inline constexpr const char* kRowOrder = "first-scanline-is-row-0";
 inline constexpr const char* kTransmittanceFile = "transmittance.exr";
 inline constexpr const char* kScatteringRayleighFile = "scattering_rayleigh.exr";
 inline constexpr const char* kScatteringMieFile = "scattering_mie.exr";
+inline constexpr const char* kScatteringMultipleFile = "scattering_multiple.exr";
 // Schema 1's scattering file (both components): refused, named in the message to re-bake.
 inline constexpr const char* kScatteringFile = "scattering.exr";
 inline constexpr const char* kManifestFile = "skylut.json";
-// Manifest version 2: one entry per file (tables.scattering_rayleigh / .scattering_mie).
-inline constexpr int kManifestVersion = 2;
+// Manifest version 3: one entry per file (tables.scattering_rayleigh / .scattering_mie /
+// .scattering_multiple); version 2 manifests (no multiple-scattering file) are still read.
+inline constexpr int kManifestVersion = 3;
+inline constexpr int kOldestManifestVersion = 2;
 
 // Scattering texels are ln(max(S H / d, kScatteringFloor)) (docs/lut_format.md); decoded
 // values below kScatteringZero are exact zeros (fully shadowed rays).
@@ -43,6 +49,15 @@ inline constexpr double kScatteringZero = 1e-25;
 // cos of a sun zenith angle in degrees, exact at 0, 90 and 180 (the domain's bounds as the
 // generator and every sampler compute them, docs/lut_format.md "Domain").
 double sun_cosine(double zenith_deg);
+
+// The multiple component's sun axis (docs/lut_format.md "Multiple scattering"): uniform in
+// mu_s from the cosine of min(sun_zenith_max_deg, kMultipleSunZenithMaxDeg) to the cosine of
+// sun_zenith_min_deg (one value when those meet). Below 110 deg the sky's multiple scattering is
+// under 1e-8 of the day's (docs/accuracy.md "Iterated orders"): lookups there are clamped.
+inline constexpr double kMultipleSunZenithMaxDeg = 110.0;
+struct SunCosineRange {
+  double lo = -1.0, hi = 1.0;
+};
 
 // Every problem with a table file or directory: the message names the file and the attribute,
 // channel, size or texel at fault.
@@ -74,12 +89,15 @@ struct TableMetadata {
   double sun_zenith_max_deg = 180.0;
   bool rayleigh = true;
   bool mie = true;
+  // The multiple-scattering component (orders >= 2, phases applied; docs/lut_format.md
+  // "Multiple scattering"): present exactly when multiple_scattering is not "none".
+  bool multiple = false;
   // Both tables: the scene profile that baked them (docs/profiles.md), as JSON; "" for none.
   std::string profile_json;
-  // Scattering only: "none" (single scattering), "approx" or "orders" (the Rayleigh values also
-  // hold the multiple scattering divided by the Rayleigh phase: Hillaire 2020's source term or
-  // the iterated orders of Bruneton 2017, docs/lut_format.md);
-  // skylut:multiple_scattering, absent in older tables (read as "none").
+  // Scattering only: how the multiple component was computed: "none" (no component: single
+  // scattering), "approx" (Hillaire 2020's source term) or "orders" (the iterated orders of
+  // Bruneton 2017); skylut:multiple_scattering, absent in older tables (read as "none"). A
+  // Rayleigh or Mie part file says "none": it holds single scattering only.
   std::string multiple_scattering = "none";
   double bottom_radius_m = 0.0;
   double top_radius_m = 0.0;
@@ -95,12 +113,18 @@ struct TableMetadata {
   int width() const;   // transmittance: size_mu;  scattering: size_nu * size_mu_s
   int height() const;  // transmittance: size_r;   scattering: size_r * size_mu
   // In spec order: R, G, B for a file (transmittance, or one scattering component); a
-  // scattering table in memory with both components has rayleigh.R .. mie.B (never a file).
+  // scattering table in memory with several components has rayleigh.R .. mie.B .. multiple.B,
+  // those it holds in this order (never a file).
   std::vector<std::string> channel_names() const;
   double altitude_top_m() const;  // altitude_max_m, or the thickness when it is below 0
-  std::string components() const;  // "rayleigh,mie", "rayleigh" or "mie" (skylut:components)
+  // skylut:components: those held, comma-separated in the order rayleigh, mie, multiple
+  // ("rayleigh,mie", "mie", "multiple", "rayleigh,mie,multiple", ...).
+  std::string components() const;
+  int component_count() const { return int(rayleigh) + int(mie) + int(multiple); }
   double mu_s_lo() const { return sun_cosine(sun_zenith_max_deg); }  // sun cosines of the domain
   double mu_s_hi() const { return sun_cosine(sun_zenith_min_deg); }
+  // The multiple component's sun axis (kMultipleSunZenithMaxDeg).
+  SunCosineRange multiple_mu_s_range() const;
   bool operator==(const TableMetadata&) const = default;
 };
 
@@ -150,17 +174,26 @@ struct WrittenFile {
   std::optional<TableMetadata> meta;
 };
 
+// The components of a scattering table, in channel order.
+enum class ScatteringComponent { rayleigh, mie, multiple };
+const char* to_string(ScatteringComponent c);  // "rayleigh", "mie", "multiple"
+bool holds(const TableMetadata& scattering, ScatteringComponent c);
+// The first channel of component c in a table in memory (its R; G and B follow).
+int first_channel(const TableMetadata& scattering, ScatteringComponent c);
+
 // The files of a scattering table (docs/lut_format.md "Files of a baked directory"): one table
 // per component, each with channels R, G, B and skylut:components naming its component.
 std::vector<Table> scattering_parts(const Table& scattering);
-// One of them: the Rayleigh (`rayleigh`) or the Mie part; the table must hold that component.
-Table scattering_part(const Table& scattering, bool rayleigh);
-// The file name of a scattering part (scattering_rayleigh.exr / scattering_mie.exr).
+// One of them; the table must hold that component.
+Table scattering_part(const Table& scattering, ScatteringComponent c);
+// The file name of a component (scattering_rayleigh.exr / _mie.exr / _multiple.exr) and of a part.
+const char* scattering_part_file(ScatteringComponent c);
 const char* scattering_part_file(const TableMetadata& part);
-// The inverse: the parts of one bake (either may be absent, not both) as one table in memory,
-// Rayleigh channels first. Throws LutError naming `where` when they disagree on anything but
-// the component and the content hash.
-Table merge_scattering_parts(const Table* rayleigh, const Table* mie, const std::string& where);
+// The inverse: the parts of one bake (any may be absent, not all; multiple scattering needs the
+// Rayleigh part) as one table in memory, channels in component order. Throws LutError naming
+// `where` when they disagree on anything but the component and the content hash.
+Table merge_scattering_parts(const Table* rayleigh, const Table* mie, const Table* multiple,
+                             const std::string& where);
 
 // Writes atomically: to a temporary file in the same directory, then rename(). On any error
 // (invalid table, NaN/Inf texel, disk full, unwritable directory) the destination is left as
@@ -173,7 +206,7 @@ std::string write_table(const std::filesystem::path& path, const Table& table,
                         const WriteOptions& options = {}, WrittenFile* written = nullptr);
 
 // The table files of a baked directory (docs/lut_format.md "Files of a baked directory"):
-// transmittance.exr for `transmittance`, scattering_rayleigh.exr / scattering_mie.exr for the
+// transmittance.exr for `transmittance`, scattering_rayleigh.exr / _mie.exr / _multiple.exr for the
 // components `scattering` holds (either may be null), each written with write_table on its own
 // thread. `written_one`, when given, is called on the writing thread after each file (it must be
 // thread-safe). Returns what was written, by file name; on any error every write has ended,
@@ -243,7 +276,7 @@ struct ParamsMember {
 };
 
 struct Manifest {
-  int manifest_version = 2;  // kManifestVersion
+  int manifest_version = kManifestVersion;  // as read: kOldestManifestVersion .. kManifestVersion
   std::string generator_version;
   std::string atmosphere_json;
   std::vector<ManifestEntry> tables;

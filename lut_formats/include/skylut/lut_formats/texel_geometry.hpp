@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "skylut/atmosphere/atmosphere.hpp"
+#include "skylut/lut_formats/lut_file.hpp"
 
 namespace skylut::lut_formats {
 
@@ -30,6 +31,10 @@ std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& atmosphere, int
 std::vector<double> scattering_mu_s(const atmosphere::Atmosphere& atmosphere, int size_r, int size_mu_s,
                                     double altitude_min_m = 0.0, double altitude_max_m = -1.0,
                                     double mu_s_lo = -1.0, double mu_s_hi = 1.0);
+// mu_s per (i_r, i_mu_s) of the multiple component's sun axis (docs/lut_format.md "Multiple
+// scattering"): uniform over `range` (TableMetadata::multiple_mu_s_range), the same at every
+// altitude; indexed as scattering_mu_s.
+std::vector<double> multiple_scattering_mu_s(int size_r, int size_mu_s, SunCosineRange range);
 
 // nu of slice i_nu, clamped to what mu and mu_s allow.
 double scattering_nu(int i_nu, int size_nu, double mu, double mu_s);

@@ -44,7 +44,10 @@ struct SampledSky {
   bool sun_outside_domain = false;
   bool shadow_exit_outside_domain = false;  // the twilight step's lookup at the shadow's exit
   atmosphere::Rgb transmittance{1, 1, 1};         // camera to the ray's end (needs the transmittance table)
-  atmosphere::Rgb rayleigh{}, mie{}, radiance{};  // phase and solar irradiance applied (needs scattering)
+  // Solar irradiance applied (needs scattering): single scattering with its phase functions,
+  // the multiple scattering (orders >= 2; 0 without the table's multiple component), and their
+  // sum, the sky's radiance.
+  atmosphere::Rgb rayleigh{}, mie{}, multiple{}, radiance{};
 };
 
 class CpuSampler {
@@ -80,7 +83,10 @@ class CpuSampler {
   // Scattering without phase (S_rayleigh, S_mie) per docs/lut_format.md.
   void scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground,
                   std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const;
-  // Scattering of the whole view ray (what sample() uses): scattering() at the camera, or,
+  // The multiple component (docs/lut_format.md "Multiple scattering"): orders >= 2 along the
+  // whole view ray, phases included, per unit solar irradiance (1/sr); 0 without it.
+  std::array<float, 3> multiple_scattering(float altitude_m, float mu, float mu_s, float nu, bool hits_ground) const;
+  // Single scattering of the whole view ray (what sample() uses): scattering() at the camera, or,
   // for a camera in the planet's shadow, scattering() at the shadow's exit point times the
   // transmittance from the camera to it (docs/lut_format.md, "A sampler, step by step";
   // skylut_scattering_start). Without a transmittance table it is scattering().
@@ -125,6 +131,9 @@ class CpuSampler {
  private:
   SampledSky sample_ray(double altitude_m, double view_zenith_deg, double sun_zenith_deg, double azimuth_deg,
                         bool with_scattering) const;
+  // One component's S (the decoded, filtered texels times d / H); 0 if the table lacks it.
+  std::array<float, 3> component(lut_formats::ScatteringComponent c, float altitude_m, float mu, float mu_s, float nu,
+                                 bool hits_ground) const;
 
   atmosphere::Atmosphere atmosphere_;
   std::optional<lut_formats::Table> transmittance_, scattering_;
@@ -133,6 +142,7 @@ class CpuSampler {
   // The scattering table's axis bounds, computed once ("Domain").
   std::array<float, 2> sun_crop_{0.0f, 1.0f};   // sun axis: crop of the full axis
   std::array<float, 2> rho_bounds_{0.0f, 0.0f};  // altitude axis: rho(h_min), rho(h_max), m
+  std::array<float, 2> multiple_mu_s_{-1.0f, 1.0f};  // the multiple component's sun axis: mu_s range
 };
 
 // The sky's irradiance on the horizontal ground (altitude 0, facing up) at `count` (>= 2) sun

@@ -58,8 +58,16 @@ struct SkylutParamsBlock {
   float absorption_tent_inverse_half_width_per_m;  // 1/w, 0 unless the layer is a tent
   float absorption_extinction_per_m[3]; // at density 1, 1/m
   float has_absorption;                 // 1 if the atmosphere has an absorbing layer, else 0
+  // 1 if the scattering table holds the multiple component, stacked after the Rayleigh texels in
+  // the scattering_rayleigh texture's depth (EngineTexture), else 0.
+  float scattering_has_multiple;
+  // The multiple component's sun axis, uniform in mu_s over [lo, hi] (docs/lut_format.md
+  // "Multiple scattering"; multiple_sun_axis_bounds).
+  float multiple_mu_s_lo;
+  float multiple_mu_s_hi;
+  float reserved_0;  // 0: the block's size stays a multiple of 16 bytes
 };
-static_assert(sizeof(SkylutParamsBlock) == 192, "must match runtime_glsl/skylut_params.glsl");
+static_assert(sizeof(SkylutParamsBlock) == 208, "must match runtime_glsl/skylut_params.glsl");
 static_assert(offsetof(SkylutParamsBlock, absorption_extinction_per_m) == 176,
               "a vec3 starts a 16-byte slot (std140)");
 
@@ -69,7 +77,10 @@ inline constexpr double kSunAngularRadiusRad = 4.6524e-3;
 // One texture: RGBA 32-bit float texels (VK_FORMAT_R32G32B32A32_SFLOAT / GL_RGBA32F), linear
 // filtering, clamp to edge on every axis, no mipmaps. `rgba` holds width * height * depth * 4
 // floats, x fastest, then y, then z; row y = 0 is texture coordinate v = 0.5 / height (upload
-// in order, no flip). Alpha is unused (0).
+// in order, no flip). Alpha is unused (0). With the multiple component, scattering_rayleigh is
+// 2 size_r deep: slices 0 .. size_r - 1 hold the Rayleigh texels, size_r .. 2 size_r - 1 the
+// multiple scattering's (docs/glsl_api.md "What the engine uploads"), so the runtime samples
+// both from one texture.
 struct EngineTexture {
   std::string name;        // "transmittance", "scattering_rayleigh", "scattering_mie"
   int dimensions = 2;      // 2 (sampler2D) or 3 (sampler3D)
@@ -83,10 +94,10 @@ struct EngineTables {
   std::optional<EngineTexture> transmittance;        // sampler2D, .rgb optical depth
   std::optional<EngineTexture> scattering_rayleigh;  // sampler3D, .rgb ln(S H / d); absent
   std::optional<EngineTexture> scattering_mie;       // if the profile left the component out
-  // The runtime's compile-time switches that the tables allow (docs/glsl_api.md "Scene
-  // profiles"): SKYLUT_NO_MIE / SKYLUT_NO_RAYLEIGH (component not baked), SKYLUT_FIXED_ALTITUDE,
-  // SKYLUT_FIXED_SUN (one-texel axes), SKYLUT_CAMERA_INSIDE (the profile's camera never leaves
-  // the atmosphere). Define each before including skylut.glsl.
+  // The runtime's compile-time switches that the tables allow (docs/glsl_api.md "Scene-profile
+  // switches"): SKYLUT_NO_MIE / SKYLUT_NO_RAYLEIGH / SKYLUT_NO_MULTIPLE_SCATTERING (component not
+  // baked), SKYLUT_FIXED_ALTITUDE, SKYLUT_FIXED_SUN (one-texel axes), SKYLUT_CAMERA_INSIDE (the
+  // profile's camera never leaves the atmosphere). Define each before including skylut.glsl.
   std::vector<std::string> glsl_defines;
   std::string glsl_define_lines() const;  // "#define NAME\n" for each
 };
@@ -94,6 +105,9 @@ struct EngineTables {
 // The sun axis's crop [x_lo, x_hi] of the full axis (docs/lut_format.md "Domain"), computed
 // in float from the float-rounded bounds as every sampler must: skylut_sun_axis_lo / _hi.
 std::array<float, 2> scattering_sun_axis_bounds(const lut_formats::TableMetadata& scattering);
+// The multiple component's sun axis, [mu_s lo, mu_s hi] (TableMetadata::multiple_mu_s_range)
+// rounded to float, as every sampler takes it.
+std::array<float, 2> multiple_sun_axis_bounds(const lut_formats::TableMetadata& scattering);
 // The altitude axis's bounds as horizon distances, rho(h_min) and rho(h_max), m, in float from
 // the float-rounded altitudes (skylut_x_r_from_rho_bounds takes them).
 std::array<float, 2> scattering_altitude_axis_bounds(const lut_formats::TableMetadata& scattering);
