@@ -200,7 +200,7 @@ endif()
 # `opencl`: it bakes the default tables in-process; skipped where either device is missing).
 add_executable(skylut_runtime_vulkan_tests test_runtime_vulkan.cpp)
 target_link_libraries(skylut_runtime_vulkan_tests PRIVATE skylut_render skylut_generator skylut_reference
-  skylut_compile_options GTest::gtest_main)
+  skylut_shared_math skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_runtime_vulkan_tests PROPERTIES
   ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true" DISCOVERY_TIMEOUT 60)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/skylut_runtime_vulkan_tests_labels.cmake"

@@ -16,6 +16,7 @@
 #include "skylut/reference/geometry_set.hpp"
 #include "skylut/render/gpu_sky.hpp"
 #include "skylut/reference/reference.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace {
 using namespace skylut;
@@ -305,6 +306,63 @@ TEST(RuntimeVulkan, RaymarchConvergesToReference) {
   // Converged: the midpoint rule's O(N^-2) on smooth rays, limited by the shadow edge's O(1/N);
   // measured p99 at 256 x 64 printed above; 2 % leaves a margin above it.
   EXPECT_LT(previous_p99, 0.02);
+}
+
+// Aerial perspective with the multiple component (skylut_radiance_to_point): the tables with it
+// minus the same single-scattering tables without it (bit for bit the same Rayleigh and Mie
+// values) is E max(M(camera) - T(camera, point) M(point), 0), M from the CPU sampler at the
+// camera and at the point (shared-math geometry, as the runtime computes it) and T from the GPU.
+// Bound: the difference of two float sums of magnitude L against M ~ 0.25 L, so float rounding
+// (1e-6 L) and lavapipe's exp (1.6e-5 per decode, three decodes) give ~5e-5 of L; bound 2e-4 of
+// the total radiance (4x; measured on lavapipe: 5.2e-6).
+TEST(RuntimeVulkan, AerialPerspectiveAddsTheMultipleComponent) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  namespace sm = shared_math::f32;
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::approx;
+  const generator::BakedTables approx = generator::OpenClGenerator().bake(f.atmosphere, o);
+  const lut_formats::Table rayleigh = lut_formats::scattering_part(*approx.scattering, lut_formats::ScatteringComponent::rayleigh);
+  const lut_formats::Table mie = lut_formats::scattering_part(*approx.scattering, lut_formats::ScatteringComponent::mie);
+  const std::optional<lut_formats::Table> single = lut_formats::merge_scattering_parts(&rayleigh, &mie, nullptr, "single");
+  render::GpuSky with(*f.context, runtime_cpp::make_engine_tables(f.atmosphere, approx.transmittance, approx.scattering));
+  render::GpuSky without(*f.context, runtime_cpp::make_engine_tables(f.atmosphere, approx.transmittance, single));
+  const runtime_cpp::CpuSampler cpu(f.atmosphere, approx.transmittance, approx.scattering);
+  const float R = float(f.atmosphere.bottom_radius_m), H = float(f.atmosphere.thickness_m());
+  std::vector<render::SkyQuery> q;
+  for (std::size_t i = 0; i < f.queries.size() && q.size() < 300; ++i) {
+    render::SkyQuery x = f.queries[i];
+    if (x.altitude_m > 20000.0f) continue;  // cameras inside the atmosphere: no entry step
+    const bool ground = sm::skylut_ray_hits_ground(R, x.altitude_m, x.mu);
+    x.distance_m = 0.5f * sm::skylut_distance_to_end(R, H, x.altitude_m, x.mu, ground);
+    q.push_back(x);
+  }
+  const auto a = with.evaluate(q, {.method = Method::lut}), b = without.evaluate(q, {.method = Method::lut});
+  std::size_t checked = 0, over = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const render::SkyQuery& x = q[i];
+    const bool ground = sm::skylut_ray_hits_ground(R, x.altitude_m, x.mu);
+    const float t = x.distance_m;
+    const float h_t = std::clamp(sm::skylut_altitude_along_ray(R, x.altitude_m, x.mu, t), 0.0f, H);
+    const float mu_t = sm::skylut_zenith_cosine_at_distance(R, x.altitude_m, x.mu, x.mu, 1.0f, t);
+    const float mu_s_t = sm::skylut_zenith_cosine_at_distance(R, x.altitude_m, x.mu, x.mu_s, x.nu, t);
+    const auto m0 = cpu.multiple_scattering(x.altitude_m, x.mu, x.mu_s, x.nu, ground);
+    const auto m1 = cpu.multiple_scattering(h_t, mu_t, mu_s_t, x.nu, ground);
+    for (int c = 0; c < 3; ++c) {
+      const double want = f.atmosphere.solar_irradiance[c] *
+                          std::max(double(m0[c]) - double(a.results[i].transmittance[c]) * double(m1[c]), 0.0);
+      const double got = double(a.results[i].radiance[c]) - double(b.results[i].radiance[c]);
+      const double e = std::abs(got - want) / std::max(double(a.results[i].radiance[c]), 1e-30);
+      worst = std::max(worst, e);
+      over += e > 2e-4 ? 1 : 0;
+    }
+    checked += m0[0] > 0.0f && m0[1] > 0.0f && m0[2] > 0.0f ? 1 : 0;
+  }
+  std::printf("aerial perspective with multiple scattering, %zu segments: largest difference %.3g of the radiance\n",
+              q.size(), worst);
+  EXPECT_GT(checked, q.size() / 2);
+  EXPECT_EQ(over, 0u);
 }
 
 // Aerial perspective: S(camera -> point) and T(camera, point) against the reference by the

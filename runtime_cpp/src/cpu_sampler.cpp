@@ -130,12 +130,12 @@ std::array<float, 3> CpuSampler::cubic_optical_depth(float s_mu, float s_r, bool
 // "Scattering table" / "Axes": 3D texture (size_nu * size_mu_s, size_mu, size_r), trilinear
 // inside one nu slice, nu interpolated by hand between slices k and k + 1; "Domain": the
 // altitude and sun axes over the table's domain, a camera outside it clamped to it.
-// Component c's S per channel (zero if the table lacks it).
-std::array<float, 3> CpuSampler::component(lut_formats::ScatteringComponent c, float h, float mu, float mu_s,
-                                           float nu, bool ground) const {
+// The components asked for (out[c] for component c, null: not asked), each zero where the
+// table lacks it; the coordinates are computed once for all of them.
+void CpuSampler::components(float h, float mu, float mu_s, float nu, bool ground, ComponentOut out) const {
   const Table& s = *scattering_;
   const TableMetadata& m = s.meta;
-  if (!holds(m, c)) return {};
+  const bool multiple_axis = out[2] != nullptr;
   const float R = static_cast<float>(atmosphere_.bottom_radius_m);
   const float H = static_cast<float>(atmosphere_.thickness_m());
   const float h_lo = static_cast<float>(m.altitude_min_m), h_hi = static_cast<float>(m.altitude_top_m());
@@ -146,9 +146,8 @@ std::array<float, 3> CpuSampler::component(lut_formats::ScatteringComponent c, f
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
   // Mapping version 2: the sun coordinate is relative to this altitude's horizon; the multiple
   // component's is uniform in mu_s ("Multiple scattering").
-  const float x_mus = c == ScatteringComponent::multiple
-                          ? sm::skylut_x_mu_s_multiple(mu_s, multiple_mu_s_[0], multiple_mu_s_[1])
-                          : sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]);
+  const float x_mus = multiple_axis ? sm::skylut_x_mu_s_multiple(mu_s, multiple_mu_s_[0], multiple_mu_s_[1])
+                                    : sm::skylut_x_mu_s_domain(R, H, h, mu_s, sun_crop_[0], sun_crop_[1]);
   const float u_mus = sm::skylut_tc_from_unit(x_mus, float(nmus));
   const float x_nu = sm::skylut_x_nu(mu, mu_s, nu);
   const float k = sm::skylut_nu_slice(x_nu, float(nnu));
@@ -181,25 +180,29 @@ std::array<float, 3> CpuSampler::component(lut_formats::ScatteringComponent c, f
   // ray's length d over H.
   const float length_over_thickness = sm::skylut_ray_length_over_thickness(R, H, h, mu, ground);
   // "Channels": a component the profile left out is absent (its scattering is 0 here).
-  const int first = first_channel(m, c);
-  std::array<float, 3> out{};
-  for (int i = 0; i < 3; ++i)
-    out[i] = length_over_thickness *
-             sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, first + i) + f_nu * fetch3(u1, first + i));
-  return out;
+  for (const auto c : {ScatteringComponent::rayleigh, ScatteringComponent::mie, ScatteringComponent::multiple}) {
+    std::array<float, 3>* o = out[static_cast<int>(c)];
+    if (!o) continue;
+    *o = {};
+    if (!holds(m, c)) continue;
+    const int first = first_channel(m, c);
+    for (int i = 0; i < 3; ++i)
+      (*o)[i] = length_over_thickness *
+                sm::skylut_decode_scattering((1 - f_nu) * fetch3(u0, first + i) + f_nu * fetch3(u1, first + i));
+  }
 }
 
 void CpuSampler::scattering(float h, float mu, float mu_s, float nu, bool ground,
                             std::array<float, 3>& rayleigh, std::array<float, 3>& mie) const {
-  rayleigh = component(ScatteringComponent::rayleigh, h, mu, mu_s, nu, ground);
-  mie = component(ScatteringComponent::mie, h, mu, mu_s, nu, ground);
+  components(h, mu, mu_s, nu, ground, {&rayleigh, &mie, nullptr});
 }
 
 // "Multiple scattering": the multiple component at the camera, for the whole view ray (its
-// source lights the planet's shadow too, so there is no shadow-exit step).
+// source lights the planet's shadow too, so there is no shadow-exit step), on its own sun axis.
 std::array<float, 3> CpuSampler::multiple_scattering(float h, float mu, float mu_s, float nu, bool ground) const {
-  if (!scattering_) return {};
-  return component(ScatteringComponent::multiple, h, mu, mu_s, nu, ground);
+  std::array<float, 3> m{};
+  if (scattering_) components(h, mu, mu_s, nu, ground, {nullptr, nullptr, &m});
+  return m;
 }
 
 // "A sampler, step by step": a camera in the planet's shadow sees no single scattering

@@ -131,9 +131,11 @@ class CpuSampler {
  private:
   SampledSky sample_ray(double altitude_m, double view_zenith_deg, double sun_zenith_deg, double azimuth_deg,
                         bool with_scattering) const;
-  // One component's S (the decoded, filtered texels times d / H); 0 if the table lacks it.
-  std::array<float, 3> component(lut_formats::ScatteringComponent c, float altitude_m, float mu, float mu_s, float nu,
-                                 bool hits_ground) const;
+  // The components' S (the decoded, filtered texels times d / H) into out[c] for component c
+  // (Rayleigh, Mie, multiple; null: not wanted), 0 where the table lacks one. With out[2] the
+  // lookup is on the multiple component's sun axis, so the others are then null.
+  using ComponentOut = std::array<std::array<float, 3>*, 3>;
+  void components(float altitude_m, float mu, float mu_s, float nu, bool hits_ground, ComponentOut out) const;
 
   atmosphere::Atmosphere atmosphere_;
   std::optional<lut_formats::Table> transmittance_, scattering_;

@@ -33,8 +33,9 @@ inline constexpr int kMaxSkyViewRefinement = 16;
 // The sky-view size whose nodes include the scattering table's: each of the table's view-sun
 // intervals (size_nu - 1) and view-axis intervals per half (size_mu / 2 - 1) cut into
 // `refinement` (>= 1) equal parts: size_nu' = refinement (size_nu - 1) + 1, size_mu' =
-// 2 (refinement (size_mu / 2 - 1) + 1); 3 blocks with the multiple component, else 2. Throws std::invalid_argument for a refinement outside
-// [1, kMaxSkyViewRefinement] or a parameter block without a scattering table.
+// 2 (refinement (size_mu / 2 - 1) + 1); 3 blocks with the multiple component, else 2. Throws
+// std::invalid_argument for a refinement outside [1, kMaxSkyViewRefinement] or a parameter
+// block without a scattering table.
 SkyViewSize skyview_size(const SkylutParamsBlock& params, int refinement);
 
 // The block for a size, a camera altitude (m) and the sun's zenith cosine at the camera.
