@@ -97,11 +97,12 @@ TEST(MultipleScatteringBake, ApproxAddsAMultipleComponentBesideTheSingleScatteri
   }
   std::printf("approx: multiple component > 0 in %zu of %zu texels; %zu of %zu wholly shadowed rays lit by it\n",
               positive, texels, dark_lit_by_multiple, dark);
-  EXPECT_GT(positive, texels * 99 / 100);
+  EXPECT_GT(positive, texels * 99 / 100);  // measured: every texel (the source is > 0 wherever light reaches)
   EXPECT_GT(dark, 0u);
   EXPECT_EQ(dark_lit_by_multiple, dark);
   EXPECT_GT(s.approx.timing.multiple_scattering_kernel_s, 0.0);
-  std::printf("kernel time (one run): single scattering %.3f s; approx: its table %.3f s + scattering %.3f s "
+  std::printf("kernel time (one run): single scattering %.3f s; approx: its table and the multiple component %.3f s "
+              "+ scattering %.3f s "
               "(ratio %.2f)\n",
               none.timing.transmittance_kernel_s + none.timing.scattering_kernel_s,
               s.approx.timing.multiple_scattering_kernel_s,
@@ -147,7 +148,7 @@ TEST(MultipleScatteringBake, ApproxTablesAgainstTheMonteCarloReference) {
               100 * quantile(e_single, 0.5), 100 * quantile(e_single, 0.9), 100 * quantile(e_single, 1.0));
   EXPECT_LT(quantile(e_approx, 0.5), 0.25 * quantile(e_single, 0.5));
   EXPECT_LT(quantile(e_approx, 1.0), 0.5 * quantile(e_single, 1.0));
-  // Measured (2^16 paths, one run): median 2.17 %, p90 5.29 %, max 16.1 % (3 km, 30 deg below the
+  // Measured (2^16 paths, one run): median 2.17 %, p90 5.41 %, max 16.3 % (3 km, 30 deg below the
   // horizontal, sun 88 deg: the approximation's underestimate on long rays); bounds rounded up.
   EXPECT_LE(quantile(e_approx, 0.5), 0.025);
   EXPECT_LE(quantile(e_approx, 0.9), 0.06);
@@ -207,15 +208,15 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 100 * e_approx[worst[k]]);
   }
   for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.635 %, p90 1.71 %, max 2.64 % (approx 2.17 %, 5.29 %,
-  // 16.1 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
+  // Measured (2^16 paths, one run): median 0.627 %, p90 1.66 %, max 2.64 % (approx 2.17 %, 5.41 %,
+  // 16.3 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
   // orders' errors are mostly the reference's. Bounds rounded up.
   EXPECT_LE(quantile(e_orders, 0.5), 0.008);
   EXPECT_LE(quantile(e_orders, 0.9), 0.02);
   EXPECT_LE(quantile(e_orders, 1.0), 0.03);
 }
 
-// Stopped before converging (2 orders, where the earth preset needs 11), the bake says so in
+// Stopped before converging (2 orders, where the earth preset needs 10), the bake says so in
 // its warnings (the manifest's, and the CLI's on stderr), naming the share the last order added.
 TEST(MultipleScatteringBake, OrdersThatDoNotConvergeWarn) {
   generator::BakeOptions o;

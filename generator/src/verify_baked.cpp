@@ -10,17 +10,9 @@ lut_formats::Verification verify_baked_tables(const atmosphere::Atmosphere& atmo
                                               std::optional<lut_formats::Table> scattering,
                                               const DirectoryBakeOptions& directory, const BakeProgress& progress) {
   if (transmittance) lut_formats::round_to_stored_precision(*transmittance);
-  // The reference the verification runs is single scattering: of a table with the multiple
-  // component, the single-scattering components are verified (the multiple scattering against
-  // the full sky: skylut bench --multiple-scattering).
-  if (scattering && scattering->meta.multiple) {
-    using lut_formats::ScatteringComponent;
-    std::optional<lut_formats::Table> rayleigh, mie;
-    if (scattering->meta.rayleigh) rayleigh = lut_formats::scattering_part(*scattering, ScatteringComponent::rayleigh);
-    if (scattering->meta.mie) mie = lut_formats::scattering_part(*scattering, ScatteringComponent::mie);
-    scattering = lut_formats::merge_scattering_parts(rayleigh ? &*rayleigh : nullptr, mie ? &*mie : nullptr, nullptr,
-                                                     "verification");
-  }
+  // The reference the verification runs is single scattering: accuracy::verify_tables compares
+  // the single-scattering components of a table with the multiple component (the multiple
+  // scattering against the full sky: skylut bench --multiple-scattering).
   if (scattering) lut_formats::round_to_stored_precision(*scattering);
   const runtime_cpp::CpuSampler sampler(atmosphere, std::move(transmittance), std::move(scattering));
   accuracy::VerificationOptions verify;

@@ -1,7 +1,6 @@
 // A scattering table's files (docs/lut_format.md "Files of a baked directory"): one table per
 // component (Rayleigh, Mie, multiple scattering) with plain R, G, B channels, split when written
 // and merged when read.
-#include <algorithm>
 #include <string>
 #include <vector>
 

@@ -41,7 +41,9 @@ struct VerificationOptions {
   std::function<void(std::size_t, std::size_t)> progress;  // (done, total) reference evaluations
 };
 
-// Verifies what `sampler` holds against the reference of its atmosphere. The domain is the
+// Verifies what `sampler` holds against the reference of its atmosphere, which is single
+// scattering: the radiance compared is the tables' Rayleigh + Mie (a multiple component is left
+// out). The domain is the
 // scattering table's (altitudes, sun zeniths capped at 120 deg), else the whole atmosphere.
 // Throws std::invalid_argument for 0 samples.
 lut_formats::Verification verify_tables(const runtime_cpp::CpuSampler& sampler,
