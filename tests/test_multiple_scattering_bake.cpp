@@ -208,7 +208,7 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 100 * e_approx[worst[k]]);
   }
   for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.627 %, p90 1.66 %, max 2.64 % (approx 2.17 %, 5.41 %,
+  // Measured (2^16 paths, one run): median 0.627 %, p90 1.66 %, max 2.63 % (approx 2.17 %, 5.41 %,
   // 16.3 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
   // orders' errors are mostly the reference's. Bounds rounded up.
   EXPECT_LE(quantile(e_orders, 0.5), 0.008);

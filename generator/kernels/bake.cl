@@ -539,11 +539,12 @@ __kernel void skylut_single_scattering(
     // (ms_size_h = 0: none), the scattering coefficients, and the output: the source term's
     // integral along the texel's ray, phases included (the multiple component,
     // docs/lut_format.md). Iterated orders (multiple_orders.cl) instead: the grid of the summed
-    // source J (orders_size_r = 0: none), integrated the same way.
+    // source J (orders_size_r = 0: none) and its logarithm (skylut_orders_log), integrated the
+    // same way.
     __global const float4* ms_psi, int ms_size_h, int ms_size_mu_s,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out,
-    __global const float4* orders_density, int orders_size_r, int orders_size_mu, int orders_size_mu_s,
-    int orders_size_nu, float orders_mu_s_lo, float orders_altitude_min_m)
+    __global const float4* orders_density, __global const float4* orders_density_log, int orders_size_r,
+    int orders_size_mu, int orders_size_mu_s, int orders_size_nu, float orders_mu_s_lo, float orders_altitude_min_m)
 {
     int x = (int)get_global_id(0);
     int y = (int)get_global_id(1) + launch.r_first * launch.size_mu;
@@ -551,8 +552,8 @@ __kernel void skylut_single_scattering(
     int i_nu = x / launch.size_mu_s, i_mu_s = x % launch.size_mu_s;
     skylut_tau_table tau = {optical_depth, launch.transmittance_size_mu, launch.transmittance_size_r};
     skylut_ms_table ms = {ms_psi, ms_size_h, ms_size_mu_s, rayleigh_scattering_per_m, mie_scattering_per_m,
-                         {orders_density, orders_size_r, orders_size_mu, orders_size_mu_s, orders_size_nu, orders_mu_s_lo,
-                          orders_altitude_min_m, 1}};
+                         {orders_density, orders_density_log, orders_size_r, orders_size_mu, orders_size_mu_s,
+                          orders_size_nu, orders_mu_s_lo, orders_altitude_min_m, 1}};
 
     skylut_view_ray ray = rows[y];
     float h = ray.altitude_m, mu = ray.mu;
@@ -570,8 +571,9 @@ __kernel void skylut_single_scattering(
     float hi = min(skylut_shadow_bound(R, h, mu, mu_s, nu, true), t_end);
 
     float4 acc_r = (float4)(0.0f), acc_m = (float4)(0.0f), acc_ms = (float4)(0.0f);
-    if (!(hi > lo)) {
-        // No shadow on this ray: the row's shared nodes.
+    if (!(hi > lo) || launch.components == 0) {
+        // No shadow on this ray, or only the multiple component, which is continuous across the
+        // shadow's ends (its source lights every node): the row's shared nodes.
         int n = node_count[y];
         for (int k = 0; k < n; ++k)
             skylut_add_node(s, tau, r * mu, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, 1, ms,

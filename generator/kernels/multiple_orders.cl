@@ -9,7 +9,11 @@
 //   E_k(x)     = int over the upper hemisphere of L_k(x, w) (w . z) dw   (E_0: the direct sun)
 // Order 2 reads the single scattering with its phase functions applied at the exact angle
 // (the grid holds the Rayleigh and Mie integrals without phase, smooth in nu), later orders the
-// previous order's radiance. The bake sums J_k over k >= 2 and integrates the sum along every
+// previous order's radiance. The sphere's directions are placed in the sun's frame, so the
+// radiance arriving at a grid point (altitude, sun cosine) does not depend on the view: it is
+// looked up once per point and direction (skylut_orders_incoming) and every view direction's J
+// is a phase-weighted sum of it (skylut_orders_density): size_mu x size_nu (384) times fewer
+// lookups than a set per cell. The bake sums J_k over k >= 2 and integrates the sum along every
 // texel's ray into the multiple component, like the approximation's source term (skylut_add_node).
 // The grids: the radiance L_k on the scattering table's altitude and view axes (the horizon
 // seam kept: L steps there) from altitude_min_m to the top, a sun axis uniform in mu_s over
@@ -24,6 +28,7 @@
 
 typedef struct {
     __global const float4* value;  // .w = 0
+    __global const float4* log_value;  // log(max(value, 1e-30)) (skylut_orders_log), for the sun axis
     int size_r;                    // 0: no grid
     int size_mu;
     int size_mu_s;
@@ -38,12 +43,19 @@ typedef struct {
 // light grows about linearly with mu_s), geometric between positive values with the sun below it
 // (`shadow`), exact for the exponential fall of the light in the planet's shadow, where the
 // grid's values fall by orders of magnitude per cell and a linear mix overestimates them.
-float4 skylut_orders_sun_mix(float4 a, float4 b, float f, bool shadow)
+// la, lb: the values' logarithms (skylut_orders_log), stored beside the grids so that a lookup
+// pays one exp per corner, not two logs and an exp.
+float4 skylut_orders_sun_mix(float4 a, float4 b, float4 la, float4 lb, float f, bool shadow)
 {
     if (!shadow) return mix(a, b, f);
-    const float4 tiny = (float4)(1e-30f);
-    float4 geometric = exp(mix(log(max(a, tiny)), log(max(b, tiny)), f));
-    return select(mix(a, b, f), geometric, isgreater(a, (float4)(0.0f)) & isgreater(b, (float4)(0.0f)));
+    return select(mix(a, b, f), exp(mix(la, lb, f)), isgreater(a, (float4)(0.0f)) & isgreater(b, (float4)(0.0f)));
+}
+
+// The logarithm the grids store beside their values, floored for the values <= 0 that the
+// geometric mix leaves to the linear one.
+float4 skylut_orders_log(float4 v)
+{
+    return log(max(v, (float4)(1e-30f)));
 }
 
 // Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it (the sun axis:
@@ -82,7 +94,9 @@ float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float
             for (int dk = 0; dk < 2; ++dk) {
                 float wt = (dz ? fz : 1.0f - fz) * (dy ? fy : 1.0f - fy) * (dk ? fk : 1.0f - fk);
                 int base = (((z0 + dz) * g.size_mu + y0 + dy) * g.size_nu + k0 + dk) * g.size_mu_s + s0;
-                sum += wt * skylut_orders_sun_mix(g.value[base], g.value[base + 1], fs, shadow);
+                sum += wt * (shadow ? skylut_orders_sun_mix(g.value[base], g.value[base + 1], g.log_value[base],
+                                                            g.log_value[base + 1], fs, true)
+                                    : mix(g.value[base], g.value[base + 1], fs));
             }
     return sum;
 }
@@ -120,7 +134,8 @@ float4 skylut_orders_ground_lookup(__global const float4* e, int size_mu_s, floa
 {
     float xs = clamp((mu_s - mu_s_lo) / (1.0f - mu_s_lo), 0.0f, 1.0f) * (float)(size_mu_s - 1);
     int s0 = min((int)xs, size_mu_s - 2);
-    return skylut_orders_sun_mix(e[s0], e[s0 + 1], xs - (float)s0, mu_s < 0.0f);
+    return skylut_orders_sun_mix(e[s0], e[s0 + 1], skylut_orders_log(e[s0]), skylut_orders_log(e[s0 + 1]),
+                                 xs - (float)s0, mu_s < 0.0f);
 }
 
 // A unit direction at zenith cosine mu and azimuth phi (z up).
@@ -130,88 +145,119 @@ float3 skylut_orders_direction(float mu, float phi)
     return (float3)(sin_t * cos(phi), sin_t * sin(phi), mu);
 }
 
-// The sun's direction in the frame where the view (zenith cosine mu) lies in the x-z plane and
-// the view-sun cosine is nu.
-float3 skylut_orders_sun(float mu, float mu_s, float nu)
+// The density's sphere quadrature at altitude h, in the frame where the sun has azimuth 0:
+// `mu_segments` 8-node Gauss-Legendre segments of the zenith cosine on each of [-1, mu_horizon]
+// and [mu_horizon, 1] (the ground's edge is a step of the incoming radiance) times `phi_count`
+// azimuth midpoints over [0, 2 pi). Node d: .xyz its direction, .w its weight (sr).
+float4 skylut_orders_sphere_node(float R, float h, __constant float* gl, int mu_segments, int phi_count, int d)
 {
-    float sin_v = sqrt(max(0.0f, 1.0f - mu * mu));
-    float sx = sin_v > 1e-6f ? clamp((nu - mu * mu_s) / sin_v, -1.0f, 1.0f) : sqrt(max(0.0f, 1.0f - mu_s * mu_s));
-    return (float3)(sx, sqrt(max(0.0f, 1.0f - sx * sx - mu_s * mu_s)), mu_s);
+    int k = d % phi_count, m = (d / phi_count) % SKYLUT_GL_NODES;
+    int sub = (d / (phi_count * SKYLUT_GL_NODES)) % mu_segments;
+    int half_ = d / (phi_count * SKYLUT_GL_NODES * mu_segments);
+    float mu_hz = skylut_horizon_mu(R, h);
+    float lo = half_ == 0 ? -1.0f : mu_hz, hi = half_ == 0 ? mu_hz : 1.0f;
+    float hw = 0.5f * (hi - lo) / (float)mu_segments;
+    float c = lo + (2.0f * (float)sub + 1.0f) * hw;
+    float mu_w = c + hw * gl[m];
+    float3 w = skylut_orders_direction(mu_w, 2.0f * M_PI_F * ((float)k + 0.5f) / (float)phi_count);
+    return (float4)(w, hw * gl[SKYLUT_GL_NODES + m] * (2.0f * M_PI_F / (float)phi_count));
 }
 
-// J_k per grid cell. Directions: `mu_segments` 8-node Gauss-Legendre segments of the zenith
-// cosine on each of [-1, mu_horizon] and [mu_horizon, 1] (the ground's edge is a step of the
-// incoming radiance) times `phi_count` azimuth midpoints over [0, 2 pi).
+// The sphere quadrature's nodes per grid altitude: nodes_out[i_r * count + d]
+// (skylut_orders_sphere_node). Work item (d, i_r).
+__kernel void skylut_orders_sphere_nodes(__global const skylut_view_ray* rows, int size_mu, skylut_shell s,
+                                         __constant float* gl, int mu_segments, int phi_count,
+                                         __global float4* nodes_out)
+{
+    int d = (int)get_global_id(0), i_r = (int)get_global_id(1), count = (int)get_global_size(0);
+    nodes_out[i_r * count + d] =
+        skylut_orders_sphere_node(s.bottom_radius_m, rows[i_r * size_mu].altitude_m, gl, mu_segments, phi_count, d);
+}
+
+// The radiance of the previous order arriving at each grid point (altitude, sun cosine) from
+// each node of its sphere quadrature, sky plus ground: it does not depend on the view, so the
+// density of every view direction at the point reuses it (skylut_orders_density).
+// incoming_out[(i_r * size_mu_s + i_mu_s) * count + d]. Work item (d, i_r * size_mu_s + i_mu_s).
+__kernel void skylut_orders_incoming(
+    __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
+    __global const float4* optical_depth, int tau_size_mu, int tau_size_r,
+    __global const float4* radiance, __global const float4* radiance_log, __global const float4* mie,
+    __global const float4* mie_log, int single, __global const float4* ground_irradiance,
+    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
+    float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, int mie_phase_type, float mie_g,
+    float4 ground_albedo, __global const float4* sphere_nodes, __global float4* incoming_out)
+{
+    int d = (int)get_global_id(0), y = (int)get_global_id(1), count = (int)get_global_size(0);
+    int i_r = y / size_mu_s, i_mu_s = y % size_mu_s;
+    skylut_orders_grid prev = {radiance, radiance_log, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
+    skylut_orders_grid prev_mie = {mie, mie_log, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo,
+                                   altitude_min_m, 0};
+    skylut_orders_source src = {prev, prev_mie, ground_irradiance, rayleigh_scattering_per_m,
+                                mie_scattering_per_m, mie_phase_type, mie_g};
+    float R = s.bottom_radius_m;
+    float h = rows[i_r * size_mu].altitude_m, mu_s = mu_s_values[i_mu_s];
+    float4 node = sphere_nodes[i_r * count + d];
+    float3 sun = (float3)(sqrt(max(0.0f, 1.0f - mu_s * mu_s)), 0.0f, mu_s);
+    float mu_w = node.z, nu_w = clamp(dot(node.xyz, sun), -1.0f, 1.0f);
+    float4 l_in = skylut_orders_sky(s, src, h, mu_w, mu_s, nu_w);
+    if (skylut_ray_hits_ground(R, h, mu_w)) {  // Lambertian: radiance albedo / pi times the ground's irradiance
+        skylut_tau_table tau = {optical_depth, tau_size_mu, tau_size_r};
+        float t_g = skylut_distance_to_ground(R, h, mu_w);
+        float mu_s_g = skylut_zenith_cosine_at_distance(R, h, mu_w, mu_s, nu_w, t_g);
+        l_in += exp(-skylut_tau_lookup_half(s, tau, h, mu_w, true)) * ground_albedo * (1.0f / M_PI_F)
+              * skylut_orders_ground_lookup(ground_irradiance, size_mu_s, mu_s_lo, mu_s_g);
+    }
+    l_in.w = 0.0f;
+    incoming_out[y * count + d] = l_in;
+}
+
+// J_k per grid cell: the phase-weighted sum of the incoming radiance over the point's sphere
+// quadrature (skylut_orders_incoming), the view placed in the sun's frame at the cell's nu.
 // Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = i_r * size_mu + i_mu.
 __kernel void skylut_orders_density(
     __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
-    __global const float4* optical_depth, int tau_size_mu, int tau_size_r,
-    __global const float4* radiance, __global const float4* mie, int single,
-    __global const float4* ground_irradiance,
-    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
-    float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, int mie_phase_type, float mie_g,
-    float4 ground_albedo, __constant float* gl, int mu_segments, int phi_count, __global float4* density_out)
+    int size_mu, int size_mu_s, int size_nu, float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m,
+    int mie_phase_type, float mie_g, __global const float4* sphere_nodes, int count,
+    __global const float4* incoming, __global float4* density_out, __global float4* density_log_out)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
-    int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
-    skylut_orders_grid prev = {radiance, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
-    skylut_orders_grid prev_mie = {mie, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
-    skylut_orders_source src = {prev, prev_mie, ground_irradiance, rayleigh_scattering_per_m,
-                                mie_scattering_per_m, mie_phase_type, mie_g};
-    skylut_tau_table tau = {optical_depth, tau_size_mu, tau_size_r};
-    float R = s.bottom_radius_m;
+    int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s, i_r = y / size_mu;
     float h = rows[y].altitude_m, mu = rows[y].mu;
     float mu_s = mu_s_values[i_mu_s];
     float nu = skylut_nu_from_x(mu, mu_s, (float)i_nu / (float)(size_nu - 1));
-    float3 v = (float3)(sqrt(max(0.0f, 1.0f - mu * mu)), 0.0f, mu);
-    float3 sun = skylut_orders_sun(mu, mu_s, nu);
+    // The view at azimuth phi_v from the sun's: nu = mu mu_s + sin_v sin_s cos(phi_v).
+    float sin_v = sqrt(max(0.0f, 1.0f - mu * mu)), sin_s = sqrt(max(0.0f, 1.0f - mu_s * mu_s));
+    float cos_phi = sin_v * sin_s > 1e-6f ? clamp((nu - mu * mu_s) / (sin_v * sin_s), -1.0f, 1.0f) : 1.0f;
+    float3 v = (float3)(sin_v * cos_phi, sin_v * sqrt(max(0.0f, 1.0f - cos_phi * cos_phi)), mu);
     float rho_r = skylut_density(s.rayleigh_inverse_scale_height_per_m, h);
     float rho_m = skylut_density(s.mie_inverse_scale_height_per_m, h);
-    float mu_hz = skylut_horizon_mu(R, h);
-    float4 j = (float4)(0.0f);
-    for (int half_ = 0; half_ < 2; ++half_) {
-        float lo = half_ == 0 ? -1.0f : mu_hz, hi = half_ == 0 ? mu_hz : 1.0f;
-        for (int sub = 0; sub < mu_segments; ++sub) {
-            float a = lo + (hi - lo) * (float)sub / (float)mu_segments;
-            float c = a + 0.5f * (hi - lo) / (float)mu_segments, hw = 0.5f * (hi - lo) / (float)mu_segments;
-            for (int m = 0; m < SKYLUT_GL_NODES; ++m) {
-                float mu_w = c + hw * gl[m];
-                float w_mu = hw * gl[SKYLUT_GL_NODES + m] * (2.0f * M_PI_F / (float)phi_count);
-                bool ground = half_ == 0 && skylut_ray_hits_ground(R, h, mu_w);
-                float t_g = ground ? skylut_distance_to_ground(R, h, mu_w) : 0.0f;
-                float4 t_ground = ground ? exp(-skylut_tau_lookup_half(s, tau, h, mu_w, true)) : (float4)(0.0f);
-                for (int k = 0; k < phi_count; ++k) {
-                    float3 w = skylut_orders_direction(mu_w, 2.0f * M_PI_F * ((float)k + 0.5f) / (float)phi_count);
-                    float nu_w = clamp(dot(w, sun), -1.0f, 1.0f);
-                    float4 l_in = skylut_orders_sky(s, src, h, mu_w, mu_s, nu_w);
-                    if (ground) {  // Lambertian: radiance albedo / pi times the ground's irradiance
-                        float mu_s_g = skylut_zenith_cosine_at_distance(R, h, mu_w, mu_s, nu_w, t_g);
-                        l_in += t_ground * ground_albedo * (1.0f / M_PI_F)
-                              * skylut_orders_ground_lookup(ground_irradiance, size_mu_s, mu_s_lo, mu_s_g);
-                    }
-                    float cos_vw = clamp(dot(v, w), -1.0f, 1.0f);
-                    float4 sigma_phase = rayleigh_scattering_per_m * (rho_r * skylut_rayleigh_phase(cos_vw))
-                                       + mie_scattering_per_m * (rho_m * skylut_orders_mie_phase(mie_phase_type, mie_g, cos_vw));
-                    j += w_mu * sigma_phase * l_in;
-                }
-            }
-        }
+    __global const float4* node = sphere_nodes + i_r * count;
+    __global const float4* l_in = incoming + (i_r * size_mu_s + i_mu_s) * count;
+    float4 j_r = (float4)(0.0f), j_m = (float4)(0.0f);
+    for (int d = 0; d < count; ++d) {
+        float4 n = node[d];
+        float cos_vw = clamp(dot(v, n.xyz), -1.0f, 1.0f);
+        j_r += (n.w * skylut_rayleigh_phase(cos_vw)) * l_in[d];
+        j_m += (n.w * skylut_orders_mie_phase(mie_phase_type, mie_g, cos_vw)) * l_in[d];
     }
+    float4 j = rayleigh_scattering_per_m * rho_r * j_r + mie_scattering_per_m * rho_m * j_m;
     j.w = 0.0f;
     density_out[y * size_nu * size_mu_s + x] = j;
+    density_log_out[y * size_nu * size_mu_s + x] = skylut_orders_log(j);
 }
 
 // L_k per grid cell: J_k integrated along the cell's view ray over the row's shared nodes
 // (skylut_view_ray_nodes). Work item as for skylut_orders_density.
 __kernel void skylut_orders_radiance(
     __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
-    __global const float4* density, int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
+    __global const float4* density, __global const float4* density_log, int size_r, int size_mu, int size_mu_s,
+    int size_nu, float mu_s_lo, float altitude_min_m,
     __global const skylut_ray_node* nodes, __global const int* node_count, int max_nodes,
-    __global float4* radiance_out)
+    __global float4* radiance_out, __global float4* radiance_log_out)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
-    skylut_orders_grid j = {density, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 1};
+    skylut_orders_grid j = {density, density_log, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 1};
     float h = rows[y].altitude_m, mu = rows[y].mu;
     float r = s.bottom_radius_m + h;
     float mu_s = mu_s_values[i_mu_s];
@@ -229,6 +275,7 @@ __kernel void skylut_orders_radiance(
     }
     l.w = 0.0f;
     radiance_out[y * size_nu * size_mu_s + x] = l;
+    radiance_log_out[y * size_nu * size_mu_s + x] = skylut_orders_log(l);
 }
 
 // E_k at the ground per sun cosine of the grid's axis: the upper hemisphere (the ground's
@@ -238,14 +285,16 @@ __kernel void skylut_orders_radiance(
 __kernel void skylut_orders_ground_irradiance(
     __global const float* mu_s_values, skylut_shell s, int direct,
     __global const float4* optical_depth, int tau_size_mu, int tau_size_r,
-    __global const float4* radiance, __global const float4* mie, int single,
-    int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo, float altitude_min_m,
+    __global const float4* radiance, __global const float4* radiance_log, __global const float4* mie,
+    __global const float4* mie_log, int single, int size_r, int size_mu, int size_mu_s, int size_nu, float mu_s_lo,
+    float altitude_min_m,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, int mie_phase_type, float mie_g,
     __constant float* gl, int mu_segments, int phi_count, __global float4* irradiance_out)
 {
     int i_mu_s = (int)get_global_id(0);
-    skylut_orders_grid prev = {radiance, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
-    skylut_orders_grid prev_mie = {mie, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
+    skylut_orders_grid prev = {radiance, radiance_log, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 0};
+    skylut_orders_grid prev_mie = {mie, mie_log, single ? size_r : 0, size_mu, size_mu_s, size_nu, mu_s_lo,
+                                   altitude_min_m, 0};
     skylut_orders_source src = {prev, prev_mie, 0, rayleigh_scattering_per_m, mie_scattering_per_m,
                                 mie_phase_type, mie_g};
     float mu_s = mu_s_values[i_mu_s];

@@ -32,6 +32,14 @@ double run(cl::CommandQueue& q, const cl::Kernel& k, const cl::NDRange& global) 
   return event_seconds(e);
 }
 
+// The logarithms the grids carry beside their values (skylut_orders_log in multiple_orders.cl).
+std::vector<cl_float4> logarithms(const std::vector<cl_float4>& v) {
+  std::vector<cl_float4> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int c = 0; c < 4; ++c) out[i].s[c] = std::log(std::max(v[i].s[c], 1e-30f));
+  return out;
+}
+
 std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_t n) {
   std::vector<cl_float4> out(n);
   q.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(cl_float4), out.data());
@@ -86,6 +94,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   const cl_float mie_g = static_cast<cl_float>(atmosphere.mie_phase.g);
   const std::size_t bytes = cells * sizeof(cl_float4);
   cl::Buffer s_r(ctx, CL_MEM_READ_WRITE, bytes), s_m(ctx, CL_MEM_READ_WRITE, bytes);
+  cl::Buffer s_r_log(ctx, CL_MEM_READ_WRITE, bytes), s_m_log(ctx, CL_MEM_READ_WRITE, bytes);
   cl::Buffer placeholder(ctx, CL_MEM_READ_WRITE, sizeof(cl_float4));
   {
     cl::Kernel sk(in.program, "skylut_single_scattering");
@@ -93,6 +102,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
                                   in.segments, max_nodes, 3};
     set_args(sk, rows_buf, mus_rows_buf, launch, in.shell, in.optical_depth, in.gauss_legendre, nodes, node_count,
              s_r, s_m, placeholder, cl_int(0), cl_int(0), float4(sca_r), float4(sca_m), placeholder, placeholder,
+             placeholder,
              cl_int(0), cl_int(0), cl_int(0), cl_int(0), cl_float(0), cl_float(0));
     out.kernel_s += run(q, sk, grid_range);
   }
@@ -123,41 +133,72 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   }
   q.enqueueWriteBuffer(s_r, CL_TRUE, 0, bytes, single_r.data());
   q.enqueueWriteBuffer(s_m, CL_TRUE, 0, bytes, single_m.data());
+  q.enqueueWriteBuffer(s_r_log, CL_TRUE, 0, bytes, logarithms(single_r).data());
+  q.enqueueWriteBuffer(s_m_log, CL_TRUE, 0, bytes, logarithms(single_m).data());
 
   // E_0: the direct sun at the ground.
   const std::size_t e_bytes = std::size_t(g.size_mu_s) * sizeof(cl_float4);
   cl::Buffer e_prev(ctx, CL_MEM_READ_WRITE, e_bytes), e_next(ctx, CL_MEM_READ_WRITE, e_bytes);
   cl::Kernel ek(in.program, "skylut_orders_ground_irradiance");
-  auto ground_irradiance = [&](bool direct, const cl::Buffer& radiance, const cl::Buffer& mie, bool single,
-                               const cl::Buffer& e_out) {
+  auto ground_irradiance = [&](bool direct, const cl::Buffer& radiance, const cl::Buffer& radiance_log,
+                               const cl::Buffer& mie, const cl::Buffer& mie_log, bool single, const cl::Buffer& e_out) {
     set_args(ek, mus_buf, in.shell, cl_int(direct ? 1 : 0), in.optical_depth, cl_int(in.tau_size_mu),
-             cl_int(in.tau_size_r), radiance, mie, cl_int(single ? 1 : 0), cl_int(g.size_r), cl_int(g.size_mu),
-             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r), float4(sca_m), mie_type,
-             mie_g, in.gauss_legendre, cl_int(kIrradianceMuSegments), cl_int(kIrradianceAzimuths), e_out);
+             cl_int(in.tau_size_r), radiance, radiance_log, mie, mie_log, cl_int(single ? 1 : 0), cl_int(g.size_r),
+             cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m),
+             float4(sca_r), float4(sca_m), mie_type, mie_g, in.gauss_legendre, cl_int(kIrradianceMuSegments),
+             cl_int(kIrradianceAzimuths), e_out);
     out.kernel_s += run(q, ek, cl::NDRange(std::size_t(g.size_mu_s)));
   };
-  ground_irradiance(true, s_r, s_m, true, e_prev);
+  ground_irradiance(true, s_r, s_r_log, s_m, s_m_log, true, e_prev);
 
-  cl::Buffer density(ctx, CL_MEM_READ_WRITE, bytes), radiance_a(ctx, CL_MEM_READ_WRITE, bytes),
-      radiance_b(ctx, CL_MEM_READ_WRITE, bytes);
+  // The density's sphere quadrature per grid altitude, and the incoming radiance on it per
+  // altitude and sun cosine (shared by every view direction there).
+  const int directions = 2 * g.mu_segments * kNodesPerSegment * g.phi_count;
+  cl::Buffer sphere(ctx, CL_MEM_READ_WRITE, std::size_t(g.size_r) * std::size_t(directions) * sizeof(cl_float4));
+  cl::Buffer incoming(ctx, CL_MEM_READ_WRITE,
+                      std::size_t(g.size_r * g.size_mu_s) * std::size_t(directions) * sizeof(cl_float4));
+  {
+    cl::Kernel nk(in.program, "skylut_orders_sphere_nodes");
+    set_args(nk, rows_buf, cl_int(g.size_mu), in.shell, in.gauss_legendre, cl_int(g.mu_segments),
+             cl_int(g.phi_count), sphere);
+    out.kernel_s += run(q, nk, cl::NDRange(std::size_t(directions), std::size_t(g.size_r)));
+  }
+  const cl::NDRange incoming_range{std::size_t(directions), std::size_t(g.size_r * g.size_mu_s)};
+
+  cl::Buffer density(ctx, CL_MEM_READ_WRITE, bytes), density_log(ctx, CL_MEM_READ_WRITE, bytes);
+  // The radiance of two orders in turn (the previous and the one computed), with their logarithms.
+  std::array<cl::Buffer, 2> radiance{cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes),
+                                     cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes)};
+  std::array<cl::Buffer, 2> radiance_log{cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes),
+                                         cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes)};
+  cl::Kernel ik(in.program, "skylut_orders_incoming");
   cl::Kernel dk(in.program, "skylut_orders_density");
   cl::Kernel lk(in.program, "skylut_orders_radiance");
   std::vector<cl_float4> density_sum(cells, cl_float4{{0, 0, 0, 0}});
-  const cl::Buffer* prev = &s_r;  // the previous order's radiance (order 1: the Rayleigh integral)
+  // The previous order's radiance (order 1: the Rayleigh integral) and its logarithm.
+  const cl::Buffer* prev = &s_r;
+  const cl::Buffer* prev_log = &s_r_log;
   bool single = true;
   for (int k = 2; k <= in.max_orders; ++k) {
     // J_k from L_k-1 and E_k-2; then E_k-1 from L_k-1; then L_k from J_k.
-    set_args(dk, density_rows_buf, mus_buf, in.shell, in.optical_depth, cl_int(in.tau_size_mu), cl_int(in.tau_size_r),
-             *prev, single ? s_m : placeholder, cl_int(single ? 1 : 0), e_prev, cl_int(g.size_r),
-             cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r),
-             float4(sca_m), mie_type, mie_g, float4(atmosphere.ground_albedo), in.gauss_legendre,
-             cl_int(g.mu_segments), cl_int(g.phi_count), density);
+    set_args(ik, rows_buf, mus_buf, in.shell, in.optical_depth, cl_int(in.tau_size_mu), cl_int(in.tau_size_r),
+             *prev, *prev_log, single ? s_m : placeholder, single ? s_m_log : placeholder, cl_int(single ? 1 : 0),
+             e_prev, cl_int(g.size_r), cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu),
+             cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r), float4(sca_m), mie_type, mie_g,
+             float4(atmosphere.ground_albedo), sphere, incoming);
+    out.kernel_s += run(q, ik, incoming_range);
+    set_args(dk, density_rows_buf, mus_buf, in.shell, cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu),
+             float4(sca_r), float4(sca_m), mie_type, mie_g, sphere, cl_int(directions), incoming, density,
+             density_log);
     out.kernel_s += run(q, dk, grid_range);
-    ground_irradiance(false, *prev, single ? s_m : placeholder, single, e_next);
+    ground_irradiance(false, *prev, *prev_log, single ? s_m : placeholder, single ? s_m_log : placeholder, single,
+                      e_next);
     std::swap(e_prev, e_next);
-    cl::Buffer& l_k = prev == &radiance_a ? radiance_b : radiance_a;
-    set_args(lk, rows_buf, mus_buf, in.shell, density, cl_int(g.size_r), cl_int(g.size_mu), cl_int(g.size_mu_s),
-             cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), nodes, node_count, cl_int(max_nodes), l_k);
+    const std::size_t next = prev == &radiance[0] ? 1 : 0;
+    cl::Buffer& l_k = radiance[next];
+    set_args(lk, rows_buf, mus_buf, in.shell, density, density_log, cl_int(g.size_r), cl_int(g.size_mu),
+             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), nodes, node_count,
+             cl_int(max_nodes), l_k, radiance_log[next]);
     out.kernel_s += run(q, lk, grid_range);
 
     const std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
@@ -173,10 +214,13 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     out.order_share.push_back(share);
     if (in.progress) in.progress(double(k - 1) / double(in.max_orders - 1));
     prev = &l_k;
+    prev_log = &radiance_log[next];
     single = false;
     if (share < in.tolerance) break;
   }
   out.density_sum = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum.data());
+  std::vector<cl_float4> density_sum_log = logarithms(density_sum);
+  out.density_sum_log = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum_log.data());
   return out;
 }
 

@@ -57,6 +57,7 @@ struct OrdersInputs {
 
 struct OrdersResult {
   cl::Buffer density_sum;            // sum over k >= 2 of J_k on the grid, float4 per cell
+  cl::Buffer density_sum_log;        // its logarithm (skylut_orders_log), for the sun axis's mix
   int orders = 1;                    // the highest order computed
   std::vector<double> order_share;   // per order k >= 2: max over cells of L_k / (L_1 + ... + L_k)
   double kernel_s = 0.0;             // device time of all the orders' kernels

@@ -450,7 +450,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       const bool with_orders = o.multiple_scattering == MultipleScattering::orders;
       const bool with_ms = with_approx || with_orders;
       const int ms_h = with_approx ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
-      cl::Buffer orders_density(ctx, CL_MEM_READ_ONLY, sizeof(cl_float4));
+      cl::Buffer orders_density(ctx, CL_MEM_READ_ONLY, sizeof(cl_float4)), orders_density_log = orders_density;
       OrdersGrid orders_grid;
       if (with_orders) {
         OrdersInputs in{ctx, q, impl_->program, impl_->entry.device, shell, gl_buf, tau_buf, tw, th, segments,
@@ -459,6 +459,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         if (progress) in.progress = [&progress](double f) { progress("multiple scattering", f); };
         OrdersResult r = iterate_orders(atmosphere, in, orders_grid);
         orders_density = r.density_sum;
+        orders_density_log = r.density_sum_log;
         out.timing.multiple_scattering_kernel_s = r.kernel_s;
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
@@ -519,12 +520,14 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       sk.setArg(14, float4(sca_m));
       sk.setArg(15, ms_out_buf);
       sk.setArg(16, orders_density);
-      sk.setArg(17, static_cast<cl_int>(with_orders ? orders_grid.size_r : 0));
-      sk.setArg(18, static_cast<cl_int>(orders_grid.size_mu));
-      sk.setArg(19, static_cast<cl_int>(orders_grid.size_mu_s));
-      sk.setArg(20, static_cast<cl_int>(orders_grid.size_nu));
-      sk.setArg(21, static_cast<cl_float>(orders_grid.mu_s_lo));
-      sk.setArg(22, static_cast<cl_float>(orders_grid.altitude_min_m));
+      sk.setArg(17, orders_density_log);
+      constexpr int kOrdersSizeArg = 18;
+      sk.setArg(kOrdersSizeArg, static_cast<cl_int>(with_orders ? orders_grid.size_r : 0));
+      sk.setArg(19, static_cast<cl_int>(orders_grid.size_mu));
+      sk.setArg(20, static_cast<cl_int>(orders_grid.size_mu_s));
+      sk.setArg(21, static_cast<cl_int>(orders_grid.size_nu));
+      sk.setArg(22, static_cast<cl_float>(orders_grid.mu_s_lo));
+      sk.setArg(23, static_cast<cl_float>(orders_grid.altitude_min_m));
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       // Per altitude slice: single scattering at the table's sun axis, then (with multiple
       // scattering) the multiple component alone at its own sun axis (no single-scattering
@@ -538,7 +541,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
           sk.setArg(1, multiple ? ms_mus_buf : mus_buf);
           sk.setArg(kLaunchArg, launch);
           sk.setArg(11, static_cast<cl_int>(multiple ? ms_h : 0));
-          sk.setArg(17, static_cast<cl_int>(multiple && with_orders ? orders_grid.size_r : 0));
+          sk.setArg(kOrdersSizeArg, static_cast<cl_int>(multiple && with_orders ? orders_grid.size_r : 0));
           cl::Event e;
           q.enqueueNDRangeKernel(sk, cl::NullRange, cl::NDRange(width, nmu), local, nullptr, &e);
           e.wait();
