@@ -11,12 +11,14 @@
 // the sunlight at each node from the transmittance table (which is accurate to 1e-5), so its
 // error is the quadrature's and the volume's interpolation, both measured.
 //
-// Layout: a 3D RGBA32F texture of 3 size_nu x size_mu x slices texels, linear filtering, clamp
-// to edge. Columns: three blocks of size_nu, Rayleigh in-scattering, Mie in-scattering (each
-// per unit solar irradiance, scattering coefficient applied, phase not applied: it is applied
-// per point with the exact view-sun cosine) and optical depth, each divided by the slice's
-// depth (a mean per metre: the limit the point takes below the nearest slice) and stored as its
-// natural log, ln(max(q / t, 1e-30)). Filtering the log is linear interpolation of ln q in
+// Layout: a 3D RGBA32F texture of B size_nu x size_mu x slices texels, linear filtering, clamp
+// to edge. Columns: B = 3 blocks of size_nu (4 with the tables' multiple component,
+// skylut_aerial_blocks), Rayleigh in-scattering, Mie in-scattering (each per unit solar
+// irradiance, scattering coefficient applied, phase not applied: it is applied per point with
+// the exact view-sun cosine), optical depth, and the multiple component's in-scattering (phases
+// included, skylut_aerial_multiple_texel), each divided by the slice's depth (a mean per metre:
+// the limit the point takes below the nearest slice) and stored as its natural log,
+// ln(max(q / t, 1e-30)). Filtering the log is linear interpolation of ln q in
 // ln t between slices, exact for any power law q ~ t^a: q ~ t on short segments, q ~ const
 // once the segment leaves the dense air; filtering q / t itself measured p99 1.32-1.52 %
 // instead of 0.71-1.14 % (32 rows, tests/test_aerial_vulkan.cpp). Within a block: the view-sun axis x_nu of
@@ -39,6 +41,13 @@ struct SkylutAerialVolume {
     float altitude_m;       // camera altitude above the ground this frame, m (inside the atmosphere)
     float mu_s;             // cosine of the sun zenith angle at the camera this frame
 };
+
+// Column blocks of the volume: Rayleigh, Mie and optical depth, and with the tables' multiple
+// component (skylut_has_multiple_scattering) a fourth, its in-scattering.
+float skylut_aerial_blocks(SkylutParams p)
+{
+    return skylut_has_multiple_scattering(p) ? 4.0 : 3.0;
+}
 
 // --- Build: one march per direction, slice after slice --------------------------------------
 
@@ -140,24 +149,48 @@ void skylut_aerial_texels(SkylutParams p, SkylutAerialMarch m, out vec4 rayleigh
     optical_depth_texel = vec4(log(max(m.optical_depth * inverse_depth, vec3(1e-30))), 1.0);
 }
 
+// The fourth block's texel (skylut_aerial_blocks = 4) at the march's slice: the multiple
+// component scattered into the segment from the camera, M(camera) - T M(point) per unit solar
+// irradiance with T the march's transmittance (additive along the ray like single scattering,
+// as in skylut_radiance_to_point; the point clamped to the ray's end, where M is 0). Its mean
+// per metre, as a log like the other texels.
+vec4 skylut_aerial_multiple_texel(SkylutParams p, SkylutAerialVolume v, sampler3D rayleigh_texture,
+                                  SkylutAerialMarch m)
+{
+    bool ground;
+    float t = skylut_clamp_to_ray(p, v.altitude_m, m.mu, m.t_m, ground);
+    float h_t;
+    float mu_t;
+    float mu_s_t;
+    skylut_point_on_ray(p, v.altitude_m, m.mu, v.mu_s, m.nu, t, h_t, mu_t, mu_s_t);
+    vec3 segment = skylut_multiple_scattering(p, rayleigh_texture, v.altitude_m, m.mu, v.mu_s, m.nu, ground)
+                 - exp(-m.optical_depth) * skylut_multiple_scattering(p, rayleigh_texture, h_t, mu_t, mu_s_t, m.nu, ground);
+    return vec4(log(max(max(segment, vec3(0.0)) / m.t_m, vec3(1e-30))), 1.0);
+}
+
 // --- Per shaded point ------------------------------------------------------------------------
 
 // Radiance scattered into the view ray between the frame's camera and the point at distance_m
 // along it (mu: the view zenith cosine, nu: the view-sun cosine), and the transmittance between
-// them: three trilinear fetches and the phase functions of the exact nu. Below the first
-// slice's depth the point takes that slice's means per metre; beyond the last, the last's.
+// them: three trilinear fetches (four with the multiple component) and the phase functions of
+// the exact nu. Below the first slice's depth the point takes that slice's means per metre;
+// beyond the last, the last's.
 vec3 skylut_aerial_radiance(SkylutParams p, SkylutAerialVolume v, sampler3D aerial_texture, float mu, float nu,
                             float distance_m, out vec3 transmittance)
 {
     float t = max(distance_m, 0.0);
-    vec3 size = vec3(3.0 * v.size_nu, v.size_mu, v.slices);
+    float blocks = skylut_aerial_blocks(p);
+    vec3 size = vec3(blocks * v.size_nu, v.size_mu, v.slices);
     float u = skylut_tc_from_unit(skylut_x_nu(mu, v.mu_s, nu), v.size_nu);
     float y = skylut_tc_from_unit(skylut_aerial_x_mu(mu), v.size_mu);
     float z = skylut_tc_from_unit(skylut_aerial_depth_unit(t, v.near_m, v.far_m), v.slices);
-    vec3 rayleigh = t * exp(skylut_filter_3d(aerial_texture, vec3(u / 3.0, y, z), size));
-    vec3 mie = t * exp(skylut_filter_3d(aerial_texture, vec3((1.0 + u) / 3.0, y, z), size));
-    transmittance = exp(-t * exp(skylut_filter_3d(aerial_texture, vec3((2.0 + u) / 3.0, y, z), size)));
-    return skylut_apply_phase(p, rayleigh, mie, nu);
+    vec3 rayleigh = t * exp(skylut_filter_3d(aerial_texture, vec3(u / blocks, y, z), size));
+    vec3 mie = t * exp(skylut_filter_3d(aerial_texture, vec3((1.0 + u) / blocks, y, z), size));
+    transmittance = exp(-t * exp(skylut_filter_3d(aerial_texture, vec3((2.0 + u) / blocks, y, z), size)));
+    vec3 radiance = skylut_apply_phase(p, rayleigh, mie, nu);
+    if (blocks > 3.5)
+        radiance += p.solar_irradiance * t * exp(skylut_filter_3d(aerial_texture, vec3((3.0 + u) / blocks, y, z), size));
+    return radiance;
 }
 
 // With direction vectors: up the unit local zenith at the camera, view_dir and sun_dir unit

@@ -80,6 +80,23 @@ TEST(AerialMapping, ShapeChecksNameTheField) {
   s = {};
   s.far_m = s.near_m;
   EXPECT_THROW(runtime_cpp::validate(s), std::invalid_argument);
+  // The texture is blocks x size_nu wide: 80 columns fit three blocks in 256 texels, not four.
+  s = {};
+  s.size_nu = 80;
+  EXPECT_NO_THROW(runtime_cpp::validate(s, runtime_cpp::aerial_blocks(false)));
+  EXPECT_EQ(s.width(runtime_cpp::aerial_blocks(true)), 320);
+  try {
+    runtime_cpp::validate(s, runtime_cpp::aerial_blocks(true));
+    FAIL() << "size_nu = 80 accepted with 4 blocks";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("size_nu = 80; allowed: 2..64"), std::string::npos) << e.what();
+  }
+  try {
+    runtime_cpp::validate(runtime_cpp::AerialVolumeShape{}, 0);
+    FAIL() << "blocks = 0 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("blocks = 0; allowed: 3..4"), std::string::npos) << e.what();
+  }
 }
 
 // --- On the device ------------------------------------------------------------------------------
@@ -259,6 +276,64 @@ TEST(AerialVolume, MeetsTheTargetAgainstTheReference) {
     // ground); bound 2e-2.
     EXPECT_LE(ev.transmittance.max, 2e-2) << c.name;
   }
+}
+
+// With the tables' multiple component the volume gains a fourth block: the multiple component
+// scattered into each slice's segment, the difference M(camera) - T M(point) that
+// skylut_radiance_to_point adds per point, tabulated per slice and interpolated like the other
+// blocks. The single-scattering blocks and the transmittance are those of the tables without it
+// (the same kernels: bit for bit), so the volume's radiance minus the single-scattering volume's
+// is its multiple part, compared with the per-point lookups' (lut with minus lut without) on the
+// segments above. Both approximate the same quantity, so the bounds are their measured
+// disagreement (lavapipe, floored at 1e-4 of the noon zenith radiance, one run): median 0.17 %,
+// p99 4.2 %, max 7.7 %. The largest are on segments that end within 1 % of the ray's ground hit
+// (2 m up, 1 deg below the horizontal, 100 m: 4.9 %; 10 km up looking down, 10 km: 7.7 %),
+// where the volume interpolates between a slice before the ground and one clamped to it; each
+// camera's median is 0.10-0.27 %. Bounds: median 0.5 %, p99 6 %, max 10 %.
+TEST(AerialVolume, AddsTheMultipleComponentOfTheTables) {
+  SKIP_IF_UNAVAILABLE();
+  Fixture& f = fixture();
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::approx;
+  const generator::BakedTables approx = generator::OpenClGenerator().bake(f.atmosphere, o);
+  render::GpuSky with(*f.context, runtime_cpp::make_engine_tables(f.atmosphere, approx.transmittance, approx.scattering));
+  render::GpuSky without = gpu_sky();
+  const double R = f.atmosphere.bottom_radius_m, H = f.atmosphere.thickness_m();
+  accuracy::ErrorAccumulator all;
+  for (const Camera& c : kCameras) {
+    std::vector<render::SkyQuery> q;
+    for (const auto& s : segments_of(c, R, H)) q.push_back(s.query);
+    render::QueryOptions volume, tables;
+    volume.method = Method::aerial;
+    tables.method = Method::lut;
+    const render::QueryRun vw = with.evaluate(q, volume), vo = without.evaluate(q, volume);
+    const render::QueryRun lw = with.evaluate(q, tables), lo = without.evaluate(q, tables);
+    accuracy::ErrorAccumulator e;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      atmosphere::Rgb got{}, want{};
+      for (int ch = 0; ch < 3; ++ch) {
+        EXPECT_EQ(vw.results[i].transmittance[ch], vo.results[i].transmittance[ch]) << c.name << " " << i;
+        got[ch] = double(vw.results[i].radiance[ch]) - double(vo.results[i].radiance[ch]);
+        want[ch] = double(lw.results[i].radiance[ch]) - double(lo.results[i].radiance[ch]);
+      }
+      const reference::Geometry g{c.altitude_m, std::acos(double(q[i].mu)) * 180 / std::numbers::pi, c.sun_zenith_deg, 0};
+      e.add(accuracy::floored_error(got, want, f.floor), g, i);
+      all.add(accuracy::floored_error(got, want, f.floor), g, i);
+    }
+    const accuracy::ErrorStatistics st = e.statistics();
+    const render::SkyQuery& w = q[st.max_index];
+    std::printf("multiple part, volume vs per point %-9s n %4zu | median %.3f%% p99 %.3f%% max %.3f%% at view zenith "
+                "%.1f deg, nu %.2f, %.0f m\n",
+                c.name, q.size(), 100 * st.median, 100 * st.p99, 100 * st.max,
+                std::acos(double(w.mu)) * 180 / std::numbers::pi, double(w.nu), double(w.distance_m));
+    EXPECT_EQ(st.non_finite, 0u) << c.name;
+  }
+  const accuracy::ErrorStatistics st = all.statistics();
+  std::printf("multiple part, all cameras: median %.3f%% p99 %.3f%% max %.3f%%\n", 100 * st.median, 100 * st.p99,
+              100 * st.max);
+  EXPECT_LE(st.median, 0.005);
+  EXPECT_LE(st.p99, 0.06);
+  EXPECT_LE(st.max, 0.10);
 }
 
 // The limits: a point at the camera sees nothing through a clear transmittance; a second

@@ -137,7 +137,23 @@ TEST_F(CliSkyView, FramesQuickWritesTheRows) {
   const nlohmann::json run_info = nlohmann::json::parse(slurp(out / "frames_run.json"));
   EXPECT_EQ(run_info["quick"], true);
   EXPECT_EQ(run_info["targets"].size(), views.size());
-  EXPECT_TRUE(contains(slurp(out / "frames.md"), "| 320x180 | noon | skyview |"));
+  // The multiple component's cost: the sky-view and per-pixel paths per view on tables with it,
+  // beside the same path's frame on the default tables (a row of frames.json).
+  ASSERT_EQ(run_info["multiple_scattering"].size(), 2 * views.size());
+  for (const auto& m : run_info["multiple_scattering"]) {
+    const std::string method = m["method"];
+    EXPECT_TRUE(method == "skyview" || method == "lut") << m;
+    EXPECT_GT(m["frame_ms"].get<double>(), 0.0) << m;
+    EXPECT_DOUBLE_EQ(m["frame_ratio"].get<double>(), m["frame_ms"].get<double>() / m["single_frame_ms"].get<double>());
+    bool paired = false;
+    for (const auto& row : rows)
+      paired |= row["method"] == m["method"] && row["view"] == m["view"] && row["config"] == m["config"] &&
+                row["frame_ms"] == m["single_frame_ms"];
+    EXPECT_TRUE(paired) << m;
+  }
+  const std::string md = slurp(out / "frames.md");
+  EXPECT_TRUE(contains(md, "| 320x180 | noon | skyview |"));
+  EXPECT_TRUE(contains(md, "With the multiple component")) << md;
 }
 
 TEST_F(CliSkyView, FramesRejectsTheSweepsOptions) {

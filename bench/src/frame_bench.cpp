@@ -95,6 +95,11 @@ FrameBench run_frame_bench(const atmosphere::Atmosphere& atmosphere, const Frame
     out.tables = buf;
   }
   render::GpuSky sky(context, std::move(tables));
+  say("baking the tables with the multiple component (--multiple-scattering approx)");
+  generator::BakeOptions with_multiple;
+  with_multiple.multiple_scattering = generator::MultipleScattering::approx;
+  const generator::BakedTables baked_ms = generator.bake(atmosphere, with_multiple);
+  render::GpuSky sky_ms(context, runtime_cpp::make_engine_tables(atmosphere, baked_ms.transmittance, baked_ms.scattering));
   const reference::ReferenceIntegrator reference(atmosphere, reference::ReferenceOptions{o.tolerance});
   const atmosphere::Rgb floor =
       accuracy::noon_floor(reference.evaluate(reference::Geometry{0.0, 0.0, 0.0, 0.0}).radiance);
@@ -170,6 +175,27 @@ FrameBench run_frame_bench(const atmosphere::Atmosphere& atmosphere, const Frame
                       row.pixel_ms, 100.0 * row.rel_err_p99);
         say(line);
         out.rows.push_back(row);
+        if (run.method == render::Method::raymarch ||
+            (run.method == render::Method::skyview && run.refinement != render::kDefaultSkyViewRefinement))
+          continue;
+        // The same path on the tables with the multiple component: its cost (its error against
+        // the full sky: `skylut bench --multiple-scattering`).
+        const render::RenderedSky m = render::render_sky(sky_ms, camera, view.sun, q, true);
+        MultipleScatteringFrameRow mr;
+        mr.method = row.method;
+        mr.config = row.config;
+        mr.view = row.view;
+        mr.width = width;
+        mr.height = height;
+        mr.build_ms = m.build_gpu_ms;
+        mr.pixel_ms = m.gpu_ms;
+        mr.frame_ms = mr.build_ms + mr.pixel_ms;
+        mr.single_frame_ms = row.frame_ms;
+        std::snprintf(line, sizeof line, "%dx%d %-6s %-8s %-9s with the multiple component: frame %8.2f ms (%.2fx)",
+                      width, height, view.name, mr.method.c_str(), mr.config.c_str(), mr.frame_ms,
+                      mr.frame_ms / mr.single_frame_ms);
+        say(line);
+        out.multiple_scattering.push_back(mr);
       }
     }
   }
@@ -264,6 +290,19 @@ std::string frames_run_json(const FrameBench& b) {
                        {"skyview_rel_err_p99", t.p99},
                        {"raymarch_over_skyview_p99", t.raymarch_p99_ratio}});
   j["targets"] = targets;
+  nlohmann::ordered_json multiple = nlohmann::ordered_json::array();
+  for (const MultipleScatteringFrameRow& r : b.multiple_scattering)
+    multiple.push_back({{"method", r.method},
+                        {"config", r.config},
+                        {"view", r.view},
+                        {"width", r.width},
+                        {"height", r.height},
+                        {"frame_ms", r.frame_ms},
+                        {"build_ms", r.build_ms},
+                        {"pixel_ms", r.pixel_ms},
+                        {"single_frame_ms", r.single_frame_ms},
+                        {"frame_ratio", r.frame_ms / r.single_frame_ms}});
+  j["multiple_scattering"] = multiple;
   return j.dump(2) + "\n";
 }
 
@@ -294,6 +333,18 @@ std::string frames_markdown(const FrameBench& b) {
     for (const TargetCheck& t : checks) {
       std::snprintf(line, sizeof line, "| %s | %.3f | %.3f | %.3f %% | %.1f |\n", t.view.c_str(), t.vs_raymarch,
                     t.vs_lut, 100 * t.p99, t.raymarch_p99_ratio);
+      s += line;
+    }
+  }
+  if (!b.multiple_scattering.empty()) {
+    s += "\nWith the multiple component (tables baked with `--multiple-scattering approx`; the runtime's cost is "
+         "the same for `orders`): each path's frame beside the same path's on the default tables, in this run:\n\n";
+    s += "| size | view | method | config | frame ms | build ms | pixel ms | default tables' frame ms | ratio |\n";
+    s += "|---|---|---|---|---:|---:|---:|---:|---:|\n";
+    for (const MultipleScatteringFrameRow& r : b.multiple_scattering) {
+      std::snprintf(line, sizeof line, "| %dx%d | %s | %s | %s | %.2f | %.3f | %.2f | %.2f | %.2f |\n", r.width,
+                    r.height, r.view.c_str(), r.method.c_str(), r.config.c_str(), r.frame_ms, r.build_ms, r.pixel_ms,
+                    r.single_frame_ms, r.frame_ms / r.single_frame_ms);
       s += line;
     }
   }

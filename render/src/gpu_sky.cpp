@@ -120,7 +120,7 @@ void GpuSky::build_skyview(const runtime_cpp::SkylutSkyViewBlock& block, int rep
 }
 
 void GpuSky::set_aerial_shape(const runtime_cpp::AerialVolumeShape& shape) {
-  runtime_cpp::validate(shape);
+  runtime_cpp::validate(shape, runtime_cpp::aerial_blocks(tables_.params.scattering_has_multiple > 0.5f));
   aerial_shape_ = shape;
 }
 
@@ -136,7 +136,8 @@ const std::vector<std::uint32_t>& GpuSky::aerial_build_program() {
 void GpuSky::build_aerial(const runtime_cpp::SkylutAerialBlock& block, int repetitions, QueryRun& run) {
   const int columns = static_cast<int>(block.size_nu), rows = static_cast<int>(block.size_mu),
             slices = static_cast<int>(block.slices);
-  const std::size_t texels = static_cast<std::size_t>(3 * columns) * rows * slices;
+  const int blocks = runtime_cpp::aerial_blocks(tables_.params.scattering_has_multiple > 0.5f);
+  const std::size_t texels = static_cast<std::size_t>(blocks * columns) * rows * slices;
   std::vector<vulkan::Buffer> buffers(3);
   buffers[0] = {0, vulkan::BufferKind::uniform, bytes_of(&tables_.params, 1), false};
   buffers[1] = {10, vulkan::BufferKind::uniform, bytes_of(&block, 1), false};
@@ -148,7 +149,7 @@ void GpuSky::build_aerial(const runtime_cpp::SkylutAerialBlock& block, int repet
   vulkan::Texture t;
   t.binding = 9;
   t.is_3d = true;
-  t.width = static_cast<std::uint32_t>(3 * columns);
+  t.width = static_cast<std::uint32_t>(blocks * columns);
   t.height = static_cast<std::uint32_t>(rows);
   t.depth = static_cast<std::uint32_t>(slices);
   t.rgba.resize(texels * 4);
@@ -213,7 +214,8 @@ QueryRun GpuSky::evaluate(const std::vector<SkyQuery>& queries, const QueryOptio
                                   std::to_string(first.altitude_m) + " m; allowed: 0.." +
                                   std::to_string(tables_.params.thickness_m) + " m)");
     const runtime_cpp::SkylutAerialBlock block =
-        runtime_cpp::make_aerial_block(aerial_shape_, first.altitude_m, first.mu_s);
+        runtime_cpp::make_aerial_block(aerial_shape_, first.altitude_m, first.mu_s,
+                                       runtime_cpp::aerial_blocks(tables_.params.scattering_has_multiple > 0.5f));
     if (!aerial_texture_ || std::memcmp(&block, &aerial_block_, sizeof block) != 0)
       build_aerial(block, options.repetitions, run);
     frame_buffers.push_back({10, vulkan::BufferKind::uniform, bytes_of(&aerial_block_, 1), false});

@@ -15,9 +15,10 @@ void check_int(const char* field, int value, int lo, int hi) {
 
 }  // namespace
 
-void validate(const AerialVolumeShape& s) {
-  // 256 texels per axis: the 3D texture size GLSL ES 3.00 guarantees (the width is 3 size_nu).
-  check_int("size_nu", s.size_nu, 2, 85);
+void validate(const AerialVolumeShape& s, int blocks) {
+  // 256 texels per axis: the 3D texture size GLSL ES 3.00 guarantees (the width is blocks x size_nu).
+  check_int("blocks", blocks, 3, 4);
+  check_int("size_nu", s.size_nu, 2, 256 / blocks);
   check_int("size_mu", s.size_mu, 2, 256);
   check_int("slices", s.slices, 2, 256);
   check_int("steps_per_slice", s.steps_per_slice, 1, 64);
@@ -26,8 +27,8 @@ void validate(const AerialVolumeShape& s) {
                                 std::to_string(s.far_m) + "; allowed: 0 < near_m < far_m");
 }
 
-SkylutAerialBlock make_aerial_block(const AerialVolumeShape& s, double altitude_m, double mu_s) {
-  validate(s);
+SkylutAerialBlock make_aerial_block(const AerialVolumeShape& s, double altitude_m, double mu_s, int blocks) {
+  validate(s, blocks);
   SkylutAerialBlock b;
   b.size_nu = static_cast<float>(s.size_nu);
   b.size_mu = static_cast<float>(s.size_mu);

@@ -1,7 +1,8 @@
 // The whole-frame benchmark behind `skylut bench --frames` (docs/benchmarks.md "Whole frames"):
 // what an engine pays per frame for the sky pass with each runtime path, on the Vulkan device
 // (GPU timestamps), and what it loses against the reference. Per view and image size: the
-// sky-view texture (build + per-pixel pass), the per-pixel tables and the 16 x 8 ray-march.
+// sky-view texture (build + per-pixel pass), the per-pixel tables and the 16 x 8 ray-march; and
+// what the multiple component adds to the first two.
 #pragma once
 
 #include <cstddef>
@@ -37,12 +38,25 @@ struct FrameBenchOptions {
   std::function<void(const std::string&)> progress;  // one line, no newline
 };
 
+// What the multiple component costs per frame: a path of the runtime timed on tables baked with
+// `--multiple-scattering approx` (the runtime's cost is the same for `orders`) beside the same
+// path on the default tables, in the same run. DIR/frames_run.json "multiple_scattering".
+struct MultipleScatteringFrameRow {
+  std::string method;  // "skyview" (at the default refinement) or "lut"
+  std::string config;  // as FrameRow's
+  std::string view;
+  int width = 0, height = 0;
+  double frame_ms = 0, build_ms = 0, pixel_ms = 0;  // with the multiple component, medians
+  double single_frame_ms = 0;  // the same path's frame on the default tables (the FrameRow's)
+};
+
 struct FrameBench {
   std::string date_utc, atmosphere, opencl_device, vulkan_device, vulkan_driver, tables;
   bool quick = false;
   int repetitions = 0;
   double wall_s = 0;
   std::vector<FrameRow> rows;
+  std::vector<MultipleScatteringFrameRow> multiple_scattering;
 };
 
 // Bakes the default tables in memory (OpenCL), then measures every row. Throws GeneratorError,
