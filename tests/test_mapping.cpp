@@ -143,6 +143,28 @@ TEST(Mapping, MultipleScatteringSunAxisPair) {
   EXPECT_EQ(d::skylut_x_mu_s_multiple(0.3, 0.3, 0.3), 0.0);
 }
 
+// The orders' grid's sun axis (generator): two uniform pieces, forward and inverse, with the
+// knee at x = 2/3 and the ends at mu_lo and 1.
+TEST(Mapping, OrdersSunAxisPair) {
+  const double lo = std::cos(110.0 * 3.141592653589793 / 180.0), knee = d::skylut_orders_sun_knee();
+  for (double x : unit_points(48)) {
+    const double mu_s = d::skylut_mu_s_orders_from_x(x, lo);
+    EXPECT_NEAR(d::skylut_x_mu_s_orders(mu_s, lo), x, 1e-15) << x;
+    const float mf = f::skylut_mu_s_orders_from_x(float(x), float(lo));
+    EXPECT_NEAR(f::skylut_x_mu_s_orders(mf, float(lo)), float(x), 4e-7f) << x;
+  }
+  EXPECT_EQ(d::skylut_mu_s_orders_from_x(0.0, lo), lo);
+  EXPECT_NEAR(d::skylut_mu_s_orders_from_x(2.0 / 3.0, lo), knee, 1e-15);
+  EXPECT_EQ(d::skylut_mu_s_orders_from_x(1.0, lo), 1.0);
+  EXPECT_EQ(d::skylut_x_mu_s_orders(-1.0, lo), 0.0);  // below mu_lo: clamped
+  // Denser below the knee: per unit of x, 1.5 (knee - lo) of mu_s (0.81) against 3 (1 - knee)
+  // above it (2.4).
+  const double below = d::skylut_mu_s_orders_from_x(0.5, lo) - d::skylut_mu_s_orders_from_x(0.4, lo);
+  const double above = d::skylut_mu_s_orders_from_x(0.9, lo) - d::skylut_mu_s_orders_from_x(0.8, lo);
+  EXPECT_NEAR(below / above, 1.5 * (knee - lo) / (3.0 * (1.0 - knee)), 1e-12);
+  EXPECT_LT(below, above);
+}
+
 // The seam of the sun axis: the sun on the geometric horizon of any altitude is texel centre 0
 // (u = 0.5 / n) of that altitude's slice, exactly, in double and in float (both compute
 // m = (mu_h - mu_h) / (1 - mu_h) = 0 from the same skylut_horizon_mu). So a lookup at a

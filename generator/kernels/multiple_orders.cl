@@ -16,9 +16,10 @@
 // lookups than a set per cell. The bake sums J_k over k >= 2 and integrates the sum along every
 // texel's ray into the multiple component, like the approximation's source term (skylut_add_node).
 // The grids: the radiance L_k on the scattering table's altitude and view axes (the horizon
-// seam kept: L steps there) from altitude_min_m to the top, a sun axis uniform in mu_s over
-// [mu_s_lo, 1] (vertex-centred: a point whose sun is below its horizon still receives
-// multiple scattering, so the axis goes below every horizon), and the table's nu axis; the
+// seam kept: L steps there) from altitude_min_m to the top, a sun axis over mu_s in
+// [mu_s_lo, 1] in two uniform pieces (skylut_orders_sun_position; vertex-centred: a point whose
+// sun is below its horizon still receives multiple scattering, so the axis goes below every
+// horizon), and the table's nu axis; the
 // density J_k on the same axes but a view axis uniform in mu over [-1, 1]: J is smooth across
 // the horizon, and the table's ground half changes its directions with the altitude (near the
 // ground every ground texel but the nadir is nearly horizontal), which interpolating J in
@@ -58,6 +59,13 @@ float4 skylut_orders_log(float4 v)
     return log(max(v, (float4)(1e-30f)));
 }
 
+// The grid's sun axis: the fractional cell index of mu_s (skylut_x_mu_s_orders; with size - 1 a
+// multiple of 3 the knee is a grid node, so each piece interpolates between nodes of its own).
+float skylut_orders_sun_position(float mu_s, float mu_s_lo, int size)
+{
+    return skylut_x_mu_s_orders(mu_s, mu_s_lo) * (float)(size - 1);
+}
+
 // Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it (the sun axis:
 // skylut_orders_sun_mix).
 float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float mu, float mu_s, float nu)
@@ -81,7 +89,7 @@ float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float
     float w = skylut_tc_from_unit(skylut_x_r_domain(R, h, g.altitude_min_m, H), n_r);
     int z0 = (int)skylut_texel_index(w, n_r);
     float fz = skylut_texel_fraction(w, n_r);
-    float xs = clamp((mu_s - g.mu_s_lo) / (1.0f - g.mu_s_lo), 0.0f, 1.0f) * (float)(g.size_mu_s - 1);
+    float xs = skylut_orders_sun_position(mu_s, g.mu_s_lo, g.size_mu_s);
     int s0 = min((int)xs, g.size_mu_s - 2);
     float fs = xs - (float)s0;
     float x_nu = skylut_x_nu(mu, mu_s, nu);
@@ -132,7 +140,7 @@ float4 skylut_orders_sky(skylut_shell s, skylut_orders_source src, float h, floa
 // Ground irradiance E at sun cosine mu_s on the grid's sun axis (skylut_orders_sun_mix).
 float4 skylut_orders_ground_lookup(__global const float4* e, int size_mu_s, float mu_s_lo, float mu_s)
 {
-    float xs = clamp((mu_s - mu_s_lo) / (1.0f - mu_s_lo), 0.0f, 1.0f) * (float)(size_mu_s - 1);
+    float xs = skylut_orders_sun_position(mu_s, mu_s_lo, size_mu_s);
     int s0 = min((int)xs, size_mu_s - 2);
     return skylut_orders_sun_mix(e[s0], e[s0 + 1], skylut_orders_log(e[s0]), skylut_orders_log(e[s0 + 1]),
                                  xs - (float)s0, mu_s < 0.0f);

@@ -61,7 +61,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   std::vector<ViewRay> rows = view_rays(lut_formats::view_texels(atmosphere, g.size_r, g.size_mu, g.altitude_min_m));
   std::vector<cl_float> mu_s(std::size_t(g.size_mu_s)), mu_s_per_row;
   for (int j = 0; j < g.size_mu_s; ++j)
-    mu_s[std::size_t(j)] = g.mu_s_lo + (1.0f - g.mu_s_lo) * float(j) / float(g.size_mu_s - 1);
+    mu_s[std::size_t(j)] = sm::skylut_mu_s_orders_from_x(float(j) / float(g.size_mu_s - 1), g.mu_s_lo);
   for (int i = 0; i < g.size_r; ++i) mu_s_per_row.insert(mu_s_per_row.end(), mu_s.begin(), mu_s.end());
   cl::Buffer rows_buf(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, rows.size() * sizeof(ViewRay), rows.data());
   // The density's rows: the same altitudes, view zenith cosines uniform over [-1, 1]

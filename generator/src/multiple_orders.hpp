@@ -14,7 +14,8 @@
 namespace skylut::generator::detail {
 
 // The grid the orders are iterated on: the scattering table's altitude, view and view-sun axes
-// over the whole atmosphere, and a sun axis uniform in mu_s over [mu_s_lo, 1]. Sizes measured
+// over the whole atmosphere, and a sun axis over mu_s in [mu_s_lo, 1], two thirds of its cells
+// below mu_s = 0.2 (skylut_x_mu_s_orders in shared math). Sizes measured
 // against the Monte Carlo reference on 10 geometries (docs/accuracy.md "Iterated orders"; with the
 // density still on the table's view axis):
 // 24 x 64 x 48 x 8 cells took 2.1x the time for no better agreement (differences within the
@@ -23,7 +24,7 @@ namespace skylut::generator::detail {
 struct OrdersGrid {
   int size_r = 16;
   int size_mu = 48;    // even: two halves split at the horizon
-  int size_mu_s = 24;
+  int size_mu_s = 25;  // 3 k + 1: the sun axis's knee is node 16 (skylut_x_mu_s_orders)
   int size_nu = 8;
   // cos 110 deg: a point whose sun is lower is dark to well below 1e-4 of noon (the air lit
   // by a sun 20 deg below the horizon is over 290 km up); the axis clamps below it.

@@ -272,6 +272,33 @@ SKYLUT_FN skylut_real skylut_mu_s_multiple_from_x(skylut_real x, skylut_real mu_
     return mu_lo + x * (mu_hi - mu_lo);
 }
 
+// --- The orders' grid's sun axis (generator/kernels/multiple_orders.cl) ---------------------
+// x in [0, 1] over mu_s in [mu_lo, 1], two uniform pieces that meet at x = 2/3, mu_s = the knee:
+// two thirds of the axis from mu_lo to the knee, where the light changes fastest (the sun near
+// and below the horizon: a twilight field that a uniform axis of the same cells blurred, 4.7 %
+// against 2.5 % on the zenith 2 deg after sunset), the rest above it. Clamped to the axis.
+SKYLUT_FN skylut_real skylut_orders_sun_knee()
+{
+    return SKYLUT_R(0.2);
+}
+
+SKYLUT_FN skylut_real skylut_x_mu_s_orders(skylut_real mu_s, skylut_real mu_lo)
+{
+    skylut_real knee = skylut_orders_sun_knee();
+    skylut_real x = mu_s < knee ? SKYLUT_R(2.0) / SKYLUT_R(3.0) * (mu_s - mu_lo) / (knee - mu_lo)
+                                : SKYLUT_R(2.0) / SKYLUT_R(3.0)
+                                      + SKYLUT_R(1.0) / SKYLUT_R(3.0) * (mu_s - knee) / (SKYLUT_R(1.0) - knee);
+    return clamp(x, SKYLUT_R(0.0), SKYLUT_R(1.0));
+}
+
+// Inverse of skylut_x_mu_s_orders.
+SKYLUT_FN skylut_real skylut_mu_s_orders_from_x(skylut_real x, skylut_real mu_lo)
+{
+    skylut_real knee = skylut_orders_sun_knee();
+    return x < SKYLUT_R(2.0) / SKYLUT_R(3.0) ? mu_lo + SKYLUT_R(1.5) * x * (knee - mu_lo)
+                                             : knee + (SKYLUT_R(3.0) * x - SKYLUT_R(2.0)) * (SKYLUT_R(1.0) - knee);
+}
+
 // Inverse: mu_s = skylut_mu_s_from_x(x_lo + x (x_hi - x_lo)).
 SKYLUT_FN skylut_real skylut_mu_s_from_x_domain(skylut_real bottom_radius_m, skylut_real thickness_m,
                                                 skylut_real altitude_m, skylut_real x,
