@@ -149,13 +149,22 @@ void skylut_aerial_texels(SkylutParams p, SkylutAerialMarch m, out vec4 rayleigh
     optical_depth_texel = vec4(log(max(m.optical_depth * inverse_depth, vec3(1e-30))), 1.0);
 }
 
+// The multiple component of the march's whole ray at the camera, M(camera) per unit solar
+// irradiance (skylut_multiple_scattering): once per direction, for each slice's texel.
+vec3 skylut_aerial_multiple_at_camera(SkylutParams p, SkylutAerialVolume v, sampler3D rayleigh_texture,
+                                      SkylutAerialMarch m)
+{
+    bool ground = skylut_ray_hits_ground(p.bottom_radius_m, v.altitude_m, m.mu);
+    return skylut_multiple_scattering(p, rayleigh_texture, v.altitude_m, m.mu, v.mu_s, m.nu, ground);
+}
+
 // The fourth block's texel (skylut_aerial_blocks = 4) at the march's slice: the multiple
 // component scattered into the segment from the camera, M(camera) - T M(point) per unit solar
 // irradiance with T the march's transmittance (additive along the ray like single scattering,
 // as in skylut_radiance_to_point; the point clamped to the ray's end, where M is 0). Its mean
-// per metre, as a log like the other texels.
+// per metre, as a log like the other texels. multiple_camera: skylut_aerial_multiple_at_camera.
 vec4 skylut_aerial_multiple_texel(SkylutParams p, SkylutAerialVolume v, sampler3D rayleigh_texture,
-                                  SkylutAerialMarch m)
+                                  SkylutAerialMarch m, vec3 multiple_camera)
 {
     bool ground;
     float t = skylut_clamp_to_ray(p, v.altitude_m, m.mu, m.t_m, ground);
@@ -163,7 +172,7 @@ vec4 skylut_aerial_multiple_texel(SkylutParams p, SkylutAerialVolume v, sampler3
     float mu_t;
     float mu_s_t;
     skylut_point_on_ray(p, v.altitude_m, m.mu, v.mu_s, m.nu, t, h_t, mu_t, mu_s_t);
-    vec3 segment = skylut_multiple_scattering(p, rayleigh_texture, v.altitude_m, m.mu, v.mu_s, m.nu, ground)
+    vec3 segment = multiple_camera
                  - exp(-m.optical_depth) * skylut_multiple_scattering(p, rayleigh_texture, h_t, mu_t, mu_s_t, m.nu, ground);
     return vec4(log(max(max(segment, vec3(0.0)) / m.t_m, vec3(1e-30))), 1.0);
 }

@@ -21,6 +21,9 @@ void main()
     if (node.x >= columns || node.y >= rows) return;
     int blocks = int(skylut_aerial_blocks(skylut_params));
     SkylutAerialMarch march = skylut_aerial_march_start(skylut_params, skylut_aerial, transmittance_texture, node);
+    vec3 multiple_camera = blocks == 4
+                               ? skylut_aerial_multiple_at_camera(skylut_params, skylut_aerial, rayleigh_texture, march)
+                               : vec3(0.0);
     for (int k = 0; k < int(skylut_aerial.slices); ++k) {
         skylut_aerial_march_to_slice(skylut_params, skylut_aerial, transmittance_texture, k, march);
         vec4 rayleigh_texel;
@@ -33,6 +36,6 @@ void main()
         texels[row + 2 * columns + node.x] = optical_depth_texel;
         if (blocks == 4)
             texels[row + 3 * columns + node.x] =
-                skylut_aerial_multiple_texel(skylut_params, skylut_aerial, rayleigh_texture, march);
+                skylut_aerial_multiple_texel(skylut_params, skylut_aerial, rayleigh_texture, march, multiple_camera);
     }
 }
