@@ -59,6 +59,14 @@ float4 skylut_orders_log(float4 v)
     return log(max(v, (float4)(1e-30f)));
 }
 
+// A grid's logarithms from its values (the grids the host writes: order 1 and the summed
+// density). Work item: the cell.
+__kernel void skylut_orders_logarithms(__global const float4* value, __global float4* log_out)
+{
+    int i = (int)get_global_id(0);
+    log_out[i] = skylut_orders_log(value[i]);
+}
+
 // The grid's sun axis: the fractional cell index of mu_s (skylut_x_mu_s_orders; with size - 1 a
 // multiple of 3 the knee is a grid node, so each piece interpolates between nodes of its own).
 float skylut_orders_sun_position(float mu_s, float mu_s_lo, int size)

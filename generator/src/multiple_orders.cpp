@@ -32,14 +32,6 @@ double run(cl::CommandQueue& q, const cl::Kernel& k, const cl::NDRange& global) 
   return event_seconds(e);
 }
 
-// The logarithms the grids carry beside their values (skylut_orders_log in multiple_orders.cl).
-std::vector<cl_float4> logarithms(const std::vector<cl_float4>& v) {
-  std::vector<cl_float4> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int c = 0; c < 4; ++c) out[i].s[c] = std::log(std::max(v[i].s[c], 1e-30f));
-  return out;
-}
-
 std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_t n) {
   std::vector<cl_float4> out(n);
   q.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(cl_float4), out.data());
@@ -133,8 +125,14 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   }
   q.enqueueWriteBuffer(s_r, CL_TRUE, 0, bytes, single_r.data());
   q.enqueueWriteBuffer(s_m, CL_TRUE, 0, bytes, single_m.data());
-  q.enqueueWriteBuffer(s_r_log, CL_TRUE, 0, bytes, logarithms(single_r).data());
-  q.enqueueWriteBuffer(s_m_log, CL_TRUE, 0, bytes, logarithms(single_m).data());
+  // The logarithms the grids carry beside their values (skylut_orders_log).
+  cl::Kernel log_kernel(in.program, "skylut_orders_logarithms");
+  auto logarithms = [&](const cl::Buffer& value, const cl::Buffer& log_out) {
+    set_args(log_kernel, value, log_out);
+    out.kernel_s += run(q, log_kernel, cl::NDRange(cells));
+  };
+  logarithms(s_r, s_r_log);
+  logarithms(s_m, s_m_log);
 
   // E_0: the direct sun at the ground.
   const std::size_t e_bytes = std::size_t(g.size_mu_s) * sizeof(cl_float4);
@@ -219,8 +217,8 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     if (share < in.tolerance) break;
   }
   out.density_sum = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum.data());
-  std::vector<cl_float4> density_sum_log = logarithms(density_sum);
-  out.density_sum_log = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum_log.data());
+  out.density_sum_log = cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes);
+  logarithms(out.density_sum, out.density_sum_log);
   return out;
 }
 
