@@ -144,7 +144,7 @@ TEST(Mapping, MultipleScatteringSunAxisPair) {
 }
 
 // The orders' grid's sun axis (generator): two uniform pieces, forward and inverse, with the
-// knee at x = 2/3 and the ends at mu_lo and 1.
+// knee at x = 8/15 and the ends at mu_lo and 1.
 TEST(Mapping, OrdersSunAxisPair) {
   const double lo = std::cos(110.0 * 3.141592653589793 / 180.0), knee = d::skylut_orders_sun_knee();
   for (double x : unit_points(48)) {
@@ -154,14 +154,14 @@ TEST(Mapping, OrdersSunAxisPair) {
     EXPECT_NEAR(f::skylut_x_mu_s_orders(mf, float(lo)), float(x), 4e-7f) << x;
   }
   EXPECT_EQ(d::skylut_mu_s_orders_from_x(0.0, lo), lo);
-  EXPECT_NEAR(d::skylut_mu_s_orders_from_x(2.0 / 3.0, lo), knee, 1e-15);
+  EXPECT_NEAR(d::skylut_mu_s_orders_from_x(8.0 / 15.0, lo), knee, 1e-15);
   EXPECT_EQ(d::skylut_mu_s_orders_from_x(1.0, lo), 1.0);
   EXPECT_EQ(d::skylut_x_mu_s_orders(-1.0, lo), 0.0);  // below mu_lo: clamped
-  // Denser below the knee: per unit of x, 1.5 (knee - lo) of mu_s (0.81) against 3 (1 - knee)
-  // above it (2.4).
+  // Denser below the knee: per unit of x, 15 / 8 (knee - lo) of mu_s (1.02) against 15 / 7
+  // (1 - knee) above it (1.71).
   const double below = d::skylut_mu_s_orders_from_x(0.5, lo) - d::skylut_mu_s_orders_from_x(0.4, lo);
   const double above = d::skylut_mu_s_orders_from_x(0.9, lo) - d::skylut_mu_s_orders_from_x(0.8, lo);
-  EXPECT_NEAR(below / above, 1.5 * (knee - lo) / (3.0 * (1.0 - knee)), 1e-12);
+  EXPECT_NEAR(below / above, (15.0 / 8.0) * (knee - lo) / ((15.0 / 7.0) * (1.0 - knee)), 1e-12);
   EXPECT_LT(below, above);
 }
 

@@ -173,8 +173,54 @@ std::vector<double> total_errors(const MsCase& s, const generator::BakedTables& 
   return out;
 }
 
+// The orders' geometric tail (the orders above the last computed as a series with the ratio of
+// the last two): the default stop (0.1 %) against a bake run to 10^-6, whose own tail is 10^3
+// times smaller. The multiple component per texel (log-encoded, so a difference is a relative
+// error) agrees within the 0.1 % that the stop promises (measured: max 0.083 %, mean 0.0005 %),
+// with fewer orders than the plain criterion (an order adding < 0.1 %) would take.
+TEST(MultipleScatteringBake, OrdersTailMatchesTheConvergedSum) {
+  const atmosphere::Atmosphere earth = atmosphere::preset_atmosphere("earth");
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::orders;
+  generator::BakedTables fast, tight;
+  try {
+    fast = generator::OpenClGenerator().bake(earth, o);
+  } catch (const generator::GeneratorError& e) {
+    GTEST_SKIP() << "no OpenCL device: " << e.what();
+  }
+  o.multiple_scattering_tolerance = 1e-6;
+  o.multiple_scattering_max_orders = 32;
+  tight = generator::OpenClGenerator().bake(earth, o);
+  const auto& tf = fast.timing;
+  ASSERT_EQ(tf.multiple_scattering_tail_change.size(), std::size_t(tf.multiple_scattering_orders - 2));
+  EXPECT_LT(tf.multiple_scattering_tail_change.back(), 1e-3);
+  EXPECT_GE(tf.multiple_scattering_order_share.back(), 1e-3) << "the plain criterion would have stopped as early";
+  EXPECT_GT(tight.timing.multiple_scattering_orders, tf.multiple_scattering_orders);
+  const std::vector<float>& a = fast.scattering->pixels;
+  const std::vector<float>& b = tight.scattering->pixels;
+  ASSERT_EQ(a.size(), b.size());
+  const int channels = fast.scattering->channels();
+  ASSERT_EQ(channels, 9);  // Rayleigh, Mie, multiple RGB per texel
+  double worst = 0.0, sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); i += std::size_t(channels)) {
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(a[i + std::size_t(c)], b[i + std::size_t(c)]) << "single scattering moved";
+    for (int c = 6; c < 9; ++c) {
+      const double d = std::abs(double(a[i + std::size_t(c)]) - double(b[i + std::size_t(c)]));
+      worst = std::max(worst, d);
+      sum += d;
+      ++n;
+    }
+  }
+  std::printf("orders: %d (tail change %.3g, share %.3g) against %d to 1e-6: multiple component max %.3g %%, mean "
+              "%.3g %%\n", tf.multiple_scattering_orders, tf.multiple_scattering_tail_change.back(),
+              tf.multiple_scattering_order_share.back(), tight.timing.multiple_scattering_orders, 100 * worst,
+              100 * sum / double(n));
+  EXPECT_LT(worst, 1e-3);
+}
+
 // Iterated orders (Bruneton 2017) against the same reference: converged (each order adds less
-// than the one before, the last < 0.1 %), and closer to the full sky than the approximation at
+// than the one before, the estimate with the tail changed by < 0.1 % at the last), and closer to the full sky than the approximation at
 // the median, p90 and max. Bounds: the measured values (printed) rounded up.
 TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
   MsCase& s = ms_case();
@@ -187,7 +233,7 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
   ASSERT_EQ(t.multiple_scattering_order_share.size(), std::size_t(t.multiple_scattering_orders - 1));
   EXPECT_GE(t.multiple_scattering_orders, 4);
   EXPECT_LT(t.multiple_scattering_orders, o.multiple_scattering_max_orders) << "did not converge";
-  EXPECT_LT(t.multiple_scattering_order_share.back(), 1e-3);
+  EXPECT_LT(t.multiple_scattering_tail_change.back(), 1e-3);
   for (std::size_t k = 2; k < t.multiple_scattering_order_share.size(); ++k)
     EXPECT_LT(t.multiple_scattering_order_share[k], t.multiple_scattering_order_share[k - 1]) << "order " << k + 2;
   const std::vector<double> e_orders = total_errors(s, orders), e_approx = total_errors(s, s.approx);
@@ -208,7 +254,7 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 100 * e_approx[worst[k]]);
   }
   for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.593 %, p90 1.55 %, max 4.0 % (approx 2.17 %, 5.41 %,
+  // Measured (2^16 paths, one run): median 0.589 %, p90 1.64 %, max 4.0 % (approx 2.17 %, 5.41 %,
   // 16.3 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
   // median and p90 are mostly the reference's. The max is the orders' own: 3 km up, 30 deg below
   // the horizontal, sun 88 deg, against 2e6 paths (3-sigma 0.1-0.6 %) -1.3 %, -2.1 %, -3.4 % in

@@ -461,11 +461,11 @@ __kernel void skylut_multiple_scattering_approx(skylut_shell s, float4 rayleigh_
 // (`components`: bit 0 Rayleigh, bit 1 Mie; a scene profile may leave one out; 0 in the
 // launches of the multiple component alone, at its own sun axis). The
 // transmittance is the whole atmosphere's either way. `lit`: the sun is above the node's
-// horizon (single scattering); the multiple-scattering source (skylut_has_ms) lights every node,
-// shadowed or not, and goes to `acc_ms` with its scattering coefficient already applied.
-// r_mu_s = r mu_s at the camera, m: the sun's zenith cosine at the node is (r mu_s + t nu) / r(t);
-// r_mu = r mu likewise gives the view's zenith cosine there (the orders' source depends on it).
-void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu, float r_mu_s, float nu,
+// horizon (single scattering); the approximation's multiple-scattering source lights every node,
+// shadowed or not, and goes to `acc_ms` with its scattering coefficient already applied (the
+// orders' source is integrated by skylut_orders_ray_integral instead).
+// r_mu_s = r mu_s at the camera, m: the sun's zenith cosine at the node is (r mu_s + t nu) / r(t).
+void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu_s, float nu,
                      skylut_ray_node node, int components, int lit, skylut_ms_table ms,
                      float4* acc_r, float4* acc_m, float4* acc_ms)
 {
@@ -482,10 +482,6 @@ void skylut_add_node(skylut_shell s, skylut_tau_table tau, float r_mu, float r_m
     if (ms.size_h > 0) {
         float4 psi = skylut_ms_lookup(s, ms, node.altitude_m, mu_s_t);
         (*acc_ms).xyz += node.weight_m * skylut_node_scattering(ms, node).xyz * psi.xyz * exp(-tau_camera);
-    } else if (ms.orders.size_r > 0) {
-        float mu_t = skylut_zenith_cosine_along_ray(1.0f, r_mu, 1.0f, node.t_m, node.radius_m);
-        float4 j = skylut_orders_lookup(s, ms.orders, node.altitude_m, mu_t, mu_s_t, nu);
-        (*acc_ms).xyz += node.weight_m * j.xyz * exp(-tau_camera);
     }
 }
 
@@ -544,7 +540,8 @@ __kernel void skylut_single_scattering(
     __global const float4* ms_psi, int ms_size_h, int ms_size_mu_s,
     float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, __global float4* ms_out,
     __global const float4* orders_density, __global const float4* orders_density_log, int orders_size_r,
-    int orders_size_mu, int orders_size_mu_s, int orders_size_nu, float orders_mu_s_lo, float orders_altitude_min_m)
+    int orders_size_mu, int orders_size_mu_s, int orders_size_nu, float orders_mu_s_lo, float orders_altitude_min_m,
+    __global const skylut_orders_node* orders_nodes)  // the rows' nodes on the density's grid (skylut_orders_view_nodes)
 {
     int x = (int)get_global_id(0);
     int y = (int)get_global_id(1) + launch.r_first * launch.size_mu;
@@ -575,9 +572,12 @@ __kernel void skylut_single_scattering(
         // No shadow on this ray, or only the multiple component, which is continuous across the
         // shadow's ends (its source lights every node): the row's shared nodes.
         int n = node_count[y];
-        for (int k = 0; k < n; ++k)
-            skylut_add_node(s, tau, r * mu, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, 1, ms,
-                            &acc_r, &acc_m, &acc_ms);
+        if (launch.components == 0 && ms.orders.size_r > 0)
+            acc_ms = skylut_orders_ray_integral(ms.orders, orders_nodes + y * launch.max_nodes, n, r, mu_s, nu);
+        else
+            for (int k = 0; k < n; ++k)
+                skylut_add_node(s, tau, r_mu_s, nu, nodes[y * launch.max_nodes + k], launch.components, 1, ms,
+                                &acc_r, &acc_m, &acc_ms);
     } else {
         // The shadow cuts the ray: own nodes, with the shadow ends as extra cut points.
         float cuts[5];
@@ -607,7 +607,7 @@ __kernel void skylut_single_scattering(
                 float4 next = skylut_segment_nodes(s, h, mu, sa, sb, column, gl, &seg);
                 if (lit || skylut_has_ms(ms))
                     for (int i = 0; i < SKYLUT_GL_NODES; ++i)
-                        skylut_add_node(s, tau, r * mu, r_mu_s, nu, seg.node[i], launch.components, lit, ms,
+                        skylut_add_node(s, tau, r_mu_s, nu, seg.node[i], launch.components, lit, ms,
                                         &acc_r, &acc_m, &acc_ms);
                 column = next;
                 sa = sb;

@@ -13,8 +13,9 @@
 // radiance arriving at a grid point (altitude, sun cosine) does not depend on the view: it is
 // looked up once per point and direction (skylut_orders_incoming) and every view direction's J
 // is a phase-weighted sum of it (skylut_orders_density): size_mu x size_nu (384) times fewer
-// lookups than a set per cell. The bake sums J_k over k >= 2 and integrates the sum along every
-// texel's ray into the multiple component, like the approximation's source term (skylut_add_node).
+// lookups than a set per cell. The bake sums J_k over k >= 2 (and the orders above the last as a
+// geometric series: multiple_orders.cpp) and integrates the sum along every texel's ray into the
+// multiple component (skylut_orders_ray_integral), like the approximation's source term.
 // The grids: the radiance L_k on the scattering table's altitude and view axes (the horizon
 // seam kept: L steps there) from altitude_min_m to the top, a sun axis over mu_s in
 // [mu_s_lo, 1] in two uniform pieces (skylut_orders_sun_position; vertex-centred: a point whose
@@ -68,53 +69,127 @@ __kernel void skylut_orders_logarithms(__global const float4* value, __global fl
 }
 
 // The grid's sun axis: the fractional cell index of mu_s (skylut_x_mu_s_orders; with size - 1 a
-// multiple of 3 the knee is a grid node, so each piece interpolates between nodes of its own).
+// multiple of 15 the knee is a grid node, so each piece interpolates between nodes of its own).
 float skylut_orders_sun_position(float mu_s, float mu_s_lo, int size)
 {
     return skylut_x_mu_s_orders(mu_s, mu_s_lo) * (float)(size - 1);
 }
 
-// Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it (the sun axis:
-// skylut_orders_sun_mix).
-float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float mu, float mu_s, float nu)
+// The part of a grid lookup that depends on the point and the view zenith only: the altitude and
+// view cells and the point's horizon (for the sun axis's mix), shared by every sun and view-sun
+// angle at that point (skylut_orders_view_nodes).
+typedef struct {
+    int z0;            // altitude cell and fraction
+    int y0;            // view cell and fraction
+    float fz;
+    float fy;
+    float horizon_mu;  // the horizon's zenith cosine at the (clamped) altitude
+} skylut_orders_point;
+
+skylut_orders_point skylut_orders_point_at(skylut_shell s, int size_r, int size_mu, float altitude_min_m,
+                                           int uniform_mu, float h, float mu)
 {
     float R = s.bottom_radius_m, H = s.thickness_m;
-    h = clamp(h, g.altitude_min_m, H);
-    float n_mu = (float)g.size_mu, n_r = (float)g.size_r, n_nu = (float)g.size_nu;
-    int y0;
-    float fy;
-    if (g.uniform_mu) {
+    h = clamp(h, altitude_min_m, H);
+    float n_mu = (float)size_mu, n_r = (float)size_r;
+    skylut_orders_point p;
+    if (uniform_mu) {
         float ys = clamp(0.5f * (mu + 1.0f), 0.0f, 1.0f) * (n_mu - 1.0f);
-        y0 = min((int)ys, g.size_mu - 2);
-        fy = ys - (float)y0;
+        p.y0 = min((int)ys, size_mu - 2);
+        p.fy = ys - (float)p.y0;
     } else {
         bool ground = skylut_ray_hits_ground(R, h, mu);
         float x_mu = ground ? skylut_x_mu_ground(R, h, mu) : skylut_x_mu_sky(R, H, h, mu);
         float v = skylut_v_mu(x_mu, n_mu, ground);
-        y0 = (int)skylut_texel_index(v, n_mu);
-        fy = skylut_texel_fraction(v, n_mu);
+        p.y0 = (int)skylut_texel_index(v, n_mu);
+        p.fy = skylut_texel_fraction(v, n_mu);
     }
-    float w = skylut_tc_from_unit(skylut_x_r_domain(R, h, g.altitude_min_m, H), n_r);
-    int z0 = (int)skylut_texel_index(w, n_r);
-    float fz = skylut_texel_fraction(w, n_r);
+    float w = skylut_tc_from_unit(skylut_x_r_domain(R, h, altitude_min_m, H), n_r);
+    p.z0 = (int)skylut_texel_index(w, n_r);
+    p.fz = skylut_texel_fraction(w, n_r);
+    p.horizon_mu = skylut_horizon_mu(R, h);
+    return p;
+}
+
+// The rest of the lookup at point p, view zenith cosine mu there, sun mu_s and view-sun nu.
+float4 skylut_orders_lookup_point(skylut_orders_grid g, skylut_orders_point p, float mu, float mu_s, float nu)
+{
+    float n_nu = (float)g.size_nu;
     float xs = skylut_orders_sun_position(mu_s, g.mu_s_lo, g.size_mu_s);
     int s0 = min((int)xs, g.size_mu_s - 2);
     float fs = xs - (float)s0;
     float x_nu = skylut_x_nu(mu, mu_s, nu);
     int k0 = (int)skylut_nu_slice(x_nu, n_nu);
     float fk = skylut_nu_fraction(x_nu, n_nu);
-    bool shadow = mu_s < skylut_horizon_mu(R, h);
+    bool shadow = mu_s < p.horizon_mu;
     float4 sum = (float4)(0.0f);
     for (int dz = 0; dz < 2; ++dz)
         for (int dy = 0; dy < 2; ++dy)
             for (int dk = 0; dk < 2; ++dk) {
-                float wt = (dz ? fz : 1.0f - fz) * (dy ? fy : 1.0f - fy) * (dk ? fk : 1.0f - fk);
-                int base = (((z0 + dz) * g.size_mu + y0 + dy) * g.size_nu + k0 + dk) * g.size_mu_s + s0;
+                float wt = (dz ? p.fz : 1.0f - p.fz) * (dy ? p.fy : 1.0f - p.fy) * (dk ? fk : 1.0f - fk);
+                int base = (((p.z0 + dz) * g.size_mu + p.y0 + dy) * g.size_nu + k0 + dk) * g.size_mu_s + s0;
                 sum += wt * (shadow ? skylut_orders_sun_mix(g.value[base], g.value[base + 1], g.log_value[base],
                                                             g.log_value[base + 1], fs, true)
                                     : mix(g.value[base], g.value[base + 1], fs));
             }
     return sum;
+}
+
+// Quadrilinear lookup on the grid at (h, mu, mu_s, nu), clamped to it (the sun axis:
+// skylut_orders_sun_mix).
+float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float mu, float mu_s, float nu)
+{
+    skylut_orders_point p = skylut_orders_point_at(s, g.size_r, g.size_mu, g.altitude_min_m, g.uniform_mu, h, mu);
+    return skylut_orders_lookup_point(g, p, mu, mu_s, nu);
+}
+
+// A view ray's quadrature node with what the density's lookups there share: the weight times
+// the transmittance from the camera, and the point on the density's grid.
+typedef struct {
+    float4 weight_transmit;  // node weight (m) x T(camera -> node), .w = 0
+    skylut_orders_point p;   // on the density's grid (view axis uniform in mu)
+    float t_m;               // distance from the camera
+    float radius_m;          // from the planet's centre
+    float mu_t;              // the view's zenith cosine at the node
+} skylut_orders_node;
+
+// Per view ray and node of skylut_view_ray_nodes (work item: node k, row y; rows' nodes beyond
+// their count are left alone): the nodes of the density's integral along the ray, for the
+// orders' radiance (the orders' rows) and the bake's multiple component (the table's rows).
+__kernel void skylut_orders_view_nodes(__global const skylut_view_ray* rows, skylut_shell s, int size_r, int size_mu,
+                                       float altitude_min_m, __global const skylut_ray_node* nodes,
+                                       __global const int* node_count, int max_nodes,
+                                       __global skylut_orders_node* out)
+{
+    int k = (int)get_global_id(0), y = (int)get_global_id(1);
+    if (k >= node_count[y]) return;
+    skylut_ray_node node = nodes[y * max_nodes + k];
+    float r = s.bottom_radius_m + rows[y].altitude_m, mu = rows[y].mu;
+    skylut_orders_node o;
+    o.mu_t = skylut_zenith_cosine_along_ray(r, mu, 1.0f, node.t_m, node.radius_m);
+    float4 transmit = exp(-(s.rayleigh_extinction_per_m * node.rayleigh_column_m
+                            + s.mie_extinction_per_m * node.mie_column_m
+                            + s.absorption_extinction_per_m * node.absorption_column_m));
+    o.weight_transmit = node.weight_m * transmit;
+    o.weight_transmit.w = 0.0f;
+    o.p = skylut_orders_point_at(s, size_r, size_mu, altitude_min_m, 1, node.altitude_m, o.mu_t);
+    o.t_m = node.t_m;
+    o.radius_m = node.radius_m;
+    out[y * max_nodes + k] = o;
+}
+
+// The density J integrated along a view ray from (radius r, sun mu_s, view-sun nu) over its
+// nodes: the sum of weight x T x J at each.
+float4 skylut_orders_ray_integral(skylut_orders_grid j, __global const skylut_orders_node* nodes, int n, float r,
+                                  float mu_s, float nu)
+{
+    float4 l = (float4)(0.0f);
+    for (int k = 0; k < n; ++k) {
+        skylut_orders_node o = nodes[k];
+        float mu_s_t = skylut_zenith_cosine_along_ray(r, mu_s, nu, o.t_m, o.radius_m);
+        l += o.weight_transmit * skylut_orders_lookup_point(j, o.p, o.mu_t, mu_s_t, nu);
+    }
+    return l;
 }
 
 // The Mie phase function of the atmosphere: type 0 Cornette-Shanks, 1 Henyey-Greenstein.
@@ -263,32 +338,22 @@ __kernel void skylut_orders_density(
 }
 
 // L_k per grid cell: J_k integrated along the cell's view ray over the row's shared nodes
-// (skylut_view_ray_nodes). Work item as for skylut_orders_density.
+// (skylut_view_ray_nodes, with their lookups' shared part: skylut_orders_view_nodes). Work item
+// as for skylut_orders_density.
 __kernel void skylut_orders_radiance(
     __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
     __global const float4* density, __global const float4* density_log, int size_r, int size_mu, int size_mu_s,
     int size_nu, float mu_s_lo, float altitude_min_m,
-    __global const skylut_ray_node* nodes, __global const int* node_count, int max_nodes,
+    __global const skylut_orders_node* nodes, __global const int* node_count, int max_nodes,
     __global float4* radiance_out, __global float4* radiance_log_out)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s;
     skylut_orders_grid j = {density, density_log, size_r, size_mu, size_mu_s, size_nu, mu_s_lo, altitude_min_m, 1};
-    float h = rows[y].altitude_m, mu = rows[y].mu;
-    float r = s.bottom_radius_m + h;
+    float r = s.bottom_radius_m + rows[y].altitude_m, mu = rows[y].mu;
     float mu_s = mu_s_values[i_mu_s];
     float nu = skylut_nu_from_x(mu, mu_s, (float)i_nu / (float)(size_nu - 1));
-    float4 l = (float4)(0.0f);
-    int n = node_count[y];
-    for (int k = 0; k < n; ++k) {
-        skylut_ray_node node = nodes[y * max_nodes + k];
-        float mu_t = skylut_zenith_cosine_along_ray(r, mu, 1.0f, node.t_m, node.radius_m);
-        float mu_s_t = skylut_zenith_cosine_along_ray(r, mu_s, nu, node.t_m, node.radius_m);
-        float4 transmit = exp(-(s.rayleigh_extinction_per_m * node.rayleigh_column_m
-                                + s.mie_extinction_per_m * node.mie_column_m
-                                + s.absorption_extinction_per_m * node.absorption_column_m));
-        l += node.weight_m * transmit * skylut_orders_lookup(s, j, node.altitude_m, mu_t, mu_s_t, nu);
-    }
+    float4 l = skylut_orders_ray_integral(j, nodes + y * max_nodes, node_count[y], r, mu_s, nu);
     l.w = 0.0f;
     radiance_out[y * size_nu * size_mu_s + x] = l;
     radiance_log_out[y * size_nu * size_mu_s + x] = skylut_orders_log(l);

@@ -44,13 +44,19 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   const u64 multiple = o.multiple_scattering == MultipleScattering::approx
                            ? u64(o.multiple_scattering_size_h) * u64(o.multiple_scattering_size_mu_s) * kFloat4
                            : 0;
-  // Iterated orders (multiple_orders.cpp): on the orders' grid, six float4 device buffers (the two
-  // single-scattering integrals, the density, two radiances, the summed density) and on the host
-  // the two integrals, the density sum and the two reads per order (float4 each) and the running
-  // total (3 doubles).
+  // Iterated orders (multiple_orders.cpp): on the orders' grid, twelve float4 device buffers (the
+  // two single-scattering integrals, the density, two radiances and the summed density, each with
+  // its logarithm) and on the host seven float4 (the two integrals, the density sum, the two
+  // reads per order and the previous order's two) and six doubles (the running total and the
+  // tail); per altitude and sun cosine the incoming radiance per sphere direction (float4), per
+  // altitude the directions; per row of the orders' grid and of the table the density's nodes.
   const detail::OrdersGrid grid;
+  const u64 directions = 2 * u64(grid.mu_segments) * kNodesPerSegment * u64(grid.phi_count);
   const u64 orders = o.multiple_scattering == MultipleScattering::orders
-                         ? u64(grid.cells()) * (6 * kFloat4 + 5 * kFloat4 + 3 * 8)
+                         ? u64(grid.cells()) * (12 * kFloat4 + 7 * kFloat4 + 6 * 8) +
+                               u64(grid.size_r) * (u64(grid.size_mu_s) + 1) * directions * kFloat4 +
+                               (u64(grid.size_r) * u64(grid.size_mu) + rows) * max_nodes *
+                                   sizeof(detail::OrdersNode)
                          : 0;
   return kProcessBytes + transmittance + scattering + component + multiple + orders;
 }

@@ -38,7 +38,32 @@ std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_
   return out;
 }
 
+// The sum of the orders above k, taken as a geometric series with the ratio of order k to
+// order k - 1 (x_k r / (1 - r), r = x_k / x_k-1). The ratio is the share of the light that one
+// more scattering keeps, nearly the same from order to order: on the earth preset it lies in
+// 0.13-0.43 from order 6 on and moves by at most 5 % per order, so the series' error is far below
+// the orders it stands for (measured: stopping at order 7, within 0.083 % of the sum to 10^-6 in
+// every texel; tests/test_multiple_scattering_bake.cpp). A ratio is capped at kMaxTailRatio,
+// where a noisy one would blow the series up; 0 without order k - 1.
+constexpr double kMaxTailRatio = 0.9;
+double geometric_tail(double x_k, double x_prev) {
+  if (!(x_prev > 0.0) || !(x_k > 0.0)) return 0.0;
+  const double r = std::min(x_k / x_prev, kMaxTailRatio);
+  return x_k * r / (1.0 - r);
+}
+
 }  // namespace
+
+cl::Buffer orders_view_nodes(const OrdersInputs& in, const OrdersGrid& g, const cl::Buffer& rows, std::size_t row_count,
+                             const cl::Buffer& nodes, const cl::Buffer& node_count, int max_nodes, double& kernel_s) {
+  cl::CommandQueue q = in.queue;
+  cl::Buffer out(in.context, CL_MEM_READ_WRITE, row_count * std::size_t(max_nodes) * sizeof(OrdersNode));
+  cl::Kernel k(in.program, "skylut_orders_view_nodes");
+  set_args(k, rows, in.shell, cl_int(g.size_r), cl_int(g.size_mu), cl_float(g.altitude_min_m), nodes, node_count,
+           cl_int(max_nodes), out);
+  kernel_s += run(q, k, cl::NDRange(std::size_t(max_nodes), row_count));
+  return out;
+}
 
 OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const OrdersInputs& in, const OrdersGrid& g) {
   namespace sm = shared_math::f32;
@@ -76,6 +101,8 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   cl::Kernel rk(in.program, "skylut_view_ray_nodes");
   set_args(rk, rows_buf, in.shell, in.gauss_legendre, cl_int(in.segments), cl_int(max_nodes), nodes, node_count);
   out.kernel_s += run(q, rk, cl::NDRange(rows.size()));
+  const cl::Buffer density_nodes =
+      orders_view_nodes(in, g, rows_buf, rows.size(), nodes, node_count, max_nodes, out.kernel_s);
 
   // Order 1: the single-scattering integrals (without phase and scattering coefficient, scaled by
   // H / d) on the grid, then unscaled here.
@@ -95,7 +122,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     set_args(sk, rows_buf, mus_rows_buf, launch, in.shell, in.optical_depth, in.gauss_legendre, nodes, node_count,
              s_r, s_m, placeholder, cl_int(0), cl_int(0), float4(sca_r), float4(sca_m), placeholder, placeholder,
              placeholder,
-             cl_int(0), cl_int(0), cl_int(0), cl_int(0), cl_float(0), cl_float(0));
+             cl_int(0), cl_int(0), cl_int(0), cl_int(0), cl_float(0), cl_float(0), placeholder);
     out.kernel_s += run(q, sk, grid_range);
   }
   std::vector<cl_float4> single_r = read(q, s_r, cells), single_m = read(q, s_m, cells);
@@ -173,6 +200,11 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   cl::Kernel dk(in.program, "skylut_orders_density");
   cl::Kernel lk(in.program, "skylut_orders_radiance");
   std::vector<cl_float4> density_sum(cells, cl_float4{{0, 0, 0, 0}});
+  // The previous order's density and radiance (the ratios of the geometric tail; order 1's
+  // left at 0: no tail after order 2), and per cell the tail that the previous order predicted,
+  // the radiance of the orders above it.
+  std::vector<cl_float4> prev_j(cells, cl_float4{{0, 0, 0, 0}}), prev_l = prev_j;
+  std::vector<std::array<double, 3>> tail(cells);
   // The previous order's radiance (order 1: the Rayleigh integral) and its logarithm.
   const cl::Buffer* prev = &s_r;
   const cl::Buffer* prev_log = &s_r_log;
@@ -195,26 +227,41 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     const std::size_t next = prev == &radiance[0] ? 1 : 0;
     cl::Buffer& l_k = radiance[next];
     set_args(lk, rows_buf, mus_buf, in.shell, density, density_log, cl_int(g.size_r), cl_int(g.size_mu),
-             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), nodes, node_count,
-             cl_int(max_nodes), l_k, radiance_log[next]);
+             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), density_nodes,
+             node_count, cl_int(max_nodes), l_k, radiance_log[next]);
     out.kernel_s += run(q, lk, grid_range);
 
     const std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
-    double share = 0.0;
+    double share = 0.0, change = 0.0;
     for (std::size_t i = 0; i < cells; ++i)
-      for (int c = 0; c < 4; ++c) {
+      for (std::size_t c = 0; c < 3; ++c) {
         density_sum[i].s[c] += j[i].s[c];
-        if (c == 3) continue;
-        total[i][std::size_t(c)] += l[i].s[c];
-        share = std::max(share, l[i].s[c] / std::max(total[i][std::size_t(c)], floor[std::size_t(c)]));
+        total[i][c] += l[i].s[c];
+        share = std::max(share, l[i].s[c] / std::max(total[i][c], floor[c]));
+        // The estimate of the whole sum changes by this much: what order k added, less what the
+        // previous order's tail predicted for it and beyond, plus the new tail.
+        const double t = geometric_tail(l[i].s[c], prev_l[i].s[c]);
+        change = std::max(change, std::abs(l[i].s[c] + t - tail[i][c]) / std::max(total[i][c] + t, floor[c]));
+        tail[i][c] = t;
       }
     out.orders = k;
     out.order_share.push_back(share);
+    if (k > 2) out.tail_change.push_back(change);
     if (in.progress) in.progress(double(k - 1) / double(in.max_orders - 1));
     prev = &l_k;
     prev_log = &radiance_log[next];
     single = false;
-    if (share < in.tolerance) break;
+    const bool converged = share < in.tolerance || (k > 2 && change < in.tolerance);
+    if (converged || k == in.max_orders) {
+      // The orders above k as a geometric series per cell: J_k r / (1 - r), r = J_k / J_k-1.
+      for (std::size_t i = 0; i < cells; ++i)
+        for (std::size_t c = 0; c < 3; ++c)
+          density_sum[i].s[c] += static_cast<float>(geometric_tail(j[i].s[c], prev_j[i].s[c]));
+      out.converged = converged;
+      break;
+    }
+    prev_j = j;
+    prev_l = l;
   }
   out.density_sum = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum.data());
   out.density_sum_log = cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes);

@@ -14,8 +14,8 @@
 namespace skylut::generator::detail {
 
 // The grid the orders are iterated on: the scattering table's altitude, view and view-sun axes
-// over the whole atmosphere, and a sun axis over mu_s in [mu_s_lo, 1], two thirds of its cells
-// below mu_s = 0.2 (skylut_x_mu_s_orders in shared math). Sizes measured
+// over the whole atmosphere, and a sun axis over mu_s in [mu_s_lo, 1], 16 of its 30 cells below
+// mu_s = 0.2 (skylut_x_mu_s_orders in shared math). Sizes measured
 // against the Monte Carlo reference on 10 geometries (docs/accuracy.md "Iterated orders"; with the
 // density still on the table's view axis):
 // 24 x 64 x 48 x 8 cells took 2.1x the time for no better agreement (differences within the
@@ -24,7 +24,7 @@ namespace skylut::generator::detail {
 struct OrdersGrid {
   int size_r = 16;
   int size_mu = 48;    // even: two halves split at the horizon
-  int size_mu_s = 25;  // 3 k + 1: the sun axis's knee is node 16 (skylut_x_mu_s_orders)
+  int size_mu_s = 31;  // 15 k + 1: the sun axis's knee is node 16 (skylut_x_mu_s_orders)
   int size_nu = 8;
   // cos 110 deg: a point whose sun is lower is dark to well below 1e-4 of noon (the air lit
   // by a sun 20 deg below the horizon is over 290 km up); the axis clamps below it.
@@ -52,21 +52,42 @@ struct OrdersInputs {
   int tau_size_mu = 0, tau_size_r = 0;
   int segments = 2;           // view-ray quadrature segments of 8 nodes
   int max_orders = 16;        // the last order computed, at most
-  double tolerance = 1e-3;    // stop once an order adds less than this share of the radiance
+  double tolerance = 1e-3;    // stop once the radiance's estimate changes by less than this share
   std::function<void(double)> progress;  // after each order: the fraction of max_orders done
 };
 
 struct OrdersResult {
-  cl::Buffer density_sum;            // sum over k >= 2 of J_k on the grid, float4 per cell
+  cl::Buffer density_sum;            // sum over k >= 2 of J_k on the grid (with the tail), float4 per cell
   cl::Buffer density_sum_log;        // its logarithm (skylut_orders_log), for the sun axis's mix
   int orders = 1;                    // the highest order computed
   std::vector<double> order_share;   // per order k >= 2: max over cells of L_k / (L_1 + ... + L_k)
+  std::vector<double> tail_change;   // per order k >= 3: max over cells of the change of the
+                                     // estimate L_1 + ... + L_k + tail by order k, as a share of it
+  bool converged = false;            // one of the two fell below the tolerance by max_orders
   double kernel_s = 0.0;             // device time of all the orders' kernels
 };
 
-// Iterates the orders k = 2, 3, ... until order k adds less than `tolerance` of the radiance
-// in every cell (channel by channel, against a floor of 1e-4 of the brightest Rayleigh single
-// scattering) or k reaches max_orders.
+// skylut_orders_node (multiple_orders.cl): written and read by the kernels only; sizes buffers.
+struct OrdersNode {
+  cl_float4 weight_transmit;
+  cl_int z0, y0;
+  cl_float fz, fy, horizon_mu, t_m, radius_m, mu_t;
+};
+static_assert(sizeof(OrdersNode) == 48);
+
+// Per row of `rows` (row_count of them) and node of skylut_view_ray_nodes (`nodes`, `node_count`,
+// max_nodes per row): the nodes of the density's integral along the row's ray with their
+// lookups' shared part on the density's grid `g` (skylut_orders_view_nodes); adds its device
+// time to kernel_s.
+cl::Buffer orders_view_nodes(const OrdersInputs& in, const OrdersGrid& g, const cl::Buffer& rows, std::size_t row_count,
+                             const cl::Buffer& nodes, const cl::Buffer& node_count, int max_nodes, double& kernel_s);
+
+// Iterates the orders k = 2, 3, ... until, in every cell (channel by channel, against a floor
+// of 1e-4 of the brightest Rayleigh single scattering), order k adds less than `tolerance` of
+// the radiance, or the estimate of the whole sum (the orders so far plus the orders above k as a
+// geometric series, Aitken's extrapolation of a linearly converging sequence) changed by less
+// than `tolerance` with order k; or until k reaches max_orders. The summed density includes the
+// same series' tail.
 OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const OrdersInputs& in,
                             const OrdersGrid& grid);
 

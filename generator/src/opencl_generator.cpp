@@ -120,6 +120,10 @@ void validate_bake_options(const BakeOptions& o) {
                                 "--multiple-scattering none");
   require(o.multiple_scattering_max_orders >= 2 && o.multiple_scattering_max_orders <= 64, "--max-orders",
           std::to_string(o.multiple_scattering_max_orders), "2 <= orders <= 64");
+  char tolerance[32];
+  std::snprintf(tolerance, sizeof tolerance, "%g", o.multiple_scattering_tolerance);
+  require(o.multiple_scattering_tolerance >= 1e-9 && o.multiple_scattering_tolerance <= 0.1,
+          "multiple-scattering tolerance (a fraction)", tolerance, "1e-9 to 0.1");
   size("multiple-scattering table (altitudes)", o.multiple_scattering_size_h, 2);
   size("multiple-scattering table (sun zenith cosines)", o.multiple_scattering_size_mu_s, 2);
   require(o.max_sun_zenith_deg > 90.0 && o.max_sun_zenith_deg < 180.0, "--max-sun-zenith",
@@ -451,25 +455,31 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       const bool with_ms = with_approx || with_orders;
       const int ms_h = with_approx ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
       cl::Buffer orders_density(ctx, CL_MEM_READ_ONLY, sizeof(cl_float4)), orders_density_log = orders_density;
+      cl::Buffer orders_nodes = orders_density;  // the table rows' nodes on the density's grid
       OrdersGrid orders_grid;
       if (with_orders) {
         OrdersInputs in{ctx, q, impl_->program, impl_->entry.device, shell, gl_buf, tau_buf, tw, th, segments,
-                        o.multiple_scattering_max_orders, 1e-3, nullptr};
+                        o.multiple_scattering_max_orders, o.multiple_scattering_tolerance, nullptr};
         // Per order; the orders stop early once converged, and then report 100 %.
         if (progress) in.progress = [&progress](double f) { progress("multiple scattering", f); };
         OrdersResult r = iterate_orders(atmosphere, in, orders_grid);
         orders_density = r.density_sum;
         orders_density_log = r.density_sum_log;
         out.timing.multiple_scattering_kernel_s = r.kernel_s;
+        orders_nodes = orders_view_nodes(in, orders_grid, rows_buf, row_count, nodes, node_count, max_nodes,
+                                         out.timing.multiple_scattering_kernel_s);
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
-        if (!r.order_share.empty() && r.order_share.back() >= in.tolerance) {
-          char msg[320];
+        out.timing.multiple_scattering_tail_change = r.tail_change;
+        if (!r.converged) {
+          char msg[400];
           std::snprintf(msg, sizeof msg,
                         "multiple scattering by orders did not converge: order %d, the last computed, still added "
-                        "%.3g %% of the radiance somewhere (the orders stop below %.3g %%), so the tables lack the "
-                        "orders above it; a larger --max-orders (up to 64) computes more",
-                        r.orders, 100.0 * r.order_share.back(), 100.0 * in.tolerance);
+                        "%.3g %% of the radiance somewhere and changed the estimate with the orders above it by "
+                        "%.3g %% (the orders stop below %.3g %%), so the tables may lack part of the orders above "
+                        "it; a larger --max-orders (up to 64) computes more",
+                        r.orders, 100.0 * r.order_share.back(), r.tail_change.empty() ? 100.0 : 100.0 * r.tail_change.back(),
+                        100.0 * in.tolerance);
           out.timing.warnings.push_back(msg);
         }
         if (progress) progress("multiple scattering", 1.0);
@@ -528,6 +538,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       sk.setArg(21, static_cast<cl_int>(orders_grid.size_nu));
       sk.setArg(22, static_cast<cl_float>(orders_grid.mu_s_lo));
       sk.setArg(23, static_cast<cl_float>(orders_grid.altitude_min_m));
+      sk.setArg(24, orders_nodes);
       const cl::NDRange local(local_range_1d(sk, impl_->entry.device, std::size_t(width))[0], 1);
       // Per altitude slice: single scattering at the table's sun axis, then (with multiple
       // scattering) the multiple component alone at its own sun axis (no single-scattering

@@ -273,30 +273,36 @@ SKYLUT_FN skylut_real skylut_mu_s_multiple_from_x(skylut_real x, skylut_real mu_
 }
 
 // --- The orders' grid's sun axis (generator/kernels/multiple_orders.cl) ---------------------
-// x in [0, 1] over mu_s in [mu_lo, 1], two uniform pieces that meet at x = 2/3, mu_s = the knee:
-// two thirds of the axis from mu_lo to the knee, where the light changes fastest (the sun near
-// and below the horizon: a twilight field that a uniform axis of the same cells blurred, 4.7 %
-// against 2.5 % on the zenith 2 deg after sunset), the rest above it. Clamped to the axis.
+// x in [0, 1] over mu_s in [mu_lo, 1], two uniform pieces that meet at x = 8/15, mu_s = the knee:
+// 16 of the grid's 30 cells from mu_lo to the knee, where the light changes fastest (the sun near
+// and below the horizon: a twilight field that a uniform axis of 24 cells blurred, 4.7 % against
+// 1.3 % on the zenith 2 deg after sunset), 14 above it (8 left the sky irradiance with the sun
+// 15 deg up 0.74 % low in blue, 14 0.53 %). Clamped to the axis.
 SKYLUT_FN skylut_real skylut_orders_sun_knee()
 {
     return SKYLUT_R(0.2);
 }
 
+// The share of the axis below the knee (16 / 30).
+SKYLUT_FN skylut_real skylut_orders_sun_knee_x()
+{
+    return SKYLUT_R(8.0) / SKYLUT_R(15.0);
+}
+
 SKYLUT_FN skylut_real skylut_x_mu_s_orders(skylut_real mu_s, skylut_real mu_lo)
 {
-    skylut_real knee = skylut_orders_sun_knee();
-    skylut_real x = mu_s < knee ? SKYLUT_R(2.0) / SKYLUT_R(3.0) * (mu_s - mu_lo) / (knee - mu_lo)
-                                : SKYLUT_R(2.0) / SKYLUT_R(3.0)
-                                      + SKYLUT_R(1.0) / SKYLUT_R(3.0) * (mu_s - knee) / (SKYLUT_R(1.0) - knee);
+    skylut_real knee = skylut_orders_sun_knee(), k = skylut_orders_sun_knee_x();
+    skylut_real x = mu_s < knee ? k * (mu_s - mu_lo) / (knee - mu_lo)
+                                : k + (SKYLUT_R(1.0) - k) * (mu_s - knee) / (SKYLUT_R(1.0) - knee);
     return clamp(x, SKYLUT_R(0.0), SKYLUT_R(1.0));
 }
 
 // Inverse of skylut_x_mu_s_orders.
 SKYLUT_FN skylut_real skylut_mu_s_orders_from_x(skylut_real x, skylut_real mu_lo)
 {
-    skylut_real knee = skylut_orders_sun_knee();
-    return x < SKYLUT_R(2.0) / SKYLUT_R(3.0) ? mu_lo + SKYLUT_R(1.5) * x * (knee - mu_lo)
-                                             : knee + (SKYLUT_R(3.0) * x - SKYLUT_R(2.0)) * (SKYLUT_R(1.0) - knee);
+    skylut_real knee = skylut_orders_sun_knee(), k = skylut_orders_sun_knee_x();
+    return x < k ? mu_lo + x / k * (knee - mu_lo)
+                 : knee + (x - k) / (SKYLUT_R(1.0) - k) * (SKYLUT_R(1.0) - knee);
 }
 
 // Inverse: mu_s = skylut_mu_s_from_x(x_lo + x (x_hi - x_lo)).

@@ -251,6 +251,17 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
       throw InputError("--max-orders needs --multiple-scattering orders");
     o.multiple_scattering_max_orders = *c.max_orders;
   }
+  if (c.orders_tolerance_pct) {
+    if (o.multiple_scattering != generator::MultipleScattering::orders)
+      throw InputError("--orders-tolerance needs --multiple-scattering orders");
+    const double pct = *c.orders_tolerance_pct;
+    if (!(pct >= 1e-7 && pct <= 10.0)) {
+      char msg[160];
+      std::snprintf(msg, sizeof msg, "--orders-tolerance %g: allowed 1e-7 to 10 (per cent)", pct);
+      throw InputError(msg);
+    }
+    o.multiple_scattering_tolerance = pct / 100.0;
+  }
   try {
     generator::validate_bake_options(o);
   } catch (const std::invalid_argument& e) {
@@ -305,6 +316,7 @@ void run_bake(const BakeCommand& c, std::ostream& out, std::ostream& err) {
     if (o.multiple_scattering == generator::MultipleScattering::orders) {
       j["multiple_scattering_orders"] = t.multiple_scattering_orders;
       j["multiple_scattering_order_share"] = t.multiple_scattering_order_share;
+      j["multiple_scattering_tail_change"] = t.multiple_scattering_tail_change;
     }
     j["bake_kernel_s"] = t.transmittance_kernel_s + t.multiple_scattering_kernel_s + t.scattering_kernel_s;
     j["wall_s"] = t.wall_s;

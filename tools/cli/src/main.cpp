@@ -192,7 +192,11 @@ int main(int argc, char** argv) {
       ->default_val("none");
   bake_cmd->add_option("--max-orders", bake.max_orders,
                        "--multiple-scattering orders: the highest order computed, 2..64 (default 16); the bake "
-                       "warns when the last order still added 0.1 % or more");
+                       "warns when the orders had not converged by it");
+  bake_cmd->add_option("--orders-tolerance", bake.orders_tolerance_pct,
+                       "--multiple-scattering orders: stop once an order adds less than PCT per cent of any cell's "
+                       "radiance or changes its estimate with the orders above it (a geometric series) by less, "
+                       "1e-7..10 (default 0.1)");
   bake_cmd->add_flag("--json", bake.json, "Print the timings as JSON on stdout");
   bake_cmd->add_flag("--quiet,-q", bake.quiet, "No progress on stderr");
   bake_cmd->add_flag("--wait", bake.wait, "Wait for another bake of the same --out to finish (default: fail naming it)");

@@ -71,9 +71,11 @@ struct BakeOptions {
   MultipleScattering multiple_scattering = MultipleScattering::none;
   int multiple_scattering_size_h = 32;       // the Hillaire table: altitudes, ground to top
   int multiple_scattering_size_mu_s = 64;    // sun zenith cosines, -1 to 1
-  // Iterated orders: orders 2, 3, ... until one adds less than 0.1 % of the radiance in every
-  // cell of the orders' grid, or this order is reached.
+  // Iterated orders: orders 2, 3, ... until, in every cell of the orders' grid, one adds less
+  // than this share of the radiance or changes the estimate of the whole sum (the orders so far
+  // plus the rest as a geometric series) by less than it; or until this order is reached.
   int multiple_scattering_max_orders = 16;
+  double multiple_scattering_tolerance = 1e-3;
 };
 
 // `base` with a scene profile applied: validates the profile against the atmosphere
@@ -95,6 +97,9 @@ struct BakeTiming {
   // orders: per order k >= 2, the most it added to any cell's radiance, as a share of the sum
   // of orders 1 .. k (floor 1e-4 of the brightest Rayleigh single scattering)
   std::vector<double> multiple_scattering_order_share;
+  // orders: per order k >= 3, the most it changed any cell's estimate of the whole sum (orders
+  // 1 .. k plus the orders above k as a geometric series), as a share of the estimate
+  std::vector<double> multiple_scattering_tail_change;
   double wall_s = 0.0;               // whole bake() call
   std::vector<std::string> warnings; // conditions under which the tables are known to be poor
   // The bake's check of its tables against the reference (bake_to_directory with

@@ -124,6 +124,7 @@ struct BakeCommand {
   std::optional<double> error_budget_pct;           // --error-budget PCT: the smallest sizes meeting it
   std::string multiple_scattering = "none";         // --multiple-scattering orders|approx|none
   std::optional<int> max_orders;                    // --max-orders N (orders only)
+  std::optional<double> orders_tolerance_pct;       // --orders-tolerance PCT (orders only), per cent
 };
 // The bake's verification exceeded --max-error: nothing was written (exit kExitAccuracy).
 class AccuracyError : public std::runtime_error {
