@@ -176,7 +176,7 @@ std::vector<double> total_errors(const MsCase& s, const generator::BakedTables& 
 // The orders' geometric tail (the orders above the last computed as a series with the ratio of
 // the last two): the default stop (0.1 %) against a bake run to 10^-6, whose own tail is 10^3
 // times smaller. The multiple component per texel (log-encoded, so a difference is a relative
-// error) agrees within the 0.1 % that the stop promises (measured: max 0.083 %, mean 0.0005 %),
+// error) agrees within the 0.1 % that the stop promises (measured: max 0.082 %, mean 0.0005 %),
 // with fewer orders than the plain criterion (an order adding < 0.1 %) would take.
 TEST(MultipleScatteringBake, OrdersTailMatchesTheConvergedSum) {
   const atmosphere::Atmosphere earth = atmosphere::preset_atmosphere("earth");

@@ -302,14 +302,43 @@ __kernel void skylut_orders_incoming(
     incoming_out[y * count + d] = l_in;
 }
 
+// The Rayleigh phase is a quadratic in the cosine, 3 / (16 pi) (1 + (v.w)^2), so its weighted
+// sum over the sphere's directions w is a quadratic form in the view v: 3 / (16 pi) (A + v^T B v)
+// with A = sum wt L(w) and B = sum wt L(w) w w^T, the same for every view at a point. Per grid
+// point (altitude, sun cosine) its 7 moments: A, B_xx, B_yy, B_zz, B_xy, B_xz, B_yz
+// (moments_out[7 (i_r * size_mu_s + i_mu_s) + m]). Work item: the point.
+__kernel void skylut_orders_rayleigh_moments(__global const float4* sphere_nodes, int count, int size_mu_s,
+                                             __global const float4* incoming, __global float4* moments_out)
+{
+    int y = (int)get_global_id(0), i_r = y / size_mu_s;
+    __global const float4* node = sphere_nodes + i_r * count;
+    __global const float4* l_in = incoming + y * count;
+    float4 m[7] = {(float4)(0.0f), (float4)(0.0f), (float4)(0.0f), (float4)(0.0f), (float4)(0.0f), (float4)(0.0f),
+                   (float4)(0.0f)};
+    for (int d = 0; d < count; ++d) {
+        float4 n = node[d];
+        float4 l = n.w * l_in[d];
+        m[0] += l;
+        m[1] += (n.x * n.x) * l;
+        m[2] += (n.y * n.y) * l;
+        m[3] += (n.z * n.z) * l;
+        m[4] += (n.x * n.y) * l;
+        m[5] += (n.x * n.z) * l;
+        m[6] += (n.y * n.z) * l;
+    }
+    for (int k = 0; k < 7; ++k) moments_out[7 * y + k] = m[k];
+}
+
 // J_k per grid cell: the phase-weighted sum of the incoming radiance over the point's sphere
-// quadrature (skylut_orders_incoming), the view placed in the sun's frame at the cell's nu.
-// Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = i_r * size_mu + i_mu.
+// quadrature (skylut_orders_incoming), the view placed in the sun's frame at the cell's nu; the
+// Rayleigh part from the point's moments (skylut_orders_rayleigh_moments), the Mie part term by
+// term. Work item (x, y): x = i_nu * size_mu_s + i_mu_s, y = i_r * size_mu + i_mu.
 __kernel void skylut_orders_density(
     __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
     int size_mu, int size_mu_s, int size_nu, float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m,
     int mie_phase_type, float mie_g, __global const float4* sphere_nodes, int count,
-    __global const float4* incoming, __global float4* density_out, __global float4* density_log_out)
+    __global const float4* incoming, __global const float4* rayleigh_moments, __global float4* density_out,
+    __global float4* density_log_out)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     int i_nu = x / size_mu_s, i_mu_s = x % size_mu_s, i_r = y / size_mu;
@@ -324,11 +353,14 @@ __kernel void skylut_orders_density(
     float rho_m = skylut_density(s.mie_inverse_scale_height_per_m, h);
     __global const float4* node = sphere_nodes + i_r * count;
     __global const float4* l_in = incoming + (i_r * size_mu_s + i_mu_s) * count;
-    float4 j_r = (float4)(0.0f), j_m = (float4)(0.0f);
+    __global const float4* m = rayleigh_moments + 7 * (i_r * size_mu_s + i_mu_s);
+    float4 j_r = (3.0f / (16.0f * M_PI_F))
+               * (m[0] + (v.x * v.x) * m[1] + (v.y * v.y) * m[2] + (v.z * v.z) * m[3]
+                  + 2.0f * ((v.x * v.y) * m[4] + (v.x * v.z) * m[5] + (v.y * v.z) * m[6]));
+    float4 j_m = (float4)(0.0f);
     for (int d = 0; d < count; ++d) {
         float4 n = node[d];
         float cos_vw = clamp(dot(v, n.xyz), -1.0f, 1.0f);
-        j_r += (n.w * skylut_rayleigh_phase(cos_vw)) * l_in[d];
         j_m += (n.w * skylut_orders_mie_phase(mie_phase_type, mie_g, cos_vw)) * l_in[d];
     }
     float4 j = rayleigh_scattering_per_m * rho_r * j_r + mie_scattering_per_m * rho_m * j_m;

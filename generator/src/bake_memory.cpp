@@ -48,13 +48,15 @@ std::uint64_t estimate_bake_bytes(const BakeOptions& o) {
   // two single-scattering integrals, the density, two radiances and the summed density, each with
   // its logarithm) and on the host seven float4 (the two integrals, the density sum, the two
   // reads per order and the previous order's two) and six doubles (the running total and the
-  // tail); per altitude and sun cosine the incoming radiance per sphere direction (float4), per
-  // altitude the directions; per row of the orders' grid and of the table the density's nodes.
+  // tail); per altitude and sun cosine the incoming radiance per sphere direction (float4) and
+  // the Rayleigh phase's 7 moments, per altitude the directions; per row of the orders' grid and
+  // of the table the density's nodes.
   const detail::OrdersGrid grid;
   const u64 directions = 2 * u64(grid.mu_segments) * kNodesPerSegment * u64(grid.phi_count);
   const u64 orders = o.multiple_scattering == MultipleScattering::orders
                          ? u64(grid.cells()) * (12 * kFloat4 + 7 * kFloat4 + 6 * 8) +
                                u64(grid.size_r) * (u64(grid.size_mu_s) + 1) * directions * kFloat4 +
+                               u64(grid.size_r) * u64(grid.size_mu_s) * 7 * kFloat4 +
                                (u64(grid.size_r) * u64(grid.size_mu) + rows) * max_nodes *
                                    sizeof(detail::OrdersNode)
                          : 0;

@@ -41,8 +41,8 @@ std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_
 // The sum of the orders above k, taken as a geometric series with the ratio of order k to
 // order k - 1 (x_k r / (1 - r), r = x_k / x_k-1). The ratio is the share of the light that one
 // more scattering keeps, nearly the same from order to order: on the earth preset it lies in
-// 0.13-0.43 from order 6 on and moves by at most 5 % per order, so the series' error is far below
-// the orders it stands for (measured: stopping at order 7, within 0.083 % of the sum to 10^-6 in
+// 0.13-0.43 from order 6 on and moves by about 5 % per order, so the series' error is far below
+// the orders it stands for (measured: stopping at order 7, within 0.082 % of the sum to 10^-6 in
 // every texel; tests/test_multiple_scattering_bake.cpp). A ratio is capped at kMaxTailRatio,
 // where a noisy one would blow the series up; 0 without order k - 1.
 constexpr double kMaxTailRatio = 0.9;
@@ -197,6 +197,8 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   std::array<cl::Buffer, 2> radiance_log{cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes),
                                          cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes)};
   cl::Kernel ik(in.program, "skylut_orders_incoming");
+  cl::Kernel mk(in.program, "skylut_orders_rayleigh_moments");
+  cl::Buffer moments(ctx, CL_MEM_READ_WRITE, std::size_t(g.size_r * g.size_mu_s) * 7 * sizeof(cl_float4));
   cl::Kernel dk(in.program, "skylut_orders_density");
   cl::Kernel lk(in.program, "skylut_orders_radiance");
   std::vector<cl_float4> density_sum(cells, cl_float4{{0, 0, 0, 0}});
@@ -217,8 +219,10 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
              cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r), float4(sca_m), mie_type, mie_g,
              float4(atmosphere.ground_albedo), sphere, incoming);
     out.kernel_s += run(q, ik, incoming_range);
+    set_args(mk, sphere, cl_int(directions), cl_int(g.size_mu_s), incoming, moments);
+    out.kernel_s += run(q, mk, cl::NDRange(std::size_t(g.size_r * g.size_mu_s)));
     set_args(dk, density_rows_buf, mus_buf, in.shell, cl_int(g.size_mu), cl_int(g.size_mu_s), cl_int(g.size_nu),
-             float4(sca_r), float4(sca_m), mie_type, mie_g, sphere, cl_int(directions), incoming, density,
+             float4(sca_r), float4(sca_m), mie_type, mie_g, sphere, cl_int(directions), incoming, moments, density,
              density_log);
     out.kernel_s += run(q, dk, grid_range);
     ground_irradiance(false, *prev, *prev_log, single ? s_m : placeholder, single ? s_m_log : placeholder, single,
