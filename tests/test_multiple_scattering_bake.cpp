@@ -220,8 +220,9 @@ TEST(MultipleScatteringBake, OrdersTailMatchesTheConvergedSum) {
 }
 
 // Iterated orders (Bruneton 2017) against the same reference: converged (each order adds less
-// than the one before, the estimate with the tail changed by < 0.1 % at the last), and closer to the full sky than the approximation at
-// the median, p90 and max. Bounds: the measured values (printed) rounded up.
+// than the one before, the estimate with the tail changed by < 0.1 % at the last), and closer
+// to the full sky than the approximation at the median, p90 and max. Bounds: the measured values
+// (printed) rounded up.
 TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
   MsCase& s = ms_case();
   if (!s.skip.empty()) GTEST_SKIP() << s.skip;

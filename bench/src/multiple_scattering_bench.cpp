@@ -126,8 +126,9 @@ MultipleScatteringBench run_multiple_scattering_bench(const atmosphere::Atmosphe
   // The methods' bakes in rounds (none, approx, orders, none, ...), each method's best kept: the
   // ratios then compare bakes minutes apart at most, not one method's bakes against another's
   // made later on a machine whose load has changed.
-  const std::vector<generator::MultipleScattering> methods{
-      generator::MultipleScattering::none, generator::MultipleScattering::approx, generator::MultipleScattering::orders};
+  using generator::MultipleScattering;
+  const std::vector<MultipleScattering> methods{MultipleScattering::none, MultipleScattering::approx,
+                                                MultipleScattering::orders};
   std::vector<MultipleScatteringRow> rows(methods.size());
   std::vector<generator::BakedTables> best(methods.size());
   for (int run = 0; run < std::max(1, o.bake_runs); ++run)
@@ -137,7 +138,8 @@ MultipleScatteringBench run_multiple_scattering_bench(const atmosphere::Atmosphe
       MultipleScatteringRow& row = rows[i];
       row.method = generator::to_string(methods[i]);
       generator::BakedTables t = gen.bake(atmosphere, bo);
-      const double k = t.timing.transmittance_kernel_s + t.timing.scattering_kernel_s + t.timing.multiple_scattering_kernel_s;
+      const double k =
+          t.timing.transmittance_kernel_s + t.timing.scattering_kernel_s + t.timing.multiple_scattering_kernel_s;
       if (run == 0 || k < row.bake_kernel_s) {
         row.bake_kernel_s = k;
         row.multiple_scattering_kernel_s = t.timing.multiple_scattering_kernel_s;
@@ -197,7 +199,8 @@ std::string multiple_scattering_markdown(const MultipleScatteringBench& b) {
                 "scattering (%ld paths per channel): %zu sun-up geometries (cameras at 0, 3 and 20 km, sun zeniths "
                 "0-88 deg) and %zu twilight ones (10 m and 5 km, sun zeniths 90-95 deg), errors the largest over "
                 "the channels relative to max(reference, 1e-4 x noon). The reference's own 3-sigma error has a "
-                "median of %s (sun up) and %s (twilight). Bake kernels: the best of %d bakes per method in this run (in rounds of one bake per method), "
+                "median of %s (sun up) and %s (twilight). Bake kernels: the best of %d bakes per method in this run "
+                "(in rounds of one bake per method), "
                 "and their ratio to `none`.\n\n",
                 b.info.date_utc.c_str(), b.info.version.c_str(), b.info.atmosphere.c_str(), b.info.opencl_device.c_str(),
                 b.paths, b.sun_up_geometries, b.twilight_geometries, pct(b.reference_3sigma_sun_up).c_str(),

@@ -354,7 +354,7 @@ __kernel void skylut_orders_density(
     __global const float4* node = sphere_nodes + i_r * count;
     __global const float4* l_in = incoming + (i_r * size_mu_s + i_mu_s) * count;
     __global const float4* m = rayleigh_moments + 7 * (i_r * size_mu_s + i_mu_s);
-    float4 j_r = (3.0f / (16.0f * M_PI_F))
+    float4 j_r = skylut_rayleigh_phase(0.0f)  // 3 / (16 pi)
                * (m[0] + (v.x * v.x) * m[1] + (v.y * v.y) * m[2] + (v.z * v.z) * m[3]
                   + 2.0f * ((v.x * v.y) * m[4] + (v.x * v.z) * m[5] + (v.y * v.z) * m[6]));
     float4 j_m = (float4)(0.0f);

@@ -478,8 +478,8 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
                         "%.3g %% of the radiance somewhere and changed the estimate with the orders above it by "
                         "%.3g %% (the orders stop below %.3g %%), so the tables may lack part of the orders above "
                         "it; a larger --max-orders (up to 64) computes more",
-                        r.orders, 100.0 * r.order_share.back(), r.tail_change.empty() ? 100.0 : 100.0 * r.tail_change.back(),
-                        100.0 * in.tolerance);
+                        r.orders, 100.0 * r.order_share.back(),
+                        r.tail_change.empty() ? 100.0 : 100.0 * r.tail_change.back(), 100.0 * in.tolerance);
           out.timing.warnings.push_back(msg);
         }
         if (progress) progress("multiple scattering", 1.0);
