@@ -24,6 +24,8 @@ built=$(date +%s)
 # (-fno-sanitize-recover=undefined).
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# PoCL's compiler (LLVM) leaks on a cold kernel cache: suppressed by module (.ci/lsan.supp).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/.ci/lsan.supp:print_suppressions=0}
 status=0
 ctest --test-dir "$build" --output-on-failure -j2 -L "unit|stress|fuzz|opencl" -LE "vulkan|cli|install" \
   || status=1
