@@ -235,7 +235,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
              node_count, cl_int(max_nodes), l_k, radiance_log[next]);
     out.kernel_s += run(q, lk, grid_range);
 
-    const std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
+    std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
     double share = 0.0, change = 0.0;
     for (std::size_t i = 0; i < cells; ++i)
       for (std::size_t c = 0; c < 3; ++c) {
@@ -264,8 +264,8 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
       out.converged = converged;
       break;
     }
-    prev_j = j;
-    prev_l = l;
+    prev_j = std::move(j);
+    prev_l = std::move(l);
   }
   out.density_sum = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes, density_sum.data());
   out.density_sum_log = cl::Buffer(ctx, CL_MEM_READ_WRITE, bytes);
