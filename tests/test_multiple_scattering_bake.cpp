@@ -255,15 +255,53 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 100 * e_approx[worst[k]]);
   }
   for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.589 %, p90 1.64 %, max 4.0 % (approx 2.17 %, 5.41 %,
+  // Measured (2^16 paths, one run): median 0.477 %, p90 1.07 %, max 2.45 % (approx 2.17 %, 5.41 %,
   // 16.3 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
-  // median and p90 are mostly the reference's. The max is the orders' own: 3 km up, 30 deg below
-  // the horizontal, sun 88 deg, against 2e6 paths (3-sigma 0.1-0.6 %) -1.3 %, -2.1 %, -3.4 % in
-  // R, G, B; views down from a few km read 1-2 % low (docs/accuracy.md "Iterated orders").
-  // Bounds rounded up.
-  EXPECT_LE(quantile(e_orders, 0.5), 0.008);
-  EXPECT_LE(quantile(e_orders, 0.9), 0.02);
-  EXPECT_LE(quantile(e_orders, 1.0), 0.045);
+  // median and p90 are mostly the reference's. The max is the table's: 3 km up, 30 deg below the
+  // horizontal, sun 88 deg, where the multiple component's view axis is coarse (docs/accuracy.md
+  // "Iterated orders"). Bounds rounded up.
+  EXPECT_LE(quantile(e_orders, 0.5), 0.006);
+  EXPECT_LE(quantile(e_orders, 0.9), 0.015);
+  EXPECT_LE(quantile(e_orders, 1.0), 0.03);
+}
+
+// Order 2 alone (--max-orders 2: no tail), a black ground (the sky's part, where the orders'
+// grid interpolates), the zenith at noon from the ground, against 4e6 Monte Carlo paths. The
+// view is a node of the table, so the error is the orders' grid's: its radiance grids hold
+// L H / d (a linear mix of L itself read blue 0.9 % low here), the density J / sigma_s, and the
+// Mie part of the sphere's sum is divided by the rule's integral of the phase (without it red
+// read 0.8 % low). Measured against 6e6 paths (standard error 0.08-0.12 %): -0.39 %, -0.19 %,
+// -0.09 % in R, G, B. Bound: 0.5 % plus three standard errors of this run's reference.
+TEST(MultipleScatteringBake, OrderTwoAtTheZenithMatchesTheReference) {
+  atmosphere::Atmosphere air = atmosphere::preset_atmosphere("earth");
+  air.ground_albedo = {0.0, 0.0, 0.0};
+  generator::BakeOptions o;
+  o.multiple_scattering = generator::MultipleScattering::orders;
+  o.multiple_scattering_max_orders = 2;
+  o.scattering_size_r = 8;  // the zenith at noon from the ground is a texel's centre at any size
+  o.scattering_size_mu = 16;
+  o.scattering_size_mu_s = 8;
+  o.scattering_size_nu = 4;
+  generator::BakedTables tables;
+  try {
+    tables = generator::OpenClGenerator().bake(air, o);
+  } catch (const generator::GeneratorError& e) {
+    GTEST_SKIP() << "no OpenCL device: " << e.what();
+  }
+  const runtime_cpp::CpuSampler sampler(air, tables.transmittance, tables.scattering);
+  const auto lut = sampler.sample(0.0, 0.0, 0.0, 0.0);
+  reference::MultipleScatteringOptions mo;
+  mo.paths = 4000000;
+  mo.max_order = 2;
+  const reference::MultipleScatteringSample ref =
+      reference::MultipleScatteringTracer(air, mo).evaluate(reference::Geometry{0.0, 0.0, 0.0, 0.0});
+  ASSERT_GE(ref.orders.size(), 2u);
+  for (int c = 0; c < 3; ++c) {
+    const double want = ref.orders[1].radiance[c], se = ref.orders[1].standard_error[c];
+    std::printf("order 2 at the zenith, channel %d: tables %.6g, reference %.6g +- %.2g (%+.3f %%)\n", c,
+                lut.multiple[c], want, se, 100 * (lut.multiple[c] / want - 1));
+    EXPECT_NEAR(lut.multiple[c], want, 0.005 * want + 3 * se) << "channel " << c;
+  }
 }
 
 // Stopped before converging (2 orders, where the earth preset needs 10), the bake says so in

@@ -635,7 +635,9 @@ __kernel void skylut_single_scattering(
                            + ms.mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
             acc_ms = s.thickness_m * sigma_s * skylut_ms_lookup(s, ms, h, mu_s);
         } else if (ms.orders.size_r > 0) {
-            acc_ms = s.thickness_m * skylut_orders_lookup(s, ms.orders, h, mu, mu_s, nu);
+            float4 sigma_s = ms.rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
+                           + ms.mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
+            acc_ms = s.thickness_m * sigma_s * skylut_orders_lookup(s, ms.orders, h, mu, mu_s, nu);
         }
     }
     int out = y * width + x;

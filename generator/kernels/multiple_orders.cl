@@ -16,12 +16,14 @@
 // lookups than a set per cell. The bake sums J_k over k >= 2 (and the orders above the last as a
 // geometric series: multiple_orders.cpp) and integrates the sum along every texel's ray into the
 // multiple component (skylut_orders_ray_integral), like the approximation's source term.
-// The grids: the radiance L_k on the scattering table's altitude and view axes (the horizon
-// seam kept: L steps there) from altitude_min_m to the top, a sun axis over mu_s in
+// The grids: the radiance L_k, scaled by H / d as the table's texels are (d: the ray's length;
+// skylut_orders_sky), on the scattering table's altitude and view axes (the horizon seam kept: L
+// steps there) from altitude_min_m to the top, a sun axis over mu_s in
 // [mu_s_lo, 1] in two uniform pieces (skylut_orders_sun_position; vertex-centred: a point whose
 // sun is below its horizon still receives multiple scattering, so the axis goes below every
 // horizon), and the table's nu axis; the
-// density J_k on the same axes but a view axis uniform in mu over [-1, 1]: J is smooth across
+// density J_k per unit scattering coefficient (J / sigma_s, skylut_orders_density) on the same
+// axes but a view axis uniform in mu over [-1, 1]: J is smooth across
 // the horizon, and the table's ground half changes its directions with the altitude (near the
 // ground every ground texel but the nadir is nearly horizontal), which interpolating J in
 // altitude at a fixed view coordinate cannot follow.
@@ -146,7 +148,7 @@ float4 skylut_orders_lookup(skylut_shell s, skylut_orders_grid g, float h, float
 // A view ray's quadrature node with what the density's lookups there share: the weight times
 // the transmittance from the camera, and the point on the density's grid.
 typedef struct {
-    float4 weight_transmit;  // node weight (m) x T(camera -> node), .w = 0
+    float4 weight_transmit;  // node weight (m) x T(camera -> node) x sigma_s there (1/m), .w = 0
     skylut_orders_point p;   // on the density's grid (view axis uniform in mu)
     float t_m;               // distance from the camera
     float radius_m;          // from the planet's centre
@@ -157,7 +159,8 @@ typedef struct {
 // their count are left alone): the nodes of the density's integral along the ray, for the
 // orders' radiance (the orders' rows) and the bake's multiple component (the table's rows).
 __kernel void skylut_orders_view_nodes(__global const skylut_view_ray* rows, skylut_shell s, int size_r, int size_mu,
-                                       float altitude_min_m, __global const skylut_ray_node* nodes,
+                                       float altitude_min_m, float4 rayleigh_scattering_per_m,
+                                       float4 mie_scattering_per_m, __global const skylut_ray_node* nodes,
                                        __global const int* node_count, int max_nodes,
                                        __global skylut_orders_node* out)
 {
@@ -170,7 +173,8 @@ __kernel void skylut_orders_view_nodes(__global const skylut_view_ray* rows, sky
     float4 transmit = exp(-(s.rayleigh_extinction_per_m * node.rayleigh_column_m
                             + s.mie_extinction_per_m * node.mie_column_m
                             + s.absorption_extinction_per_m * node.absorption_column_m));
-    o.weight_transmit = node.weight_m * transmit;
+    o.weight_transmit = node.weight_m * transmit
+                      * (rayleigh_scattering_per_m * node.rayleigh_density + mie_scattering_per_m * node.mie_density);
     o.weight_transmit.w = 0.0f;
     o.p = skylut_orders_point_at(s, size_r, size_mu, altitude_min_m, 1, node.altitude_m, o.mu_t);
     o.t_m = node.t_m;
@@ -179,7 +183,7 @@ __kernel void skylut_orders_view_nodes(__global const skylut_view_ray* rows, sky
 }
 
 // The density J integrated along a view ray from (radius r, sun mu_s, view-sun nu) over its
-// nodes: the sum of weight x T x J at each.
+// nodes: the sum of weight x T x sigma_s x (J / sigma_s) at each.
 float4 skylut_orders_ray_integral(skylut_orders_grid j, __global const skylut_orders_node* nodes, int n, float r,
                                   float mu_s, float nu)
 {
@@ -210,14 +214,21 @@ typedef struct {
     float mie_g;
 } skylut_orders_source;
 
-// Sky radiance of the previous order arriving at altitude h from direction (mu, nu).
+// Sky radiance of the previous order arriving at altitude h from direction (mu, nu). The grids
+// hold L H / d, as the table holds its texels (docs/lut_format.md "Why H / d"), and for the
+// same reason: along the view axis, uniform in d, L saturates with d (optically thick near the
+// horizon), and a linear mix of L reads order 2 at the zenith at noon 1.1 % low (blue), of
+// L / d 0.2 % (docs/accuracy.md "Iterated orders"). d at the grid's clamped altitude.
 float4 skylut_orders_sky(skylut_shell s, skylut_orders_source src, float h, float mu, float mu_s, float nu)
 {
+    float R = s.bottom_radius_m, H = s.thickness_m;
+    float h_grid = clamp(h, src.radiance.altitude_min_m, H);
+    float d_over_h = skylut_distance_to_end(R, H, h_grid, mu, skylut_ray_hits_ground(R, h_grid, mu)) / H;
     float4 l = skylut_orders_lookup(s, src.radiance, h, mu, mu_s, nu);
-    if (src.mie.size_r == 0) return l;
-    return src.rayleigh_scattering_per_m * l * skylut_rayleigh_phase(nu)
-         + src.mie_scattering_per_m * skylut_orders_lookup(s, src.mie, h, mu, mu_s, nu)
-               * skylut_orders_mie_phase(src.mie_phase_type, src.mie_g, nu);
+    if (src.mie.size_r == 0) return d_over_h * l;
+    return d_over_h * (src.rayleigh_scattering_per_m * l * skylut_rayleigh_phase(nu)
+                       + src.mie_scattering_per_m * skylut_orders_lookup(s, src.mie, h, mu, mu_s, nu)
+                             * skylut_orders_mie_phase(src.mie_phase_type, src.mie_g, nu));
 }
 
 // Ground irradiance E at sun cosine mu_s on the grid's sun axis (skylut_orders_sun_mix).
@@ -357,13 +368,27 @@ __kernel void skylut_orders_density(
     float4 j_r = skylut_rayleigh_phase(0.0f)  // 3 / (16 pi)
                * (m[0] + (v.x * v.x) * m[1] + (v.y * v.y) * m[2] + (v.z * v.z) * m[3]
                   + 2.0f * ((v.x * v.y) * m[4] + (v.x * v.z) * m[5] + (v.y * v.z) * m[6]));
+    // The Mie part divided by the rule's own integral of the phase (1 exactly): the forward peak
+    // falls between the sphere's nodes, and the sum without it reads order 2 at the zenith at
+    // noon 0.8 % low (red), with it 0.4 % low (twice the zenith nodes and twice the azimuths,
+    // without it: 0.1 % high).
     float4 j_m = (float4)(0.0f);
+    float phase_sum = 0.0f;
     for (int d = 0; d < count; ++d) {
         float4 n = node[d];
-        float cos_vw = clamp(dot(v, n.xyz), -1.0f, 1.0f);
-        j_m += (n.w * skylut_orders_mie_phase(mie_phase_type, mie_g, cos_vw)) * l_in[d];
+        float w = n.w * skylut_orders_mie_phase(mie_phase_type, mie_g, clamp(dot(v, n.xyz), -1.0f, 1.0f));
+        phase_sum += w;
+        j_m += w * l_in[d];
     }
-    float4 j = rayleigh_scattering_per_m * rho_r * j_r + mie_scattering_per_m * rho_m * j_m;
+    j_m /= phase_sum;
+    // Stored per unit scattering coefficient: J / sigma_s changes slowly with the altitude, J with
+    // the density's exponentials (the Mie scale height is 1.2 km, the grid's rows up to 2.4 km
+    // apart at 5 km), which a linear mix overestimates: 32 rows instead of 16 moved the sky
+    // irradiance at 5 km by up to 0.47 %, and by 0.09 % with J / sigma_s. The lookups multiply
+    // sigma_s back at their own altitude (skylut_orders_view_nodes).
+    float4 sigma_r = rayleigh_scattering_per_m * rho_r, sigma_m = mie_scattering_per_m * rho_m;
+    float4 sigma_s = sigma_r + sigma_m;
+    float4 j = select((float4)(0.0f), (sigma_r * j_r + sigma_m * j_m) / sigma_s, isgreater(sigma_s, (float4)(0.0f)));
     j.w = 0.0f;
     density_out[y * size_nu * size_mu_s + x] = j;
     density_log_out[y * size_nu * size_mu_s + x] = skylut_orders_log(j);
@@ -375,7 +400,7 @@ __kernel void skylut_orders_density(
 __kernel void skylut_orders_radiance(
     __global const skylut_view_ray* rows, __global const float* mu_s_values, skylut_shell s,
     __global const float4* density, __global const float4* density_log, int size_r, int size_mu, int size_mu_s,
-    int size_nu, float mu_s_lo, float altitude_min_m,
+    int size_nu, float mu_s_lo, float altitude_min_m, float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m,
     __global const skylut_orders_node* nodes, __global const int* node_count, int max_nodes,
     __global float4* radiance_out, __global float4* radiance_log_out)
 {
@@ -385,7 +410,16 @@ __kernel void skylut_orders_radiance(
     float r = s.bottom_radius_m + rows[y].altitude_m, mu = rows[y].mu;
     float mu_s = mu_s_values[i_mu_s];
     float nu = skylut_nu_from_x(mu, mu_s, (float)i_nu / (float)(size_nu - 1));
-    float4 l = skylut_orders_ray_integral(j, nodes + y * max_nodes, node_count[y], r, mu_s, nu);
+    // Stored as L H / d (skylut_orders_sky); at d = 0 its limit, H sigma_s J at the point.
+    float H = s.thickness_m, d = rows[y].length_m, h = rows[y].altitude_m;
+    float4 l;
+    if (d > 0.0f) {
+        l = (H / d) * skylut_orders_ray_integral(j, nodes + y * max_nodes, node_count[y], r, mu_s, nu);
+    } else {
+        float4 sigma_s = rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
+                       + mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
+        l = H * sigma_s * skylut_orders_lookup(s, j, h, mu, mu_s, nu);
+    }
     l.w = 0.0f;
     radiance_out[y * size_nu * size_mu_s + x] = l;
     radiance_log_out[y * size_nu * size_mu_s + x] = skylut_orders_log(l);

@@ -23,6 +23,11 @@ inline cl_float4 float4(const atmosphere::Rgb& v) {
   return {{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.0f}};
 }
 
+// A scatterer's scattering coefficient at density 1 (1/m per channel), 0 for an omitted one.
+inline atmosphere::Rgb scattering_or_zero(const atmosphere::ScatteringComponent& c) {
+  return c.present ? c.scattering_per_m : atmosphere::Rgb{0, 0, 0};
+}
+
 // Work-groups of up to 64 items along the first dimension (measured on PoCL: 10 % faster than
 // the runtime's choice for the scattering kernel, whose vectoriser then runs one view ray's
 // shared nodes in lock-step): the largest power of two <= 64 that divides `count` and that the

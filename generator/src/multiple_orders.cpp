@@ -54,13 +54,15 @@ double geometric_tail(double x_k, double x_prev) {
 
 }  // namespace
 
-cl::Buffer orders_view_nodes(const OrdersInputs& in, const OrdersGrid& g, const cl::Buffer& rows, std::size_t row_count,
-                             const cl::Buffer& nodes, const cl::Buffer& node_count, int max_nodes, double& kernel_s) {
+cl::Buffer orders_view_nodes(const OrdersInputs& in, const OrdersGrid& g, const atmosphere::Atmosphere& atmosphere,
+                             const cl::Buffer& rows, std::size_t row_count, const cl::Buffer& nodes,
+                             const cl::Buffer& node_count, int max_nodes, double& kernel_s) {
   cl::CommandQueue q = in.queue;
   cl::Buffer out(in.context, CL_MEM_READ_WRITE, row_count * std::size_t(max_nodes) * sizeof(OrdersNode));
   cl::Kernel k(in.program, "skylut_orders_view_nodes");
-  set_args(k, rows, in.shell, cl_int(g.size_r), cl_int(g.size_mu), cl_float(g.altitude_min_m), nodes, node_count,
-           cl_int(max_nodes), out);
+  set_args(k, rows, in.shell, cl_int(g.size_r), cl_int(g.size_mu), cl_float(g.altitude_min_m),
+           float4(scattering_or_zero(atmosphere.rayleigh)), float4(scattering_or_zero(atmosphere.mie)), nodes,
+           node_count, cl_int(max_nodes), out);
   kernel_s += run(q, k, cl::NDRange(std::size_t(max_nodes), row_count));
   return out;
 }
@@ -102,13 +104,12 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   set_args(rk, rows_buf, in.shell, in.gauss_legendre, cl_int(in.segments), cl_int(max_nodes), nodes, node_count);
   out.kernel_s += run(q, rk, cl::NDRange(rows.size()));
   const cl::Buffer density_nodes =
-      orders_view_nodes(in, g, rows_buf, rows.size(), nodes, node_count, max_nodes, out.kernel_s);
+      orders_view_nodes(in, g, atmosphere, rows_buf, rows.size(), nodes, node_count, max_nodes, out.kernel_s);
 
-  // Order 1: the single-scattering integrals (without phase and scattering coefficient, scaled by
-  // H / d) on the grid, then unscaled here.
-  const atmosphere::Rgb zero{0, 0, 0};
-  const atmosphere::Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
-  const atmosphere::Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
+  // Order 1: the single-scattering integrals (without phase and scattering coefficient) on the
+  // grid, scaled by H / d as every radiance grid is (skylut_orders_sky).
+  const atmosphere::Rgb sca_r = scattering_or_zero(atmosphere.rayleigh);
+  const atmosphere::Rgb sca_m = scattering_or_zero(atmosphere.mie);
   const cl_int mie_type = atmosphere.mie_phase.type == atmosphere::PhaseType::henyey_greenstein ? 1 : 0;
   const cl_float mie_g = static_cast<cl_float>(atmosphere.mie_phase.g);
   const std::size_t bytes = cells * sizeof(cl_float4);
@@ -132,7 +133,7 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
   std::vector<std::array<double, 3>> total(cells);
   std::array<double, 3> floor{0, 0, 0};
   for (int y = 0; y < rows_n; ++y) {
-    const float scale = rows[std::size_t(y)].length_m / H;
+    const double scale = rows[std::size_t(y)].length_m / H;
     for (int x = 0; x < width; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
       const int i_nu = x / g.size_mu_s, i_mu_s = x % g.size_mu_s;
@@ -142,16 +143,12 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
       const float p_m = mie_type == 1 ? sm::skylut_henyey_greenstein_phase(mie_g, nu)
                                       : sm::skylut_cornette_shanks_phase(mie_g, nu);
       for (int c = 0; c < 3; ++c) {
-        single_r[i].s[c] *= scale;
-        single_m[i].s[c] *= scale;
-        const double ray = sca_r[c] * single_r[i].s[c] * p_r;
-        total[i][std::size_t(c)] = ray + sca_m[c] * single_m[i].s[c] * p_m;
+        const double ray = sca_r[c] * single_r[i].s[c] * scale * p_r;
+        total[i][std::size_t(c)] = ray + sca_m[c] * single_m[i].s[c] * scale * p_m;
         floor[std::size_t(c)] = std::max(floor[std::size_t(c)], 1e-4 * ray);
       }
     }
   }
-  q.enqueueWriteBuffer(s_r, CL_TRUE, 0, bytes, single_r.data());
-  q.enqueueWriteBuffer(s_m, CL_TRUE, 0, bytes, single_m.data());
   // The logarithms the grids carry beside their values (skylut_orders_log).
   cl::Kernel log_kernel(in.program, "skylut_orders_logarithms");
   auto logarithms = [&](const cl::Buffer& value, const cl::Buffer& log_out) {
@@ -231,11 +228,13 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     const std::size_t next = prev == &radiance[0] ? 1 : 0;
     cl::Buffer& l_k = radiance[next];
     set_args(lk, rows_buf, mus_buf, in.shell, density, density_log, cl_int(g.size_r), cl_int(g.size_mu),
-             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), density_nodes,
-             node_count, cl_int(max_nodes), l_k, radiance_log[next]);
+             cl_int(g.size_mu_s), cl_int(g.size_nu), cl_float(g.mu_s_lo), cl_float(g.altitude_min_m), float4(sca_r),
+             float4(sca_m), density_nodes, node_count, cl_int(max_nodes), l_k, radiance_log[next]);
     out.kernel_s += run(q, lk, grid_range);
 
     std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
+    for (std::size_t i = 0; i < cells; ++i)  // the grid holds L_k H / d
+      for (std::size_t c = 0; c < 3; ++c) l[i].s[c] *= rows[i / std::size_t(width)].length_m / H;
     double share = 0.0, change = 0.0;
     for (std::size_t i = 0; i < cells; ++i)
       for (std::size_t c = 0; c < 3; ++c) {

@@ -77,10 +77,11 @@ static_assert(sizeof(OrdersNode) == 48);
 
 // Per row of `rows` (row_count of them) and node of skylut_view_ray_nodes (`nodes`, `node_count`,
 // max_nodes per row): the nodes of the density's integral along the row's ray with their
-// lookups' shared part on the density's grid `g` (skylut_orders_view_nodes); adds its device
-// time to kernel_s.
-cl::Buffer orders_view_nodes(const OrdersInputs& in, const OrdersGrid& g, const cl::Buffer& rows, std::size_t row_count,
-                             const cl::Buffer& nodes, const cl::Buffer& node_count, int max_nodes, double& kernel_s);
+// lookups' shared part on the density's grid `g` and the atmosphere's scattering coefficient
+// (skylut_orders_view_nodes); adds its device time to kernel_s.
+cl::Buffer orders_view_nodes(const OrdersInputs& in, const OrdersGrid& g, const atmosphere::Atmosphere& atmosphere,
+                             const cl::Buffer& rows, std::size_t row_count, const cl::Buffer& nodes,
+                             const cl::Buffer& node_count, int max_nodes, double& kernel_s);
 
 // Iterates the orders k = 2, 3, ... until, in every cell (channel by channel, against a floor
 // of 1e-4 of the brightest Rayleigh single scattering), order k adds less than `tolerance` of

@@ -344,8 +344,8 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
                     static_cast<cl_float>(atmosphere.absorption.density.tent_center_altitude_m()),
                     static_cast<cl_float>(atmosphere.absorption.density.tent_inverse_half_width_per_m()),
                     atmosphere.absorption.present ? 1 : 0};
-  const atmosphere::Rgb& sca_r = atmosphere.rayleigh.present ? atmosphere.rayleigh.scattering_per_m : zero;
-  const atmosphere::Rgb& sca_m = atmosphere.mie.present ? atmosphere.mie.scattering_per_m : zero;
+  const atmosphere::Rgb sca_r = scattering_or_zero(atmosphere.rayleigh);
+  const atmosphere::Rgb sca_m = scattering_or_zero(atmosphere.mie);
 
   auto metadata = [&](lut_formats::TableKind kind) {
     lut_formats::TableMetadata m;
@@ -466,7 +466,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         orders_density = r.density_sum;
         orders_density_log = r.density_sum_log;
         out.timing.multiple_scattering_kernel_s = r.kernel_s;
-        orders_nodes = orders_view_nodes(in, orders_grid, rows_buf, row_count, nodes, node_count, max_nodes,
+        orders_nodes = orders_view_nodes(in, orders_grid, atmosphere, rows_buf, row_count, nodes, node_count, max_nodes,
                                          out.timing.multiple_scattering_kernel_s);
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
