@@ -105,7 +105,7 @@ target_link_libraries(skylut_lut_tests PRIVATE skylut_runtime_cpp skylut_atmosph
 gtest_discover_tests(skylut_lut_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(skylut_sampler_tests test_cpu_sampler.cpp)
-target_link_libraries(skylut_sampler_tests PRIVATE skylut_runtime_cpp skylut_generator
+target_link_libraries(skylut_sampler_tests PRIVATE skylut_runtime_cpp skylut_generator skylut_shared_math
   skylut_compile_options GTest::gtest_main)
 gtest_discover_tests(skylut_sampler_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -11,6 +11,7 @@
 
 #include "skylut/runtime_cpp/cpu_sampler.hpp"
 #include "skylut/lut_formats/texel_geometry.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace {
 using namespace skylut;
@@ -221,6 +222,32 @@ TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
           EXPECT_NEAR(std::log(ray[2] / ray[0]), 0.2, 1e-5);
           EXPECT_NEAR(std::log(mie[1] / ray[1]), 0.0, 1e-6);
         }
+}
+
+// The texels' rays on the ground itself (h = 0): every ground ray has length 0, and each
+// texel but the nadir's takes the limit of its ray as h -> 0, a direction just below the
+// horizontal that still meets the ground (lut_formats::view_texels). The limit is checked
+// against the texel's own direction a millimetre up: the mapping's
+// mu ~ -(1 + (1 - x)^2) / (1 - x) sqrt(h / 2R) is at most 3.5e-4 from it there (x <= 38/39);
+// bound 1e-3.
+TEST(TexelGeometry, GroundTexelsOnTheGroundTakeTheirRaysLimit) {
+  const atmosphere::Atmosphere a = earth();
+  const int nr = 8, nmu = 80, half = nmu / 2;
+  const auto rows = lut_formats::view_texels(a, nr, nmu);
+  const auto up = lut_formats::view_texels(a, nr, nmu, 1e-3);  // the altitude axis from 1 mm
+  ASSERT_EQ(rows[0].altitude_m, 0.0);
+  for (int i = half; i < nmu; ++i) {
+    const auto& t = rows[std::size_t(i)];
+    ASSERT_TRUE(t.hits_ground);
+    EXPECT_EQ(t.length_m, 0.0) << i;
+    EXPECT_TRUE(shared_math::f64::skylut_ray_hits_ground(a.bottom_radius_m, 0.0, t.mu)) << i;
+    if (i == nmu - 1) {
+      EXPECT_EQ(t.mu, -1.0);  // the nadir
+    } else {
+      EXPECT_LT(t.mu, 0.0) << i;
+      EXPECT_NEAR(t.mu, up[std::size_t(i)].mu, 1e-3) << i;
+    }
+  }
 }
 
 // view_ray_scattering: a lit camera gets scattering() unchanged; a camera in the planet's
