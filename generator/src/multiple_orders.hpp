@@ -30,7 +30,8 @@ struct OrdersGrid {
   // by a sun 20 deg below the horizon is over 290 km up); the axis clamps below it.
   float mu_s_lo = -0.342f;
   // The lowest row, 1 m up, not the ground: at h = 0 every ground-hitting ray has length 0 and
-  // the view axis's ground half degenerates to the nadir (skylut_mu_ground_from_x), which is
+  // the view axis's ground half collapses to one direction (skylut_mu_ground_from_x: the
+  // horizontal, the nadir when this was measured), which is
   // harmless for single scattering (its value there is the integrand at the camera, the same in
   // every direction) but not for the scattering density, which depends on the view direction.
   // Measured: rows from the ground left the orders 14 % (green) to 24 % (red) below the

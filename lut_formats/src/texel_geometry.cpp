@@ -25,20 +25,11 @@ std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& a, int size_r, 
     for (int i = 0; i < size_mu; ++i) {
       const bool ground = i >= half;
       const double x = unit_of_texel(ground ? i - half : i, half);
-      double mu = ground ? sm::skylut_mu_ground_from_x(R, h, x) : sm::skylut_mu_sky_from_x(R, H, h, x);
+      const double mu = ground ? sm::skylut_mu_ground_from_x(R, h, x) : sm::skylut_mu_sky_from_x(R, H, h, x);
       // The ground half's ray length straight from its definition, d = d_min + (1 - x)(d_max - d_min),
       // so the horizon texel ends exactly at the tangent point.
       const double length = ground ? h + (1.0 - x) * (sm::skylut_rho(R, h) - h)
                                    : sm::skylut_distance_to_top(R, H, h, mu);
-      // On the ground itself every ground ray has length 0, and the mapping's inverse gives the
-      // nadir for all of them. Every texel but the nadir's takes the limit of its ray as h -> 0
-      // instead, which is horizontal: d = (1 - x) rho + x h with rho = sqrt(2 R h) gives
-      // mu ~ -(1 + (1 - x)^2) / (1 - x) sqrt(h / 2R) -> 0. A texel's value at d = 0 is the
-      // integrand at the camera, the same in every direction for single scattering but not for
-      // the iterated orders' multiple component (phases applied): from the nadir, the cameras
-      // just above the ground looking near the horizon read it up to 60 % low in twilight.
-      // -1e-9: just below the horizon, so the ray still meets the ground at distance 0.
-      if (ground && length == 0.0 && x < 1.0) mu = -1e-9;
       out.push_back({h, mu, ground, length});
     }
   }

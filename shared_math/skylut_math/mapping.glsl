@@ -88,7 +88,12 @@ SKYLUT_FN skylut_real skylut_x_mu_ground(skylut_real bottom_radius_m, skylut_rea
 }
 
 // Inverse: d = d_min + (1 - x)(d_max - d_min) (exact at the nadir, x = 1); from
-// d^2 + 2 r mu d + h (2R + h) = 0, mu = -(h (2R + h) + d^2) / (2 r d), and mu = -1 when d = 0.
+// d^2 + 2 r mu d + h (2R + h) = 0, mu = -(h (2R + h) + d^2) / (2 r d). On the ground itself
+// (d = 0 for every x) the limit of the ray as h -> 0: the nadir at x = 1, else horizontal, since
+// d = (1 - x) rho + x h with rho = sqrt(2 R h) gives mu ~ -(1 + (1 - x)^2) / (1 - x) sqrt(h / 2R)
+// -> 0; -1e-9 keeps the ray just below the horizon, meeting the ground at distance 0. (A texel
+// there holds the integrand at the camera: the same in every direction for single scattering,
+// not for the iterated orders' multiple component, whose phase functions are applied.)
 SKYLUT_FN skylut_real skylut_mu_ground_from_x(skylut_real bottom_radius_m, skylut_real altitude_m,
                                               skylut_real x)
 {
@@ -96,8 +101,8 @@ SKYLUT_FN skylut_real skylut_mu_ground_from_x(skylut_real bottom_radius_m, skylu
     skylut_real d = altitude_m + (SKYLUT_R(1.0) - x) * (d_max - altitude_m);
     skylut_real c = altitude_m * (SKYLUT_R(2.0) * bottom_radius_m + altitude_m);
     skylut_real r = bottom_radius_m + altitude_m;
-    return d <= SKYLUT_R(0.0) ? SKYLUT_R(-1.0)
-                              : clamp(-(c + d * d) / (SKYLUT_R(2.0) * r * d), SKYLUT_R(-1.0), SKYLUT_R(1.0));
+    if (d <= SKYLUT_R(0.0)) return x >= SKYLUT_R(1.0) ? SKYLUT_R(-1.0) : SKYLUT_R(-1e-9);
+    return clamp(-(c + d * d) / (SKYLUT_R(2.0) * r * d), SKYLUT_R(-1.0), SKYLUT_R(1.0));
 }
 
 // Texture coordinate of the scattering table's view axis (size_mu texels, two halves of
