@@ -226,7 +226,8 @@ TEST(CpuSampler, ScatteringTexelCentresReturnTheirTexel) {
 
 // The texels' rays on the ground itself (h = 0): every ground ray has length 0, and each
 // texel but the nadir's takes the limit of its ray as h -> 0, a direction just below the
-// horizontal that still meets the ground (lut_formats::view_texels). The limit is checked
+// horizontal that still meets the ground (the view axis's inverse, skylut_mu_ground_from_x, as
+// lut_formats::view_texels uses it). The limit is checked
 // against the texel's own direction a millimetre up: the mapping's
 // mu ~ -(1 + (1 - x)^2) / (1 - x) sqrt(h / 2R) is at most 3.5e-4 from it there (x <= 38/39);
 // bound 1e-3.
