@@ -268,7 +268,7 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
 // Order 2 alone (--max-orders 2: no tail), a black ground (the sky's part, where the orders'
 // grid interpolates), the zenith at noon from the ground, against 4e6 Monte Carlo paths. The
 // view is a node of the table, so the error is the orders' grid's: its radiance grids hold
-// L H / d (a linear mix of L itself read blue 0.9 % low here), the density J / sigma_s, and the
+// L H / d (with L itself, and J, blue read 1.1 % low here), the density J / sigma_s, and the
 // Mie part of the sphere's sum is divided by the rule's integral of the phase (without it red
 // read 0.8 % low). Measured against 6e6 paths (standard error 0.08-0.12 %): -0.39 %, -0.19 %,
 // -0.09 % in R, G, B. Bound: 0.5 % plus three standard errors of this run's reference.

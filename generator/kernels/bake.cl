@@ -317,6 +317,14 @@ int skylut_segments_for(int segments, float a, float b, float t_end)
     return max((segments + 1) / 2, (int)(segments * (b - a) / t_end + 0.5f));
 }
 
+// The scattering coefficient sigma_s (1/m per channel) at altitude h, from the coefficients at
+// density 1 (beta_s, .w = 0).
+float4 skylut_scattering_at(skylut_shell s, float4 rayleigh_scattering_per_m, float4 mie_scattering_per_m, float h)
+{
+    return rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
+         + mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
+}
+
 #include "multiple_orders.cl"
 
 // Multiple scattering, the fast approximation of Hillaire 2020 (A Scalable and Production Ready
@@ -630,15 +638,12 @@ __kernel void skylut_single_scattering(
                                : (float4)(0.0f);
         acc_r = (s.thickness_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)) * transmit;
         acc_m = (s.thickness_m * skylut_density(s.mie_inverse_scale_height_per_m, h)) * transmit;
-        if (ms.size_h > 0) {
-            float4 sigma_s = ms.rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
-                           + ms.mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
+        // The multiple-scattering source at the camera: sigma_s Psi_ms, or sigma_s (J / sigma_s).
+        float4 sigma_s = skylut_scattering_at(s, ms.rayleigh_scattering_per_m, ms.mie_scattering_per_m, h);
+        if (ms.size_h > 0)
             acc_ms = s.thickness_m * sigma_s * skylut_ms_lookup(s, ms, h, mu_s);
-        } else if (ms.orders.size_r > 0) {
-            float4 sigma_s = ms.rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
-                           + ms.mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
+        else if (ms.orders.size_r > 0)
             acc_ms = s.thickness_m * sigma_s * skylut_orders_lookup(s, ms.orders, h, mu, mu_s, nu);
-        }
     }
     int out = y * width + x;
     acc_r.w = 0.0f;

@@ -416,9 +416,8 @@ __kernel void skylut_orders_radiance(
     if (d > 0.0f) {
         l = (H / d) * skylut_orders_ray_integral(j, nodes + y * max_nodes, node_count[y], r, mu_s, nu);
     } else {
-        float4 sigma_s = rayleigh_scattering_per_m * skylut_density(s.rayleigh_inverse_scale_height_per_m, h)
-                       + mie_scattering_per_m * skylut_density(s.mie_inverse_scale_height_per_m, h);
-        l = H * sigma_s * skylut_orders_lookup(s, j, h, mu, mu_s, nu);
+        l = H * skylut_scattering_at(s, rayleigh_scattering_per_m, mie_scattering_per_m, h)
+              * skylut_orders_lookup(s, j, h, mu, mu_s, nu);
     }
     l.w = 0.0f;
     radiance_out[y * size_nu * size_mu_s + x] = l;

@@ -233,8 +233,10 @@ OrdersResult iterate_orders(const atmosphere::Atmosphere& atmosphere, const Orde
     out.kernel_s += run(q, lk, grid_range);
 
     std::vector<cl_float4> j = read(q, density, cells), l = read(q, l_k, cells);
-    for (std::size_t i = 0; i < cells; ++i)  // the grid holds L_k H / d
-      for (std::size_t c = 0; c < 3; ++c) l[i].s[c] *= rows[i / std::size_t(width)].length_m / H;
+    for (std::size_t i = 0; i < cells; ++i) {  // the grid holds L_k H / d
+      const float scale = rows[i / std::size_t(width)].length_m / H;
+      for (std::size_t c = 0; c < 3; ++c) l[i].s[c] *= scale;
+    }
     double share = 0.0, change = 0.0;
     for (std::size_t i = 0; i < cells; ++i)
       for (std::size_t c = 0; c < 3; ++c) {
