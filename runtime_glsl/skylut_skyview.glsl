@@ -10,8 +10,9 @@
 // scattering (phases included), each encoded as the scattering table is: ln(max(S H / d, 1e-30)) with d the ray's length in the atmosphere (docs/lut_format.md
 // "Decoding and radiance"). Rows: two halves of size_mu / 2, sky rays then ground rays, each on
 // the scattering table's view axis at the camera's entry altitude (skylut_view_x: texels crowd
-// at the horizon, and no filtering crosses it); columns: the table's view-sun axis x_nu in the
-// camera's frame. With size_mu / 2 - 1 and size_nu - 1 multiples of the table's, the texture's
+// at the horizon, and no filtering crosses it; the multiple block's sky rows on the multiple
+// component's own sky half, skylut_view_x_multiple); columns: the table's view-sun axis x_nu in
+// the camera's frame. With size_mu / 2 - 1 and size_nu - 1 multiples of the table's, the texture's
 // nodes include the table's, and for a camera inside the atmosphere the bilinear lookup here
 // reproduces the table's trilinear one (runtime_cpp's skyview_size picks such sizes from the
 // table's metadata).
@@ -29,13 +30,15 @@ struct SkylutSkyView {
 };
 
 // Sky-view coordinates of a view ray from the frame's camera (mu: the view zenith cosine, nu:
-// the view-sun cosine): the unit coordinates (x_nu, x_mu) of the ray's half, whether it hits the
-// ground, and the length of the ray in the atmosphere after its entry (m). Returns false if the
-// ray misses the atmosphere (radiance 0).
+// the view-sun cosine): the unit coordinates (x_nu, x_mu) of the ray's half, x_mu_multiple the
+// view coordinate of the multiple block's rows, whether it hits the ground, and the length of
+// the ray in the atmosphere after its entry (m). Returns false if the ray misses the atmosphere
+// (radiance 0).
 bool skylut_skyview_coordinates(SkylutParams p, SkylutSkyView v, float mu, float nu, out vec2 x,
-                                out bool hits_ground, out float length_m)
+                                out float x_mu_multiple, out bool hits_ground, out float length_m)
 {
     x = vec2(skylut_x_nu(mu, v.mu_s, nu), 0.0);
+    x_mu_multiple = 0.0;
     hits_ground = false;
     length_m = 0.0;
     float h = v.altitude_m;
@@ -45,6 +48,7 @@ bool skylut_skyview_coordinates(SkylutParams p, SkylutSkyView v, float mu, float
     if (!skylut_enter_atmosphere(p, h, m, ms, nu, entry_m)) return false;
     hits_ground = skylut_ray_hits_ground(p.bottom_radius_m, h, m);
     x.y = skylut_view_x(p, h, m, hits_ground);
+    x_mu_multiple = skylut_view_x_multiple(p, h, m, hits_ground);
     length_m = skylut_ray_length_m(p, h, m, hits_ground);
     return true;
 }
@@ -70,7 +74,8 @@ vec2 skylut_skyview_uv(SkylutSkyView v, vec2 x, float component, float blocks, b
 // texel to (2 size_nu + column, row) when the texture has that block. Evaluates the view ray of
 // the node with the table lookups of skylut_view_ray_scattering and skylut_multiple_scattering
 // (the sky's own path: camera entry from space, the planet's shadow), so the texture holds what
-// skylut_sky_radiance would compute along that ray, before the single-scattering phases.
+// skylut_sky_radiance would compute along that ray, before the single-scattering phases. A sky
+// row's multiple texel is the ray of the same row on the multiple component's sky half.
 void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittance_texture,
                          sampler3D rayleigh_texture, sampler3D mie_texture, ivec2 node,
                          out vec4 rayleigh_texel, out vec4 mie_texel, out vec4 multiple_texel)
@@ -94,20 +99,36 @@ void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittanc
     vec3 mie = vec3(0.0);
     vec3 multiple = vec3(0.0);
     float d = 0.0;
+    float d_multiple = 0.0;
     if (skylut_enter_atmosphere(p, h, m, ms, nu, entry_m)) {
         // The half decides the ground flag (as the table's texel centres do), never the ray's
         // rounding at the horizon.
         skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, h, m, ms, nu,
                                    ground, rayleigh, mie);
-        multiple = skylut_multiple_scattering(p, rayleigh_texture, h, m, ms, nu, ground);
         d = skylut_ray_length_m(p, h, m, ground);
+        if (ground) {
+            multiple = skylut_multiple_scattering(p, rayleigh_texture, h, m, ms, nu, ground);
+            d_multiple = d;
+        }
+    }
+    if (!ground && skylut_has_multiple_scattering(p)) {
+        // The same row on the multiple component's sky half: its own ray.
+        float mu_m = skylut_camera_mu_from_entry_mu(R, H, v.altitude_m, skylut_mu_sky_multiple_from_x(R, H, h_e, x_mu));
+        float nu_m = skylut_nu_from_x(mu_m, v.mu_s, x_nu);
+        float h_m = v.altitude_m;
+        float ms_m = v.mu_s;
+        if (skylut_enter_atmosphere(p, h_m, mu_m, ms_m, nu_m, entry_m)) {
+            multiple = skylut_multiple_scattering(p, rayleigh_texture, h_m, mu_m, ms_m, nu_m, false);
+            d_multiple = skylut_ray_length_m(p, h_m, mu_m, false);
+        }
     }
     // The table's encoding (docs/lut_format.md): ln(max(S H / d, 1e-30)); a ray of no length
     // scatters nothing.
     float scale = d > 0.0 ? H / d : 0.0;
+    float scale_multiple = d_multiple > 0.0 ? H / d_multiple : 0.0;
     rayleigh_texel = vec4(log(max(rayleigh * scale, vec3(1e-30))), 1.0);
     mie_texel = vec4(log(max(mie * scale, vec3(1e-30))), 1.0);
-    multiple_texel = vec4(log(max(multiple * scale, vec3(1e-30))), 1.0);
+    multiple_texel = vec4(log(max(multiple * scale_multiple, vec3(1e-30))), 1.0);
 }
 
 // The texel at integer position `texel` of the skylut_skyview_blocks size_nu x size_mu texture
@@ -135,9 +156,10 @@ vec4 skylut_skyview_texel(SkylutParams p, SkylutSkyView v, sampler2D transmittan
 vec3 skylut_skyview_radiance(SkylutParams p, SkylutSkyView v, sampler2D skyview_texture, float mu, float nu)
 {
     vec2 x;
+    float x_mu_multiple;
     bool ground;
     float length_m;
-    if (!skylut_skyview_coordinates(p, v, mu, nu, x, ground, length_m)) return vec3(0.0);
+    if (!skylut_skyview_coordinates(p, v, mu, nu, x, x_mu_multiple, ground, length_m)) return vec3(0.0);
     float length_over_thickness = length_m / p.thickness_m;
     float blocks = skylut_skyview_blocks(p);
     vec3 rayleigh = length_over_thickness
@@ -147,7 +169,8 @@ vec3 skylut_skyview_radiance(SkylutParams p, SkylutSkyView v, sampler2D skyview_
     vec3 radiance = skylut_apply_phase(p, rayleigh, mie, nu);
     if (blocks > 2.5)
         radiance += p.solar_irradiance * length_over_thickness
-                    * skylut_decode_scattering_rgb(texture(skyview_texture, skylut_skyview_uv(v, x, 2.0, blocks, ground)).rgb);
+                    * skylut_decode_scattering_rgb(
+                        texture(skyview_texture, skylut_skyview_uv(v, vec2(x.x, x_mu_multiple), 2.0, blocks, ground)).rgb);
     return radiance;
 }
 

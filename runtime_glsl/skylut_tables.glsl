@@ -55,6 +55,13 @@ float skylut_view_x(SkylutParams p, float altitude_m, float mu, bool hits_ground
                        : skylut_x_mu_sky(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
 }
 
+// The same on the multiple component's view axis (its own sky half, "Multiple scattering").
+float skylut_view_x_multiple(SkylutParams p, float altitude_m, float mu, bool hits_ground)
+{
+    return hits_ground ? skylut_x_mu_ground(p.bottom_radius_m, altitude_m, mu)
+                       : skylut_x_mu_sky_multiple(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
+}
+
 // The four cubic Lagrange weights of a stencil at offset t in [0, 3] from its first texel
 // (shared math: skylut_cubic_weight).
 vec4 skylut_cubic_weights(float t)
@@ -142,7 +149,8 @@ struct SkylutScatteringLookup {
 
 // The altitude and the sun are clamped to the table's domain ("Domain"; a scene profile's
 // ranges). SKYLUT_FIXED_ALTITUDE and SKYLUT_FIXED_SUN skip the mapping of an axis of one texel.
-// `multiple`: the multiple component's sun axis (uniform in mu_s, "Multiple scattering").
+// `multiple`: the multiple component's view and sun axes (its sky half dense near the zenith,
+// its sun axis uniform in mu_s, "Multiple scattering").
 SkylutScatteringLookup skylut_scattering_lookup(SkylutParams p, float altitude_m, float mu, float mu_s, float nu,
                                                 bool hits_ground, bool multiple)
 {
@@ -156,7 +164,8 @@ SkylutScatteringLookup skylut_scattering_lookup(SkylutParams p, float altitude_m
     l.w = skylut_tc_from_unit(skylut_x_r_from_rho_bounds(R, h, p.scattering_rho_min_m, p.scattering_rho_max_m),
                               p.scattering_size_r);
 #endif
-    l.v = skylut_v_mu(skylut_view_x(p, h, mu, hits_ground), p.scattering_size_mu, hits_ground);
+    float x_mu = multiple ? skylut_view_x_multiple(p, h, mu, hits_ground) : skylut_view_x(p, h, mu, hits_ground);
+    l.v = skylut_v_mu(x_mu, p.scattering_size_mu, hits_ground);
 #ifdef SKYLUT_FIXED_SUN
     l.u_s = 0.5;
 #else

@@ -285,11 +285,14 @@ TEST(AerialVolume, MeetsTheTargetAgainstTheReference) {
 // (the same kernels: bit for bit), so the volume's radiance minus the single-scattering volume's
 // is its multiple part, compared with the per-point lookups' (lut with minus lut without) on the
 // segments above. Both approximate the same quantity, so the bounds are their measured
-// disagreement (lavapipe, floored at 1e-4 of the noon zenith radiance, one run): median 0.17 %,
-// p99 4.2 %, max 7.7 %. The largest are on segments that end within 1 % of the ray's ground hit
-// (2 m up, 1 deg below the horizontal, 100 m: 4.9 %; 10 km up looking down, 10 km: 7.7 %),
-// where the volume interpolates between a slice before the ground and one clamped to it; each
-// camera's median is 0.10-0.27 %. Bounds: median 0.5 %, p99 6 %, max 10 %.
+// disagreement (lavapipe, floored at 1e-4 of the noon zenith radiance, one run): median 0.19 %,
+// p99 6.8 %, max 10.9 %. The largest are on short segments just above the horizontal (2 m up,
+// view zenith 87-89 deg, 100 m: 7.0 % at noon, 10.9 % with the sun low), a small difference of
+// two lookups a few metres apart, where the multiple component's sky half has half the other
+// tables' texel density (mapping version 4; on the tables' own axis these read 4.2 % at p99),
+// and on segments that end within 1 % of the ray's ground hit (10 km up looking down, 10 km:
+// 7.7 %), where the volume interpolates between a slice before the ground and one clamped to
+// it; each camera's median is 0.12-0.27 %. Bounds: median 0.5 %, p99 8 %, max 13 %.
 TEST(AerialVolume, AddsTheMultipleComponentOfTheTables) {
   SKIP_IF_UNAVAILABLE();
   Fixture& f = fixture();
@@ -332,8 +335,8 @@ TEST(AerialVolume, AddsTheMultipleComponentOfTheTables) {
   std::printf("multiple part, all cameras: median %.3f%% p99 %.3f%% max %.3f%%\n", 100 * st.median, 100 * st.p99,
               100 * st.max);
   EXPECT_LE(st.median, 0.005);
-  EXPECT_LE(st.p99, 0.06);
-  EXPECT_LE(st.max, 0.10);
+  EXPECT_LE(st.p99, 0.08);
+  EXPECT_LE(st.max, 0.13);
 }
 
 // The limits: a point at the camera sees nothing through a clear transmittance; a second

@@ -378,7 +378,7 @@ TEST_F(LutFile, TransmittanceRoundTripKeepsMetadataPixelsAndRowOrder) {
   EXPECT_EQ(m.top_radius_m, 6460000.0);
   EXPECT_EQ(m.atmosphere_json, earth_json());
   EXPECT_EQ(m.mapping, "skylut-bruneton-split-horizon");
-  EXPECT_EQ(m.mapping_version, 3);
+  EXPECT_EQ(m.mapping_version, 4);
   EXPECT_EQ(m.generator_version, "0.1.0");
   EXPECT_EQ(m.quadrature, "gauss-legendre-8-geometric");
   EXPECT_EQ(m.samples, 96);
@@ -598,14 +598,14 @@ TEST_F(LutFile, RejectsUnknownTableAndMapping) {
   });
   expect_lut_error([&] { read_table(bad); }, {"skylut:mapping: \"linear\"; expected"});
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
-    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 4);
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 5);
   });
-  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 4; expected 3"});
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 5; expected 3 to 4"});
   // Version 2 (before scene-profile domains) is rejected too: its readers would ignore a domain.
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
     set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 2);
   });
-  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 2; expected 3"});
+  expect_lut_error([&] { read_table(bad); }, {"skylut:mapping_version: 2; expected 3 to 4"});
   bad = rewritten(TableKind::scattering, [](RawExr& raw) {
     set_attr<Imf::StringAttribute>(raw.header, "skylut:row_order", std::string("flipped"));
   });
@@ -1051,7 +1051,7 @@ TEST_F(LutFile, DescribeJsonOfATableAndADirectory) {
   EXPECT_EQ(t["top_radius_m"], 6460000.0);
   EXPECT_EQ(t["atmosphere"]["name"], "earth");
   EXPECT_EQ(t["mapping"], "skylut-bruneton-split-horizon");
-  EXPECT_EQ(t["mapping_version"], 3);
+  EXPECT_EQ(t["mapping_version"], 4);
   EXPECT_EQ(t["generator_version"], "0.1.0");
   EXPECT_EQ(t["quadrature"], "gauss-legendre-8-geometric");
   EXPECT_EQ(t["samples"], 48);
@@ -1340,6 +1340,36 @@ TEST_F(LutFile, BothComponentsAreWrittenAsTwoPlainFilesAndMergedBack) {
   Table other = m;
   other.meta.samples = 7;
   expect_lut_error([&] { (void)merge_scattering_parts(&r, &other, nullptr, "dir"); }, {"dir", "disagree"});
+}
+
+// Mapping version 4 changed only the multiple component's view axis: a version 3 file of any
+// other table is read as it is, a version 3 multiple component is refused by both readers with
+// a message to re-bake (docs/lut_format.md "Versioning rule").
+TEST_F(LutFile, MappingVersion3IsReadExceptTheMultipleComponent) {
+  const fs::path v3 = rewritten(TableKind::scattering, [](RawExr& raw) {
+    set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 3);
+  });
+  const Table old = read_table(v3);
+  EXPECT_EQ(old.meta.mapping_version, 3);
+  EXPECT_EQ(old.pixels, make_table(TableKind::scattering).pixels);
+  EXPECT_NO_THROW(skylut::lut_formats::exr_reader::read_table_file(v3.string()));
+  TableMetadata meta = base_meta(TableKind::scattering);
+  meta.rayleigh = false;
+  meta.multiple = true;
+  meta.multiple_scattering = "orders";
+  write_table(path("multiple.exr"), table_of(meta));
+  RawExr raw = read_raw(path("multiple.exr"));
+  set_attr<Imf::IntAttribute>(raw.header, "skylut:mapping_version", 3);
+  write_raw(path("multiple_v3.exr"), raw);
+  expect_lut_error([&] { read_table(path("multiple_v3.exr")); },
+                   {"multiple_v3.exr", "skylut:mapping_version: 3", "re-bake", "--multiple-scattering orders"});
+  try {
+    skylut::lut_formats::exr_reader::read_table_file(path("multiple_v3.exr").string());
+    ADD_FAILURE() << "the header-only reader read a version 3 multiple component";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("re-bake"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(read_table(path("multiple.exr")));  // version 4 itself is read
 }
 
 // A table with all three components: each is its own plain file, the multiple component in

@@ -63,6 +63,49 @@ TEST(Mapping, SkyViewAxisPair) {
   }
 }
 
+// The multiple component's sky half (mapping version 4): the same round trip and end points as
+// the tables' sky half, the same d-based x_lin, and near the zenith uniform in the zenith angle
+// (x_lin grows as its square there, and x ~ sqrt(x_lin) / 2).
+TEST(Mapping, MultipleSkyViewAxisPair) {
+  for (double h : kAltitudes) {
+    for (double x : unit_points(64)) {
+      const double mu = d::skylut_mu_sky_multiple_from_x(kR, kH, h, x);
+      if (x < 1.0) {
+        EXPECT_FALSE(d::skylut_ray_hits_ground(kR, h, mu)) << h << " " << x;
+      }
+      // Measured worst |x' - x| 7e-15 (x_lin 3e-16) in double; bound 1e-9 as the other axes.
+      EXPECT_NEAR(d::skylut_x_mu_sky_multiple(kR, kH, h, mu), x, 1e-9) << "h " << h << " x " << x;
+      // Both axes measure the same ray by its distance to the top: x_lin agrees.
+      const double x_lin = d::skylut_sky_x_lin(kR, kH, h, mu);
+      const double s = 1.0 - (1.0 - x) * (1.0 - x);
+      EXPECT_NEAR(x_lin, s * s, 1e-9) << "h " << h << " x " << x;
+    }
+    EXPECT_DOUBLE_EQ(d::skylut_mu_sky_multiple_from_x(kR, kH, h, 0.0), 1.0);  // zenith
+    if (h > 0.0) {  // x = 1 is the horizon, the seam of both axes
+      EXPECT_NEAR(d::skylut_mu_sky_multiple_from_x(kR, kH, h, 1.0), d::skylut_horizon_mu(kR, h), 1e-12);
+    }
+    // Uniform in angle near the zenith: doubling a small x doubles the zenith angle, where the
+    // tables' sky half multiplies it by sqrt(2) (Taylor expansions of d(theta) at the zenith;
+    // measured 1.99863-1.99890 and 1.41417-1.41420 at x = 1e-3 / 2e-3 and 1e-6 / 2e-6 from the
+    // ground to 50 km; bound 0.01). Near the top the small-angle regime shrinks to nothing (at
+    // the top every upward ray has d = 0), so those altitudes are left out.
+    if (h <= 50e3) {
+      const double theta_1 = std::acos(d::skylut_mu_sky_multiple_from_x(kR, kH, h, 1e-3));
+      const double theta_2 = std::acos(d::skylut_mu_sky_multiple_from_x(kR, kH, h, 2e-3));
+      EXPECT_NEAR(theta_2 / theta_1, 2.0, 0.01) << h;
+      const double single_1 = std::acos(d::skylut_mu_sky_from_x(kR, kH, h, 1e-6));
+      const double single_2 = std::acos(d::skylut_mu_sky_from_x(kR, kH, h, 2e-6));
+      EXPECT_NEAR(single_2 / single_1, std::sqrt(2.0), 0.01) << h;
+    }
+  }
+  // The default 80-texel view axis (40 sky texels): the first texel after the zenith lies at
+  // 13.1 deg on the ground for the multiple component and 49.5 deg for the other tables
+  // (from the inverses; docs/lut_format.md "Multiple scattering").
+  const double x1 = 1.0 / 39.0, deg = 180.0 / 3.141592653589793;
+  EXPECT_NEAR(std::acos(d::skylut_mu_sky_multiple_from_x(kR, kH, 0.0, x1)) * deg, 13.14, 0.01);
+  EXPECT_NEAR(std::acos(d::skylut_mu_sky_from_x(kR, kH, 0.0, x1)) * deg, 49.46, 0.01);
+}
+
 TEST(Mapping, GroundViewAxisPair) {
   for (double h : kAltitudes) {
     if (h == 0.0) continue;  // degenerate half: every ground ray from h = 0 has length 0
@@ -240,6 +283,15 @@ TEST(Mapping, Float32ForwardMatchesDouble) {
       const double want = d::skylut_x_mu_sky(kR, kH, h, double(float(mu)));
       EXPECT_NEAR(unwarp(got), unwarp(want), 2e-6) << h << " " << x;
       EXPECT_NEAR(got, want, 1e-3) << h << " " << x;
+      // The multiple component's sky half: x_lin within a few ulps as above (measured worst
+      // 2.5e-7; bound 2e-6); its outer sqrt magnifies an error at the zenith (measured worst
+      // 1.4e-4 in x; bound 1e-3 of the unit range, a fraction of one texel of 40).
+      const double mu_m = d::skylut_mu_sky_multiple_from_x(kR, kH, h, x);
+      const double got_m = f::skylut_x_mu_sky_multiple(float(kR), float(kH), float(h), float(mu_m));
+      const double want_m = d::skylut_x_mu_sky_multiple(kR, kH, h, double(float(mu_m)));
+      const double s_got = unwarp(got_m), s_want = unwarp(want_m);
+      EXPECT_NEAR(s_got * s_got, s_want * s_want, 2e-6) << h << " " << x;
+      EXPECT_NEAR(got_m, want_m, 1e-3) << h << " " << x;
     }
   }
 }

@@ -431,19 +431,22 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       const std::size_t row_count = rows.size();
       cl::Buffer nodes(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(RayNode));
       cl::Buffer node_count(ctx, CL_MEM_READ_WRITE, row_count * sizeof(cl_int));
-      cl::Kernel rk(impl_->program, "skylut_view_ray_nodes");
-      rk.setArg(0, rows_buf);
-      rk.setArg(1, shell);
-      rk.setArg(2, gl_buf);
-      rk.setArg(3, static_cast<cl_int>(segments));
-      rk.setArg(4, static_cast<cl_int>(max_nodes));
-      rk.setArg(5, nodes);
-      rk.setArg(6, node_count);
-      cl::Event r_event;
-      q.enqueueNDRangeKernel(rk, cl::NullRange, cl::NDRange(row_count),
-                             local_range_1d(rk, impl_->entry.device, row_count), nullptr, &r_event);
-      r_event.wait();
-      out.timing.scattering_kernel_s += event_seconds(r_event);
+      auto ray_nodes = [&](const cl::Buffer& rays, cl::Buffer& nodes_out, cl::Buffer& count_out) {
+        cl::Kernel rk(impl_->program, "skylut_view_ray_nodes");
+        rk.setArg(0, rays);
+        rk.setArg(1, shell);
+        rk.setArg(2, gl_buf);
+        rk.setArg(3, static_cast<cl_int>(segments));
+        rk.setArg(4, static_cast<cl_int>(max_nodes));
+        rk.setArg(5, nodes_out);
+        rk.setArg(6, count_out);
+        cl::Event r_event;
+        q.enqueueNDRangeKernel(rk, cl::NullRange, cl::NDRange(row_count),
+                               local_range_1d(rk, impl_->entry.device, row_count), nullptr, &r_event);
+        r_event.wait();
+        return event_seconds(r_event);
+      };
+      out.timing.scattering_kernel_s += ray_nodes(rows_buf, nodes, node_count);
 
       // Multiple scattering (Hillaire 2020): the table Psi_ms over altitude x sun zenith cosine,
       // from the transmittance table just computed; the scattering kernel integrates it along
@@ -454,6 +457,18 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       const bool with_orders = o.multiple_scattering == MultipleScattering::orders;
       const bool with_ms = with_approx || with_orders;
       const int ms_h = with_approx ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
+      // The multiple component's texel rows: its own view axis (mapping version 4, dense near
+      // the zenith; docs/lut_format.md "Multiple scattering"), with their own quadrature nodes.
+      cl::Buffer ms_rows_buf = rows_buf, ms_nodes = nodes, ms_node_count = node_count;
+      if (with_ms) {
+        std::vector<ViewRay> ms_rows = view_rays(
+            lut_formats::view_texels(atmosphere, nr, nmu, h_min, h_max, lut_formats::ViewAxis::multiple));
+        ms_rows_buf = cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, ms_rows.size() * sizeof(ViewRay),
+                                 ms_rows.data());
+        ms_nodes = cl::Buffer(ctx, CL_MEM_READ_WRITE, row_count * max_nodes * sizeof(RayNode));
+        ms_node_count = cl::Buffer(ctx, CL_MEM_READ_WRITE, row_count * sizeof(cl_int));
+        out.timing.multiple_scattering_kernel_s += ray_nodes(ms_rows_buf, ms_nodes, ms_node_count);
+      }
       cl::Buffer orders_density(ctx, CL_MEM_READ_ONLY, sizeof(cl_float4)), orders_density_log = orders_density;
       cl::Buffer orders_nodes = orders_density;  // the table rows' nodes on the density's grid
       OrdersGrid orders_grid;
@@ -465,9 +480,9 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         OrdersResult r = iterate_orders(atmosphere, in, orders_grid);
         orders_density = r.density_sum;
         orders_density_log = r.density_sum_log;
-        out.timing.multiple_scattering_kernel_s = r.kernel_s;
-        orders_nodes = orders_view_nodes(in, orders_grid, atmosphere, rows_buf, row_count, nodes, node_count, max_nodes,
-                                         out.timing.multiple_scattering_kernel_s);
+        out.timing.multiple_scattering_kernel_s += r.kernel_s;
+        orders_nodes = orders_view_nodes(in, orders_grid, atmosphere, ms_rows_buf, row_count, ms_nodes, ms_node_count,
+                                         max_nodes, out.timing.multiple_scattering_kernel_s);
         out.timing.multiple_scattering_orders = r.orders;
         out.timing.multiple_scattering_order_share = r.order_share;
         out.timing.multiple_scattering_tail_change = r.tail_change;
@@ -506,7 +521,7 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         cl::Event m_event;
         q.enqueueNDRangeKernel(mk, cl::NullRange, cl::NDRange(ms_h, ms_mu_s), cl::NullRange, nullptr, &m_event);
         m_event.wait();
-        out.timing.multiple_scattering_kernel_s = event_seconds(m_event);
+        out.timing.multiple_scattering_kernel_s += event_seconds(m_event);
         if (progress) progress("multiple scattering", 1.0);
       }
 
@@ -549,7 +564,10 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
         for (const bool multiple : {false, true}) {
           if (multiple && !with_ms) continue;
           launch.components = multiple ? 0 : components;
+          sk.setArg(0, multiple ? ms_rows_buf : rows_buf);
           sk.setArg(1, multiple ? ms_mus_buf : mus_buf);
+          sk.setArg(6, multiple ? ms_nodes : nodes);
+          sk.setArg(7, multiple ? ms_node_count : node_count);
           sk.setArg(kLaunchArg, launch);
           sk.setArg(11, static_cast<cl_int>(multiple ? ms_h : 0));
           sk.setArg(kOrdersSizeArg, static_cast<cl_int>(multiple && with_orders ? orders_grid.size_r : 0));

@@ -115,9 +115,10 @@ TableMetadata metadata_from_header(const Imf::Header& header, const std::string&
   if (meta.mapping != kMappingId)
     fail(where, "skylut:mapping: " + quote(meta.mapping) + "; expected " + quote(kMappingId));
   meta.mapping_version = attrs.get_int("skylut:mapping_version");
-  if (meta.mapping_version != kMappingVersion)
-    fail(where, "skylut:mapping_version: " + std::to_string(meta.mapping_version) +
-                    "; expected " + std::to_string(kMappingVersion));
+  if (meta.mapping_version < kOldestMappingVersion || meta.mapping_version > kMappingVersion)
+    fail(where, "skylut:mapping_version: " + std::to_string(meta.mapping_version) + "; expected " +
+                    std::to_string(kOldestMappingVersion) + " to " + std::to_string(kMappingVersion) +
+                    " (the mappings this reader implements)");
 
   meta.size_r = attrs.get_int("skylut:size_r");
   meta.size_mu = attrs.get_int("skylut:size_mu");

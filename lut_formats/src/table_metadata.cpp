@@ -133,9 +133,17 @@ atmosphere::Atmosphere validate_metadata(const TableMetadata& meta, const std::s
                     " (the schemas this reader implements)");
   if (meta.mapping != kMappingId)
     fail(where, "skylut:mapping: " + quote(meta.mapping) + "; expected " + quote(kMappingId));
-  if (meta.mapping_version != kMappingVersion)
+  if (meta.mapping_version < kOldestMappingVersion || meta.mapping_version > kMappingVersion)
+    fail(where, "skylut:mapping_version: " + std::to_string(meta.mapping_version) + "; expected " +
+                    std::to_string(kOldestMappingVersion) + " to " + std::to_string(kMappingVersion) +
+                    " (the mappings this reader implements)");
+  if (meta.multiple && meta.mapping_version < 4)
     fail(where, "skylut:mapping_version: " + std::to_string(meta.mapping_version) +
-                    "; expected " + std::to_string(kMappingVersion));
+                    " in a multiple-scattering table; expected 4 (its view axis changed in version 4, and "
+                    "this reader does not sample the old one): re-bake the directory with this version's "
+                    "`skylut bake ... --multiple-scattering " +
+                    (meta.multiple_scattering.empty() ? std::string("orders") : meta.multiple_scattering) +
+                    " --out DIR`");
   const bool scattering = meta.kind == TableKind::scattering;
   check_positive_size("skylut:size_r", meta.size_r, where);
   check_positive_size("skylut:size_mu", meta.size_mu, where);

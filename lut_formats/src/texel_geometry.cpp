@@ -14,7 +14,8 @@ namespace {
 double unit_of_texel(int i, int n) { return n > 1 ? double(i) / double(n - 1) : 0.0; }
 }  // namespace
 
-std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& a, int size_r, int size_mu, double h_min, double h_max) {
+std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& a, int size_r, int size_mu, double h_min, double h_max,
+                                   ViewAxis axis) {
   const double R = a.bottom_radius_m, H = a.thickness_m();
   if (h_max < 0.0) h_max = H;
   const int half = size_mu / 2;
@@ -25,7 +26,9 @@ std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& a, int size_r, 
     for (int i = 0; i < size_mu; ++i) {
       const bool ground = i >= half;
       const double x = unit_of_texel(ground ? i - half : i, half);
-      const double mu = ground ? sm::skylut_mu_ground_from_x(R, h, x) : sm::skylut_mu_sky_from_x(R, H, h, x);
+      const double mu = ground                      ? sm::skylut_mu_ground_from_x(R, h, x)
+                        : axis == ViewAxis::multiple ? sm::skylut_mu_sky_multiple_from_x(R, H, h, x)
+                                                     : sm::skylut_mu_sky_from_x(R, H, h, x);
       // The ground half's ray length straight from its definition, d = d_min + (1 - x)(d_max - d_min),
       // so the horizon texel ends exactly at the tangent point.
       const double length = ground ? h + (1.0 - x) * (sm::skylut_rho(R, h) - h)

@@ -1,5 +1,5 @@
 // Table mappings: texel coordinate <-> physical value for every axis of the transmittance and
-// scattering tables (docs/lut_format.md, mapping "skylut-bruneton-split-horizon" version 2).
+// scattering tables (docs/lut_format.md, mapping "skylut-bruneton-split-horizon" version 4).
 // Forward and inverse are written next to each other and tested in pairs
 // (tests/test_mapping.cpp). Lengths in metres; n is an axis size in texels (as skylut_real).
 // Part of skylut_math.glsl: include that file, not this one.
@@ -44,34 +44,69 @@ SKYLUT_FN skylut_real skylut_altitude_from_x_r(skylut_real bottom_radius_m,
 }
 
 // Sky half of the view axis (both tables): x_lin = (d - d_min) / (d_max - d_min),
-// d = distance to the top, d_min = H - h (zenith), d_max = rho(h) + rho(top) (horizon),
-// warped as x = 1 - sqrt(1 - x_lin) so texels crowd at the horizon, where optical depth and
-// scattering change fastest (measured: 3x lower p99 transmittance error than x_lin at 256x64).
-SKYLUT_FN skylut_real skylut_x_mu_sky(skylut_real bottom_radius_m, skylut_real thickness_m,
-                                      skylut_real altitude_m, skylut_real mu)
+// d = distance to the top, d_min = H - h (zenith), d_max = rho(h) + rho(top) (horizon).
+SKYLUT_FN skylut_real skylut_sky_x_lin(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                       skylut_real altitude_m, skylut_real mu)
 {
     skylut_real d = skylut_distance_to_top(bottom_radius_m, thickness_m, altitude_m, mu);
     skylut_real d_min = max(thickness_m - altitude_m, SKYLUT_R(0.0));
     skylut_real d_max = skylut_rho(bottom_radius_m, altitude_m)
                         + skylut_rho(bottom_radius_m, thickness_m);
-    skylut_real x = clamp((d - d_min) / (d_max - d_min), SKYLUT_R(0.0), SKYLUT_R(1.0));
-    return SKYLUT_R(1.0) - sqrt(SKYLUT_R(1.0) - x);
+    return clamp((d - d_min) / (d_max - d_min), SKYLUT_R(0.0), SKYLUT_R(1.0));
 }
 
-// Inverse: x_lin = 1 - (1 - x)^2, d = d_min + x_lin (d_max - d_min); from
-// d^2 + 2 r mu d - (R_t^2 - r^2) = 0: mu = ((H - h)(2R + H + h) - d^2) / (2 r d), 1 when d = 0.
-SKYLUT_FN skylut_real skylut_mu_sky_from_x(skylut_real bottom_radius_m, skylut_real thickness_m,
-                                           skylut_real altitude_m, skylut_real x)
+// Inverse: d = d_min + x_lin (d_max - d_min); from d^2 + 2 r mu d - (R_t^2 - r^2) = 0:
+// mu = ((H - h)(2R + H + h) - d^2) / (2 r d), 1 when d = 0.
+SKYLUT_FN skylut_real skylut_mu_sky_from_x_lin(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                               skylut_real altitude_m, skylut_real x_lin)
 {
     skylut_real d_min = max(thickness_m - altitude_m, SKYLUT_R(0.0));
     skylut_real d_max = skylut_rho(bottom_radius_m, altitude_m)
                         + skylut_rho(bottom_radius_m, thickness_m);
-    skylut_real xl = SKYLUT_R(1.0) - (SKYLUT_R(1.0) - x) * (SKYLUT_R(1.0) - x);
-    skylut_real d = d_min + xl * (d_max - d_min);
+    skylut_real d = d_min + x_lin * (d_max - d_min);
     skylut_real c = d_min * (SKYLUT_R(2.0) * bottom_radius_m + thickness_m + altitude_m);
     skylut_real r = bottom_radius_m + altitude_m;
     return d <= SKYLUT_R(0.0) ? SKYLUT_R(1.0)
                               : clamp((c - d * d) / (SKYLUT_R(2.0) * r * d), SKYLUT_R(-1.0), SKYLUT_R(1.0));
+}
+
+// The single-scattering and transmittance tables' sky half: x = 1 - sqrt(1 - x_lin), so texels
+// crowd at the horizon, where optical depth and scattering change fastest (measured: 3x lower
+// p99 transmittance error than x_lin at 256x64).
+SKYLUT_FN skylut_real skylut_x_mu_sky(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                      skylut_real altitude_m, skylut_real mu)
+{
+    return SKYLUT_R(1.0) - sqrt(SKYLUT_R(1.0) - skylut_sky_x_lin(bottom_radius_m, thickness_m, altitude_m, mu));
+}
+
+// Inverse: x_lin = 1 - (1 - x)^2.
+SKYLUT_FN skylut_real skylut_mu_sky_from_x(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                           skylut_real altitude_m, skylut_real x)
+{
+    return skylut_mu_sky_from_x_lin(bottom_radius_m, thickness_m, altitude_m,
+                                    SKYLUT_R(1.0) - (SKYLUT_R(1.0) - x) * (SKYLUT_R(1.0) - x));
+}
+
+// The multiple component's sky half (mapping version 4, docs/lut_format.md "Multiple
+// scattering"): x = 1 - sqrt(1 - sqrt(x_lin)). Near the zenith x_lin grows as the square of the
+// zenith angle, so x is uniform in the angle there, while the horizon keeps the crowding of the
+// axis above (1 - sqrt(x_lin) ~ (1 - x_lin) / 2). The multiple scattering changes slowly over
+// the whole sky, and the axis above left the first texel spanning zenith angles 0-55 deg on the
+// ground, which the upward irradiance weights most (measured on the default earth tables:
+// docs/accuracy.md "Iterated orders").
+SKYLUT_FN skylut_real skylut_x_mu_sky_multiple(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                               skylut_real altitude_m, skylut_real mu)
+{
+    return SKYLUT_R(1.0)
+           - sqrt(SKYLUT_R(1.0) - sqrt(skylut_sky_x_lin(bottom_radius_m, thickness_m, altitude_m, mu)));
+}
+
+// Inverse: x_lin = (1 - (1 - x)^2)^2.
+SKYLUT_FN skylut_real skylut_mu_sky_multiple_from_x(skylut_real bottom_radius_m, skylut_real thickness_m,
+                                                    skylut_real altitude_m, skylut_real x)
+{
+    skylut_real s = SKYLUT_R(1.0) - (SKYLUT_R(1.0) - x) * (SKYLUT_R(1.0) - x);
+    return skylut_mu_sky_from_x_lin(bottom_radius_m, thickness_m, altitude_m, s * s);
 }
 
 // Ground half of the scattering table's view axis: x = (d_max - d) / (d_max - d_min),

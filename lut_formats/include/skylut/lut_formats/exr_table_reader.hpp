@@ -33,7 +33,8 @@ namespace skylut::lut_formats::exr_reader {
 inline constexpr int kSchemaVersion = 3;          // = skylut::lut_formats::kSchemaVersion
 inline constexpr int kOldestSchemaVersion = 2;    // = skylut::lut_formats::kOldestSchemaVersion
 inline constexpr const char* kMapping = "skylut-bruneton-split-horizon";
-inline constexpr int kMappingVersion = 3;         // = skylut::lut_formats::kMappingVersion
+inline constexpr int kMappingVersion = 4;         // = skylut::lut_formats::kMappingVersion
+inline constexpr int kOldestMappingVersion = 3;   // = skylut::lut_formats::kOldestMappingVersion
 // Largest size of one axis this reader accepts: 2^15 keeps width and height (products of two
 // axes) below 2^30 in int; real tables use at most a few hundred texels per axis.
 inline constexpr int kMaxAxisSize = 1 << 15;
@@ -244,9 +245,10 @@ inline TableFile read_table_file(const std::string& path) {
                      std::to_string(kOldestSchemaVersion) + " to " + std::to_string(kSchemaVersion));
     const std::string mapping = detail::string_attr(h, path, "skylut:mapping");
     const int mapping_version = detail::int_attr(h, path, "skylut:mapping_version");
-    if (mapping != kMapping || mapping_version != kMappingVersion)
+    if (mapping != kMapping || mapping_version < kOldestMappingVersion || mapping_version > kMappingVersion)
       fail(path, "skylut:mapping = \"" + mapping + "\" version " + std::to_string(mapping_version) +
-                     "; this reader implements \"" + kMapping + "\" version " + std::to_string(kMappingVersion));
+                     "; this reader implements \"" + kMapping + "\" versions " +
+                     std::to_string(kOldestMappingVersion) + " to " + std::to_string(kMappingVersion));
     t.table = detail::string_attr(h, path, "skylut:table");
     t.size_r = detail::int_attr(h, path, "skylut:size_r");
     t.size_mu = detail::int_attr(h, path, "skylut:size_mu");
@@ -301,6 +303,10 @@ inline TableFile read_table_file(const std::string& path) {
                        (schema < 3 ? ": a schema 2 table with multiple scattering folded into its Rayleigh values, "
                                      "which this reader does not sample; re-bake with this version's `skylut bake`"
                                    : "; expected a method exactly in scattering_multiple.exr"));
+      if (t.multiple && mapping_version < 4)
+        fail(path, "skylut:mapping_version = " + std::to_string(mapping_version) +
+                       " in a multiple-scattering table (its view axis changed in version 4); re-bake with this "
+                       "version's `skylut bake`");
       t.width = t.size_nu * t.size_mu_s;
       t.height = t.size_r * t.size_mu;
       t.channels = {"R", "G", "B"};

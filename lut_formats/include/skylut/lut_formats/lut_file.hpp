@@ -25,9 +25,13 @@ namespace skylut::lut_formats {
 inline constexpr int kSchemaVersion = 3;
 inline constexpr int kOldestSchemaVersion = 2;  // the oldest schema this reader reads
 inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
-// Version 3: the scattering table's altitude and sun axes cover a scene profile's domain
-// (docs/lut_format.md "Domain"); the full domain is version 2's mapping.
-inline constexpr int kMappingVersion = 3;
+// Version 4: the multiple component (scattering_multiple.exr) has its own view axis, denser
+// near the zenith (docs/lut_format.md "Multiple scattering"); every other table is mapped as in
+// version 3, so version 3 files without the multiple component are still read. Version 3: the
+// scattering table's altitude and sun axes cover a scene profile's domain ("Domain"); the full
+// domain is version 2's mapping.
+inline constexpr int kMappingVersion = 4;
+inline constexpr int kOldestMappingVersion = 3;  // the oldest this reader reads (not for "multiple")
 inline constexpr const char* kRowOrder = "first-scanline-is-row-0";
 inline constexpr const char* kTransmittanceFile = "transmittance.exr";
 inline constexpr const char* kScatteringRayleighFile = "scattering_rayleigh.exr";

@@ -22,8 +22,13 @@ struct ViewTexel {
 // Index i_r * size_mu + i_mu (the transmittance table's pixel y * width + x).
 // The altitude axis covers [altitude_min_m, altitude_max_m] (a scene profile's domain; < 0:
 // the top), one texel at altitude_min_m if size_r is 1.
+// `axis`: the sky half of the single-scattering and transmittance tables, or the multiple
+// component's own (mapping version 4: uniform in angle near the zenith; the ground half is the
+// same for both).
+enum class ViewAxis { single, multiple };
 std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& atmosphere, int size_r, int size_mu,
-                                   double altitude_min_m = 0.0, double altitude_max_m = -1.0);
+                                   double altitude_min_m = 0.0, double altitude_max_m = -1.0,
+                                   ViewAxis axis = ViewAxis::single);
 
 // mu_s per (i_r, i_mu_s), index i_r * size_mu_s + i_mu_s: the sun axis is relative to each
 // altitude's horizon (mapping version 2), so every altitude slice has its own sun cosines.
