@@ -10,8 +10,8 @@
 // scattering (phases included), each encoded as the scattering table is: ln(max(S H / d, 1e-30)) with d the ray's length in the atmosphere (docs/lut_format.md
 // "Decoding and radiance"). Rows: two halves of size_mu / 2, sky rays then ground rays, each on
 // the scattering table's view axis at the camera's entry altitude (skylut_view_x: texels crowd
-// at the horizon, and no filtering crosses it; the multiple block's sky rows on the multiple
-// component's own sky half, skylut_view_x_multiple); columns: the table's view-sun axis x_nu in
+// at the horizon, and no filtering crosses it; the multiple block's rows on the multiple
+// component's own view axis, skylut_view_x_multiple); columns: the table's view-sun axis x_nu in
 // the camera's frame. With size_mu / 2 - 1 and size_nu - 1 multiples of the table's, the texture's
 // nodes include the table's, and for a camera inside the atmosphere the bilinear lookup here
 // reproduces the table's trilinear one (runtime_cpp's skyview_size picks such sizes from the
@@ -74,8 +74,8 @@ vec2 skylut_skyview_uv(SkylutSkyView v, vec2 x, float component, float blocks, b
 // texel to (2 size_nu + column, row) when the texture has that block. Evaluates the view ray of
 // the node with the table lookups of skylut_view_ray_scattering and skylut_multiple_scattering
 // (the sky's own path: camera entry from space, the planet's shadow), so the texture holds what
-// skylut_sky_radiance would compute along that ray, before the single-scattering phases. A sky
-// row's multiple texel is the ray of the same row on the multiple component's sky half.
+// skylut_sky_radiance would compute along that ray, before the single-scattering phases. The
+// multiple texel is the ray of the same row on the multiple component's own view axis.
 void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittance_texture,
                          sampler3D rayleigh_texture, sampler3D mie_texture, ivec2 node,
                          out vec4 rayleigh_texel, out vec4 mie_texel, out vec4 multiple_texel)
@@ -106,20 +106,18 @@ void skylut_skyview_node(SkylutParams p, SkylutSkyView v, sampler2D transmittanc
         skylut_view_ray_scattering(p, transmittance_texture, rayleigh_texture, mie_texture, h, m, ms, nu,
                                    ground, rayleigh, mie);
         d = skylut_ray_length_m(p, h, m, ground);
-        if (ground) {
-            multiple = skylut_multiple_scattering(p, rayleigh_texture, h, m, ms, nu, ground);
-            d_multiple = d;
-        }
     }
-    if (!ground && skylut_has_multiple_scattering(p)) {
-        // The same row on the multiple component's sky half: its own ray.
-        float mu_m = skylut_camera_mu_from_entry_mu(R, H, v.altitude_m, skylut_mu_sky_multiple_from_x(R, H, h_e, x_mu));
+    if (skylut_has_multiple_scattering(p)) {
+        // The same row on the multiple component's view axis: its own ray.
+        float mu_e_m = ground ? skylut_mu_ground_multiple_from_x(R, h_e, x_mu)
+                              : skylut_mu_sky_multiple_from_x(R, H, h_e, x_mu);
+        float mu_m = skylut_camera_mu_from_entry_mu(R, H, v.altitude_m, mu_e_m);
         float nu_m = skylut_nu_from_x(mu_m, v.mu_s, x_nu);
         float h_m = v.altitude_m;
         float ms_m = v.mu_s;
         if (skylut_enter_atmosphere(p, h_m, mu_m, ms_m, nu_m, entry_m)) {
-            multiple = skylut_multiple_scattering(p, rayleigh_texture, h_m, mu_m, ms_m, nu_m, false);
-            d_multiple = skylut_ray_length_m(p, h_m, mu_m, false);
+            multiple = skylut_multiple_scattering(p, rayleigh_texture, h_m, mu_m, ms_m, nu_m, ground);
+            d_multiple = skylut_ray_length_m(p, h_m, mu_m, ground);
         }
     }
     // The table's encoding (docs/lut_format.md): ln(max(S H / d, 1e-30)); a ray of no length

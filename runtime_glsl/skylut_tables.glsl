@@ -55,10 +55,10 @@ float skylut_view_x(SkylutParams p, float altitude_m, float mu, bool hits_ground
                        : skylut_x_mu_sky(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
 }
 
-// The same on the multiple component's view axis (its own sky half, "Multiple scattering").
+// The same on the multiple component's view axis (its own halves, "Multiple scattering").
 float skylut_view_x_multiple(SkylutParams p, float altitude_m, float mu, bool hits_ground)
 {
-    return hits_ground ? skylut_x_mu_ground(p.bottom_radius_m, altitude_m, mu)
+    return hits_ground ? skylut_x_mu_ground_multiple(p.bottom_radius_m, altitude_m, mu)
                        : skylut_x_mu_sky_multiple(p.bottom_radius_m, p.thickness_m, altitude_m, mu);
 }
 
@@ -149,8 +149,8 @@ struct SkylutScatteringLookup {
 
 // The altitude and the sun are clamped to the table's domain ("Domain"; a scene profile's
 // ranges). SKYLUT_FIXED_ALTITUDE and SKYLUT_FIXED_SUN skip the mapping of an axis of one texel.
-// `multiple`: the multiple component's view and sun axes (its sky half dense near the zenith,
-// its sun axis uniform in mu_s, "Multiple scattering").
+// `multiple`: the multiple component's view and sun axes (its view axis dense near the zenith
+// and the nadir, its sun axis uniform in mu_s, "Multiple scattering").
 SkylutScatteringLookup skylut_scattering_lookup(SkylutParams p, float altitude_m, float mu, float mu_s, float nu,
                                                 bool hits_ground, bool multiple)
 {

@@ -122,6 +122,38 @@ TEST(Mapping, GroundViewAxisPair) {
   EXPECT_EQ(d::skylut_x_mu_ground(kR, 0.0, -0.5), 0.0);
 }
 
+// The multiple component's ground half (mapping version 4): the ground half's x warped as
+// y = 1 - sqrt(1 - x), the same end points (horizon at 0, nadir at 1), uniform in the angle
+// from the nadir near it (the ground half's 1 - x grows as its square there).
+TEST(Mapping, MultipleGroundViewAxisPair) {
+  for (double h : kAltitudes) {
+    if (h == 0.0) continue;  // degenerate half, as above
+    for (double y : unit_points(64)) {
+      const double mu = d::skylut_mu_ground_multiple_from_x(kR, h, y);
+      if (y > 0.0) {
+        EXPECT_TRUE(d::skylut_ray_hits_ground(kR, h, mu)) << h << " " << y;
+      }
+      // Measured worst |y' - y| 7.5e-9 (at the horizon from 100 m), |x' - x| 1.5e-8; bounds
+      // 5e-8 and the ground half's own 2e-8.
+      EXPECT_NEAR(d::skylut_x_mu_ground_multiple(kR, h, mu), y, 5e-8) << "h " << h << " y " << y;
+      const double x = 1.0 - (1.0 - y) * (1.0 - y);
+      EXPECT_NEAR(d::skylut_x_mu_ground(kR, h, mu), x, 2e-8) << "h " << h << " y " << y;
+    }
+    EXPECT_NEAR(d::skylut_mu_ground_multiple_from_x(kR, h, 1.0), -1.0, 1e-14);  // nadir
+    EXPECT_NEAR(d::skylut_mu_ground_multiple_from_x(kR, h, 0.0), d::skylut_horizon_mu(kR, h), 1e-12);
+    // Uniform in the angle from the nadir near it: halving 1 - y halves the angle (measured
+    // ratios 0.500007-0.502216 at 1 - y = 2e-3 / 1e-3 from 1 m to the top; bound 0.01).
+    if (h >= 1.0) {
+      const double a_2 = std::acos(-d::skylut_mu_ground_multiple_from_x(kR, h, 1.0 - 2e-3));
+      const double a_1 = std::acos(-d::skylut_mu_ground_multiple_from_x(kR, h, 1.0 - 1e-3));
+      EXPECT_NEAR(a_1 / a_2, 0.5, 0.01) << h;
+    }
+  }
+  // h = 0: the ground half's limit directions (skylut_mu_ground_from_x), the nadir at y = 1.
+  EXPECT_EQ(d::skylut_mu_ground_multiple_from_x(kR, 0.0, 1.0), -1.0);
+  EXPECT_EQ(d::skylut_mu_ground_multiple_from_x(kR, 0.0, 0.5), -1e-9);
+}
+
 // The seam: the last sky texel and the first ground texel are both the horizon, rays just
 // above and below it map into their own half, and the halves never share a coordinate.
 TEST(Mapping, SeamSitsOnTheHorizon) {
@@ -292,6 +324,13 @@ TEST(Mapping, Float32ForwardMatchesDouble) {
       const double s_got = unwarp(got_m), s_want = unwarp(want_m);
       EXPECT_NEAR(s_got * s_got, s_want * s_want, 2e-6) << h << " " << x;
       EXPECT_NEAR(got_m, want_m, 1e-3) << h << " " << x;
+      // Its ground half (measured worst 6.7e-5 in y, 1.3e-4 in the ground half's own x, from
+      // 1 mm to the top; bound 1e-3 as above).
+      if (h > 0.0) {
+        const double mu_g = d::skylut_mu_ground_multiple_from_x(kR, h, x);
+        EXPECT_NEAR(f::skylut_x_mu_ground_multiple(float(kR), float(h), float(mu_g)),
+                    d::skylut_x_mu_ground_multiple(kR, h, double(float(mu_g))), 1e-3) << h << " " << x;
+      }
     }
   }
 }

@@ -148,7 +148,7 @@ TEST(MultipleScatteringBake, ApproxTablesAgainstTheMonteCarloReference) {
               100 * quantile(e_single, 0.5), 100 * quantile(e_single, 0.9), 100 * quantile(e_single, 1.0));
   EXPECT_LT(quantile(e_approx, 0.5), 0.25 * quantile(e_single, 0.5));
   EXPECT_LT(quantile(e_approx, 1.0), 0.5 * quantile(e_single, 1.0));
-  // Measured (2^16 paths, one run): median 2.17 %, p90 5.41 %, max 16.3 % (3 km, 30 deg below the
+  // Measured (2^16 paths, one run): median 2.17 %, p90 5.42 %, max 16.3 % (3 km, 30 deg below the
   // horizontal, sun 88 deg: the approximation's underestimate on long rays); bounds rounded up.
   EXPECT_LE(quantile(e_approx, 0.5), 0.025);
   EXPECT_LE(quantile(e_approx, 0.9), 0.06);
@@ -255,14 +255,15 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 100 * e_approx[worst[k]]);
   }
   for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.477 %, p90 1.07 %, max 2.45 % (approx 2.17 %, 5.41 %,
+  // Measured (2^16 paths, one run): median 0.433 %, p90 0.866 %, max 1.8 % (approx 2.17 %, 5.42 %,
   // 16.3 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
-  // median and p90 are mostly the reference's. The max is the table's: 3 km up, 30 deg below the
-  // horizontal, sun 88 deg, where the multiple component's view axis is coarse (docs/accuracy.md
+  // median and p90 are mostly the reference's. The max, 3 km up, 30 deg below the horizontal,
+  // sun 88 deg, reads 0.55 % against 2e6 paths (on the mapping before version 4, whose view axis
+  // put every view within 68 deg of the nadir in one interval there, 2.1 %; docs/accuracy.md
   // "Iterated orders"). Bounds rounded up.
-  EXPECT_LE(quantile(e_orders, 0.5), 0.006);
-  EXPECT_LE(quantile(e_orders, 0.9), 0.015);
-  EXPECT_LE(quantile(e_orders, 1.0), 0.03);
+  EXPECT_LE(quantile(e_orders, 0.5), 0.005);
+  EXPECT_LE(quantile(e_orders, 0.9), 0.011);
+  EXPECT_LE(quantile(e_orders, 1.0), 0.025);
 }
 
 // Order 2 alone (--max-orders 2: no tail), a black ground (the sky's part, where the orders'

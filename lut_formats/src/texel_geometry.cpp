@@ -25,10 +25,13 @@ std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& a, int size_r, 
     const double h = sm::skylut_altitude_from_x_r_domain(R, unit_of_texel(i_r, size_r), h_min, h_max);
     for (int i = 0; i < size_mu; ++i) {
       const bool ground = i >= half;
-      const double x = unit_of_texel(ground ? i - half : i, half);
-      const double mu = ground                      ? sm::skylut_mu_ground_from_x(R, h, x)
-                        : axis == ViewAxis::multiple ? sm::skylut_mu_sky_multiple_from_x(R, H, h, x)
-                                                     : sm::skylut_mu_sky_from_x(R, H, h, x);
+      const double y = unit_of_texel(ground ? i - half : i, half);
+      const bool multiple = axis == ViewAxis::multiple;
+      // The multiple component's ground half warps x (skylut_mu_ground_multiple_from_x).
+      const double x = ground && multiple ? 1.0 - (1.0 - y) * (1.0 - y) : y;
+      const double mu = ground     ? sm::skylut_mu_ground_from_x(R, h, x)
+                        : multiple ? sm::skylut_mu_sky_multiple_from_x(R, H, h, y)
+                                   : sm::skylut_mu_sky_from_x(R, H, h, y);
       // The ground half's ray length straight from its definition, d = d_min + (1 - x)(d_max - d_min),
       // so the horizon texel ends exactly at the tangent point.
       const double length = ground ? h + (1.0 - x) * (sm::skylut_rho(R, h) - h)

@@ -142,10 +142,12 @@ void CpuSampler::components(float h, float mu, float mu_s, float nu, bool ground
   h = std::clamp(h, h_lo, h_hi);
   const int nr = m.size_r, nmu = m.size_mu, nmus = m.size_mu_s, nnu = m.size_nu;
   const float w_r = sm::skylut_tc_from_unit(sm::skylut_x_r_from_rho_bounds(R, h, rho_bounds_[0], rho_bounds_[1]), float(nr));
-  // The multiple component has its own sky half (mapping version 4, dense near the zenith).
-  const float x_mu = ground         ? sm::skylut_x_mu_ground(R, h, mu)
-                     : multiple_axis ? sm::skylut_x_mu_sky_multiple(R, H, h, mu)
-                                     : sm::skylut_x_mu_sky(R, H, h, mu);
+  // The multiple component has its own view axis (mapping version 4, dense near the zenith
+  // and the nadir).
+  const float x_mu = multiple_axis ? (ground ? sm::skylut_x_mu_ground_multiple(R, h, mu)
+                                             : sm::skylut_x_mu_sky_multiple(R, H, h, mu))
+                     : ground      ? sm::skylut_x_mu_ground(R, h, mu)
+                                   : sm::skylut_x_mu_sky(R, H, h, mu);
   const float v_mu = sm::skylut_v_mu(x_mu, float(nmu), ground);
   // Mapping version 2: the sun coordinate is relative to this altitude's horizon; the multiple
   // component's is uniform in mu_s ("Multiple scattering").

@@ -140,6 +140,25 @@ SKYLUT_FN skylut_real skylut_mu_ground_from_x(skylut_real bottom_radius_m, skylu
     return clamp(-(c + d * d) / (SKYLUT_R(2.0) * r * d), SKYLUT_R(-1.0), SKYLUT_R(1.0));
 }
 
+// The multiple component's ground half (mapping version 4): y = 1 - sqrt(1 - x) with x the
+// ground half above. Near the nadir 1 - x grows as the square of the angle from the nadir, so y
+// is uniform in that angle there; x alone gave the last texel every view from the nadir to
+// 68 deg away from it at 3 km (views 30 deg below the horizontal read their multiple scattering
+// 9 % low). At the horizon y ~ x / 2.
+SKYLUT_FN skylut_real skylut_x_mu_ground_multiple(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                                  skylut_real mu)
+{
+    return SKYLUT_R(1.0) - sqrt(SKYLUT_R(1.0) - skylut_x_mu_ground(bottom_radius_m, altitude_m, mu));
+}
+
+// Inverse: x = 1 - (1 - y)^2, then skylut_mu_ground_from_x (its limit directions at h = 0 too).
+SKYLUT_FN skylut_real skylut_mu_ground_multiple_from_x(skylut_real bottom_radius_m, skylut_real altitude_m,
+                                                       skylut_real y)
+{
+    return skylut_mu_ground_from_x(bottom_radius_m, altitude_m,
+                                   SKYLUT_R(1.0) - (SKYLUT_R(1.0) - y) * (SKYLUT_R(1.0) - y));
+}
+
 // Texture coordinate of the scattering table's view axis (size_mu texels, two halves of
 // size_mu / 2): sky rays in [0, 0.5), ground rays in (0.5, 1]; never across the seam.
 SKYLUT_FN skylut_real skylut_v_mu(skylut_real x, skylut_real size_mu, bool hits_ground)

@@ -22,9 +22,8 @@ struct ViewTexel {
 // Index i_r * size_mu + i_mu (the transmittance table's pixel y * width + x).
 // The altitude axis covers [altitude_min_m, altitude_max_m] (a scene profile's domain; < 0:
 // the top), one texel at altitude_min_m if size_r is 1.
-// `axis`: the sky half of the single-scattering and transmittance tables, or the multiple
-// component's own (mapping version 4: uniform in angle near the zenith; the ground half is the
-// same for both).
+// `axis`: the view axis of the single-scattering and transmittance tables, or the multiple
+// component's own (mapping version 4: uniform in angle near the zenith and the nadir).
 enum class ViewAxis { single, multiple };
 std::vector<ViewTexel> view_texels(const atmosphere::Atmosphere& atmosphere, int size_r, int size_mu,
                                    double altitude_min_m = 0.0, double altitude_max_m = -1.0,
