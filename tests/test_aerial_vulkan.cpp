@@ -289,8 +289,8 @@ TEST(AerialVolume, MeetsTheTargetAgainstTheReference) {
 // p99 6.8 %, max 10.9 %. The largest are on short segments just above the horizontal (2 m up,
 // view zenith 87-89 deg, 100 m: 7.0 % at noon, 10.9 % with the sun low), a small difference of
 // two lookups a few metres apart, where the multiple component's sky half has half the other
-// tables' texel density (mapping version 4; on the tables' own axis these read 4.2 % at p99),
-// and on segments that end within 1 % of the ray's ground hit (10 km up looking down, 10 km:
+// tables' texel density in the ray's length (mapping version 4; on the other tables' axis, before
+// it, the whole set read p99 4.2 %, max 7.7 %), and on segments that end within 1 % of the ray's ground hit (10 km up looking down, 10 km:
 // 7.7 %), where the volume interpolates between a slice before the ground and one clamped to
 // it; each camera's median is 0.14-0.27 %. Bounds: median 0.5 %, p99 8 %, max 13 %.
 TEST(AerialVolume, AddsTheMultipleComponentOfTheTables) {

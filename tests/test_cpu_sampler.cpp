@@ -339,7 +339,7 @@ TEST(CpuSampler, MultipleScatteringIsLookedUpAtTheCameraWithoutAPhase) {
   EXPECT_DOUBLE_EQ(range.hi, 1.0);
   EXPECT_NEAR(range.lo, std::cos(110.0 * std::numbers::pi / 180.0), 1e-15);
   // The multiple component's own view and sun axes: its texel centres return their texel only
-  // when the sampler maps the view with the multiple component's sky half.
+  // when the sampler maps the view on the multiple component's view axis (both halves).
   const auto rows = lut_formats::view_texels(a, nr, nmu, 0.0, -1.0, lut_formats::ViewAxis::multiple);
   const auto mus = lut_formats::multiple_scattering_mu_s(nr, nmus, range);
   for (int i_r = 0; i_r < nr; ++i_r)

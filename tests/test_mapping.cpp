@@ -316,7 +316,7 @@ TEST(Mapping, Float32ForwardMatchesDouble) {
       EXPECT_NEAR(unwarp(got), unwarp(want), 2e-6) << h << " " << x;
       EXPECT_NEAR(got, want, 1e-3) << h << " " << x;
       // The multiple component's sky half: x_lin within a few ulps as above (measured worst
-      // 2.5e-7; bound 2e-6); its outer sqrt magnifies an error at the zenith (measured worst
+      // 1.4e-7; bound 2e-6); its outer sqrt magnifies an error at the zenith (measured worst
       // 1.4e-4 in x; bound 1e-3 of the unit range, a fraction of one texel of 40).
       const double mu_m = d::skylut_mu_sky_multiple_from_x(kR, kH, h, x);
       const double got_m = f::skylut_x_mu_sky_multiple(float(kR), float(kH), float(h), float(mu_m));
@@ -324,8 +324,7 @@ TEST(Mapping, Float32ForwardMatchesDouble) {
       const double s_got = unwarp(got_m), s_want = unwarp(want_m);
       EXPECT_NEAR(s_got * s_got, s_want * s_want, 2e-6) << h << " " << x;
       EXPECT_NEAR(got_m, want_m, 1e-3) << h << " " << x;
-      // Its ground half (measured worst 6.7e-5 in y, 1.3e-4 in the ground half's own x, from
-      // 1 mm to the top; bound 1e-3 as above).
+      // Its ground half (measured worst 6.7e-5 in y from 1 mm to the top; bound 1e-3 as above).
       if (h > 0.0) {
         const double mu_g = d::skylut_mu_ground_multiple_from_x(kR, h, x);
         EXPECT_NEAR(f::skylut_x_mu_ground_multiple(float(kR), float(h), float(mu_g)),

@@ -457,8 +457,9 @@ BakedTables OpenClGenerator::bake(const atmosphere::Atmosphere& atmosphere, cons
       const bool with_orders = o.multiple_scattering == MultipleScattering::orders;
       const bool with_ms = with_approx || with_orders;
       const int ms_h = with_approx ? o.multiple_scattering_size_h : 0, ms_mu_s = o.multiple_scattering_size_mu_s;
-      // The multiple component's texel rows: its own view axis (mapping version 4, dense near
-      // the zenith; docs/lut_format.md "Multiple scattering"), with their own quadrature nodes.
+      // The multiple component's texel rows: its own view axis (mapping version 4, uniform in
+      // angle near the zenith and the nadir; docs/lut_format.md "Multiple scattering"), with
+      // their own quadrature nodes.
       cl::Buffer ms_rows_buf = rows_buf, ms_nodes = nodes, ms_node_count = node_count;
       if (with_ms) {
         std::vector<ViewRay> ms_rows = view_rays(

@@ -91,8 +91,8 @@ SKYLUT_FN skylut_real skylut_mu_sky_from_x(skylut_real bottom_radius_m, skylut_r
 // scattering"): x = 1 - sqrt(1 - sqrt(x_lin)). Near the zenith x_lin grows as the square of the
 // zenith angle, so x is uniform in the angle there, while the horizon keeps the crowding of the
 // axis above (1 - sqrt(x_lin) ~ (1 - x_lin) / 2). The multiple scattering changes slowly over
-// the whole sky, and the axis above left the first texel spanning zenith angles 0-55 deg on the
-// ground, which the upward irradiance weights most (measured on the default earth tables:
+// the whole sky, and the axis above left the first texel spanning zenith angles 0-49.5 deg on
+// the ground (40 sky texels), which the upward irradiance weights most (measured on the default earth tables:
 // docs/accuracy.md "Iterated orders").
 SKYLUT_FN skylut_real skylut_x_mu_sky_multiple(skylut_real bottom_radius_m, skylut_real thickness_m,
                                                skylut_real altitude_m, skylut_real mu)

@@ -25,8 +25,8 @@ namespace skylut::lut_formats {
 inline constexpr int kSchemaVersion = 3;
 inline constexpr int kOldestSchemaVersion = 2;  // the oldest schema this reader reads
 inline constexpr const char* kMappingId = "skylut-bruneton-split-horizon";
-// Version 4: the multiple component (scattering_multiple.exr) has its own view axis, denser
-// near the zenith (docs/lut_format.md "Multiple scattering"); every other table is mapped as in
+// Version 4: the multiple component (scattering_multiple.exr) has its own view axis, uniform
+// in angle near the zenith and the nadir (docs/lut_format.md "Multiple scattering"); every other table is mapped as in
 // version 3, so version 3 files without the multiple component are still read. Version 3: the
 // scattering table's altitude and sun axes cover a scene profile's domain ("Domain"); the full
 // domain is version 2's mapping.
