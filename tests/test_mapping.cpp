@@ -149,6 +149,12 @@ TEST(Mapping, MultipleGroundViewAxisPair) {
       EXPECT_NEAR(a_1 / a_2, 0.5, 0.01) << h;
     }
   }
+  // The default 80-texel axis (40 ground texels) from 3 km: the texel before the nadir lies
+  // 16.3 deg from it for the multiple component and 67.7 deg for the other tables (from the
+  // inverses; docs/lut_format.md "Multiple scattering").
+  const double y1 = 38.0 / 39.0, deg = 180.0 / 3.141592653589793;
+  EXPECT_NEAR(std::acos(-d::skylut_mu_ground_multiple_from_x(kR, 3000.0, y1)) * deg, 16.35, 0.01);
+  EXPECT_NEAR(std::acos(-d::skylut_mu_ground_from_x(kR, 3000.0, y1)) * deg, 67.75, 0.01);
   // h = 0: the ground half's limit directions (skylut_mu_ground_from_x), the nadir at y = 1.
   EXPECT_EQ(d::skylut_mu_ground_multiple_from_x(kR, 0.0, 1.0), -1.0);
   EXPECT_EQ(d::skylut_mu_ground_multiple_from_x(kR, 0.0, 0.5), -1e-9);
