@@ -73,8 +73,8 @@ TEST_F(CliBench, ListPrintsTheConfigurations) {
     EXPECT_NE(std::find(q.begin(), q.end(), id), q.end()) << id;
   }
   for (const std::string& id : q) EXPECT_NE(std::find(a.begin(), a.end(), id), a.end()) << id;
-  for (const char* id : {"t-mu-256", "t-mu-1024", "s-r-16", "s-r-64", "s-mu-40", "s-mu-160", "s-mu_s-20",
-                         "s-mu_s-80", "s-nu-7", "s-nu-25", "s-x0.5", "s-x2", "rm-8x4", "rm-512x64"})
+  for (const char* id : {"t-mu-256", "t-mu-1024", "s-r-20", "s-r-80", "s-mu-56", "s-mu-224", "s-mu_s-20",
+                         "s-mu_s-80", "s-nu-6", "s-nu-19", "s-x0.5", "s-x2", "rm-8x4", "rm-512x64"})
     EXPECT_NE(std::find(a.begin(), a.end(), id), a.end()) << id;
   const CmdResult some = run("bench --list --configs rm-16x8,default");
   ASSERT_EQ(some.exit_code, 0) << some.err;
@@ -172,10 +172,10 @@ TEST_F(CliBench, SmallRunWritesEveryFileWithFiniteFields) {
     } else {
       EXPECT_EQ(row["config"], "default");
       EXPECT_EQ(row["is_default"], true);
-      EXPECT_EQ(row["scattering_size"], "32x80x40x13");
-      EXPECT_EQ(row["table_bytes"], 12 * 512 * 128 + 24 * 32 * 80 * 40 * 13);  // 31.2 MiB of texels
+      EXPECT_EQ(row["scattering_size"], "40x112x40x10");
+      EXPECT_EQ(row["table_bytes"], 12 * 512 * 128 + 24 * 40 * 112 * 40 * 10);  // 41.8 MiB of texels
       EXPECT_GT(row["bake_kernel_s"].get<double>(), 0.0);
-      EXPECT_LT(row["rel_err_p99"].get<double>(), 0.05);  // docs/accuracy.md: 0.85 %
+      EXPECT_LT(row["rel_err_p99"].get<double>(), 0.05);  // docs/accuracy.md: 0.47 % (sun up)
     }
     // Every row is measured on the twilight set too, with finite errors. The tables with the
     // twilight march meet the 2 % p99 of docs/accuracy.md "Twilight" (0.50 % measured at the

@@ -98,7 +98,7 @@ TEST(Mapping, MultipleSkyViewAxisPair) {
       EXPECT_NEAR(single_2 / single_1, std::sqrt(2.0), 0.01) << h;
     }
   }
-  // The default 80-texel view axis (40 sky texels): the first texel after the zenith lies at
+  // An 80-texel view axis (40 sky texels): the first texel after the zenith lies at
   // 13.1 deg on the ground for the multiple component and 49.5 deg for the other tables
   // (from the inverses; docs/lut_format.md "Multiple scattering").
   const double x1 = 1.0 / 39.0, deg = 180.0 / 3.141592653589793;
@@ -149,7 +149,7 @@ TEST(Mapping, MultipleGroundViewAxisPair) {
       EXPECT_NEAR(a_1 / a_2, 0.5, 0.01) << h;
     }
   }
-  // The default 80-texel axis (40 ground texels) from 3 km: the texel before the nadir lies
+  // An 80-texel axis (40 ground texels) from 3 km: the texel before the nadir lies
   // 16.3 deg from it for the multiple component and 67.7 deg for the other tables (from the
   // inverses; docs/lut_format.md "Multiple scattering").
   const double y1 = 38.0 / 39.0, deg = 180.0 / 3.141592653589793;

@@ -148,7 +148,7 @@ TEST(MultipleScatteringBake, ApproxTablesAgainstTheMonteCarloReference) {
               100 * quantile(e_single, 0.5), 100 * quantile(e_single, 0.9), 100 * quantile(e_single, 1.0));
   EXPECT_LT(quantile(e_approx, 0.5), 0.25 * quantile(e_single, 0.5));
   EXPECT_LT(quantile(e_approx, 1.0), 0.5 * quantile(e_single, 1.0));
-  // Measured (2^16 paths, one run): median 2.17 %, p90 5.42 %, max 16.3 % (3 km, 30 deg below the
+  // Measured (2^16 paths, one run): median 2.24 %, p90 5.4 %, max 16.2 % (3 km, 30 deg below the
   // horizontal, sun 88 deg: the approximation's underestimate on long rays); bounds rounded up.
   EXPECT_LE(quantile(e_approx, 0.5), 0.025);
   EXPECT_LE(quantile(e_approx, 0.9), 0.06);
@@ -176,7 +176,7 @@ std::vector<double> total_errors(const MsCase& s, const generator::BakedTables& 
 // The orders' geometric tail (the orders above the last computed as a series with the ratio of
 // the last two): the default stop (0.1 %) against a bake run to 10^-6, whose own tail is 10^3
 // times smaller. The multiple component per texel (log-encoded, so a difference is a relative
-// error) agrees within the 0.1 % that the stop promises (measured: max 0.082 %, mean 0.0005 %),
+// error) agrees within the 0.1 % that the stop promises (measured: max 0.076 %, mean 0.0005 %),
 // with fewer orders than the plain criterion (an order adding < 0.1 %) would take.
 TEST(MultipleScatteringBake, OrdersTailMatchesTheConvergedSum) {
   const atmosphere::Atmosphere earth = atmosphere::preset_atmosphere("earth");
@@ -255,8 +255,8 @@ TEST(MultipleScatteringBake, OrdersConvergeAndBeatTheApproximation) {
                 100 * e_approx[worst[k]]);
   }
   for (double q : {0.5, 0.9, 1.0}) EXPECT_LT(quantile(e_orders, q), quantile(e_approx, q)) << "quantile " << q;
-  // Measured (2^16 paths, one run): median 0.433 %, p90 0.866 %, max 1.8 % (approx 2.17 %, 5.42 %,
-  // 16.3 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
+  // Measured (2^16 paths, one run): median 0.403 %, p90 0.821 %, max 1.86 % (approx 2.24 %, 5.4 %,
+  // 16.2 %); the reference's own 3-sigma error has a median of 1.04 % and a max of 2.16 %, so the
   // median and p90 are mostly the reference's. The max, 3 km up, 30 deg below the horizontal,
   // sun 88 deg, reads 0.55 % against 2e6 paths (on the mapping before version 4, whose view axis
   // put every view within 68 deg of the nadir in one interval there, 2.1 %; docs/accuracy.md
@@ -377,7 +377,7 @@ TEST(MultipleScatteringBake, TheTableRecordsItsMethod) {
 // full reference: single scattering by the converged rule plus the Monte Carlo orders >= 2 at the
 // runtime's 512 nodes (1024 paths per channel each, independent seeds). Measured: multiple
 // scattering is 25 % (sun 0) and 21 % (sun 75) of the green total; the reference's standard
-// error at most 9.3e-4 of the total (bound 3e-3); the approx tables within 1.8 % and 4.2 %
+// error at most 9.3e-4 of the total (bound 3e-3); the approx tables within 1.8 % and 4.3 %
 // (bound 6 %: the approximation underestimates the radiance of long rays, docs/accuracy.md
 // "Iterated orders"); single scattering alone misses 36 % (bound > 30 %).
 TEST(MultipleScatteringBake, ApproxSkyIrradianceAgainstTheFullReference) {

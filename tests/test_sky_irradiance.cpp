@@ -103,9 +103,9 @@ const DefaultTables& default_tables() {
 
 // The default rule (16 x 32) on the default tables against the reference's converged rule, on
 // surfaces facing up (the ground's light) and tilted 60 deg towards the sun on the ground.
-// Measured (2026-12-22): the sampler within 2.3e-3 (10 km, sun at the zenith) of the
-// reference, of which the rule itself is at most 3.0e-4 (the ground, sun 75 deg): the rest is
-// the tables' radiance error, whose fixed-set p99 is 0.7 %. Bounds: 5e-3 for the sampler
+// Measured (2026-12-25): the sampler within 1.8e-3 of the reference, of which the rule
+// itself is at most 3.0e-4: the rest is the tables' radiance error, whose fixed-set p99 is
+// 0.47 %. Bounds: 5e-3 for the sampler
 // (below that p99: a cosine-weighted mean of rays), 1e-3 for the rule. The reference's own
 // estimate is at most 1.2e-4 there (tolerance 1e-4 between refinements, 1e-6 per ray).
 TEST(SkyIrradiance, CpuSamplerOnTheDefaultTablesAgainstTheReference) {

@@ -20,7 +20,7 @@ std::string size_s_label(const generator::BakeOptions& b) {
          std::to_string(b.scattering_size_mu_s) + "x" + std::to_string(b.scattering_size_nu);
 }
 
-// "T 512x128/64, S 32x80x40x13/16, float": sizes / quadrature nodes per ray, precision.
+// "T 512x128/64, S 40x112x40x10/16, float": sizes / quadrature nodes per ray, precision.
 std::string table_label(const generator::BakeOptions& b) {
   return "T " + size_t_label(b) + "/" + std::to_string(b.transmittance_samples) + ", S " + size_s_label(b) + "/" +
          std::to_string(b.scattering_samples) + ", " + (b.scattering_precision == lut_formats::Precision::float16 ? "half" : "float");
@@ -47,15 +47,15 @@ std::vector<Config> make_configs() {
   table("t-mu-1024", kFamilyTransmittance, false, [](generator::BakeOptions& b) { b.transmittance_size_mu = 1024; });
   table("t-r-64", kFamilyTransmittance, false, [](generator::BakeOptions& b) { b.transmittance_size_r = 64; });
   table("t-r-256", kFamilyTransmittance, false, [](generator::BakeOptions& b) { b.transmittance_size_r = 256; });
-  table("s-r-16", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_r = 16; });
-  table("s-r-64", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_r = 64; });
-  table("s-mu-40", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_mu = 40; });
-  table("s-mu-160", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_mu = 160; });
+  table("s-r-20", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_r = 20; });
+  table("s-r-80", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_r = 80; });
+  table("s-mu-56", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_mu = 56; });
+  table("s-mu-224", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_mu = 224; });
   table("s-mu_s-20", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_mu_s = 20; });
   table("s-mu_s-80", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_mu_s = 80; });
-  // The view-sun axis spans its range with size_nu - 1 intervals: 12 -> 6 and 24.
-  table("s-nu-7", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_nu = 7; });
-  table("s-nu-25", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_nu = 25; });
+  // The view-sun axis spans its range with size_nu - 1 intervals: 9 -> 5 (rounded up) and 18.
+  table("s-nu-6", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_nu = 6; });
+  table("s-nu-19", kFamilyScatteringAxis, false, [](generator::BakeOptions& b) { b.scattering_size_nu = 19; });
   // All four scattering axes by the same factor f^(1/4) (mu even, nu by its intervals).
   struct Scale {
     const char* id;
@@ -63,9 +63,10 @@ std::vector<Config> make_configs() {
     int r, mu, mu_s, nu;
     bool quick;
   };
-  for (const Scale& s : {Scale{"s-x0.125", 0.125, 19, 48, 24, 8, false}, Scale{"s-x0.25", 0.25, 23, 56, 28, 9, true},
-                         Scale{"s-x0.5", 0.5, 27, 68, 34, 11, false}, Scale{"s-x2", 2.0, 38, 96, 48, 15, false},
-                         Scale{"s-x4", 4.0, 45, 114, 57, 18, true}})
+  // Of the default 40 x 112 x 40 x 10 (9 intervals): f^(1/4) = 0.595, 0.707, 0.841, 1.189, 1.414.
+  for (const Scale& s : {Scale{"s-x0.125", 0.125, 24, 66, 24, 6, false}, Scale{"s-x0.25", 0.25, 28, 80, 28, 7, true},
+                         Scale{"s-x0.5", 0.5, 34, 94, 34, 9, false}, Scale{"s-x2", 2.0, 48, 134, 48, 12, false},
+                         Scale{"s-x4", 4.0, 57, 158, 57, 14, true}})
     table(
         s.id, kFamilyScatteringScale, s.quick,
         [&s](generator::BakeOptions& b) {
@@ -75,6 +76,16 @@ std::vector<Config> make_configs() {
           b.scattering_size_nu = s.nu;
         },
         s.factor);
+  // The earlier default, 0.74x the texels: what the larger view and altitude axes buy.
+  table(
+      "s-32x80x40x13", kFamilyScatteringScale, false,
+      [](generator::BakeOptions& b) {
+        b.scattering_size_r = 32;
+        b.scattering_size_mu = 80;
+        b.scattering_size_mu_s = 40;
+        b.scattering_size_nu = 13;
+      },
+      32.0 * 80 * 40 * 13 / (40.0 * 112 * 40 * 10));
   for (int n : {8, 32, 64})
     table("samples-" + std::to_string(n), kFamilySamples, n != 64, [n](generator::BakeOptions& b) { b.scattering_samples = n; });
   for (int n : {32, 128})
@@ -84,10 +95,10 @@ std::vector<Config> make_configs() {
   // Twice the texels in half floats: the default's bytes.
   table("half-s-x2", kFamilyPrecision, false, [](generator::BakeOptions& b) {
     b.scattering_precision = lut_formats::Precision::float16;
-    b.scattering_size_r = 38;
-    b.scattering_size_mu = 96;
+    b.scattering_size_r = 48;
+    b.scattering_size_mu = 134;
     b.scattering_size_mu_s = 48;
-    b.scattering_size_nu = 15;
+    b.scattering_size_nu = 12;
   });
   // The ray-march: Smutny 2021's 16 x 8 and coarser/finer settings up to one converged on the set.
   struct Steps {

@@ -42,7 +42,7 @@ std::vector<cl_float4> read(cl::CommandQueue& q, const cl::Buffer& b, std::size_
 // order k - 1 (x_k r / (1 - r), r = x_k / x_k-1). The ratio is the share of the light that one
 // more scattering keeps, nearly the same from order to order: on the earth preset it lies in
 // 0.13-0.43 from order 6 on and moves by about 5 % per order, so the series' error is far below
-// the orders it stands for (measured: stopping at order 7, within 0.082 % of the sum to 10^-6 in
+// the orders it stands for (measured: stopping at order 7, within 0.076 % of the sum to 10^-6 in
 // every texel; tests/test_multiple_scattering_bake.cpp). A ratio is capped at kMaxTailRatio,
 // where a noisy one would blow the series up; 0 without order k - 1.
 constexpr double kMaxTailRatio = 0.9;

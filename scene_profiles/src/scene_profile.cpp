@@ -92,8 +92,8 @@ SceneProfile builtin_profile(std::string_view name) {
     p.description = "Everything, for cameras anywhere: on the ground, in the air, in orbit";
   } else if (name == "ground") {
     // Sizes measured (docs/benchmarks.md "Scene profiles"): 8 altitude texels over 0-2 km
-    // resolve more finely than the full table's ~4.5 there; 36 sun texels instead of 40
-    // cost nothing measurable here. 4.1x fewer bytes, lower median, p99 and max error.
+    // resolve more finely than the full table's ~5.5 there; 36 sun texels instead of 40
+    // cost nothing measurable here. 5.1x fewer bytes, lower median, p99 and max error.
     p.description = "Cameras from the ground to 2 km, the sun above the horizon";
     p.altitude_m = Range{0.0, 2000.0};
     p.sun_zenith_deg = {0.0, 90.0};
@@ -105,7 +105,10 @@ SceneProfile builtin_profile(std::string_view name) {
     p.altitude_m = Range{0.0, 15000.0};
     p.sun_zenith_deg = {0.0, 90.0};
     p.camera_leaves_atmosphere = false;
-    p.scattering_size_r = 14;
+    // 18 altitude texels over 0-15 km, where the full table has ~15: with 14 the profile read
+    // higher errors than the full table there (p99 0.56 % against 0.44 %), with 18 lower
+    // (0.33 %; docs/benchmarks.md "Scene profiles").
+    p.scattering_size_r = 18;
     p.scattering_size_mu_s = 36;
   } else if (name == "static-noon") {
     p.description = "One camera on the ground, one sun 30 deg from the zenith: a 2D sky table";

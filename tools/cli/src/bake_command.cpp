@@ -187,7 +187,7 @@ scene_profiles::SceneProfile bake_profile(const BakeCommand& c) {
     p.transmittance_size_r = v[1];
   }
   if (!c.size_scattering.empty()) {
-    const auto v = size_option("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)",
+    const auto v = size_option("--size-scattering", c.size_scattering, 4, "RxMUxMU_SxNU (integers joined by 'x', e.g. 40x112x40x10)",
                                {"R", "MU", "MU_S", "NU"});
     p.scattering_size_r = v[0];
     p.scattering_size_mu = v[1];

@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
   bake_cmd->add_option("--size-transmittance", bake.size_transmittance,
                        "Transmittance table size MUxR (default 512x128; MU even)");
   bake_cmd->add_option("--size-scattering", bake.size_scattering,
-                       "Scattering table size RxMUxMU_SxNU (default 32x80x40x13; MU even)");
+                       "Scattering table size RxMUxMU_SxNU (default 40x112x40x10; MU even)");
   bake_cmd->add_option("--samples", bake.samples,
                        "Quadrature nodes per view ray for scattering, multiple of 8 (default 16)");
   bake_cmd->add_option("--transmittance-samples", bake.transmittance_samples,
@@ -394,7 +394,7 @@ int main(int argc, char** argv) {
                                                "~/.local/state/skylut/view.log)");
   view_cmd->add_option("--screenshot-dir", view.screenshot_dir, "Directory of F12/P screenshots")->default_val(".");
   view_cmd->add_option("--size-transmittance", view.size_transmittance, "Bake size MUxR (default 512x128)");
-  view_cmd->add_option("--size-scattering", view.size_scattering, "Bake size RxMUxMU_SxNU (default 32x80x40x13)");
+  view_cmd->add_option("--size-scattering", view.size_scattering, "Bake size RxMUxMU_SxNU (default 40x112x40x10)");
   view_cmd->add_option("--device", view.device, "OpenCL device: index or name substring (see `skylut devices`)");
   view_cmd->add_option("--profile", view.profile,
                        "Scene profile of the bakes: a built-in name (`skylut profiles`) or a profile file "

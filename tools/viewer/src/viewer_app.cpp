@@ -102,7 +102,7 @@ std::string ms(double v) {
 std::vector<int> table_size_option(const std::string& text, std::size_t parts, const std::string& option) {
   try {
     return skylut::scene_profiles::parse_size(option, text, parts, parts == 2 ? "MUxR (integers joined by 'x', e.g. 256x64)"
-                                                              : "RxMUxMU_SxNU (integers joined by 'x', e.g. 32x80x40x13)");
+                                                              : "RxMUxMU_SxNU (integers joined by 'x', e.g. 40x112x40x10)");
   } catch (const std::invalid_argument& e) {
     throw ViewerInputError(e.what());
   }

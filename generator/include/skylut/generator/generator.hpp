@@ -43,10 +43,10 @@ struct BakeOptions {
   bool scattering = true;                    // write scattering_rayleigh.exr / scattering_mie.exr
   int transmittance_size_mu = 512;           // view zenith texels (two halves)
   int transmittance_size_r = 128;            // altitude texels
-  int scattering_size_r = 32;
-  int scattering_size_mu = 80;               // even: two halves split at the horizon
+  int scattering_size_r = 40;
+  int scattering_size_mu = 112;              // even: two halves split at the horizon
   int scattering_size_mu_s = 40;             // sizes from the sweep in docs/accuracy.md
-  int scattering_size_nu = 13;
+  int scattering_size_nu = 10;
   // Not used since mapping version 2 (every altitude's sun axis runs from its own horizon to
   // the zenith, and skylut:mu_s_min is the top's horizon); still validated for the CLI.
   double max_sun_zenith_deg = 120.0;

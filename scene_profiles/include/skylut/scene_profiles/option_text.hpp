@@ -1,4 +1,4 @@
-// Option values written as text: table sizes ("32x80x40x13") and ranges ("0,2000"), parsed
+// Option values written as text: table sizes ("40x112x40x10") and ranges ("0,2000"), parsed
 // one way for every program that takes them (`skylut bake`, `skylut view`): the text forms of a
 // scene profile's sizes and ranges. Header-only.
 #pragma once
