@@ -63,7 +63,7 @@ float skylut_skyview_blocks(SkylutParams p)
 // 2 multiple) of `blocks`.
 vec2 skylut_skyview_uv(SkylutSkyView v, vec2 x, float component, float blocks, bool hits_ground)
 {
-    return vec2(skylut_scattering_u(component, skylut_tc_from_unit(x.x, v.size_nu), blocks),
+    return vec2(skylut_scattering_u(component, skylut_tc_from_unit(x.x, v.size_nu), blocks, v.size_nu),
                 skylut_v_mu(x.y, v.size_mu, hits_ground));
 }
 

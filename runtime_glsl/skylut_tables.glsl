@@ -188,9 +188,9 @@ SkylutScatteringLookup skylut_scattering_lookup(SkylutParams p, float altitude_m
 vec3 skylut_scattering_component(SkylutParams p, sampler3D tex, SkylutScatteringLookup l, float block, float blocks)
 {
     vec3 size = vec3(p.scattering_size_nu * p.scattering_size_mu_s, p.scattering_size_mu, p.scattering_size_r * blocks);
-    float w = skylut_scattering_u(block, l.w, blocks);
-    vec3 uvw0 = vec3(skylut_scattering_u(l.k, l.u_s, p.scattering_size_nu), l.v, w);
-    vec3 uvw1 = vec3(skylut_scattering_u(l.k + 1.0, l.u_s, p.scattering_size_nu), l.v, w);
+    float w = skylut_scattering_u(block, l.w, blocks, p.scattering_size_r);
+    vec3 uvw0 = vec3(skylut_scattering_u(l.k, l.u_s, p.scattering_size_nu, p.scattering_size_mu_s), l.v, w);
+    vec3 uvw1 = vec3(skylut_scattering_u(l.k + 1.0, l.u_s, p.scattering_size_nu, p.scattering_size_mu_s), l.v, w);
     return l.length_over_thickness
            * skylut_decode_scattering_rgb(mix(skylut_filter_3d(tex, uvw0, size), skylut_filter_3d(tex, uvw1, size), l.f));
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numbers>
@@ -207,10 +208,10 @@ TEST(ProfileTables, GpuRuntimeWithTheProfileSwitchesEqualsTheCpuSampler) {
         if (want > 1e-30) worst = std::max(worst, std::abs(got - want) / want);
       }
     }
-    // 2e-4: the bound of tests/test_runtime_vulkan.cpp, derived from lavapipe's exp (132 ulp)
-    // and pow (18 ulp) errors and the rounding of a sun coordinate at a slice's edge; the full
-    // tables measure 1.01e-4 there, these 1.42e-4 (no-mie).
-    EXPECT_LE(worst, 2e-4) << name;
+    // 1e-4: the bound of tests/test_runtime_vulkan.cpp, derived from lavapipe's exp (132 ulp)
+    // and pow (18 ulp) errors; the full tables measure 1.1e-5 there, these at most 5.1e-6.
+    std::printf("%s: GLSL against the CPU sampler, max %.2e\n", name, worst);
+    EXPECT_LE(worst, 1e-4) << name;
   }
 }
 

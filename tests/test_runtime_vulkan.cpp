@@ -179,17 +179,13 @@ void expect_matches_cpu_sampler(Method method, bool plain = false, const generat
   // table mapping 2, cubic transmittance): p99 4.7e-6, max 5.1e-5 for radiance, p99 6.9e-7,
   // max 1.0e-6 for transmittance (bilinear hardware filtering: max 2.9e-6). Bounds: max 1e-4
   // (the derived per-ray bound), p99 2e-5 (4x the measured radiance).
-  // One more term at the ends of the sun axis: a sun coordinate on the last (or first) texel
-  // centre of its view-sun slice sits on the slice's edge in the packed texture, and the two
-  // samplers' last-bit rounding of that coordinate can mix in up to ~2 ulp of it (5e-5 of a
-  // texel on the 400-texel-wide default table) from the neighbouring slice, whose texel at the
-  // other end of the sun axis differs by a few units of ln S: a few 1e-4 at most. Measured on
-  // the default tables (40 x 112 x 40 x 10): max 1.01e-4, a ground ray from 1.37 km with the
-  // sun 0.09 deg from the zenith, R and M both off by the same factor 1 + 8.7e-5 (with 13
-  // slices the same set measures 1.3e-5). Bound 2e-4 for the max.
+  // On the default tables (40 x 112 x 40 x 10): max 1.1e-5. Before the sun coordinate kept a
+  // margin from its slice's edges (skylut_scattering_u), a ground ray from 1.37 km with the sun
+  // 0.09 deg from the zenith read 1.0e-4 here: the two samplers' last-bit rounding of the packed
+  // coordinate mixed different shares of the next slice's horizon texel into it.
   EXPECT_LT(st.p99, 2e-5);
   EXPECT_LT(sl.p99, 2e-5);
-  EXPECT_LT(sl.max, 2e-4);
+  EXPECT_LT(sl.max, 1e-4);
   // The plain ground distance differs from the compensated one only on rays within a few
   // tenths of a degree of the horizon, by the float32 discriminant's rounding 6u (b^2 + c):
   // at the set's worst ray (16.3 km, 4e-6 deg below the horizon) that moves the ground point
@@ -500,7 +496,7 @@ namespace {
 // against CpuSampler::sky_irradiance / sun_irradiance on the same tables: one invocation per
 // node slot, summed here (the parallel form; the serial skylut_sky_irradiance is checked against
 // that sum where lavapipe can run it, below). The same rule and nodes, each node's radiance
-// within the per-ray bound above (2e-4); the node directions are computed in float here and in
+// within the per-ray bound above (1e-4); the node directions are computed in float here and in
 // double on the CPU. Measured (printed below): 4.6e-4 inside the atmosphere, bound 1e-3 for a
 // weighted mean of rays each within the per-ray bound; from space (400 km) a tilted surface's
 // hemisphere holds the limb, whose rays enter the atmosphere where float and double part most:

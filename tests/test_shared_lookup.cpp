@@ -171,16 +171,39 @@ TEST(SharedLookup, NuSlicePairReconstructsTheCoordinate) {
 
 TEST(SharedLookup, ScatteringUStaysInItsSlice) {
   // Slice k's texels are k m .. k m + m - 1 of the n m wide table: the packed coordinate of a
-  // sun coordinate u_s lands at texel-space position k m + (that of u_s on an axis of m).
+  // sun coordinate u_s lands at texel-space position k m + (that of u_s on an axis of m), but
+  // for the margin that keeps it off the slice's edges: 4 n m 2^-24 texels (+ a few double ulps).
   const int n = 8, m = 16;
+  const double margin = 4.0 * n * m * std::ldexp(1.0, -24);
   for (int k = 0; k < n; ++k)
     for (int i = 0; i <= 50; ++i) {
       const double u_s = d::skylut_tc_from_unit(i / 50.0, m);
-      const double u = d::skylut_scattering_u(k, u_s, n);
-      // Positions up to n m = 128, a few double ulps: bound 1e-12.
-      EXPECT_NEAR(d::skylut_texel_position(u, n * m), k * m + d::skylut_texel_position(u_s, m), 1e-12)
-          << k << " " << u_s;
+      const double x = d::skylut_texel_position(d::skylut_scattering_u(k, u_s, n, m), n * m);
+      EXPECT_NEAR(x, k * m + d::skylut_texel_position(u_s, m), margin + 1e-12) << k << " " << u_s;
+      EXPECT_GE(x, k * m + margin - 1e-12) << k << " " << u_s;
+      EXPECT_LE(x, k * m + m - 1 - margin + 1e-12) << k << " " << u_s;
     }
+  // One texel per block (a fixed sun): its centre.
+  EXPECT_DOUBLE_EQ(d::skylut_scattering_u(3, 0.5, n, 1), 3.5 / n);
+}
+
+// In float, as a sampler computes it: the sun axis's ends (u_s at the first and last texel
+// centres) stay inside their slice after the sampler's own u W - 0.5, for every slice of the
+// default table's 10 x 40 layout and others. Without the margin the default's slice 7 at the
+// zenith end landed at 319.0000172, mixing 1.7e-5 of slice 8's horizon texel into the sun at
+// the zenith (docs/lut_format.md "Axes").
+TEST(SharedLookup, ScatteringUInFloatNeverReachesTheNextSlice) {
+  for (const auto& [n, m] : {std::pair{10, 40}, std::pair{13, 40}, std::pair{8, 64}, std::pair{64, 1024 / 64},
+                             std::pair{25, 57}}) {
+    const float width = float(n * m);
+    for (int k = 0; k < n; ++k)
+      for (const float x_s : {0.0f, 1.0f}) {
+        const float u = f::skylut_scattering_u(float(k), f::skylut_tc_from_unit(x_s, float(m)), float(n), float(m));
+        const float pos = u * width - 0.5f;  // texel space, as a bilinear filter computes it
+        EXPECT_GE(pos, float(k * m)) << n << "x" << m << " slice " << k << " end " << x_s;
+        EXPECT_LE(pos, float(k * m + m - 1)) << n << "x" << m << " slice " << k << " end " << x_s;
+      }
+  }
 }
 
 TEST(SharedLookup, DecodeZeroThreshold) {

@@ -178,8 +178,8 @@ void CpuSampler::components(float h, float mu, float mu_s, float nu, bool ground
       }
     return sum;
   };
-  const float u0 = sm::skylut_scattering_u(k, u_mus, float(nnu));
-  const float u1 = sm::skylut_scattering_u(k + 1.0f, u_mus, float(nnu));
+  const float u0 = sm::skylut_scattering_u(k, u_mus, float(nnu), float(nmus));
+  const float u1 = sm::skylut_scattering_u(k + 1.0f, u_mus, float(nnu), float(nmus));
   // Texels are ln(S H / d) (scattering scaled to a ray as long as the atmosphere is thick),
   // filtered in the log domain, decoded by skylut_decode_scattering, then multiplied by this
   // ray's length d over H.

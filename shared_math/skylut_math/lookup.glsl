@@ -81,10 +81,22 @@ SKYLUT_FN skylut_real skylut_nu_fraction(skylut_real x_nu, skylut_real size_nu)
 
 // Texture coordinate across the table's width (size_nu slices of size_mu_s texels side by
 // side) of sun coordinate u_mu_s (skylut_tc_from_unit on the sun axis) in slice k:
-// (k + u_mu_s) / size_nu, so filtering never mixes two slices.
-SKYLUT_FN skylut_real skylut_scattering_u(skylut_real slice, skylut_real u_mu_s, skylut_real size_nu)
+// (k + u_mu_s) / size_nu, so filtering never mixes two slices. u_mu_s is kept inside the
+// slice's first and last texel centres by 4 float ulps of the packed coordinate
+// (4 · 2^-24 · size_nu of the slice, 9.5e-5 of a texel on a 400-texel-wide table): at an end
+// of the sun axis the packed coordinate sits exactly on the slice's edge, and its last-bit
+// rounding by a float sampler (lavapipe, the CPU sampler) mixed up to 1.7e-5 of the
+// neighbouring slice's texel from the other end of the sun axis, whose logarithm can differ by
+// 68 (a sun 0.09 deg from the zenith beside a sun on the horizon: 0.12 % of that slice's light).
+// The same split serves any texture of `blocks` tables side by side along one axis of
+// `block_size` texels each (the Rayleigh texture's depth, the sky-view texture's width).
+SKYLUT_FN skylut_real skylut_scattering_u(skylut_real slice, skylut_real u_mu_s, skylut_real blocks,
+                                          skylut_real block_size)
 {
-    return (slice + u_mu_s) / size_nu;
+    skylut_real margin = SKYLUT_R(4.0) * blocks * SKYLUT_R(5.9604644775390625e-8);  // 4 blocks 2^-24
+    skylut_real lo = SKYLUT_R(0.5) / block_size + margin;
+    skylut_real u = block_size > SKYLUT_R(1.0) ? clamp(u_mu_s, lo, SKYLUT_R(1.0) - lo) : SKYLUT_R(0.5);
+    return (slice + u) / blocks;
 }
 
 // Scattering texels hold ln(max(S H / d, 1e-30)) (docs/lut_format.md "Decoding and radiance");

@@ -40,7 +40,7 @@ void main() {
             + skylut_texel_position(0.3, 8.0) + skylut_texel_index(0.3, 8.0) + skylut_texel_fraction(0.3, 8.0)
             + skylut_cubic_weight(1.5, 0) + skylut_cubic_weight(1.5, 3) + skylut_stencil_start(5.5, 0.0, 16.0)
             + skylut_stencil_position(0.5, 16.0, 16.0) + skylut_nu_slice(0.4, 8.0) + skylut_nu_fraction(0.4, 8.0)
-            + skylut_scattering_u(2.0, 0.3, 8.0) + skylut_decode_scattering(-3.0)
+            + skylut_scattering_u(2.0, 0.3, 8.0, 16.0) + skylut_decode_scattering(-3.0)
             + skylut_ray_length_over_thickness(R, H, h, mu, false)
             + skylut_tone_curve(0.5) + skylut_srgb_encode(0.2) + skylut_turbo_red(0.3)
             + skylut_turbo_green(0.3) + skylut_turbo_blue(0.3);
