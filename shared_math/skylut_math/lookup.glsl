@@ -85,9 +85,10 @@ SKYLUT_FN skylut_real skylut_nu_fraction(skylut_real x_nu, skylut_real size_nu)
 // slice's first and last texel centres by 4 float ulps of the packed coordinate
 // (4 · 2^-24 · size_nu of the slice, 9.5e-5 of a texel on a 400-texel-wide table): at an end
 // of the sun axis the packed coordinate sits exactly on the slice's edge, and its last-bit
-// rounding by a float sampler (lavapipe, the CPU sampler) mixed up to 1.7e-5 of the
-// neighbouring slice's texel from the other end of the sun axis, whose logarithm can differ by
-// 68 (a sun 0.09 deg from the zenith beside a sun on the horizon: 0.12 % of that slice's light).
+// rounding by a float sampler (lavapipe, the CPU sampler) mixed a share of the neighbouring
+// slice's texel from the other end of the sun axis into it, whose logarithm can differ by up to
+// 69 (measured: 1.7e-5 of a horizon-sun texel in a sun 0.09 deg from the zenith, 0.12 % of that
+// slice's light).
 // The same split serves any texture of `blocks` tables side by side along one axis of
 // `block_size` texels each (the Rayleigh texture's depth, the sky-view texture's width).
 SKYLUT_FN skylut_real skylut_scattering_u(skylut_real slice, skylut_real u_mu_s, skylut_real blocks,
