@@ -397,6 +397,34 @@ TEST(AccuracyJson, InfiniteValuesAreNullAndCounted) {
 
 // --- in skylut bench's reports ------------------------------------------------------------
 
+// The float32 contract's figure: the runtime's transmittance against the reference at its
+// float inputs, a second reference beside the end-to-end one; reported in JSON and CSV.
+TEST(AccuracyInBench, TransmittanceAtFloatInputsHasItsOwnReference) {
+  using namespace skylut::bench;
+  const std::vector<reference::Geometry> set = {at_sun(30), at_sun(95, 1.0)};
+  std::vector<reference::SkySample> reference(set.size());
+  std::vector<RuntimeValue> values(set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    reference[i].radiance = {1.0, 1.0, 1.0};
+    reference[i].transmittance = {0.5, 0.5, 0.5};
+    values[i].radiance = {1.0, 1.0, 1.0};
+    values[i].transmittance = {0.5, 0.5, 0.5};
+  }
+  const std::vector<atmosphere::Rgb> at_float = {{0.5, 0.5, 0.5}, {0.5, 0.5004, 0.5}};
+  reference::SkySample noon;
+  noon.radiance = {1.0, 1.0, 1.0};
+  Result r;
+  r.errors = sky_errors(set, reference, noon, values, &at_float);
+  EXPECT_EQ(r.errors.transmittance.max, 0.0);
+  EXPECT_EQ(r.errors.transmittance_at_float.count, 2u);
+  EXPECT_NEAR(r.errors.transmittance_at_float.max, 0.0004 / 0.5004, 1e-12);  // relative to the reference
+  EXPECT_EQ(r.errors.transmittance_at_float.max_at.altitude_m, 1.0);
+  EXPECT_EQ(sky_errors(set, reference, noon, values).transmittance_at_float.count, 0u);  // none without it
+  const Analysis a = analyse({r});
+  const nlohmann::json rows = nlohmann::json::parse(results_json({r}, a));
+  EXPECT_NEAR(rows[0]["transmittance_at_float_max"].get<double>(), 0.0004 / 0.5004, 1e-12);
+}
+
 TEST(AccuracyInBench, ARowWithANaNIsMarkedInEveryReport) {
   using namespace skylut::bench;
   const std::vector<reference::Geometry> set = {at_sun(30), at_sun(95, 1.0), at_sun(110, 2.0)};
@@ -432,13 +460,15 @@ TEST(AccuracyInBench, ARowWithANaNIsMarkedInEveryReport) {
   EXPECT_EQ(rows[0]["rel_err_max"], 0.5);
 
   // CSV: the counts come after the columns of earlier versions (which keep their places), then
-  // the twilight set's columns; an infinite error is an empty cell.
+  // the twilight set's columns, then the float32-input transmittance's (empty: no such
+  // reference here); an infinite error is an empty cell.
   const std::string csv = results_csv({r}, a);
   const std::string header = csv.substr(0, csv.find('\n'));
   const std::string line = csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
   const std::string counts = ",rel_err_non_finite,all_suns_non_finite,transmittance_non_finite,";
   ASSERT_NE(header.find(counts), std::string::npos) << header;
-  EXPECT_TRUE(header.ends_with(",twilight_non_finite")) << header;
+  EXPECT_NE(header.find(",twilight_non_finite,"), std::string::npos) << header;
+  EXPECT_TRUE(header.ends_with(",twilight_transmittance_at_float_max")) << header;
   // The cells in the counts' places: as many commas before them in the row as in the header.
   const auto commas_before = [](const std::string& text, std::size_t end) {
     return static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), ','));

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 
 #include "skylut/accuracy/error_statistics.hpp"
 #include "skylut/accuracy/splits.hpp"
 #include "skylut/bench/bench_suite.hpp"
+#include "skylut_math/shared_math.hpp"
 
 namespace skylut::bench {
 namespace {
@@ -162,13 +164,32 @@ Knee find_knee(std::vector<std::pair<double, double>> xy, std::vector<std::strin
 }  // namespace
 
 SkyErrors sky_errors(const std::vector<reference::Geometry>& set, const std::vector<reference::SkySample>& reference, const reference::SkySample& noon,
-                     const std::vector<RuntimeValue>& values) {
+                     const std::vector<RuntimeValue>& values, const std::vector<atmosphere::Rgb>* transmittance_at_float) {
   accuracy::SkyErrorSplits splits(noon.radiance);
+  accuracy::ErrorAccumulator at_float;
   for (std::size_t i = 0; i < set.size() && i < values.size(); ++i) {
     splits.add_radiance(set[i], i, values[i].radiance, reference[i].radiance);
     splits.add_transmittance(set[i], i, values[i].transmittance, reference[i].transmittance);
+    if (transmittance_at_float && i < transmittance_at_float->size())
+      at_float.add(accuracy::transmittance_error(values[i].transmittance, (*transmittance_at_float)[i]), set[i], i);
   }
-  return {splits.sun_up().statistics(), splits.all_suns().statistics(), splits.transmittance().statistics()};
+  return {splits.sun_up().statistics(), splits.all_suns().statistics(), splits.transmittance().statistics(),
+          at_float.statistics()};
+}
+
+std::vector<atmosphere::Rgb> transmittance_at_float_inputs(const reference::ReferenceIntegrator& integrator,
+                                                           const std::vector<reference::Geometry>& set) {
+  namespace f64 = shared_math::f64;
+  const atmosphere::Atmosphere& a = integrator.atmosphere();
+  std::vector<atmosphere::Rgb> out(set.size(), atmosphere::Rgb{1, 1, 1});
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const double h = static_cast<float>(set[i].altitude_m);
+    const double mu = static_cast<float>(std::cos(set[i].view_zenith_deg * std::numbers::pi / 180.0));
+    if (h > a.thickness_m()) continue;  // outside the atmosphere: the set stays inside it
+    const bool ground = f64::skylut_ray_hits_ground(a.bottom_radius_m, h, mu);
+    out[i] = integrator.transmittance(h, mu, f64::skylut_distance_to_end(a.bottom_radius_m, a.thickness_m(), h, mu, ground));
+  }
+  return out;
 }
 
 std::string non_finite_note(const SkyErrors& errors) {

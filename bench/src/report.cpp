@@ -135,6 +135,10 @@ Json row_json(const Result& r, const Analysis& a) {
   j["transmittance_p99"] = accuracy::number_or_null(r.errors.transmittance.p99);
   j["transmittance_max"] = accuracy::number_or_null(r.errors.transmittance.max);
   j["transmittance_max_at"] = geometry_json(r.errors.transmittance.max_at);
+  // The float32 contract: against the reference at the float32 inputs the runtime received.
+  j["transmittance_at_float_p99"] = accuracy::number_or_null(r.errors.transmittance_at_float.p99);
+  j["transmittance_at_float_max"] = accuracy::number_or_null(r.errors.transmittance_at_float.max);
+  j["transmittance_at_float_max_at"] = geometry_json(r.errors.transmittance_at_float.max_at);
   j["rel_err_non_finite"] = d.non_finite;
   j["all_suns_non_finite"] = r.errors.all_suns.non_finite;
   j["transmittance_non_finite"] = r.errors.transmittance.non_finite;
@@ -148,6 +152,8 @@ Json row_json(const Result& r, const Analysis& a) {
   j["twilight_max_at"] = geometry_json(t.all_suns.max_at);
   j["twilight_transmittance_p99"] = accuracy::number_or_null(t.transmittance.p99);
   j["twilight_transmittance_max"] = accuracy::number_or_null(t.transmittance.max);
+  j["twilight_transmittance_at_float_p99"] = accuracy::number_or_null(t.transmittance_at_float.p99);
+  j["twilight_transmittance_at_float_max"] = accuracy::number_or_null(t.transmittance_at_float.max);
   j["twilight_non_finite"] = t.all_suns.non_finite;
   j["pareto"] = std::find(a.pareto.begin(), a.pareto.end(), r.key()) != a.pareto.end();
   if (!c.tables) {
@@ -461,7 +467,9 @@ std::string results_csv(const std::vector<Result>& results, const Analysis& anal
   const char* non_finite_columns[] = {"rel_err_non_finite", "all_suns_non_finite", "transmittance_non_finite",
                                       "twilight_count", "twilight_median", "twilight_p99", "twilight_max",
                                       "twilight_transmittance_p99", "twilight_transmittance_max",
-                                      "twilight_non_finite"};
+                                      "twilight_non_finite", "transmittance_at_float_p99",
+                                      "transmittance_at_float_max", "twilight_transmittance_at_float_p99",
+                                      "twilight_transmittance_at_float_max"};
   for (const char* c : non_finite_columns) out += std::string(",") + c;
   out += "\n";
   for (const Result& r : results) {
@@ -614,7 +622,10 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
     << " geometries of `skylut geometry-set --preset " << info.atmosphere
     << "`) of the GLSL runtime's output on Vulkan against the double reference (tolerance "
     << fmt("%.0e", info.reference_tolerance) << ", largest error estimate " << fmt("%.1e", info.reference_max_error_estimate)
-    << "). `all suns p99`: every geometry, floor 1e-4 × noon; `T p99`: the transmittance. `twilight p99` / `twilight max`: "
+    << "). `all suns p99`: every geometry, floor 1e-4 × noon; `T p99`: the transmittance; `T max (float in)`: its "
+       "largest error against the reference at the float32 altitude and view cosine the runtime received (the float32 "
+       "contract, max ≤ 1e-4: docs/accuracy.md \"Float32 transmittance at grazing rays\"), on the fixed and (`twilight T "
+       "max`) the twilight set. `twilight p99` / `twilight max`: "
        "all suns on the "
     << thousands(static_cast<double>(info.twilight_geometries))
     << " geometries of `skylut geometry-set --focus twilight` (the golden and the blue hour: suns at zenith 85–100°, "
@@ -769,8 +780,8 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
   m << "Cost relative to the default tables with hardware filtering; `front`: on the Pareto front of p99 against "
        "cost. Max at: altitude, view zenith, sun zenith, azimuth from the sun.\n\n";
   m << "| method | configuration | MiB | bake kernels s | bake wall s | ns/pixel | cost | median | p99 | max | max at | "
-       "all suns p99 | T p99 | twilight p99 | twilight max | front |\n";
-  m << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "all suns p99 | T p99 | T max (float in) | twilight p99 | twilight max | twilight T max (float in) | front |\n";
+  m << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Result& r : results) {
     const bool on_front = std::find(a.pareto.begin(), a.pareto.end(), r.key()) != a.pareto.end();
     const bool is_def = r.config.id == "default";
@@ -786,8 +797,9 @@ std::string markdown_section(const RunInfo& info, const std::vector<Result>& res
       << (def && def->ns_per_pixel > 0 ? fmt("%.2f", r.ns_per_pixel / def->ns_per_pixel) : "—") << " | "
       << pct(r.errors.sun_up.median) << " | " << pct(r.errors.sun_up.p99) << " | " << pct(r.errors.sun_up.max) << " | "
       << geometry_words(r.errors.sun_up.max_at) << " | " << pct(r.errors.all_suns.p99) << " | "
-      << fmt("%.1e", r.errors.transmittance.p99) << " | " << pct(r.twilight_errors.all_suns.p99) << " | "
-      << pct(r.twilight_errors.all_suns.max) << " | " << (on_front ? "yes" : "") << " |\n";
+      << fmt("%.1e", r.errors.transmittance.p99) << " | " << fmt("%.1e", r.errors.transmittance_at_float.max) << " | "
+      << pct(r.twilight_errors.all_suns.p99) << " | " << pct(r.twilight_errors.all_suns.max) << " | "
+      << fmt("%.1e", r.twilight_errors.transmittance_at_float.max) << " | " << (on_front ? "yes" : "") << " |\n";
   }
   m << "\n";
   return m.str();

@@ -74,6 +74,7 @@ struct ReferenceData {
   std::vector<reference::Geometry> set;
   std::vector<reference::SkySample> values;
   reference::SkySample noon;
+  std::vector<atmosphere::Rgb> transmittance_at_float;  // at the runtime's float32 inputs (not cached: cheap)
   double max_error_estimate = 0;
   bool from_cache = false;
   double seconds = 0;
@@ -184,6 +185,8 @@ ReferenceData reference(const atmosphere::Atmosphere& atmosphere, const SweepOpt
     }
   }
   for (const reference::SkySample& s : ref.values) ref.max_error_estimate = std::max(ref.max_error_estimate, s.error_estimate);
+  ref.transmittance_at_float = transmittance_at_float_inputs(
+      reference::ReferenceIntegrator(atmosphere, reference::ReferenceOptions{o.tolerance}), ref.set);
   ref.seconds = seconds_since(t0);
   return ref;
 }
@@ -220,7 +223,7 @@ Values evaluate_values(render::GpuSky& sky, render::Method method, int view_step
       got[i].transmittance[c] = run.results[i].transmittance[c];
     }
   Values v;
-  v.errors = sky_errors(ref.set, ref.values, ref.noon, got);
+  v.errors = sky_errors(ref.set, ref.values, ref.noon, got, &ref.transmittance_at_float);
   const double probe_ms = timestamps ? run.timing.gpu_ms_median : run.timing.wall_ms;
   v.copies =
       std::clamp(probe_ms > 0 ? static_cast<int>(std::ceil(kTargetDispatchMs / probe_ms)) : kMaxCopies, 1, kMaxCopies);

@@ -66,14 +66,22 @@ using ErrorStats = accuracy::ErrorStatistics;
 // docs/accuracy.md (skylut/accuracy/splits.hpp): max over channels; sun up: sun zenith <= 90
 // deg and some channel lit; all suns: relative to max(reference, 1e-4 x noon); a NaN or Inf
 // counts as an infinite error.
+// transmittance_at_float: the same transmittance against the reference evaluated at the
+// float32-rounded altitude and view cosine the runtime received (the float32 contract,
+// docs/accuracy.md "Float32 transmittance at grazing rays"); empty without those references.
 struct SkyErrors {
-  ErrorStats sun_up, all_suns, transmittance;
+  ErrorStats sun_up, all_suns, transmittance, transmittance_at_float;
 };
 struct RuntimeValue {
   std::array<double, 3> radiance{}, transmittance{};
 };
 SkyErrors sky_errors(const std::vector<reference::Geometry>& set, const std::vector<reference::SkySample>& reference,
-                     const reference::SkySample& noon, const std::vector<RuntimeValue>& values);
+                     const reference::SkySample& noon, const std::vector<RuntimeValue>& values,
+                     const std::vector<atmosphere::Rgb>* transmittance_at_float = nullptr);
+// The reference transmittance of each geometry at the runtime's float32 inputs: altitude and
+// view cosine rounded to float (as render::SkyQuery carries them), camera to the ray's end.
+std::vector<atmosphere::Rgb> transmittance_at_float_inputs(const reference::ReferenceIntegrator& integrator,
+                                                           const std::vector<reference::Geometry>& set);
 // "" when every value was finite, else what marks the row in the progress line and the
 // Markdown table: "NaN or Inf in 3 radiance and 1 transmittance values (infinite errors)",
 // counting geometries (all suns: every geometry's radiance).
