@@ -8,7 +8,8 @@ add_library(skylut_accuracy
   src/splits.cpp
   src/statistics_json.cpp
   src/median.cpp
-  src/table_verification.cpp)
+  src/table_verification.cpp
+  src/float_inputs.cpp)
 target_include_directories(skylut_accuracy PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(skylut_accuracy
   PUBLIC skylut_reference skylut_lut_formats nlohmann_json::nlohmann_json

@@ -11,5 +11,5 @@ add_library(skylut_bench
 target_include_directories(skylut_bench PUBLIC include)
 target_link_libraries(skylut_bench
   PUBLIC skylut_generator skylut_reference skylut_atmosphere skylut_runtime_cpp skylut_accuracy
-  PRIVATE skylut_render skylut_vulkan skylut_version skylut_shared_math nlohmann_json::nlohmann_json OpenSSL::Crypto
+  PRIVATE skylut_render skylut_vulkan skylut_version nlohmann_json::nlohmann_json OpenSSL::Crypto
           skylut_compile_options)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -16,6 +17,7 @@
 #include "skylut/accuracy/error_statistics.hpp"
 #include "skylut/accuracy/median.hpp"
 #include "skylut/accuracy/relative_error.hpp"
+#include "skylut/accuracy/float_inputs.hpp"
 #include "skylut/accuracy/splits.hpp"
 #include "skylut/accuracy/statistics_json.hpp"
 #include "skylut/bench/bench_suite.hpp"
@@ -393,6 +395,23 @@ TEST(AccuracyJson, InfiniteValuesAreNullAndCounted) {
   const nlohmann::json back = nlohmann::json::parse(j.dump());
   EXPECT_TRUE(back["max"].is_null());
   EXPECT_EQ(j.dump().find("inf"), std::string::npos);
+}
+
+// The float32 contract's inputs: altitude and view cosine as a float sampler receives them, the
+// view angle recovered from that cosine; the sun and azimuth untouched.
+TEST(FloatInputs, GeometriesCarryTheFloatAltitudeAndViewCosine) {
+  const std::vector<reference::Geometry> set = {{16334.684420073, 94.10204734976509, 36.2, 243.5},
+                                                {0.1, 0.0, 120.0, 0.0}};
+  const auto f = skylut::accuracy::float_input_geometries(set);
+  ASSERT_EQ(f.size(), set.size());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    EXPECT_EQ(f[i].altitude_m, double(float(set[i].altitude_m)));
+    const float mu = float(std::cos(set[i].view_zenith_deg * std::numbers::pi / 180.0));
+    EXPECT_NEAR(std::cos(f[i].view_zenith_deg * std::numbers::pi / 180.0), double(mu), 1e-15);  // acos/cos round trip
+    EXPECT_EQ(f[i].sun_zenith_deg, set[i].sun_zenith_deg);
+    EXPECT_EQ(f[i].azimuth_deg, set[i].azimuth_deg);
+  }
+  EXPECT_NE(f[0].altitude_m, set[0].altitude_m);  // the rounding happened
 }
 
 // --- in skylut bench's reports ------------------------------------------------------------

@@ -5,12 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <numbers>
 
 #include "skylut/accuracy/error_statistics.hpp"
 #include "skylut/accuracy/splits.hpp"
 #include "skylut/bench/bench_suite.hpp"
-#include "skylut_math/shared_math.hpp"
 
 namespace skylut::bench {
 namespace {
@@ -175,21 +173,6 @@ SkyErrors sky_errors(const std::vector<reference::Geometry>& set, const std::vec
   }
   return {splits.sun_up().statistics(), splits.all_suns().statistics(), splits.transmittance().statistics(),
           at_float.statistics()};
-}
-
-std::vector<atmosphere::Rgb> transmittance_at_float_inputs(const reference::ReferenceIntegrator& integrator,
-                                                           const std::vector<reference::Geometry>& set) {
-  namespace f64 = shared_math::f64;
-  const atmosphere::Atmosphere& a = integrator.atmosphere();
-  std::vector<atmosphere::Rgb> out(set.size(), atmosphere::Rgb{1, 1, 1});
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    const double h = static_cast<float>(set[i].altitude_m);
-    const double mu = static_cast<float>(std::cos(set[i].view_zenith_deg * std::numbers::pi / 180.0));
-    if (h > a.thickness_m()) continue;  // outside the atmosphere: the set stays inside it
-    const bool ground = f64::skylut_ray_hits_ground(a.bottom_radius_m, h, mu);
-    out[i] = integrator.transmittance(h, mu, f64::skylut_distance_to_end(a.bottom_radius_m, a.thickness_m(), h, mu, ground));
-  }
-  return out;
 }
 
 std::string non_finite_note(const SkyErrors& errors) {

@@ -17,6 +17,7 @@
 
 #include <openssl/evp.h>
 
+#include "skylut/accuracy/float_inputs.hpp"
 #include "skylut/accuracy/median.hpp"
 #include "skylut/bench/bench_suite.hpp"
 #include "skylut/runtime_cpp/engine_tables.hpp"
@@ -74,7 +75,7 @@ struct ReferenceData {
   std::vector<reference::Geometry> set;
   std::vector<reference::SkySample> values;
   reference::SkySample noon;
-  std::vector<atmosphere::Rgb> transmittance_at_float;  // at the runtime's float32 inputs (not cached: cheap)
+  std::vector<atmosphere::Rgb> transmittance_at_float;  // at the runtime's float32 inputs (not cached)
   double max_error_estimate = 0;
   bool from_cache = false;
   double seconds = 0;
@@ -185,8 +186,11 @@ ReferenceData reference(const atmosphere::Atmosphere& atmosphere, const SweepOpt
     }
   }
   for (const reference::SkySample& s : ref.values) ref.max_error_estimate = std::max(ref.max_error_estimate, s.error_estimate);
-  ref.transmittance_at_float = transmittance_at_float_inputs(
-      reference::ReferenceIntegrator(atmosphere, reference::ReferenceOptions{o.tolerance}), ref.set);
+  // The reference at the float32 inputs the runtime receives (as `skylut accuracy` evaluates it).
+  const reference::ReferenceIntegrator at_float(atmosphere, reference::ReferenceOptions{o.tolerance});
+  for (const reference::SkySample& s :
+       reference::evaluate_batch(at_float, accuracy::float_input_geometries(ref.set), o.threads))
+    ref.transmittance_at_float.push_back(s.transmittance);
   ref.seconds = seconds_since(t0);
   return ref;
 }

@@ -1,9 +1,7 @@
 // `skylut accuracy --lut DIR`: the tables' error against the reference over the fixed
 // geometry set, in the three statistics docs/accuracy.md reports.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 #include <tuple>
 #include <ostream>
@@ -13,6 +11,7 @@
 
 #include "option_range.hpp"
 #include "skylut/accuracy/error_statistics.hpp"
+#include "skylut/accuracy/float_inputs.hpp"
 #include "skylut/accuracy/relative_error.hpp"
 #include "skylut/accuracy/splits.hpp"
 #include "skylut/accuracy/statistics_json.hpp"
@@ -86,16 +85,10 @@ void run_accuracy(const AccuracyCommand& c, std::ostream& out, std::ostream& err
   reporter.finish();
   const reference::SkySample noon = ref.evaluate(reference::Geometry{0.0, 0.0, 0.0, 0.0});  // the floor: full sky
 
-  // The transmittance of the geometry the sampler actually sees: altitude and view cosine
-  // rounded to float as the sampler takes them (the view angle recovered from the float
-  // cosine in double, ~1e-16 rad off), the reference evaluated there. Its difference from the
-  // end-to-end statistic is what rounding the inputs alone costs.
-  std::vector<reference::Geometry> float_set(set.begin(), set.end());
-  for (reference::Geometry& g : float_set) {
-    g.altitude_m = static_cast<float>(g.altitude_m);
-    const float mu = static_cast<float>(std::cos(g.view_zenith_deg * std::numbers::pi / 180.0));
-    g.view_zenith_deg = std::acos(static_cast<double>(mu)) * 180.0 / std::numbers::pi;
-  }
+  // The transmittance of the geometry the sampler actually sees (accuracy::float_input_geometries),
+  // the reference evaluated there. Its difference from the end-to-end statistic is what
+  // rounding the inputs alone costs.
+  const std::vector<reference::Geometry> float_set = accuracy::float_input_geometries(set);
   const auto float_refs = sampler.has_transmittance() ? reference::evaluate_batch(ref, float_set, c.threads)
                                                       : std::vector<reference::SkySample>{};
   // Radiance against the components the table holds, the floor from the full noon sky.

@@ -78,10 +78,6 @@ struct RuntimeValue {
 SkyErrors sky_errors(const std::vector<reference::Geometry>& set, const std::vector<reference::SkySample>& reference,
                      const reference::SkySample& noon, const std::vector<RuntimeValue>& values,
                      const std::vector<atmosphere::Rgb>* transmittance_at_float = nullptr);
-// The reference transmittance of each geometry at the runtime's float32 inputs: altitude and
-// view cosine rounded to float (as render::SkyQuery carries them), camera to the ray's end.
-std::vector<atmosphere::Rgb> transmittance_at_float_inputs(const reference::ReferenceIntegrator& integrator,
-                                                           const std::vector<reference::Geometry>& set);
 // "" when every value was finite, else what marks the row in the progress line and the
 // Markdown table: "NaN or Inf in 3 radiance and 1 transmittance values (infinite errors)",
 // counting geometries (all suns: every geometry's radiance).
